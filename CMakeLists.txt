@@ -1,0 +1,22 @@
+cmake_minimum_required(VERSION 3.25)
+# C is needed by Debian's CapnProto package (its libatomic check compiles C).
+project(meshswap VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(Warnings)
+include(Dependencies)
+
+# One-way layering (see DESIGN.md): swap <- server <- client; tests and bench tie them.
+add_subdirectory(swap)
+add_subdirectory(server)
+add_subdirectory(client)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

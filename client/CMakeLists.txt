@@ -1,0 +1,1 @@
+# client/: the meshswap command line.

@@ -1,0 +1,19 @@
+# Every third-party dependency, found once. All come from Debian 12 packages
+# (cmake/install-deps.sh installs the missing ones).
+
+find_package(PkgConfig REQUIRED)            # Debian's CapnProto config needs it
+find_package(CapnProto CONFIG REQUIRED)
+# CapnProto::capnp_tool names a path that does not exist on Debian; find the tool itself.
+find_program(CAPNP_EXECUTABLE capnp REQUIRED)
+find_program(CAPNPC_CXX_EXECUTABLE capnpc-c++ REQUIRED)
+
+find_package(CGAL CONFIG REQUIRED)
+find_package(GTest CONFIG REQUIRED)
+find_package(benchmark CONFIG REQUIRED)
+
+# gmsh ships no CMake config: wrap the library and header in an imported target.
+find_library(GMSH_LIBRARY NAMES gmsh REQUIRED)
+find_path(GMSH_INCLUDE_DIR NAMES gmsh.h REQUIRED)
+add_library(meshswap_gmsh INTERFACE IMPORTED)
+target_link_libraries(meshswap_gmsh INTERFACE ${GMSH_LIBRARY})
+target_include_directories(meshswap_gmsh SYSTEM INTERFACE ${GMSH_INCLUDE_DIR})
