@@ -1,0 +1,92 @@
+#include "db/convert.hpp"
+
+#include <algorithm>
+
+#include "db/error.hpp"
+
+namespace meshswap::db {
+namespace {
+
+void load_model(const io::MeshData& data, GeomModel& model) {
+  std::vector<io::ModelEntity> by_dim = data.model;
+  std::stable_sort(by_dim.begin(), by_dim.end(),
+                   [](const io::ModelEntity& a, const io::ModelEntity& b) { return a.ref.dim < b.ref.dim; });
+  for (const io::ModelEntity& e : by_dim) model.add(e);
+  model.physicals() = data.physicals;
+}
+
+/// A facet is listed in MeshData when it lies on the boundary, on an interface between two
+/// regions, or on a model entity of dimension dim-1 (an embedded model face).
+bool listed(const MeshDb& db, std::uint32_t f) {
+  const auto& side = db.facet_cells(f);
+  if (side[1] == MeshDb::kNone) return true;
+  if (db.cell_class(side[0]) != db.cell_class(side[1])) return true;
+  return db.model().dim_of(db.facet_class(f)) == db.dim() - 1;
+}
+
+}  // namespace
+
+MeshDb from_mesh_data(const io::MeshData& data) {
+  MeshDb db(data.dim);
+  load_model(data, db.model());
+  const GeomModel& model = db.model();
+  const std::size_t cells = data.cell_count();
+  db.reserve(data.vertex_count(), cells * static_cast<std::size_t>(data.dim + 1) / 2 + data.facet_count(), cells);
+  for (std::size_t v = 0; v < data.vertex_count(); ++v) {
+    db.create_vertex_slot(&data.xyz[3 * v], model.at(data.vertex_class[v], "from_mesh_data"));
+  }
+  // The paper's order: the listed (boundary, interface) facets first, as the data orients
+  // them; then the cells, which find those and create the interior facets on their region.
+  const auto m = static_cast<std::size_t>(data.dim);
+  for (std::size_t i = 0; i < data.facet_count(); ++i) {
+    db.create_facet_slot(&data.facets[m * i], model.at(data.facet_class[i], "from_mesh_data"));
+  }
+  const std::uint32_t listed_facets = db.facet_slots().live_count();
+  const auto n = static_cast<std::size_t>(data.dim + 1);
+  for (std::size_t c = 0; c < cells; ++c) {
+    const ModelIndex region = model.at(data.cell_class[c], "from_mesh_data");
+    db.create_cell_slot(&data.cells[n * c], region, region);
+  }
+  for (std::uint32_t f = 0; f < listed_facets; ++f) {
+    if (db.facet_cells(f)[0] == MeshDb::kNone) {
+      throw DbError(ErrorCode::invalid_argument, "from_mesh_data",
+                    "listed facet " + std::to_string(f) + " is not a facet of any cell");
+    }
+  }
+  db.lower_elements() = data.lower;
+  return db;
+}
+
+io::MeshData to_mesh_data(const MeshDb& db) {
+  io::MeshData out;
+  out.dim = db.dim();
+  const GeomModel& model = db.model();
+  out.model = model.entities();
+  out.physicals = model.physicals();
+  std::vector<std::uint32_t> renumber(db.vertex_slots().size(), MeshDb::kNone);
+  for (std::uint32_t v = 0; v < db.vertex_slots().size(); ++v) {
+    if (!db.vertex_slots().live(v)) continue;
+    renumber[v] = static_cast<std::uint32_t>(out.vertex_class.size());
+    const double* p = db.vertex_xyz(v);
+    out.xyz.insert(out.xyz.end(), p, p + 3);
+    out.vertex_class.push_back(model.entity(db.vertex_class(v)).ref);
+  }
+  const int n = db.dim() + 1;
+  for (std::uint32_t c = 0; c < db.cell_slots().size(); ++c) {
+    if (!db.cell_slots().live(c)) continue;
+    for (int i = 0; i < n; ++i) out.cells.push_back(renumber[db.cell_vertices(c)[static_cast<std::size_t>(i)]]);
+    out.cell_class.push_back(model.entity(db.cell_class(c)).ref);
+  }
+  for (std::uint32_t f = 0; f < db.facet_slots().size(); ++f) {
+    if (!db.facet_slots().live(f) || db.facet_cells(f)[0] == MeshDb::kNone || !listed(db, f)) continue;
+    for (int i = 0; i < db.dim(); ++i) out.facets.push_back(renumber[db.facet_vertices(f)[static_cast<std::size_t>(i)]]);
+    out.facet_class.push_back(model.entity(db.facet_class(f)).ref);
+  }
+  out.lower = db.lower_elements();
+  for (io::LowerElements& group : out.lower) {
+    for (std::uint32_t& v : group.vertices) v = renumber[v];
+  }
+  return out;
+}
+
+}  // namespace meshswap::db

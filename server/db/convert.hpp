@@ -1,0 +1,16 @@
+#pragma once
+// Moving a whole mesh between MeshData (files, generators) and the database.
+#include "db/mesh_db.hpp"
+#include "io/mesh_data.hpp"
+
+namespace meshswap::db {
+
+/// Builds a database from data satisfying the invariants of io/mesh_data.hpp. Facets not
+/// listed in the data are interior and classified on their cells' region.
+MeshDb from_mesh_data(const io::MeshData& data);
+
+/// The live mesh as flat arrays: vertices and cells in slot order (renumbered densely), the
+/// boundary, interface and model-face facets listed, the model and physical groups as read.
+io::MeshData to_mesh_data(const MeshDb& db);
+
+}  // namespace meshswap::db

@@ -1,0 +1,57 @@
+#pragma once
+// FacetIndex: finds a facet by its vertices, whatever their order — the cheap duplicate check
+// behind "create a facet that already exists → the existing one, ALREADY_EXISTED".
+//
+// Open addressing with linear probing over a power-of-two table. Keys are the sorted vertex
+// slots (a 2D edge leaves the third slot kNoVertex). Erased entries become tombstones, which
+// lookups probe past and inserts reuse; the table is rebuilt when live + tombstones exceed
+// 3/4 of its capacity.
+#include <algorithm>
+#include <utility>
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace meshswap::db {
+
+class FacetIndex {
+ public:
+  static constexpr std::uint32_t kNoVertex = 0xffffffffu;
+  static constexpr std::uint32_t kNotFound = 0xffffffffu;
+  using Key = std::array<std::uint32_t, 3>;
+
+  /// The key of a facet with these vertex slots (2 or 3 of them).
+  static Key key_of(const std::uint32_t* vertices, int count) {
+    Key k{vertices[0], vertices[1], count == 3 ? vertices[2] : kNoVertex};
+    // A three-comparator sorting network (kNoVertex is the largest value, so 2D keys sort too).
+    if (k[0] > k[1]) std::swap(k[0], k[1]);
+    if (k[1] > k[2]) std::swap(k[1], k[2]);
+    if (k[0] > k[1]) std::swap(k[0], k[1]);
+    return k;
+  }
+
+  std::uint32_t find(const Key& key) const;
+  /// Precondition: key is not present.
+  void insert(const Key& key, std::uint32_t facet);
+  /// Precondition: key is present.
+  void erase(const Key& key);
+  std::uint32_t size() const { return live_; }
+  void reserve(std::size_t facets);
+
+ private:
+  struct Entry {
+    Key key;
+    std::uint32_t facet;  // kNotFound: empty; kTombstone: erased
+  };
+  static constexpr std::uint32_t kTombstone = 0xfffffffeu;
+
+  static std::uint64_t hash(const Key& k);
+  std::size_t probe_start(const Key& k) const { return hash(k) & (table_.size() - 1); }
+  void rebuild(std::size_t capacity);
+
+  std::vector<Entry> table_;
+  std::uint32_t live_ = 0;
+  std::uint32_t tombstones_ = 0;
+};
+
+}  // namespace meshswap::db

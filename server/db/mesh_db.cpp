@@ -1,0 +1,290 @@
+#include "db/mesh_db.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include "db/error.hpp"
+#include "geometry/predicates.hpp"
+
+namespace meshswap::db {
+namespace {
+
+// Facet i of a positive tet (0 1 2 3), opposite vertex i, ordered so that vertex i is behind it.
+constexpr int kTetFacet[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+// Facet i of a counter-clockwise triangle (0 1 2), opposite vertex i, with the triangle on its left.
+constexpr int kTriFacet[3][2] = {{1, 2}, {2, 0}, {0, 1}};
+
+std::string handle_text(Handle h) { return "handle 0x" + [&] {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h.value));
+  return std::string(buf);
+}(); }
+
+}  // namespace
+
+MeshDb::MeshDb(int dim)
+    : dim_(dim), fslots_(type_of_dimension(dim - 1)), cslots_(type_of_dimension(dim)) {
+  if (dim != 2 && dim != 3) throw DbError(ErrorCode::invalid_argument, "MeshDb", "dimension must be 2 or 3");
+}
+
+std::array<std::uint32_t, 3> MeshDb::facet_of_cell(int dim, const std::array<std::uint32_t, 4>& cell, int i) {
+  if (dim == 3) return {cell[kTetFacet[i][0]], cell[kTetFacet[i][1]], cell[kTetFacet[i][2]]};
+  return {cell[kTriFacet[i][0]], cell[kTriFacet[i][1]], kNone};
+}
+
+const SlotAllocator& MeshDb::slots_of(EntityType type) const {
+  if (type == EntityType::vertex) return vslots_;
+  if (type == facet_type()) return fslots_;
+  return cslots_;
+}
+
+bool MeshDb::is_live(Handle h) const {
+  const EntityType k = h.kind();
+  if (k != EntityType::vertex && k != facet_type() && k != cell_type()) return false;
+  return slots_of(k).live(h);
+}
+
+void MeshDb::check(Handle h, const char* call) const {
+  if (!is_live(h)) {
+    throw DbError(ErrorCode::invalid_entity_handle, call,
+                  handle_text(h) + " is not a live entity of this mesh (stale, deleted or foreign)");
+  }
+}
+
+std::uint32_t MeshDb::count(EntityType type) const {
+  if (type == EntityType::vertex || type == facet_type() || type == cell_type()) return slots_of(type).live_count();
+  return 0;
+}
+
+Topology MeshDb::topology(Handle h) const {
+  check(h, "getEntTopo");
+  return simplex_topology(type_dimension(h.kind()));
+}
+
+void MeshDb::check_classification(ModelIndex cls, const char* call) const {
+  if (cls != kUnclassified && !model_.valid(cls)) {
+    throw DbError(ErrorCode::invalid_argument, call, "no model entity with index " + std::to_string(cls));
+  }
+}
+
+// ---- creation ---------------------------------------------------------------------------------
+
+std::uint32_t MeshDb::create_vertex_slot(const double* xyz, ModelIndex cls) {
+  const std::uint32_t v = vslots_.allocate();
+  if (v >= vcls_.size()) {
+    xyz_.resize(3 * (std::size_t{v} + 1));
+    vcls_.resize(v + 1);
+    vcells_.resize(v + 1);
+    vfacet_uses_.resize(v + 1);
+  }
+  std::copy(xyz, xyz + 3, &xyz_[3 * std::size_t{v}]);
+  vcls_[v] = cls;
+  vcells_[v].clear();
+  vfacet_uses_[v] = 0;
+  return v;
+}
+
+Handle MeshDb::create_vertex(const std::array<double, 3>& xyz, ModelIndex cls) {
+  for (double c : xyz) {
+    if (!std::isfinite(c)) throw DbError(ErrorCode::invalid_argument, "createVtx", "coordinate is not finite");
+  }
+  check_classification(cls, "createVtx");
+  return vslots_.handle(create_vertex_slot(xyz.data(), cls));
+}
+
+std::array<double, 3> MeshDb::coords(Handle vertex) const {
+  check(vertex, "getVtxCoord");
+  if (vertex.kind() != EntityType::vertex) {
+    throw DbError(ErrorCode::invalid_entity_type, "getVtxCoord", "entity is not a vertex");
+  }
+  const double* p = vertex_xyz(vertex.index());
+  return {p[0], p[1], p[2]};
+}
+
+std::uint32_t MeshDb::find_facet(const std::uint32_t* vertices) const {
+  return facet_index_.find(FacetIndex::key_of(vertices, dim_));
+}
+
+std::pair<std::uint32_t, CreationStatus> MeshDb::create_facet_slot(const std::uint32_t* vertices, ModelIndex cls) {
+  const FacetIndex::Key key = FacetIndex::key_of(vertices, dim_);
+  if (std::uint32_t f = facet_index_.find(key); f != FacetIndex::kNotFound) {
+    return {f, CreationStatus::already_existed};
+  }
+  const std::uint32_t f = fslots_.allocate();
+  if (f >= fcls_.size()) {
+    fverts_.resize(f + 1);
+    fcells_.resize(f + 1);
+    fcls_.resize(f + 1);
+  }
+  fverts_[f] = {vertices[0], vertices[1], dim_ == 3 ? vertices[2] : kNone};
+  fcells_[f] = {kNone, kNone};
+  fcls_[f] = cls;
+  for (int i = 0; i < dim_; ++i) ++vfacet_uses_[vertices[i]];
+  facet_index_.insert(key, f);
+  return {f, CreationStatus::created_new};
+}
+
+std::vector<std::uint32_t> MeshDb::vertex_slots_of(std::span<const Handle> vertices, std::size_t expected,
+                                                   const char* call) const {
+  if (vertices.size() != expected) {
+    throw DbError(ErrorCode::invalid_entity_count, call,
+                  "expected " + std::to_string(expected) + " vertices, got " + std::to_string(vertices.size()));
+  }
+  std::vector<std::uint32_t> slots;
+  for (Handle v : vertices) {
+    check(v, call);
+    if (v.kind() != EntityType::vertex) throw DbError(ErrorCode::invalid_entity_type, call, "not a vertex");
+    slots.push_back(v.index());
+  }
+  for (std::size_t i = 0; i < slots.size(); ++i) {
+    for (std::size_t j = i + 1; j < slots.size(); ++j) {
+      if (slots[i] == slots[j]) throw DbError(ErrorCode::invalid_argument, call, "repeated vertex");
+    }
+  }
+  return slots;
+}
+
+std::pair<Handle, CreationStatus> MeshDb::create_facet(std::span<const Handle> vertices, ModelIndex cls) {
+  const auto slots = vertex_slots_of(vertices, static_cast<std::size_t>(dim_), "createEnt");
+  check_classification(cls, "createEnt");
+  auto [f, status] = create_facet_slot(slots.data(), cls);
+  return {fslots_.handle(f), status};
+}
+
+void MeshDb::attach_cell_to_facet(std::uint32_t f, std::uint32_t c) {
+  auto& side = fcells_[f];
+  assert(side[1] == kNone && "a facet is on at most two cells");
+  (side[0] == kNone ? side[0] : side[1]) = c;
+}
+
+std::uint32_t MeshDb::create_cell_slot(const std::uint32_t* vertices, ModelIndex cls, ModelIndex new_facet_cls) {
+  const std::uint32_t c = cslots_.allocate();
+  if (c >= ccls_.size()) {
+    cverts_.resize(c + 1);
+    cfacets_.resize(c + 1);
+    ccls_.resize(c + 1);
+  }
+  std::array<std::uint32_t, 4> verts{vertices[0], vertices[1], vertices[2], dim_ == 3 ? vertices[3] : kNone};
+  cverts_[c] = verts;
+  ccls_[c] = cls;
+  cfacets_[c] = {kNone, kNone, kNone, kNone};
+  for (int i = 0; i <= dim_; ++i) {
+    const auto fv = facet_of_cell(dim_, verts, i);
+    const std::uint32_t f = create_facet_slot(fv.data(), new_facet_cls).first;
+    attach_cell_to_facet(f, c);
+    cfacets_[c][static_cast<std::size_t>(i)] = f;
+    vcells_[verts[static_cast<std::size_t>(i)]].push_back(c);
+  }
+  return c;
+}
+
+std::pair<Handle, CreationStatus> MeshDb::create_cell(std::span<const Handle> vertices, ModelIndex cls) {
+  const char* call = "createEnt";
+  const auto slots = vertex_slots_of(vertices, static_cast<std::size_t>(dim_ + 1), call);
+  check_classification(cls, call);
+  // An existing cell on the same vertices is returned as it is (whatever its vertex order).
+  for (std::uint32_t c : vcells_[slots[0]]) {
+    auto& cv = cverts_[c];
+    if (std::is_permutation(slots.begin(), slots.end(), cv.begin())) {
+      return {cslots_.handle(c), CreationStatus::already_existed};
+    }
+  }
+  for (int i = 0; i <= dim_; ++i) {
+    std::array<std::uint32_t, 4> verts{slots[0], slots[1], slots[2], dim_ == 3 ? slots[3] : kNone};
+    const auto fv = facet_of_cell(dim_, verts, i);
+    const std::uint32_t f = find_facet(fv.data());
+    if (f != kNone && fcells_[f][1] != kNone) {
+      throw DbError(ErrorCode::entity_creation_error, call, "a facet of the new cell already has two cells");
+    }
+  }
+  if (orientation_of(slots.data()) <= 0) {
+    throw DbError(ErrorCode::entity_creation_error, call, "the cell would be inverted or flat");
+  }
+  return {cslots_.handle(create_cell_slot(slots.data(), cls, cls)), CreationStatus::created_new};
+}
+
+int MeshDb::orientation_of(const std::uint32_t* v) const {
+  if (dim_ == 2) return geom::orient2d(vertex_xyz(v[0]), vertex_xyz(v[1]), vertex_xyz(v[2]));
+  return geom::orient3d(vertex_xyz(v[0]), vertex_xyz(v[1]), vertex_xyz(v[2]), vertex_xyz(v[3]));
+}
+
+// ---- deletion ---------------------------------------------------------------------------------
+
+void MeshDb::delete_cell_slot(std::uint32_t c) {
+  for (int i = 0; i <= dim_; ++i) {
+    auto& side = fcells_[cfacets_[c][static_cast<std::size_t>(i)]];
+    if (side[0] == c) {
+      side[0] = side[1];
+    }
+    side[1] = kNone;
+    auto& vc = vcells_[cverts_[c][static_cast<std::size_t>(i)]];
+    vc.erase(std::find(vc.begin(), vc.end(), c));
+  }
+  tags_.forget(cslots_.handle(c));
+  cslots_.release(c);
+}
+
+void MeshDb::delete_facet_slot(std::uint32_t f) {
+  assert(fcells_[f][0] == kNone);
+  facet_index_.erase(FacetIndex::key_of(fverts_[f].data(), dim_));
+  for (int i = 0; i < dim_; ++i) --vfacet_uses_[fverts_[f][static_cast<std::size_t>(i)]];
+  tags_.forget(fslots_.handle(f));
+  fslots_.release(f);
+}
+
+void MeshDb::delete_entity(Handle h) {
+  const char* call = "deleteEnt";
+  check(h, call);
+  const std::uint32_t i = h.index();
+  if (h.kind() == cell_type()) {
+    delete_cell_slot(i);
+  } else if (h.kind() == facet_type()) {
+    if (fcells_[i][0] != kNone) {
+      throw DbError(ErrorCode::invalid_argument, call, "facet still bounds a cell: delete its cells first");
+    }
+    delete_facet_slot(i);
+  } else {
+    if (!vcells_[i].empty() || vfacet_uses_[i] != 0) {
+      throw DbError(ErrorCode::invalid_argument, call, "vertex is still used: delete its cells and facets first");
+    }
+    tags_.forget(h);
+    vslots_.release(i);
+  }
+}
+
+void MeshDb::reserve(std::size_t vertices, std::size_t facets, std::size_t cells) {
+  xyz_.reserve(3 * vertices);
+  vcls_.reserve(vertices);
+  vcells_.reserve(vertices);
+  vfacet_uses_.reserve(vertices);
+  fverts_.reserve(facets);
+  fcells_.reserve(facets);
+  fcls_.reserve(facets);
+  facet_index_.reserve(facets);
+  cverts_.reserve(cells);
+  cfacets_.reserve(cells);
+  ccls_.reserve(cells);
+}
+
+// ---- classification -----------------------------------------------------------------------------
+
+ModelIndex MeshDb::classification(Handle h) const {
+  check(h, "getEntClassification");
+  const std::uint32_t i = h.index();
+  if (h.kind() == EntityType::vertex) return vcls_[i];
+  return h.kind() == cell_type() ? ccls_[i] : fcls_[i];
+}
+
+void MeshDb::set_classification(Handle h, ModelIndex cls) {
+  check(h, "setEntClassification");
+  check_classification(cls, "setEntClassification");
+  const std::uint32_t i = h.index();
+  if (h.kind() == EntityType::vertex) {
+    vcls_[i] = cls;
+  } else {
+    (h.kind() == cell_type() ? ccls_[i] : fcls_[i]) = cls;
+  }
+}
+
+}  // namespace meshswap::db

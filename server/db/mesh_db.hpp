@@ -1,0 +1,170 @@
+#pragma once
+// MeshDb: meshswap's own mesh database, a simplicial mesh in compact arrays.
+//
+//   dim 2: vertices, edges (the facets), triangles (the cells)
+//   dim 3: vertices, triangles (the facets), tetrahedra (the cells); edges are not stored
+//
+// Per cell: its dim+1 vertices (positively oriented) and its dim+1 facets, facet i opposite
+// vertex i. Per facet: its dim vertices and the cells on its two sides (kNone where there is
+// no cell). Per vertex: coordinates and the cells that contain it. Every entity carries a
+// classification (a ModelIndex into model()).
+//
+// Two faces of the same API:
+//  - checked calls on Handles (what the IDL exposes): stale or foreign handles are DbErrors;
+//  - unchecked slot-level reads for the native swap view (the hot path), on live slots only.
+//
+// Creation and deletion follow the paper's order: a cell is created on existing or new
+// facets (found by vertex set, so a facet is never duplicated); a facet is deleted only after
+// its cells, a vertex only after every facet and cell on it.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "db/entity_sets.hpp"
+#include "db/facet_index.hpp"
+#include "db/geom_model.hpp"
+#include "db/handle.hpp"
+#include "db/slots.hpp"
+#include "db/tag_store.hpp"
+
+namespace meshswap::db {
+
+/// An iteration over entities of one type (and optionally topology), of the whole mesh or of
+/// one set. Survives deletion of any entity, the next one included: dead entities are skipped.
+struct EntityIterator {
+  EntityType type = EntityType::vertex;
+  std::optional<Topology> topology;
+  bool over_set = false;
+  std::uint32_t cursor = 0;        // next slot (whole mesh) or next member position (set)
+  std::vector<Handle> members;     // the set's members when the iteration began
+};
+
+class MeshDb {
+ public:
+  static constexpr std::uint32_t kNone = 0xffffffffu;
+
+  explicit MeshDb(int dim);
+
+  int dim() const { return dim_; }
+  GeomModel& model() { return model_; }
+  const GeomModel& model() const { return model_; }
+  EntitySets& sets() { return sets_; }
+  TagStore& tags() { return tags_; }
+  /// Elements below the facets (3D lines, points), on vertex slots; kept for file round trips.
+  std::vector<io::LowerElements>& lower_elements() { return lower_; }
+  const std::vector<io::LowerElements>& lower_elements() const { return lower_; }
+  const TagStore& tags() const { return tags_; }
+
+  EntityType facet_type() const { return type_of_dimension(dim_ - 1); }
+  EntityType cell_type() const { return type_of_dimension(dim_); }
+  int cell_size() const { return dim_ + 1; }
+  int facet_size() const { return dim_; }
+
+  // ---- checked calls on handles -----------------------------------------------------------
+  bool is_live(Handle h) const;
+  /// Throws invalid_entity_handle naming call when h is not a live entity.
+  void check(Handle h, const char* call) const;
+  std::uint32_t count(EntityType type) const;
+  Topology topology(Handle h) const;
+
+  Handle create_vertex(const std::array<double, 3>& xyz, ModelIndex cls);
+  std::array<double, 3> coords(Handle vertex) const;
+  std::pair<Handle, CreationStatus> create_facet(std::span<const Handle> vertices, ModelIndex cls);
+  std::pair<Handle, CreationStatus> create_cell(std::span<const Handle> vertices, ModelIndex cls);
+  void delete_entity(Handle h);
+
+  /// iMesh getEntAdj: the entities of type target adjacent to h, in a fixed order
+  /// (a cell's vertices and facets in local order; a facet's cells by side; a vertex's cells
+  /// as stored, its facets in order of first appearance among them).
+  std::vector<Handle> adjacent(Handle h, EntityType target) const;
+
+  ModelIndex classification(Handle h) const;
+  void set_classification(Handle h, ModelIndex cls);
+
+  EntityIterator begin_iteration(Handle set, EntityType type, std::optional<Topology> topology);
+  /// The next live entity, or false at the end (the TSTT rule).
+  bool next(EntityIterator& it, Handle& out) const;
+
+  Handle create_set() { return sets_.create(); }
+  void destroy_set(Handle set);
+  void add_to_set(Handle set, Handle entity);
+  void remove_from_set(Handle set, Handle entity);
+  bool set_contains(Handle set, Handle entity) const;
+  /// Live members (root set: every entity of the mesh, vertices, facets, cells).
+  std::vector<Handle> set_members(Handle set);
+
+  /// Every violated invariant, one line each; empty when the mesh is valid.
+  std::vector<std::string> problems() const;
+  bool is_valid() const { return problems().empty(); }
+
+  // ---- unchecked slot-level access (native view): slots must be live ----------------------
+  const SlotAllocator& vertex_slots() const { return vslots_; }
+  const SlotAllocator& facet_slots() const { return fslots_; }
+  const SlotAllocator& cell_slots() const { return cslots_; }
+  const double* vertex_xyz(std::uint32_t v) const { return &xyz_[3 * std::size_t{v}]; }
+  const std::vector<std::uint32_t>& vertex_cells(std::uint32_t v) const { return vcells_[v]; }
+  const std::array<std::uint32_t, 4>& cell_vertices(std::uint32_t c) const { return cverts_[c]; }
+  const std::array<std::uint32_t, 4>& cell_facets(std::uint32_t c) const { return cfacets_[c]; }
+  const std::array<std::uint32_t, 3>& facet_vertices(std::uint32_t f) const { return fverts_[f]; }
+  const std::array<std::uint32_t, 2>& facet_cells(std::uint32_t f) const { return fcells_[f]; }
+  ModelIndex vertex_class(std::uint32_t v) const { return vcls_[v]; }
+  ModelIndex facet_class(std::uint32_t f) const { return fcls_[f]; }
+  ModelIndex cell_class(std::uint32_t c) const { return ccls_[c]; }
+  /// The facet with exactly these vertex slots, or kNone.
+  std::uint32_t find_facet(const std::uint32_t* vertices) const;
+  /// The vertex slots of facet i of a cell with these vertices, in the outward orientation
+  /// (3D: the remaining vertex is behind; 2D: the cell is on the left).
+  static std::array<std::uint32_t, 3> facet_of_cell(int dim, const std::array<std::uint32_t, 4>& cell, int i);
+
+  std::uint32_t create_vertex_slot(const double* xyz, ModelIndex cls);
+  /// The facet on these vertex slots: found (already_existed), or created with this vertex
+  /// order and classification.
+  std::pair<std::uint32_t, CreationStatus> create_facet_slot(const std::uint32_t* vertices, ModelIndex cls);
+  /// Creates the cell on these vertex slots, finding or creating its facets; new facets
+  /// take new_facet_cls. Precondition: live, distinct vertices; no such cell yet.
+  std::uint32_t create_cell_slot(const std::uint32_t* vertices, ModelIndex cls, ModelIndex new_facet_cls);
+  void delete_cell_slot(std::uint32_t c);
+  void delete_facet_slot(std::uint32_t f);
+  void reserve(std::size_t vertices, std::size_t facets, std::size_t cells);
+  /// Exact orientation (+1, 0, -1) of a would-be cell on these vertex slots.
+  int orientation_of(const std::uint32_t* vertices) const;
+
+ private:
+  void attach_cell_to_facet(std::uint32_t f, std::uint32_t c);
+  std::vector<std::uint32_t> vertex_slots_of(std::span<const Handle> vertices, std::size_t expected,
+                                             const char* call) const;
+  const SlotAllocator& slots_of(EntityType type) const;
+  void check_classification(ModelIndex cls, const char* call) const;
+  void problems_of_cells(std::vector<std::string>& out) const;
+  void problems_of_facets(std::vector<std::string>& out) const;
+  void problems_of_vertices(std::vector<std::string>& out) const;
+
+  int dim_;
+  GeomModel model_;
+  EntitySets sets_;
+  TagStore tags_;
+  std::vector<io::LowerElements> lower_;
+
+  SlotAllocator vslots_{EntityType::vertex};
+  std::vector<double> xyz_;
+  std::vector<ModelIndex> vcls_;
+  std::vector<std::vector<std::uint32_t>> vcells_;
+  std::vector<std::uint32_t> vfacet_uses_;  // facets (with or without cells) naming the vertex
+
+  SlotAllocator fslots_;
+  std::vector<std::array<std::uint32_t, 3>> fverts_;
+  std::vector<std::array<std::uint32_t, 2>> fcells_;
+  std::vector<ModelIndex> fcls_;
+  FacetIndex facet_index_;
+
+  SlotAllocator cslots_;
+  std::vector<std::array<std::uint32_t, 4>> cverts_;
+  std::vector<std::array<std::uint32_t, 4>> cfacets_;
+  std::vector<ModelIndex> ccls_;
+};
+
+}  // namespace meshswap::db

@@ -1,0 +1,134 @@
+// MeshDb: adjacency, iteration and entity sets (the read side of the checked API).
+#include <algorithm>
+
+#include "db/error.hpp"
+#include "db/mesh_db.hpp"
+
+namespace meshswap::db {
+
+std::vector<Handle> MeshDb::adjacent(Handle h, EntityType target) const {
+  const char* call = "getEntAdj";
+  check(h, call);
+  const std::uint32_t i = h.index();
+  const EntityType from = h.kind();
+  std::vector<Handle> out;
+  if (target == from || (target != EntityType::vertex && target != facet_type() && target != cell_type())) {
+    throw DbError(ErrorCode::not_supported, call,
+                  "adjacency of type " + std::to_string(type_dimension(from)) + " to type " +
+                      std::to_string(type_dimension(target)) + " is not stored in a " + std::to_string(dim_) +
+                      "D mesh");
+  }
+  auto add_vertices = [&](const auto& verts, int n) {
+    for (int k = 0; k < n; ++k) out.push_back(vslots_.handle(verts[static_cast<std::size_t>(k)]));
+  };
+  if (from == cell_type()) {
+    if (target == EntityType::vertex) add_vertices(cverts_[i], dim_ + 1);
+    else for (int k = 0; k <= dim_; ++k) out.push_back(fslots_.handle(cfacets_[i][static_cast<std::size_t>(k)]));
+  } else if (from == facet_type()) {
+    if (target == EntityType::vertex) add_vertices(fverts_[i], dim_);
+    else for (std::uint32_t c : fcells_[i]) if (c != kNone) out.push_back(cslots_.handle(c));
+  } else if (target == cell_type()) {
+    for (std::uint32_t c : vcells_[i]) out.push_back(cslots_.handle(c));
+  } else {
+    for (std::uint32_t c : vcells_[i]) {
+      for (int k = 0; k <= dim_; ++k) {
+        const std::uint32_t f = cfacets_[c][static_cast<std::size_t>(k)];
+        const auto& fv = fverts_[f];
+        const bool has_vertex = std::find(fv.begin(), fv.begin() + dim_, i) != fv.begin() + dim_;
+        const Handle fh = fslots_.handle(f);
+        if (has_vertex && std::find(out.begin(), out.end(), fh) == out.end()) out.push_back(fh);
+      }
+    }
+  }
+  return out;
+}
+
+EntityIterator MeshDb::begin_iteration(Handle set, EntityType type, std::optional<Topology> topology) {
+  const char* call = "initEntIter";
+  if (!sets_.live(set)) throw DbError(ErrorCode::invalid_entityset_handle, call, "not a live entity set");
+  EntityIterator it;
+  it.type = type;
+  it.topology = topology;
+  if (!sets_.is_root(set)) {
+    it.over_set = true;
+    for (Handle e : sets_.members(set, [this](Handle x) { return is_live(x); })) {
+      if (e.kind() == type) it.members.push_back(e);
+    }
+  }
+  return it;
+}
+
+bool MeshDb::next(EntityIterator& it, Handle& out) const {
+  const bool type_stored = it.type == EntityType::vertex || it.type == facet_type() || it.type == cell_type();
+  const bool topology_matches =
+      !it.topology || (type_stored && *it.topology == simplex_topology(type_dimension(it.type)));
+  if (!type_stored || !topology_matches) return false;
+  if (it.over_set) {
+    while (it.cursor < it.members.size()) {
+      const Handle h = it.members[it.cursor++];
+      if (is_live(h)) {
+        out = h;
+        return true;
+      }
+    }
+    return false;
+  }
+  const SlotAllocator& slots = slots_of(it.type);
+  while (it.cursor < slots.size()) {
+    const std::uint32_t slot = it.cursor++;
+    if (slots.live(slot)) {
+      out = slots.handle(slot);
+      return true;
+    }
+  }
+  return false;
+}
+
+void MeshDb::destroy_set(Handle set) {
+  if (!sets_.live(set) || sets_.is_root(set)) {
+    throw DbError(ErrorCode::invalid_entityset_handle, "destroyEntSet", "not a live user set");
+  }
+  tags_.forget(set);
+  sets_.destroy(set);
+}
+
+void MeshDb::add_to_set(Handle set, Handle entity) {
+  const char* call = "addEntToSet";
+  if (!sets_.live(set) || sets_.is_root(set)) {
+    throw DbError(ErrorCode::invalid_entityset_handle, call, "not a live user set");
+  }
+  check(entity, call);
+  sets_.add(set, entity);
+}
+
+void MeshDb::remove_from_set(Handle set, Handle entity) {
+  const char* call = "rmvEntFromSet";
+  if (!sets_.live(set) || sets_.is_root(set)) {
+    throw DbError(ErrorCode::invalid_entityset_handle, call, "not a live user set");
+  }
+  check(entity, call);
+  sets_.remove(set, entity);
+}
+
+bool MeshDb::set_contains(Handle set, Handle entity) const {
+  const char* call = "isEntContained";
+  if (!sets_.live(set)) throw DbError(ErrorCode::invalid_entityset_handle, call, "not a live entity set");
+  if (!is_live(entity)) return false;
+  return sets_.is_root(set) || sets_.contains(set, entity);
+}
+
+std::vector<Handle> MeshDb::set_members(Handle set) {
+  const char* call = "getEntities";
+  if (!sets_.live(set)) throw DbError(ErrorCode::invalid_entityset_handle, call, "not a live entity set");
+  if (!sets_.is_root(set)) return sets_.members(set, [this](Handle x) { return is_live(x); });
+  std::vector<Handle> out;
+  for (EntityType t : {EntityType::vertex, facet_type(), cell_type()}) {
+    const SlotAllocator& slots = slots_of(t);
+    for (std::uint32_t s = 0; s < slots.size(); ++s) {
+      if (slots.live(s)) out.push_back(slots.handle(s));
+    }
+  }
+  return out;
+}
+
+}  // namespace meshswap::db
