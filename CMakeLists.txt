@@ -8,6 +8,8 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+# CTest before the dependencies: CGAL's config declares BUILD_TESTING OFF otherwise.
+include(CTest)
 include(Warnings)
 include(Dependencies)
 
@@ -17,7 +19,6 @@ add_subdirectory(swap)
 add_subdirectory(server)
 add_subdirectory(client)
 
-include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

@@ -4,3 +4,23 @@ add_library(meshswap_geometry
 )
 target_include_directories(meshswap_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(meshswap_geometry PUBLIC CGAL::CGAL PRIVATE meshswap_warnings)
+
+# Cell quality measures and the quality summary of a flat-array mesh.
+add_library(meshswap_quality STATIC
+  quality/angles.cpp
+  quality/delaunay.cpp
+  quality/facets.cpp
+  quality/flat_mesh.cpp
+  quality/summary.cpp
+  quality/table.cpp
+)
+target_include_directories(meshswap_quality PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(meshswap_quality PUBLIC meshswap_geometry PRIVATE meshswap_warnings)
+
+# The swap kernels: criteria, decisions, and the swappers (templates over a mesh view).
+add_library(meshswap_swap STATIC
+  criteria/criterion.cpp
+  swap2d/decide.cpp
+)
+target_include_directories(meshswap_swap PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(meshswap_swap PUBLIC meshswap_quality PRIVATE meshswap_warnings)

@@ -2,3 +2,17 @@ meshswap_test(test_swap
   test_predicates.cpp
 )
 target_link_libraries(test_swap PRIVATE meshswap_geometry)
+
+meshswap_test(test_quality
+  test_quality_angles.cpp
+  test_quality_delaunay.cpp
+  test_quality_facets.cpp
+  test_quality_rand.cpp
+  test_quality_summary.cpp
+  test_quality_table.cpp
+)
+target_link_libraries(test_quality PRIVATE meshswap_quality)
+
+# The swap kernels on the database's native view.
+meshswap_test(test_swap2d test_swap2d.cpp)
+target_link_libraries(test_swap2d PRIVATE meshswap_swap meshswap_db CGAL::CGAL)

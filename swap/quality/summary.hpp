@@ -1,0 +1,28 @@
+#pragma once
+// The quality of a whole flat-array mesh (see flat_mesh.hpp) in a few numbers: what the
+// client reports before and after swapping.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace meshswap::quality {
+
+/// "Angles" are the 3 angles of each triangle (2D) or the 6 dihedrals of each tet (3D).
+/// For a mesh without cells, every field but dim is 0.
+struct QualitySummary {
+  int dim;
+  std::size_t cells;
+  double min_angle_deg, max_angle_deg;  // over all angles
+  std::array<std::size_t, 18> angle_bins;  // bin k: [10k, 10k + 10) degrees; bin 17 holds 180
+  std::size_t cells_min_below_10;          // cells whose smallest angle is < 10 degrees
+  std::size_t cells_max_above_160;         // cells whose largest angle is > 160 degrees
+  double mean_min_sine;                    // mean over cells of the min sine of its angles
+  std::size_t non_delaunay_facets;         // interior facets, each once (see delaunay.hpp)
+};
+
+/// Throws std::invalid_argument as check_flat_mesh and interior_facets do.
+QualitySummary summarize_quality(int dim, const std::vector<double>& xyz,
+                                 const std::vector<std::uint32_t>& cells);
+
+}  // namespace meshswap::quality
