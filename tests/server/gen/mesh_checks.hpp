@@ -1,0 +1,30 @@
+#pragma once
+// Checks of MeshData facts that hold for any generated mesh, computed from the arrays alone.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "io/mesh_data.hpp"
+
+namespace meshswap::gen::test {
+
+/// Every ModelRef (vertex, cell, facet, lower element classes, boundary tags, physicals)
+/// names an entity of `model` of the right dimension; counts match the arrays.
+void expect_consistent(const io::MeshData& mesh);
+
+/// The cells' facets (dim vertices each, sorted) that lie on exactly one cell, sorted; fails
+/// the test if a facet lies on more than two cells.
+std::vector<std::vector<std::uint32_t>> facets_on_one_cell(const io::MeshData& mesh);
+
+/// The listed facets, each sorted, the list sorted.
+std::vector<std::vector<std::uint32_t>> listed_facets(const io::MeshData& mesh);
+
+/// Signed volume (3D) or area (2D) of cell c, computed in long double.
+long double cell_measure(const io::MeshData& mesh, std::size_t c);
+
+/// Exact orientation sign of cell c (orient3d or orient2d).
+int cell_orientation(const io::MeshData& mesh, std::size_t c);
+
+const double* point(const io::MeshData& mesh, std::uint32_t v);
+
+}  // namespace meshswap::gen::test
