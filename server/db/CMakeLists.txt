@@ -7,6 +7,7 @@ add_library(meshswap_db STATIC
   geom_model.cpp
   mesh_db.cpp
   mesh_db_query.cpp
+  native_view_2d.cpp
   tag_store.cpp
   validate.cpp
 )

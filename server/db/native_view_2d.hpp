@@ -1,0 +1,62 @@
+#pragma once
+// NativeView2D: the 2D swap's view of a MeshDb, inline on the database's arrays (the
+// "native" linkage). Handles carry generations, so an edge deleted by one swap and a new edge
+// in its slot are never confused — the same answers a view over the interface gives.
+//
+// Scope: a set (the root set: the whole mesh) and optionally an integer tag: an edge is in
+// scope when it is in the set and, with a tag, carries a non-zero value of it. Cells and edges
+// a replacement creates join the set, and new edges get the value 1 of the tag.
+#include <array>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "db/mesh_db.hpp"
+
+namespace meshswap::db {
+
+class NativeView2D {
+ public:
+  using Edge = Handle;
+  using Cell = Handle;
+  using Vertex = Handle;
+
+  NativeView2D(MeshDb& db, Handle set, std::optional<TagId> tag);
+
+  std::vector<Edge> edges_in_scope();
+  bool in_scope(Edge e) const;
+  bool is_live(Edge e) const { return db_.facet_slots().live(e); }
+  std::array<Cell, 2> edge_cells(Edge e) const {
+    const auto& side = db_.facet_cells(e.index());
+    return {cell_handle(side[0]), cell_handle(side[1])};
+  }
+  bool is_cell(Cell c) const { return !c.is_null(); }
+  std::array<Vertex, 3> cell_vertices(Cell c) const {
+    const auto& v = db_.cell_vertices(c.index());
+    return {vertex_handle(v[0]), vertex_handle(v[1]), vertex_handle(v[2])};
+  }
+  std::array<Edge, 3> cell_edges(Cell c) const {
+    const auto& f = db_.cell_facets(c.index());
+    return {facet_handle(f[0]), facet_handle(f[1]), facet_handle(f[2])};
+  }
+  std::array<double, 3> coords(Vertex v) const {
+    const double* p = db_.vertex_xyz(v.index());
+    return {p[0], p[1], p[2]};
+  }
+  int edge_model_dim(Edge e) const { return db_.model().dim_of(db_.facet_class(e.index())); }
+  long long cell_region(Cell c) const { return db_.cell_class(c.index()); }
+  std::vector<Cell> replace_cells(std::span<const Cell> old_cells, std::span<const std::array<Vertex, 3>> new_cells);
+
+ private:
+  Cell cell_handle(std::uint32_t slot) const { return slot == MeshDb::kNone ? Cell{} : db_.cell_slots().handle(slot); }
+  Vertex vertex_handle(std::uint32_t slot) const { return db_.vertex_slots().handle(slot); }
+  Edge facet_handle(std::uint32_t slot) const { return db_.facet_slots().handle(slot); }
+  void join_scope(Handle entity, bool is_edge);
+
+  MeshDb& db_;
+  Handle set_;
+  bool whole_mesh_;
+  std::optional<TagId> tag_;
+};
+
+}  // namespace meshswap::db

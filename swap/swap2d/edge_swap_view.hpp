@@ -1,0 +1,43 @@
+#pragma once
+// EdgeSwapView2D: all that the 2D edge swap asks of a mesh. One implementation per linkage
+// (the database's native view; views over the generated interfaces); every one gives the same
+// answers in the same order, so the swap does the same work on each.
+//
+// Handles are values: Edge, Cell, Vertex. A view is bound to a scope (a set of the mesh and
+// optionally a tag) fixed when it is made: in_scope(e) says whether the swap may touch edge e;
+// entities a replacement creates join the scope.
+#include <array>
+#include <concepts>
+#include <span>
+#include <vector>
+
+namespace meshswap::swap {
+
+template <typename V>
+concept EdgeSwapView2D = requires(V& v, const V& cv, typename V::Edge e, typename V::Cell c,
+                                  typename V::Vertex x, std::span<const typename V::Cell> old_cells,
+                                  std::span<const std::array<typename V::Vertex, 3>> new_cells) {
+  /// The in-scope edges, in a fixed order (the first pass visits them in it).
+  { v.edges_in_scope() } -> std::same_as<std::vector<typename V::Edge>>;
+  { cv.in_scope(e) } -> std::same_as<bool>;
+  /// False once the edge is deleted (a stale handle is never a different, live edge).
+  { cv.is_live(e) } -> std::same_as<bool>;
+  /// The cells on the edge's two sides; count() of them is 1 on the boundary.
+  { cv.edge_cells(e) } -> std::same_as<std::array<typename V::Cell, 2>>;
+  { cv.is_cell(c) } -> std::same_as<bool>;  // false for the "no cell" value of edge_cells
+  /// Counter-clockwise; edge i of the cell is opposite vertex i.
+  { cv.cell_vertices(c) } -> std::same_as<std::array<typename V::Vertex, 3>>;
+  { cv.cell_edges(c) } -> std::same_as<std::array<typename V::Edge, 3>>;
+  { cv.coords(x) } -> std::same_as<std::array<double, 3>>;
+  /// The dimension of the model entity the edge is classified on (1: a model edge, which
+  /// is never swapped; 2: inside a region).
+  { cv.edge_model_dim(e) } -> std::same_as<int>;
+  /// An id of the cell's model region, equal for cells of one region.
+  { cv.cell_region(c) } -> std::convertible_to<long long>;
+  /// Deletes old_cells and every edge left without a cell, creates new_cells (counter-
+  /// clockwise) on the old cells' region, their new edges classified on it too; new entities
+  /// join the scope. Returns the new cells in order. Applied whole or not at all.
+  { v.replace_cells(old_cells, new_cells) } -> std::same_as<std::vector<typename V::Cell>>;
+};
+
+}  // namespace meshswap::swap

@@ -1,0 +1,126 @@
+#pragma once
+// EdgeSwapper2D: 2D edge swapping over any EdgeSwapView2D (the paper's Swap2D).
+//
+// An edge may be swapped when it lies inside one model region (two cells of the same region,
+// the edge not on a model edge) and its quadrilateral is strictly convex; it is swapped when
+// the criterion strictly improves (decide.hpp). With recursion (the paper's Figure 4) a swap
+// queues the four outer edges of its quadrilateral, most recent first; without it, plain
+// passes repeat until one swaps nothing. Either way swap_all ends with every in-scope edge
+// locally optimal, so a second call returns 0.
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+#include "swap2d/decide.hpp"
+#include "swap2d/edge_swap_view.hpp"
+
+namespace meshswap::swap {
+
+struct SwapResult {
+  std::size_t swaps = 0;
+  std::size_t passes = 0;
+};
+
+template <EdgeSwapView2D View>
+class EdgeSwapper2D {
+ public:
+  using Edge = typename View::Edge;
+  using Cell = typename View::Cell;
+
+  EdgeSwapper2D(View& view, CriterionChoice choice, bool recursion)
+      : view_(view), choice_(choice), recursion_(recursion) {}
+
+  /// Swaps edge e if it should be, and with recursion whatever that makes swappable around
+  /// it; returns the number of swaps.
+  std::size_t swap(Edge e) {
+    pending_.clear();
+    std::size_t swaps = try_swap(e);
+    if (swaps && recursion_) swaps += drain_pending();
+    pending_.clear();
+    return swaps;
+  }
+
+  /// Called with the totals so far every kProgressEdges edges visited and after each pass.
+  using Progress = std::function<void(const SwapResult&)>;
+  static constexpr std::size_t kProgressEdges = 1 << 16;
+
+  /// Swaps until no in-scope edge should be swapped; returns the swaps and passes made.
+  SwapResult swap_all(const Progress& progress = {}) {
+    SwapResult result;
+    for (;;) {
+      const std::size_t swaps_before = result.swaps;
+      std::size_t visited = 0;
+      for (Edge e : view_.edges_in_scope()) {
+        result.swaps += swap(e);
+        if (progress && ++visited % kProgressEdges == 0) progress(result);
+      }
+      ++result.passes;
+      if (progress) progress(result);
+      if (result.swaps == swaps_before) return result;
+    }
+  }
+
+ private:
+  using Vertex = typename View::Vertex;
+
+  bool try_swap(Edge e) {
+    if (!view_.is_live(e) || !view_.in_scope(e)) return false;
+    const auto cells = view_.edge_cells(e);
+    if (!view_.is_cell(cells[0]) || !view_.is_cell(cells[1])) return false;  // boundary
+    if (view_.edge_model_dim(e) != 2) return false;                          // on a model edge
+    if (view_.cell_region(cells[0]) != view_.cell_region(cells[1])) return false;
+    const Local local = local_configuration(e, cells);
+    if (!is_strictly_convex(local.quad) || !swap_improves(choice_, local.quad)) return false;
+    const std::array<std::array<Vertex, 3>, 2> next{{{local.a, local.d, local.c}, {local.d, local.b, local.c}}};
+    view_.replace_cells(std::span<const Cell>(local.cells), std::span<const std::array<Vertex, 3>>(next));
+    for (Edge outer : local.outer) pending_.push_back(outer);
+    return true;
+  }
+
+  // The quadrilateral of edge (a, b) as edge_quad.hpp draws it, with its cells and the
+  // four outer edges (b c), (c a), (a d), (d b).
+  struct Local {
+    Vertex a, b, c, d;
+    std::array<Cell, 2> cells;
+    std::array<Edge, 4> outer;
+    EdgeQuad quad;
+  };
+
+  Local local_configuration(Edge e, const std::array<Cell, 2>& cells) const {
+    const auto left = view_.cell_vertices(cells[0]);
+    const auto left_edges = view_.cell_edges(cells[0]);
+    const int i = index_of(view_.cell_edges(cells[0]), e);  // c = left[i], a and b follow it
+    const auto right = view_.cell_vertices(cells[1]);
+    const auto right_edges = view_.cell_edges(cells[1]);
+    const int j = index_of(right_edges, e);
+    Local l{left[(i + 1) % 3], left[(i + 2) % 3], left[i], right[j], cells, {}, {}};
+    l.outer = {left_edges[(i + 1) % 3], left_edges[(i + 2) % 3], right_edges[(j + 1) % 3], right_edges[(j + 2) % 3]};
+    l.quad = {view_.coords(l.a), view_.coords(l.b), view_.coords(l.c), view_.coords(l.d)};
+    return l;
+  }
+
+  template <typename Array, typename T>
+  static int index_of(const Array& items, const T& x) {
+    for (int k = 0; k < 3; ++k) {
+      if (items[static_cast<std::size_t>(k)] == x) return k;
+    }
+    return -1;  // not reached: the edge is an edge of its own cells
+  }
+
+  std::size_t drain_pending() {
+    std::size_t swaps = 0;
+    while (!pending_.empty()) {
+      const Edge e = pending_.back();
+      pending_.pop_back();
+      swaps += try_swap(e);
+    }
+    return swaps;
+  }
+
+  View& view_;
+  CriterionChoice choice_;
+  bool recursion_;
+  std::vector<Edge> pending_;
+};
+
+}  // namespace meshswap::swap
