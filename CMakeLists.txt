@@ -14,7 +14,6 @@ include(Warnings)
 include(Dependencies)
 
 # One-way layering (see DESIGN.md): swap <- server <- client; tests and bench tie them.
-set(MESHSWAP_DEV_PARTS "io;gen;db" CACHE STRING "TEMP: server parts to build")
 add_subdirectory(swap)
 add_subdirectory(server)
 add_subdirectory(client)

@@ -1,5 +1,3 @@
-foreach(part ${MESHSWAP_DEV_PARTS})
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)  # TEMP while parts are written
-    add_subdirectory(${part})
-  endif()
-endforeach()
+add_subdirectory(io)
+add_subdirectory(gen)
+add_subdirectory(db)

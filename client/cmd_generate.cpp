@@ -1,0 +1,66 @@
+// meshswap generate KIND OUT [--seed N] [--points N]
+#include <iostream>
+
+#include "cli_args.hpp"
+#include "commands.hpp"
+#include "db/convert.hpp"
+#include "degrade.hpp"
+#include "gen/random_cube.hpp"
+#include "gen/shapes.hpp"
+#include "io/mesh_io.hpp"
+
+namespace meshswap::cli {
+namespace {
+
+constexpr const char* kHelp = R"(usage: meshswap generate KIND OUT [--seed N] [--points N] [--good]
+
+Generates one of the paper's test meshes and writes it to OUT (.msh, .vtk or .mesh).
+
+  KIND            hole         square with a circular hole, about 4,300 triangles
+                  circle       a disk, about 14,500 triangles
+                               (both meshed well by gmsh, then made poor as the paper made
+                               them: swapped with a worsening quality measure)
+                  random-cube  random points in the cube [-1,1]^3 inserted one at a time by
+                               splitting the tetrahedron that contains them, never swapped:
+                               a poor mesh like the paper's Rand1/Rand2; 6 + 3 N tetrahedra
+  --seed N        random seed (default 1); the same seed gives the same mesh
+  --points N      random-cube: number of points to insert (default 1000, at most 100000000)
+  --good          hole, circle: keep gmsh's good mesh, do not degrade it
+
+exit codes: 0 ok, 2 usage, 3 bad input (e.g. OUT cannot be written)
+)";
+
+}  // namespace
+
+int run_generate(int argc, char** argv) {
+  ParsedArgs args(argc, argv, 2, {{"seed", true}, {"points", true}, {"good", false}, {"help", false}});
+  if (args.has("help")) {
+    std::cout << kHelp;
+    return kOk;
+  }
+  args.expect_positional(2, "KIND and OUT (see meshswap generate --help)");
+  const std::string kind = args.positional()[0];
+  const std::string out = args.positional()[1];
+  const std::uint64_t seed = args.number("seed", 1, 0, UINT64_MAX);
+  if (args.has("points") && kind != "random-cube") throw UsageError("--points is for random-cube only");
+  if (args.has("good") && kind == "random-cube") throw UsageError("--good is for hole and circle only");
+  io::MeshData mesh;
+  if (kind == "hole" || kind == "circle") {
+    mesh = kind == "hole" ? gen::hole_mesh(seed) : gen::circle_mesh(seed);
+    if (!args.has("good")) {
+      db::MeshDb db = db::from_mesh_data(mesh);
+      degrade_2d(db);
+      mesh = db::to_mesh_data(db);
+    }
+  } else if (kind == "random-cube") {
+    mesh = gen::random_cube(args.number("points", 1000, 0, 100'000'000), seed);
+  } else {
+    throw UsageError("unknown KIND '" + kind + "' (hole, circle, random-cube)");
+  }
+  io::write_mesh(mesh, out);
+  std::cout << out << ": " << mesh.cell_count() << (mesh.dim == 3 ? " tetrahedra, " : " triangles, ")
+            << mesh.vertex_count() << " vertices\n";
+  return kOk;
+}
+
+}  // namespace meshswap::cli

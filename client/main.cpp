@@ -1,0 +1,61 @@
+// meshswap: the command line. Maps every error to its exit code and a one-line message on
+// stderr that names the file or call and the reason.
+#include <cstring>
+#include <iostream>
+
+#include "cli_args.hpp"
+#include "commands.hpp"
+#include "db/error.hpp"
+#include "io/mesh_io.hpp"
+
+namespace {
+
+constexpr const char* kHelp = R"(usage: meshswap COMMAND [ARGS] [--help]
+
+Improves triangle and tetrahedral meshes by swapping (vertices never move).
+
+commands:
+  stats FILE [--json]                  counts and quality of a mesh
+  generate KIND OUT [--seed N] ...     the paper's test meshes: hole, circle, random-cube
+  swap IN OUT [--criterion C,...] ...  improve a mesh by swapping
+
+'meshswap COMMAND --help' tells more. exit codes: 0 ok, 2 usage, 3 bad input.
+)";
+
+int dispatch(int argc, char** argv) {
+  using namespace meshswap::cli;
+  if (argc < 2) {
+    std::cerr << kHelp;
+    return kUsage;
+  }
+  const std::string command = argv[1];
+  if (command == "--help" || command == "-h" || command == "help") {
+    std::cout << kHelp;
+    return kOk;
+  }
+  if (command == "stats") return run_stats(argc, argv);
+  if (command == "generate") return run_generate(argc, argv);
+  if (command == "swap") return run_swap(argc, argv);
+  throw UsageError("unknown command '" + command + "'");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace meshswap;
+  try {
+    return dispatch(argc, argv);
+  } catch (const cli::UsageError& e) {
+    std::cerr << "meshswap: " << e.what() << "\n";
+    return cli::kUsage;
+  } catch (const io::MeshFileError& e) {
+    std::cerr << "meshswap: " << e.what() << "\n";
+    return cli::kBadInput;
+  } catch (const db::DbError& e) {
+    std::cerr << "meshswap: " << e.what() << "\n";
+    return cli::kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "meshswap: internal error: " << e.what() << "\n";
+    return cli::kInternalError;
+  }
+}

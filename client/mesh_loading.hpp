@@ -1,0 +1,23 @@
+#pragma once
+// Loading a mesh file into the embedded database, with every check a user's file gets.
+#include <filesystem>
+
+#include "db/mesh_db.hpp"
+#include "io/mesh_io.hpp"
+
+namespace meshswap::cli {
+
+struct LoadedMesh {
+  db::MeshDb db;
+  io::ReadReport report;
+};
+
+/// Reads, validates and loads FILE. A file the database finds invalid after loading (which
+/// the reader's checks should have caught) is reported as a MeshFileError naming it.
+LoadedMesh load_mesh(const std::filesystem::path& file);
+
+/// One line for stderr saying what the reader changed (re-oriented cells, inferred
+/// classification), or empty when it changed nothing.
+std::string describe_read_report(const std::filesystem::path& file, const io::ReadReport& report);
+
+}  // namespace meshswap::cli

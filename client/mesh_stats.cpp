@@ -1,0 +1,86 @@
+#include "mesh_stats.hpp"
+
+#include <map>
+
+#include "db/convert.hpp"
+#include "json_writer.hpp"
+#include "quality/table.hpp"
+
+namespace meshswap::cli {
+
+MeshStats compute_stats(const db::MeshDb& mesh) {
+  MeshStats s;
+  s.dim = mesh.dim();
+  s.vertices = mesh.count(db::EntityType::vertex);
+  s.facets = mesh.count(mesh.facet_type());
+  s.cells = mesh.count(mesh.cell_type());
+  std::map<db::ModelIndex, std::size_t> per_region;
+  for (std::uint32_t c = 0; c < mesh.cell_slots().size(); ++c) {
+    if (mesh.cell_slots().live(c)) ++per_region[mesh.cell_class(c)];
+  }
+  for (auto [region, count] : per_region) {
+    const io::ModelEntity& e = mesh.model().entity(region);
+    s.regions.push_back({e.ref, e.name, count});
+  }
+  for (const io::ModelEntity& e : mesh.model().entities()) s.model_faces += e.ref.dim == s.dim - 1;
+  const io::MeshData flat = db::to_mesh_data(mesh);
+  s.quality = quality::summarize_quality(flat.dim, flat.xyz, flat.cells);
+  return s;
+}
+
+std::string stats_text(const std::string& title, const MeshStats& s) {
+  const bool three = s.dim == 3;
+  std::string out = title + ": " + std::to_string(s.dim) + "D, " + std::to_string(s.vertices) + " vertices, " +
+                    std::to_string(s.facets) + (three ? " faces, " : " edges, ") + std::to_string(s.cells) +
+                    (three ? " tetrahedra" : " triangles") + "\n";
+  for (const RegionCount& r : s.regions) {
+    out += "  region (" + std::to_string(r.region.dim) + ", " + std::to_string(r.region.tag) + ")" +
+           (r.name.empty() ? "" : " \"" + r.name + "\"") + ": " + std::to_string(r.cells) + " cells\n";
+  }
+  out += "  model " + std::string(three ? "faces" : "edges") + ": " + std::to_string(s.model_faces) + "\n";
+  return out + quality::format_quality_table(s.quality, nullptr);
+}
+
+void write_quality_json(JsonWriter& j, const quality::QualitySummary& q) {
+  j.begin_object();
+  j.key("cells").value(std::uint64_t{q.cells});
+  j.key("min_angle").value(q.min_angle_deg);
+  j.key("max_angle").value(q.max_angle_deg);
+  j.key("angle_bins").begin_array();
+  for (std::size_t n : q.angle_bins) j.value(std::uint64_t{n});
+  j.end_array();
+  j.key("cells_min_below_10").value(std::uint64_t{q.cells_min_below_10});
+  j.key("cells_max_above_160").value(std::uint64_t{q.cells_max_above_160});
+  j.key("mean_min_sine").value(q.mean_min_sine);
+  j.key("non_delaunay_facets").value(std::uint64_t{q.non_delaunay_facets});
+  j.end_object();
+}
+
+std::string stats_json(const std::string& file, const MeshStats& s, const io::ReadReport& report) {
+  JsonWriter j;
+  j.begin_object();
+  j.key("file").value(file);
+  j.key("dim").value(s.dim);
+  j.key("vertices").value(std::uint64_t{s.vertices});
+  j.key("facets").value(std::uint64_t{s.facets});
+  j.key("cells").value(std::uint64_t{s.cells});
+  j.key("regions").begin_array();
+  for (const RegionCount& r : s.regions) {
+    j.begin_object().key("dim").value(r.region.dim).key("tag").value(r.region.tag);
+    j.key("name").value(r.name).key("cells").value(std::uint64_t{r.cells}).end_object();
+  }
+  j.end_array();
+  j.key("model_faces").value(std::uint64_t{s.model_faces});
+  j.key("angle").value(s.dim == 3 ? "dihedral" : "triangle");
+  const quality::QualitySummary& q = s.quality;
+  j.key("min_angle").value(q.min_angle_deg);
+  j.key("max_angle").value(q.max_angle_deg);
+  j.key("quality");
+  write_quality_json(j, q);
+  j.key("reoriented_cells").value(std::uint64_t{report.reoriented_cells});
+  j.key("classification_inferred").value(report.classification_inferred);
+  j.end_object();
+  return j.str();
+}
+
+}  // namespace meshswap::cli

@@ -1,0 +1,35 @@
+#pragma once
+// What `meshswap stats` reports of a mesh: counts per dimension and per region, and the
+// quality summary of quality/summary.hpp.
+#include <string>
+#include <vector>
+
+#include "db/mesh_db.hpp"
+#include "io/mesh_io.hpp"
+#include "quality/summary.hpp"
+
+namespace meshswap::cli {
+
+struct RegionCount {
+  io::ModelRef region;
+  std::string name;
+  std::size_t cells = 0;
+};
+
+struct MeshStats {
+  int dim = 0;
+  std::size_t vertices = 0, facets = 0, cells = 0;
+  std::size_t model_faces = 0;  // model entities of dimension dim-1
+  std::vector<RegionCount> regions;
+  quality::QualitySummary quality{};
+};
+
+MeshStats compute_stats(const db::MeshDb& mesh);
+class JsonWriter;
+/// The quality figures as one JSON object (min_angle, max_angle, angle_bins, ...).
+void write_quality_json(JsonWriter& j, const quality::QualitySummary& q);
+std::string stats_text(const std::string& title, const MeshStats& stats);
+/// The JSON document of `stats --json`, with the read report's facts.
+std::string stats_json(const std::string& file, const MeshStats& stats, const io::ReadReport& report);
+
+}  // namespace meshswap::cli

@@ -1,0 +1,37 @@
+#include "swap_report.hpp"
+
+#include "io/text_file.hpp"
+#include "json_writer.hpp"
+
+namespace meshswap::cli {
+
+std::string swap_report_json(const MeshStats& before, const MeshStats& after, const SwapRun& run,
+                             const std::string& linkage) {
+  JsonWriter j;
+  j.begin_object();
+  j.key("dim").value(before.dim);
+  j.key("cells_before").value(std::uint64_t{before.cells});
+  j.key("cells_after").value(std::uint64_t{after.cells});
+  j.key("swaps").value(std::uint64_t{run.swaps});
+  j.key("steps").begin_array();
+  for (const SwapStep& s : run.steps) {
+    j.begin_object().key("criterion").value(swap::criterion_name(s.criterion));
+    j.key("passes").value(std::uint64_t{s.passes}).key("swaps").value(std::uint64_t{s.swaps}).end_object();
+  }
+  j.end_array();
+  j.key("swap_seconds").value(run.seconds);
+  j.key("linkage").value(linkage);
+  j.key("quality_before");
+  write_quality_json(j, before.quality);
+  j.key("quality_after");
+  write_quality_json(j, after.quality);
+  j.end_object();
+  return j.str();
+}
+
+void write_swap_report(const std::string& file, const MeshStats& before, const MeshStats& after, const SwapRun& run,
+                       const std::string& linkage) {
+  io::write_text_file(file, swap_report_json(before, after, run, linkage));
+}
+
+}  // namespace meshswap::cli

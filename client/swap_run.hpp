@@ -1,0 +1,40 @@
+#pragma once
+// Running a list of swap criteria over a whole mesh on the embedded database (the native
+// linkage), timing the swapping alone.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "criteria/criterion.hpp"
+#include "db/mesh_db.hpp"
+
+namespace meshswap::cli {
+
+struct SwapPlan {
+  std::vector<swap::Criterion> criteria;  // run in order
+  bool recursion = true;
+  const swap::QualMeasure* user = nullptr;  // for Criterion::user
+};
+
+struct SwapStep {
+  swap::Criterion criterion;
+  std::size_t passes = 0;
+  std::size_t swaps = 0;
+};
+
+struct SwapRun {
+  std::vector<SwapStep> steps;
+  std::size_t swaps = 0;
+  double seconds = 0;  // swapping only: no file work, no quality summaries
+};
+
+/// "delaunay,max-min-sine" -> the criteria; UsageError for an unknown name.
+std::vector<swap::Criterion> parse_criteria(const std::string& list);
+
+/// Told the criterion, its passes so far and its swaps so far, now and then on long runs.
+using ProgressReport = std::function<void(swap::Criterion, std::size_t passes, std::size_t swaps)>;
+
+/// Throws std::invalid_argument for a 3D mesh (3D swapping is not built yet).
+SwapRun run_swaps(db::MeshDb& mesh, const SwapPlan& plan, const ProgressReport& progress = {});
+
+}  // namespace meshswap::cli

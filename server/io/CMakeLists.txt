@@ -1,0 +1,36 @@
+# server/io: mesh files <-> MeshData (reading through gmsh, writing with our own writers).
+add_library(meshswap_io STATIC
+  gmsh_session.cpp
+  mesh_file_error.cpp
+  # reading
+  file_access.cpp
+  text_scanner.cpp
+  msh_scanner.cpp
+  msh_sections.cpp
+  msh_model_sections.cpp
+  vtk_structure.cpp
+  medit_structure.cpp
+  gmsh_load.cpp
+  gmsh_convert.cpp
+  read_mesh.cpp
+  # checks and classification
+  cell_facets.cpp
+  cell_geometry.cpp
+  validate_shape.cpp
+  validate_cells.cpp
+  validate_classification.cpp
+  validate_mesh_data.cpp
+  infer_facets.cpp
+  infer_ridges.cpp
+  infer_classification.cpp
+  # writing
+  text_format.cpp
+  output_file.cpp
+  write_msh_entities.cpp
+  write_msh.cpp
+  write_vtk_medit.cpp
+  write_mesh.cpp
+  text_file.cpp
+)
+target_include_directories(meshswap_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(meshswap_io PUBLIC meshswap_geometry PRIVATE meshswap_gmsh meshswap_warnings)

@@ -1,0 +1,56 @@
+#pragma once
+// The facets of a simplicial mesh as seen from its cells (internal to io/).
+//
+//   3D: facet i of a tet is the triangle opposite vertex i, ordered so that its normal
+//       (right-hand rule) points out of the tet:      2D: edge i is opposite vertex i, ordered
+//            3                                          so the triangle lies on its left:
+//           /|\        face 0 = (1 2 3)                        2
+//          / | \       face 1 = (0 3 2)                       / \      edge 0 = (1 2)
+//         0--|--2      face 2 = (0 1 3)                      /   \     edge 1 = (2 0)
+//          \ | /       face 3 = (0 2 1)                     0-----1    edge 2 = (0 1)
+//            1
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "io/mesh_data.hpp"
+
+namespace meshswap::io::detail {
+
+/// Vertex indices of a facet, sorted increasingly; unused slots (2D) hold kNoVertex.
+using FacetKey = std::array<std::uint32_t, 3>;
+inline constexpr std::uint32_t kNoVertex = UINT32_MAX;
+
+FacetKey facet_key(std::span<const std::uint32_t> facet_vertices);
+
+/// Position of the local facet's vertices within its cell (dim 2 or 3).
+std::span<const int> local_facet(int dim, int facet);
+
+/// The vertices of facet `facet` of cell `cell`, in outward order (dim of them).
+std::array<std::uint32_t, 3> cell_facet_vertices(const MeshData& mesh, std::size_t cell, int facet);
+
+struct CellFacet {
+  FacetKey key;
+  std::uint32_t cell;
+  int local;
+};
+
+/// Every (cell, local facet), sorted by key then cell: the cells of one facet are adjacent.
+/// Requires valid vertex indices.
+std::vector<CellFacet> cell_facets_by_key(const MeshData& mesh);
+
+/// Calls f(first, last) for each run of equal keys in a sorted vector.
+template <class F>
+void for_each_facet_group(const std::vector<CellFacet>& sorted, F&& f) {
+  std::size_t i = 0;
+  while (i < sorted.size()) {
+    std::size_t j = i + 1;
+    while (j < sorted.size() && sorted[j].key == sorted[i].key) ++j;
+    f(i, j);
+    i = j;
+  }
+}
+
+}  // namespace meshswap::io::detail

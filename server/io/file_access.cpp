@@ -1,0 +1,35 @@
+#include "io/file_access.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+
+#include "io/mesh_file_error.hpp"
+
+namespace meshswap::io::detail {
+
+FileFormat format_of(const std::filesystem::path& file) {
+  const auto ext = file.extension().string();
+  if (ext == ".msh") return FileFormat::Msh;
+  if (ext == ".vtk") return FileFormat::Vtk;
+  if (ext == ".mesh") return FileFormat::Medit;
+  throw MeshFileError(file, "unknown mesh file extension '" + ext + "' (expected .msh, .vtk or .mesh)");
+}
+
+std::string read_file_bytes(const std::filesystem::path& file) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(file, ec);
+  if (!std::filesystem::exists(status)) throw MeshFileError(file, "file does not exist");
+  if (!std::filesystem::is_regular_file(status)) throw MeshFileError(file, "not a regular file");
+  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> in(std::fopen(file.c_str(), "rb"), &std::fclose);
+  if (!in) throw MeshFileError(file, std::string("cannot be opened for reading: ") + std::strerror(errno));
+  std::string bytes;
+  char buffer[1 << 16];
+  std::size_t got = 0;
+  while ((got = std::fread(buffer, 1, sizeof buffer, in.get())) > 0) bytes.append(buffer, got);
+  if (std::ferror(in.get())) throw MeshFileError(file, std::string("cannot be read: ") + std::strerror(errno));
+  return bytes;
+}
+
+}  // namespace meshswap::io::detail

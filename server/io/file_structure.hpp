@@ -1,0 +1,27 @@
+#pragma once
+// Structure checks run on a file's bytes before gmsh reads it (internal to io/). gmsh 4.8
+// accepts many truncated or miscounted files silently and returns a shorter mesh (a msh file
+// without its closing $End line, a msh 2.2 $Elements count below the real one, a msh 4.1
+// header whose counts disagree with its blocks, any truncated Medit file); these checks make
+// every such case an error ("truncated ..." / "... declares ... holds ..."). They also catch
+// the faults on which gmsh 4.8 crashes (segmentation fault) instead of reporting them: an
+// element on an undefined node (msh 2.2: node N+1 of 1..N; msh 4.1: node -1), out-of-range
+// dimensions and tags (e.g. a $PhysicalNames dimension beyond int), a VTK point index out of
+// range or a VTK cell with fewer points than its type. Beyond that gmsh parses the content.
+#include <filesystem>
+#include <functional>
+#include <string_view>
+
+namespace meshswap::io::detail {
+
+/// Nodes of an element of a gmsh type, or <= 0 if the type is unknown.
+using NodesPerType = std::function<int(int)>;
+
+/// .msh 2.x or 4.1, ASCII or binary (either byte order).
+void check_msh_structure(std::string_view bytes, const std::filesystem::path& file, const NodesPerType& nodes_per_type);
+/// Legacy .vtk, ASCII UNSTRUCTURED_GRID (other variants are left to gmsh).
+void check_vtk_structure(std::string_view bytes, const std::filesystem::path& file);
+/// Medit .mesh (ASCII); rejects "Dimension 2", which gmsh 4.8 misreads.
+void check_medit_structure(std::string_view bytes, const std::filesystem::path& file);
+
+}  // namespace meshswap::io::detail

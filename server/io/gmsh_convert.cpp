@@ -1,0 +1,113 @@
+// to_mesh_data: gmsh's nodes and element blocks -> MeshData, ordered by node / element tag.
+#include <algorithm>
+#include <numeric>
+#include <string>
+
+#include "io/gmsh_model.hpp"
+#include "io/mesh_file_error.hpp"
+
+namespace meshswap::io::detail {
+namespace {
+
+constexpr int kPoint = 15, kLine = 1, kTriangle = 2, kTetrahedron = 4;
+
+void check_types(const GmshModel& model, const std::filesystem::path& file) {
+  for (const auto& b : model.blocks) {
+    if (b.type == kPoint || b.type == kLine || b.type == kTriangle || b.type == kTetrahedron) continue;
+    const auto name = model.type_names.count(b.type) ? model.type_names.at(b.type) : std::string("unknown");
+    throw MeshFileError(file, "unsupported element type: " + std::to_string(b.type) + " (" + name +
+                                  "); only linear triangles and tetrahedra, with lines and points, are supported");
+  }
+}
+
+int mesh_dimension(const GmshModel& model, const std::filesystem::path& file) {
+  auto has = [&](int type) {
+    return std::any_of(model.blocks.begin(), model.blocks.end(), [&](const GmshBlock& b) { return b.type == type && !b.tags.empty(); });
+  };
+  if (has(kTetrahedron)) return 3;
+  if (has(kTriangle)) return 2;
+  throw MeshFileError(file, "empty mesh: no cells (tetrahedra or triangles)");
+}
+
+/// Node tags in increasing order, for lookups from element node tags to vertex indices.
+class NodeIndex {
+ public:
+  NodeIndex(const GmshModel& model, MeshData& mesh, const std::filesystem::path& file) : file_(file) {
+    std::vector<std::size_t> order(model.node_tags.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return model.node_tags[a] < model.node_tags[b]; });
+    for (const auto i : order) {
+      if (!tags_.empty() && tags_.back() == model.node_tags[i])
+        throw MeshFileError(file, "node " + std::to_string(model.node_tags[i]) + " is defined twice");
+      tags_.push_back(model.node_tags[i]);
+      mesh.xyz.insert(mesh.xyz.end(), &model.coords[3 * i], &model.coords[3 * i] + 3);
+      mesh.vertex_class.push_back(model.node_entity[i]);
+    }
+  }
+
+  std::uint32_t operator()(std::size_t tag, std::size_t element) const {
+    const auto it = std::lower_bound(tags_.begin(), tags_.end(), tag);
+    if (it == tags_.end() || *it != tag)
+      throw MeshFileError(file_, "element " + std::to_string(element) + " names node " + std::to_string(tag) +
+                                     ", which the file does not define");
+    return static_cast<std::uint32_t>(it - tags_.begin());
+  }
+
+ private:
+  std::vector<std::size_t> tags_;
+  const std::filesystem::path& file_;
+};
+
+/// The elements of one type from every block, ordered by element tag.
+void gather(const GmshModel& model, int type, const NodeIndex& index, std::vector<std::uint32_t>& vertices,
+            std::vector<ModelRef>& classes) {
+  struct Element {
+    std::size_t tag;
+    const GmshBlock* block;
+    std::size_t k;
+  };
+  std::vector<Element> all;
+  for (const auto& b : model.blocks)
+    if (b.type == type)
+      for (std::size_t k = 0; k < b.tags.size(); ++k) all.push_back({b.tags[k], &b, k});
+  std::sort(all.begin(), all.end(), [](const Element& a, const Element& b) { return a.tag < b.tag; });
+  for (const auto& e : all) {
+    const std::size_t per = e.block->nodes.size() / e.block->tags.size();
+    for (std::size_t j = 0; j < per; ++j) vertices.push_back(index(e.block->nodes[e.k * per + j], e.tag));
+    classes.push_back(e.block->entity);
+  }
+}
+
+void add_lower(const GmshModel& model, int type, int dim, const NodeIndex& index, MeshData& mesh) {
+  LowerElements lower{dim, {}, {}};
+  gather(model, type, index, lower.vertices, lower.classes);
+  if (!lower.classes.empty()) mesh.lower.push_back(std::move(lower));
+}
+
+void copy_model(const GmshModel& model, MeshData& mesh) {
+  mesh.model = model.entities;
+  std::sort(mesh.model.begin(), mesh.model.end(), [](const ModelEntity& a, const ModelEntity& b) { return a.ref < b.ref; });
+  mesh.physicals = model.physicals;
+  for (auto& g : mesh.physicals) std::sort(g.entity_tags.begin(), g.entity_tags.end());
+  std::sort(mesh.physicals.begin(), mesh.physicals.end(), [](const PhysicalGroup& a, const PhysicalGroup& b) {
+    return a.dim != b.dim ? a.dim < b.dim : a.tag < b.tag;
+  });
+}
+
+}  // namespace
+
+MeshData to_mesh_data(const GmshModel& model, FileFormat format, const std::filesystem::path& file) {
+  check_types(model, file);
+  MeshData mesh;
+  mesh.dim = mesh_dimension(model, file);
+  const NodeIndex index(model, mesh, file);
+  gather(model, mesh.dim == 3 ? kTetrahedron : kTriangle, index, mesh.cells, mesh.cell_class);
+  copy_model(model, mesh);
+  if (format == FileFormat::Vtk) return mesh;
+  gather(model, mesh.dim == 3 ? kTriangle : kLine, index, mesh.facets, mesh.facet_class);
+  add_lower(model, kPoint, 0, index, mesh);
+  if (mesh.dim == 3) add_lower(model, kLine, 1, index, mesh);
+  return mesh;
+}
+
+}  // namespace meshswap::io::detail

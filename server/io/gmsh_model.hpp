@@ -1,0 +1,43 @@
+#pragma once
+// What gmsh read from a file, copied out of gmsh's global state (internal to io/).
+#include <cstddef>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "io/file_access.hpp"
+#include "io/mesh_data.hpp"
+
+namespace meshswap::io::detail {
+
+/// The elements of one type on one model entity.
+struct GmshBlock {
+  int type = 0;
+  ModelRef entity;
+  std::vector<std::size_t> tags;
+  std::vector<std::size_t> nodes;  ///< nodes per element x tags.size()
+};
+
+struct GmshModel {
+  std::vector<std::size_t> node_tags;
+  std::vector<double> coords;          ///< 3 per node
+  std::vector<ModelRef> node_entity;   ///< the entity each node is classified on
+  std::vector<GmshBlock> blocks;
+  std::vector<ModelEntity> entities;   ///< with names and (unoriented) boundaries
+  std::vector<PhysicalGroup> physicals;
+  std::map<int, std::string> type_names;
+};
+
+/// Opens `file` with gmsh and copies its model out; MeshFileError with gmsh's logged reason
+/// if gmsh fails. Holds a GmshSession and clears gmsh's models before and after.
+GmshModel load_with_gmsh(const std::filesystem::path& file);
+
+/// gmsh's node count for an element type (0 if unknown); needs a GmshSession.
+int gmsh_nodes_per_type(int type);
+
+/// The MeshData the model describes, before any check beyond element types and node
+/// references. A .vtk file's lower-dimensional elements carry no classification and are dropped.
+MeshData to_mesh_data(const GmshModel& model, FileFormat format, const std::filesystem::path& file);
+
+}  // namespace meshswap::io::detail

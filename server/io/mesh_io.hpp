@@ -1,0 +1,57 @@
+#pragma once
+// Mesh files <-> MeshData. Reading goes through gmsh (.msh 2.2/4.1 ASCII or binary, legacy
+// .vtk, Medit .mesh); writing uses our own writers (.msh 4.1 ASCII, legacy ASCII .vtk, Medit
+// .mesh) because gmsh's writers print coordinates with too few digits (%.16g) for bit-exact
+// round trips; ours print the shortest text that reads back to the same double.
+//
+// Round trip (read -> write -> read): bit-identical coordinates, the same cells in the same
+// order, and
+//   .msh : the same MeshData (model entities, boundaries, physical groups and their names;
+//          entity names excepted: the format has no place for them);
+//   .mesh: the same element refs (cells, facets, 3D lines); vertex classification is
+//          re-derived by gmsh (lowest-dimensional element entity touching the vertex), points,
+//          model boundaries and physical groups are lost;
+//   .vtk : coordinates and cells only; the classification is inferred again on reading (gmsh
+//          ignores CellEntityIds), so several regions come back as one.
+#include <cstddef>
+#include <filesystem>
+
+#include "io/infer_classification.hpp"
+#include "io/mesh_data.hpp"
+#include "io/mesh_file_error.hpp"
+#include "io/validate_mesh_data.hpp"
+
+namespace meshswap::io {
+
+/// What a read did to the data beyond copying it.
+struct ReadReport {
+  std::size_t reoriented_cells = 0;      ///< cells whose orientation was flipped
+  bool all_reoriented = false;           ///< every cell was inverted (the whole file's convention)
+  bool classification_inferred = false;  ///< file had no facet classification: see infer_boundary_classification
+  std::size_t inferred_model_faces = 0;  ///< model entities of dimension dim-1 made by the inference
+};
+
+/// Reads a mesh file, chosen by extension (.msh, .vtk, .mesh); the file's structure is checked
+/// before gmsh sees it, so truncated or miscounted files are errors (see file_structure.hpp).
+/// Classification: a .msh or .mesh file's elementary entities are the model (ModelRef =
+/// gmsh's (dim, tag)), with names, boundaries and physical groups as gmsh reports them;
+/// vertices are classified on the entity gmsh puts them on (msh 4.1: its node block; msh 2.2
+/// and .mesh: the lowest-dimensional entity of an element touching the vertex). Returns a MeshData that
+/// satisfies every invariant of mesh_data.hpp, or throws MeshFileError naming the file and
+/// the reason; never returns a partial mesh. Inverted cells are re-oriented (two vertices
+/// swapped) and counted in *report. A file that lists no facets (every .vtk) is classified by
+/// infer_boundary_classification. A file that lists some boundary facets but not all is an
+/// error. The result is in a canonical order: vertices, cells, facets and lower elements by
+/// the file's node/element tag (file order for .vtk/.mesh), lower elements points first then
+/// lines, model entities and physical groups by (dim, tag), a group's entity tags increasing.
+/// Vertex and cell numbers in messages are 0-based positions in the MeshData (for .msh
+/// files: in increasing order of node/element tag).
+/// Uses gmsh's global state (see GmshSession): not thread-safe, and clears gmsh's models.
+MeshData read_mesh(const std::filesystem::path& file, ReadReport* report = nullptr);
+
+/// Writes `mesh` (which must satisfy validate_mesh_data) in the format of the file's extension.
+/// The data goes to a temporary file in the same directory, renamed into place only when
+/// complete; on failure no output file remains and MeshFileError(file, why) is thrown.
+void write_mesh(const MeshData& mesh, const std::filesystem::path& file);
+
+}  // namespace meshswap::io

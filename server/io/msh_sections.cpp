@@ -1,0 +1,134 @@
+// MshScanner: the counted sections, $Nodes and $Elements, in versions 2.x and 4.1.
+#include <algorithm>
+
+#include "io/msh_scanner.hpp"
+
+namespace meshswap::io::detail {
+
+// The node tags are recorded and every element node is checked against them: gmsh 4.8
+// crashes (segmentation fault) on an element naming an undefined node in some cases (2.2:
+// node N+1 when the nodes are 1..N; 4.1: node -1).
+
+void MshScanner::nodes_v2() {
+  enter("Nodes", "nodes", 0);
+  declared_ = ascii_count();
+  if (binary_) in_.skip_line();
+  node_tags_.clear();
+  for (; seen_ < declared_; ++seen_) {
+    if (binary_) {
+      node_tags_.push_back(bin_i32());
+      bin_skip(3, sizeof(double));
+    } else {
+      node_tags_.push_back(int32_value());
+      ascii_skip(3);
+    }
+  }
+  std::sort(node_tags_.begin(), node_tags_.end());
+  expect_end();
+}
+
+void MshScanner::check_node(std::int64_t element, std::int64_t node) const {
+  if (std::binary_search(node_tags_.begin(), node_tags_.end(), node)) return;
+  fail("element " + std::to_string(element) + " names node " + std::to_string(node) + ", which the file does not define");
+}
+
+void MshScanner::elements_v2() {
+  enter("Elements", "elements", 0);
+  declared_ = ascii_count();
+  if (!binary_) {
+    for (; seen_ < declared_; ++seen_) {
+      const auto tag = int32_value();
+      const auto type = int32_value();
+      for (auto tags = ascii_count(); tags > 0; --tags) int32_value();
+      for (auto k = nodes_of(type); k > 0; --k) check_node(tag, int32_value());
+    }
+  } else {
+    in_.skip_line();
+    while (seen_ < declared_) {
+      const auto type = bin_i32();
+      const auto n = static_cast<std::uint32_t>(bin_i32());
+      const auto tags = static_cast<std::uint32_t>(bin_i32());
+      const auto nodes = nodes_of(type);
+      for (std::uint32_t e = 0; e < n && seen_ < declared_; ++e, ++seen_) {
+        const auto tag = bin_i32();
+        bin_skip(tags, sizeof(std::int32_t));
+        for (auto k = nodes; k > 0; --k) check_node(tag, bin_i32());
+      }
+    }
+  }
+  expect_end();
+}
+
+std::int64_t MshScanner::int_value() { return binary_ ? bin_i32() : ascii_int(); }
+
+std::int32_t MshScanner::int32_value() {
+  const auto v = int_value();
+  if (v < INT32_MIN || v > INT32_MAX) fail("value " + std::to_string(v) + " out of range in $" + section_ + " (line " + std::to_string(in_.line()) + ")");
+  return static_cast<std::int32_t>(v);
+}
+
+int MshScanner::dim_value() {
+  const auto d = int_value();
+  if (d < 0 || d > 3) fail("entity dimension " + std::to_string(d) + " in $" + section_ + " (line " + std::to_string(in_.line()) + ")");
+  return static_cast<int>(d);
+}
+
+std::uint64_t MshScanner::size_value() { return binary_ ? bin_u64() : ascii_count(); }
+
+std::int64_t MshScanner::tag_value() { return binary_ ? static_cast<std::int64_t>(bin_u64()) : ascii_int(); }
+
+std::uint64_t MshScanner::v4_header(std::uint64_t& total) {
+  if (binary_) in_.skip_line();
+  const auto blocks = size_value();
+  total = size_value();
+  size_value();  // min tag
+  size_value();  // max tag
+  return blocks;
+}
+
+void MshScanner::nodes_v4() {
+  enter("Nodes", "entity blocks", 0);
+  std::uint64_t total = 0;
+  declared_ = v4_header(total);
+  node_tags_.clear();
+  std::uint64_t held = 0;
+  for (; seen_ < declared_; ++seen_) {
+    const auto dim = dim_value();
+    int32_value();  // entity tag
+    const auto parametric = int32_value();
+    if (parametric != 0 && parametric != 1) fail("parametric flag " + std::to_string(parametric) + " in $Nodes");
+    const auto n = size_value();
+    const std::uint64_t per_node = 3 + (parametric == 1 && dim > 0 ? static_cast<std::uint64_t>(dim) : 0);
+    for (std::uint64_t i = 0; i < n; ++i) node_tags_.push_back(tag_value());
+    if (binary_) bin_skip(n, per_node * sizeof(double));
+    else ascii_skip(n * per_node);
+    held += n;
+  }
+  std::sort(node_tags_.begin(), node_tags_.end());
+  expect_end();
+  enter("Nodes", "nodes", total);
+  check_total(held);
+}
+
+void MshScanner::elements_v4() {
+  enter("Elements", "entity blocks", 0);
+  std::uint64_t total = 0;
+  declared_ = v4_header(total);
+  std::uint64_t held = 0;
+  for (; seen_ < declared_; ++seen_) {
+    dim_value();
+    int32_value();  // entity tag
+    const auto nodes = nodes_of(int32_value());
+    const auto n = size_value();
+    for (std::uint64_t e = 0; e < n; ++e) {
+      const auto tag = tag_value();
+      for (auto k = nodes; k > 0; --k) check_node(tag, tag_value());
+    }
+    held += n;
+  }
+  expect_end();
+  enter("Elements", "elements", total);
+  check_total(held);
+}
+
+}  // namespace meshswap::io::detail

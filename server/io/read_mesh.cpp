@@ -1,0 +1,73 @@
+// read_mesh: extension -> bytes -> structure check -> gmsh -> MeshData -> checks, orientation,
+// classification -> validate. Every failure is a MeshFileError; nothing partial is returned.
+#include <algorithm>
+#include <map>
+
+#include "io/cell_geometry.hpp"
+#include "io/file_access.hpp"
+#include "io/file_structure.hpp"
+#include "io/gmsh_model.hpp"
+#include "io/gmsh_session.hpp"
+#include "io/mesh_io.hpp"
+#include "io/validate_steps.hpp"
+
+namespace meshswap::io {
+namespace {
+using namespace detail;
+
+void check_structure(FileFormat format, std::string_view bytes, const std::filesystem::path& file) {
+  std::map<int, int> cache;
+  const NodesPerType nodes_per_type = [&cache](int type) {
+    const auto it = cache.find(type);
+    return it != cache.end() ? it->second : cache[type] = gmsh_nodes_per_type(type);
+  };
+  switch (format) {
+    case FileFormat::Msh: return check_msh_structure(bytes, file, nodes_per_type);
+    case FileFormat::Vtk: return check_vtk_structure(bytes, file);
+    case FileFormat::Medit: return check_medit_structure(bytes, file);
+  }
+}
+
+/// Flips every inverted cell; returns how many were flipped. Requires finite coordinates.
+std::size_t reorient_cells(MeshData& mesh) {
+  std::size_t flipped = 0;
+  for (std::size_t c = 0; c < mesh.cell_count(); ++c)
+    if (cell_orientation(mesh, c) < 0) flip_cell(mesh, c), ++flipped;
+  return flipped;
+}
+
+std::size_t count_dimension(const MeshData& mesh, int dim) {
+  return static_cast<std::size_t>(std::count_if(mesh.model.begin(), mesh.model.end(),
+                                                [&](const ModelEntity& e) { return e.ref.dim == dim; }));
+}
+
+}  // namespace
+
+MeshData read_mesh(const std::filesystem::path& file, ReadReport* report) {
+  const FileFormat format = format_of(file);
+  const std::string bytes = read_file_bytes(file);
+  MeshData mesh;
+  {
+    const GmshSession session;
+    check_structure(format, bytes, file);
+    mesh = to_mesh_data(load_with_gmsh(file), format, file);
+  }
+  check_shape(mesh, file);
+  check_vertex_indices(mesh, file);
+  check_coordinates(mesh, file);
+  ReadReport r;
+  r.reoriented_cells = reorient_cells(mesh);
+  r.all_reoriented = r.reoriented_cells == mesh.cell_count();
+  check_cells(mesh, file);
+  check_facet_sharing(mesh, file);
+  if (mesh.facets.empty()) {
+    infer_boundary_classification(mesh);
+    r.classification_inferred = true;
+    r.inferred_model_faces = count_dimension(mesh, mesh.dim - 1);
+  }
+  validate_mesh_data(mesh, file);
+  if (report) *report = r;
+  return mesh;
+}
+
+}  // namespace meshswap::io

@@ -1,0 +1,44 @@
+#pragma once
+// A cursor over a file's bytes for the structure checks of file_structure.hpp (internal to
+// io/): whitespace-separated tokens, optional '#' comments, raw binary values.
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
+namespace meshswap::io::detail {
+
+class TextScanner {
+ public:
+  explicit TextScanner(std::string_view data, bool hash_comments = false)
+      : data_(data), comments_(hash_comments) {}
+
+  /// True when only whitespace (and comments) remain.
+  bool at_end();
+  /// The next token, or empty at the end.
+  std::string_view token();
+  std::string_view peek();
+  /// A "double-quoted" string on the current line (the quotes dropped); nullopt if none.
+  std::optional<std::string_view> quoted();
+  /// Moves past the rest of the current line (used before binary data).
+  void skip_line();
+  /// Reads n raw bytes; false (position unchanged) if fewer remain.
+  bool skip_bytes(std::size_t n);
+  bool read_raw(void* out, std::size_t n);
+  /// Moves just past the first occurrence of `text`; false if there is none.
+  bool skip_past(std::string_view text);
+  /// 1-based line number of the current position.
+  std::size_t line() const;
+
+ private:
+  void skip_space();
+  std::string_view data_;
+  std::size_t pos_ = 0;
+  bool comments_;
+};
+
+/// Whole-token parses; nullopt if the token is not such a number.
+std::optional<std::int64_t> parse_integer(std::string_view token);
+bool is_number(std::string_view token);
+
+}  // namespace meshswap::io::detail

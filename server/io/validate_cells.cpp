@@ -1,0 +1,142 @@
+// check_cells, check_facet_sharing, check_listed_facets.
+#include <algorithm>
+#include <array>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "io/cell_facets.hpp"
+#include "io/cell_geometry.hpp"
+#include "io/mesh_file_error.hpp"
+#include "io/text_format.hpp"
+#include "io/validate_steps.hpp"
+
+namespace meshswap::io::detail {
+namespace {
+
+std::span<const std::uint32_t> cell_span(const MeshData& mesh, std::size_t c) {
+  const auto stride = static_cast<std::size_t>(mesh.dim + 1);
+  return std::span(mesh.cells).subspan(c * stride, stride);
+}
+
+std::string describe_cell(const MeshData& mesh, std::size_t c) {
+  return "cell " + std::to_string(c) + " (vertices " + join_indices(cell_span(mesh, c)) + ")";
+}
+
+std::string describe_key(const FacetKey& key, int dim) {
+  return "(" + join_indices(std::span(key.data(), static_cast<std::size_t>(dim))) + ")";
+}
+
+void check_orientations(const MeshData& mesh, const std::filesystem::path& file) {
+  for (std::size_t c = 0; c < mesh.cell_count(); ++c) {
+    const int o = cell_orientation(mesh, c);
+    if (o == 0)
+      throw MeshFileError(file, describe_cell(mesh, c) + " is flat (zero " +
+                                    (mesh.dim == 3 ? "volume)" : "area)"));
+    if (o < 0)
+      throw MeshFileError(file, describe_cell(mesh, c) + " is inverted (negative " +
+                                    (mesh.dim == 3 ? "volume)" : "area)"));
+  }
+}
+
+void check_duplicates(const MeshData& mesh, const std::filesystem::path& file) {
+  struct Sorted {
+    std::array<std::uint32_t, 4> v;
+    std::size_t cell;
+  };
+  std::vector<Sorted> all(mesh.cell_count());
+  for (std::size_t c = 0; c < all.size(); ++c) {
+    all[c] = {{kNoVertex, kNoVertex, kNoVertex, kNoVertex}, c};
+    std::ranges::copy(cell_span(mesh, c), all[c].v.begin());
+    std::sort(all[c].v.begin(), all[c].v.end());
+  }
+  std::sort(all.begin(), all.end(), [](const Sorted& a, const Sorted& b) {
+    return a.v != b.v ? a.v < b.v : a.cell < b.cell;
+  });
+  for (std::size_t i = 1; i < all.size(); ++i) {
+    if (all[i].v != all[i - 1].v) continue;
+    throw MeshFileError(file, "cells " + std::to_string(all[i - 1].cell) + " and " +
+                                  std::to_string(all[i].cell) + " are duplicates (same vertices " +
+                                  join_indices(cell_span(mesh, all[i].cell)) + ")");
+  }
+}
+
+struct Listed {
+  FacetKey key;
+  std::size_t facet;
+};
+
+std::vector<Listed> listed_facets(const MeshData& mesh) {
+  const auto per = static_cast<std::size_t>(mesh.dim);
+  std::vector<Listed> out(mesh.facet_count());
+  for (std::size_t f = 0; f < out.size(); ++f)
+    out[f] = {facet_key(std::span(mesh.facets).subspan(f * per, per)), f};
+  std::sort(out.begin(), out.end(), [](const Listed& a, const Listed& b) {
+    return a.key != b.key ? a.key < b.key : a.facet < b.facet;
+  });
+  return out;
+}
+
+bool contains_key(const std::vector<CellFacet>& cf, const FacetKey& key) {
+  auto it = std::lower_bound(cf.begin(), cf.end(), key,
+                             [](const CellFacet& e, const FacetKey& k) { return e.key < k; });
+  return it != cf.end() && it->key == key;
+}
+
+bool contains_key(const std::vector<Listed>& listed, const FacetKey& key) {
+  auto it = std::lower_bound(listed.begin(), listed.end(), key,
+                             [](const Listed& e, const FacetKey& k) { return e.key < k; });
+  return it != listed.end() && it->key == key;
+}
+
+void check_listed_are_faces(const MeshData& mesh, const std::vector<Listed>& listed,
+                            const std::vector<CellFacet>& cf, const std::filesystem::path& file) {
+  for (std::size_t i = 0; i < listed.size(); ++i) {
+    const auto& l = listed[i];
+    if (i > 0 && listed[i - 1].key == l.key)
+      throw MeshFileError(file, "facet " + describe_key(l.key, mesh.dim) + " is listed twice (facets " +
+                                    std::to_string(listed[i - 1].facet) + " and " +
+                                    std::to_string(l.facet) + ")");
+    if (!contains_key(cf, l.key))
+      throw MeshFileError(file, "facet " + std::to_string(l.facet) + " " + describe_key(l.key, mesh.dim) +
+                                    " is not a face of any cell");
+  }
+}
+
+}  // namespace
+
+void check_cells(const MeshData& mesh, const std::filesystem::path& file) {
+  check_orientations(mesh, file);
+  check_duplicates(mesh, file);
+}
+
+void check_facet_sharing(const MeshData& mesh, const std::filesystem::path& file) {
+  const auto cf = cell_facets_by_key(mesh);
+  for_each_facet_group(cf, [&](std::size_t first, std::size_t last) {
+    if (last - first <= 2) return;
+    std::string cells;
+    for (std::size_t i = first; i < last; ++i) cells += (i > first ? ", " : "") + std::to_string(cf[i].cell);
+    throw MeshFileError(file, "facet " + describe_key(cf[first].key, mesh.dim) + " is on " +
+                                  std::to_string(last - first) + " cells (" + cells +
+                                  "); at most two cells may share a facet");
+  });
+}
+
+void check_listed_facets(const MeshData& mesh, const std::filesystem::path& file) {
+  const auto cf = cell_facets_by_key(mesh);
+  const auto listed = listed_facets(mesh);
+  check_listed_are_faces(mesh, listed, cf, file);
+  for_each_facet_group(cf, [&](std::size_t first, std::size_t last) {
+    const bool boundary = last - first == 1;
+    const bool interface = last - first == 2 && mesh.cell_class[cf[first].cell] != mesh.cell_class[cf[first + 1].cell];
+    if ((!boundary && !interface) || contains_key(listed, cf[first].key)) return;
+    throw MeshFileError(file, std::string(boundary ? "boundary" : "interface") + " facet " +
+                                  describe_key(cf[first].key, mesh.dim) + " of cell " +
+                                  std::to_string(cf[first].cell) +
+                                  " is not listed: a mesh with facets must list (classify) every "
+                                  "boundary and interface facet (gmsh: save all elements, "
+                                  "Mesh.SaveAll = 1)");
+  });
+}
+
+}  // namespace meshswap::io::detail

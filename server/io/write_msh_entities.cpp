@@ -1,0 +1,91 @@
+// .msh 4.1: $PhysicalNames and $Entities.
+//   $Entities: counts of points curves surfaces volumes, then per entity
+//     point:  tag x y z  nPhysical physical...
+//     other:  tag minx miny minz maxx maxy maxz  nPhysical physical...  nBounding bounding...
+#include <algorithm>
+#include <array>
+#include <limits>
+#include <map>
+
+#include "io/writers.hpp"
+
+namespace meshswap::io::detail {
+namespace {
+
+struct EntityInfo {
+  std::array<double, 3> lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                           std::numeric_limits<double>::infinity()};
+  std::array<double, 3> hi{-lo[0], -lo[1], -lo[2]};
+  std::vector<int> physicals;
+  void add(const double* p) {
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+  }
+  bool empty() const { return lo[0] > hi[0]; }
+};
+
+/// Bounding boxes of the vertices on (classified on, or of elements on) each entity.
+std::map<ModelRef, EntityInfo> entity_infos(const MeshData& mesh) {
+  std::map<ModelRef, EntityInfo> info;
+  for (const auto& e : mesh.model) info[e.ref];
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v) info[mesh.vertex_class[v]].add(&mesh.xyz[3 * v]);
+  for (const auto& set : element_sets(mesh))
+    for (std::size_t i = 0; i < set.vertices->size(); ++i)
+      info[(*set.classes)[i / set.nodes]].add(&mesh.xyz[3 * static_cast<std::size_t>((*set.vertices)[i])]);
+  for (const auto& g : mesh.physicals)
+    for (const int t : g.entity_tags) info[{g.dim, t}].physicals.push_back(g.tag);
+  return info;
+}
+
+void put_tags(OutputFile& out, const std::vector<int>& tags) {
+  out.put(static_cast<std::int64_t>(tags.size()));
+  for (const int t : tags) out.put(" ").put(static_cast<std::int64_t>(t));
+}
+
+void put_entity(OutputFile& out, const ModelEntity& e, const EntityInfo& info) {
+  const bool point = e.ref.dim == 0;
+  out.put(static_cast<std::int64_t>(e.ref.tag));
+  const int coordinates = point ? 3 : 6;
+  for (int k = 0; k < coordinates; ++k) {
+    const double v = info.empty() ? 0.0 : (k < 3 ? info.lo[static_cast<std::size_t>(k)] : info.hi[static_cast<std::size_t>(k - 3)]);
+    out.put(" ").put_double(v);
+  }
+  out.put(" ");
+  put_tags(out, info.physicals);
+  if (!point) {
+    out.put(" ");
+    put_tags(out, e.boundary_tags);
+  }
+  out.put("\n");
+}
+
+void write_physical_names(const MeshData& mesh, OutputFile& out) {
+  const auto named = std::count_if(mesh.physicals.begin(), mesh.physicals.end(), [](const PhysicalGroup& g) { return !g.name.empty(); });
+  if (named == 0) return;
+  for (const auto& g : mesh.physicals)
+    if (g.name.find_first_of("\"\n") != std::string::npos)
+      out.refuse("physical group name '" + g.name + "' holds a double quote or a line break, which .msh cannot");
+  out.put("$PhysicalNames\n").put(static_cast<std::int64_t>(named)).put("\n");
+  for (const auto& g : mesh.physicals)
+    if (!g.name.empty())
+      out.put(static_cast<std::int64_t>(g.dim)).put(" ").put(static_cast<std::int64_t>(g.tag)).put(" \"").put(g.name).put("\"\n");
+  out.put("$EndPhysicalNames\n");
+}
+
+}  // namespace
+
+void write_msh_header(const MeshData& mesh, OutputFile& out) {
+  out.put("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n");
+  write_physical_names(mesh, out);
+  const auto info = entity_infos(mesh);
+  std::array<std::int64_t, 4> counts{};
+  for (const auto& e : mesh.model) ++counts[static_cast<std::size_t>(e.ref.dim)];
+  out.put("$Entities\n");
+  for (int d = 0; d < 4; ++d) out.put(d ? " " : "").put(counts[static_cast<std::size_t>(d)]);
+  out.put("\n");
+  for (int d = 0; d < 4; ++d)
+    for (const auto& e : mesh.model)
+      if (e.ref.dim == d) put_entity(out, e, info.at(e.ref));
+  out.put("$EndEntities\n");
+}
+
+}  // namespace meshswap::io::detail

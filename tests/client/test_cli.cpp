@@ -1,0 +1,96 @@
+#include <cstdlib>
+#include <regex>
+
+#include <gtest/gtest.h>
+
+#include "run_cli.hpp"
+
+namespace meshswap::testing {
+namespace {
+
+/// The number after "key": in a JSON text (the CLI's own pretty-printed output).
+double json_number(const std::string& json, const std::string& key) {
+  std::smatch m;
+  const std::regex re("\"" + key + "\": (-?[0-9.eE+-]+)");
+  if (!std::regex_search(json, m, re)) {
+    ADD_FAILURE() << "no key " << key << " in " << json;
+    return 0;
+  }
+  return std::stod(m[1]);
+}
+
+TEST(Cli, NoArgumentsIsAUsageError) {
+  const CliResult r = run_cli("");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("usage"), std::string::npos);
+}
+
+TEST(Cli, EverySubcommandHasHelp) {
+  for (const char* cmd : {"--help", "stats --help", "generate --help"}) {
+    const CliResult r = run_cli(cmd);
+    EXPECT_EQ(r.exit_code, 0) << cmd;
+    EXPECT_NE(r.out.find("usage: meshswap"), std::string::npos) << cmd;
+  }
+}
+
+TEST(Cli, UnknownCommandOrOptionIsAUsageError) {
+  EXPECT_EQ(run_cli("frobnicate").exit_code, 2);
+  const CliResult r = run_cli("stats --bogus x.msh");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--bogus"), std::string::npos);
+  EXPECT_EQ(run_cli("generate pyramid out.msh").exit_code, 2);
+  EXPECT_EQ(run_cli("generate random-cube out.msh --points many").exit_code, 2);
+  EXPECT_EQ(run_cli("stats").exit_code, 2);
+}
+
+TEST(Cli, MissingFileIsBadInputNamingTheFile) {
+  const CliResult r = run_cli("stats /nonexistent/nowhere.msh");
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("/nonexistent/nowhere.msh"), std::string::npos) << r.err;
+}
+
+TEST(Cli, GenerateThenStatsRandomCube) {
+  TempDir dir;
+  const auto file = dir / "cube.msh";
+  const CliResult g = run_cli("generate random-cube '" + file.string() + "' --points 200 --seed 7");
+  ASSERT_EQ(g.exit_code, 0) << g.err;
+  const CliResult s = run_cli("stats '" + file.string() + "' --json");
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  EXPECT_EQ(json_number(s.out, "cells"), 6 + 3 * 200);
+  EXPECT_EQ(json_number(s.out, "vertices"), 8 + 200);
+  EXPECT_EQ(json_number(s.out, "model_faces"), 6);
+  EXPECT_GT(json_number(s.out, "non_delaunay_facets"), 0);  // no swaps were made
+}
+
+TEST(Cli, GenerateIntoMissingDirectoryFailsWithoutOutput) {
+  TempDir dir;
+  const auto file = dir / "no" / "such" / "dir.msh";
+  const CliResult g = run_cli("generate random-cube '" + file.string() + "' --points 10");
+  EXPECT_EQ(g.exit_code, 3) << g.err;
+  EXPECT_FALSE(std::filesystem::exists(file));
+}
+
+TEST(Cli, GenerateIsDeterministic) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("generate random-cube '" + (dir / "a.msh").string() + "' --points 300 --seed 3").exit_code, 0);
+  ASSERT_EQ(run_cli("generate random-cube '" + (dir / "b.msh").string() + "' --points 300 --seed 3").exit_code, 0);
+  EXPECT_EQ(slurp(dir / "a.msh"), slurp(dir / "b.msh"));
+}
+
+TEST(Cli, StatsOfRand1MatchesIndependentFigures) {
+  const char* data = std::getenv("MESHSWAP_SHARED_DATA");
+  const std::filesystem::path rand1 = data ? std::filesystem::path(data) / "rand1.vtk" : "";
+  if (!data || !std::filesystem::exists(rand1)) GTEST_SKIP() << "rand1.vtk not found beside the project (../shared/data)";
+  const CliResult s = run_cli("stats '" + rand1.string() + "' --json");
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  // Computed with meshio and numpy, independently of this code.
+  EXPECT_EQ(json_number(s.out, "cells"), 5104);
+  EXPECT_NEAR(json_number(s.out, "min_angle"), 0.3224, 1e-3);
+  EXPECT_NEAR(json_number(s.out, "max_angle"), 178.9667, 1e-3);
+  EXPECT_EQ(json_number(s.out, "cells_min_below_10"), 724);
+  EXPECT_EQ(json_number(s.out, "cells_max_above_160"), 654);
+  EXPECT_NEAR(json_number(s.out, "mean_min_sine"), 0.391, 1e-3);
+}
+
+}  // namespace
+}  // namespace meshswap::testing

@@ -1,0 +1,139 @@
+// Round trips through our writers and gmsh's readers: read(write(m)) == m where the format
+// can hold it; coordinates bit for bit.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "io/mesh_io.hpp"
+#include "io_test_support.hpp"
+
+namespace meshswap::io {
+namespace {
+
+/// The Kuhn cube with coordinates that the shortest round-trip text must carry exactly: side
+/// nextafter(1, 2), shifted by 1/3 in x, and (tiny, so the cube keeps its 6 flat sides) a
+/// subnormal, -0, 1e-300 and 0.1 + 0.2 - 0.3.
+MeshData awkward_cube() {
+  MeshData m = test::kuhn_cube(std::nextafter(1.0, 2.0));
+  for (std::size_t v = 0; v < 8; ++v) m.xyz[3 * v] += 1.0 / 3.0;
+  m.xyz[3 * 0 + 1] = -0.0;
+  m.xyz[3 * 0 + 2] = std::numeric_limits<double>::denorm_min();
+  m.xyz[3 * 2 + 2] = 1e-300;
+  m.xyz[3 * 1 + 1] = 0.1 + 0.2 - 0.3;
+  return m;
+}
+
+MeshData classified_cube() {
+  MeshData m = awkward_cube();
+  infer_boundary_classification(m);
+  // In the order read_mesh gives them: by (dim, tag).
+  m.physicals.push_back({0, 300, "corner", {1}});
+  m.physicals.push_back({2, 200, "", {1, 2}});
+  m.physicals.push_back({2, 201, "top and side", {3, 4, 5}});
+  m.physicals.push_back({3, 100, "solid", {1}});
+  return m;
+}
+
+TEST(IoRoundTrip, MshSquareKeepsEverything) {
+  test::ScratchDir dir;
+  const MeshData square = test::classified_square();
+  write_mesh(square, dir / "square.msh");
+  ReadReport report;
+  const MeshData back = read_mesh(dir / "square.msh", &report);
+  test::expect_same_mesh(square, back);
+  EXPECT_EQ(report.reoriented_cells, 0u);
+  EXPECT_FALSE(report.classification_inferred);
+}
+
+TEST(IoRoundTrip, MshCubeKeepsEverythingBitExact) {
+  test::ScratchDir dir;
+  const MeshData cube = classified_cube();
+  write_mesh(cube, dir / "cube.msh");
+  const MeshData back = read_mesh(dir / "cube.msh");
+  test::expect_same_mesh(cube, back);
+  EXPECT_TRUE(std::signbit(back.xyz[1])) << "-0 must stay -0";
+  EXPECT_EQ(back.xyz[2], std::numeric_limits<double>::denorm_min());
+  EXPECT_EQ(back.xyz[3 * 7], 1.0 / 3.0 + std::nextafter(1.0, 2.0));
+}
+
+}  // namespace
+}  // namespace meshswap::io
+
+namespace meshswap::io {
+namespace {
+
+/// The classification gmsh gives a Medit file's vertices: the lowest-dimensional element
+/// entity touching the vertex, the smallest tag among equals.
+std::vector<ModelRef> lowest_element_entity(const MeshData& m) {
+  std::vector<ModelRef> out(m.vertex_count(), ModelRef{99, 0});
+  auto offer = [&](const std::vector<std::uint32_t>& vertices, const std::vector<ModelRef>& classes) {
+    const std::size_t per = vertices.size() / classes.size();
+    for (std::size_t i = 0; i < vertices.size(); ++i) out[vertices[i]] = std::min(out[vertices[i]], classes[i / per]);
+  };
+  offer(m.cells, m.cell_class);
+  offer(m.facets, m.facet_class);
+  for (const auto& l : m.lower)
+    if (l.dim == 1) offer(l.vertices, l.classes);
+  return out;
+}
+
+TEST(IoRoundTrip, VtkKeepsGeometryAndReinfersTheClassification) {
+  test::ScratchDir dir;
+  const MeshData cube = classified_cube();
+  write_mesh(cube, dir / "cube.vtk");
+  ReadReport report;
+  const MeshData back = read_mesh(dir / "cube.vtk", &report);
+  MeshData expected = awkward_cube();
+  infer_boundary_classification(expected);
+  test::expect_same_mesh(expected, back);
+  EXPECT_TRUE(report.classification_inferred);
+  EXPECT_EQ(report.inferred_model_faces, 6u);
+  EXPECT_NE(test::read_text(dir / "cube.vtk").find("CellEntityIds"), std::string::npos);
+}
+
+TEST(IoRoundTrip, MeditKeepsRefs3D) {
+  test::ScratchDir dir;
+  const MeshData cube = classified_cube();
+  write_mesh(cube, dir / "cube.mesh");
+  ReadReport report;
+  const MeshData back = read_mesh(dir / "cube.mesh", &report);
+  EXPECT_FALSE(report.classification_inferred);
+  ASSERT_EQ(back.xyz.size(), cube.xyz.size());
+  EXPECT_EQ(0, std::memcmp(back.xyz.data(), cube.xyz.data(), cube.xyz.size() * sizeof(double)));
+  EXPECT_EQ(back.cells, cube.cells);
+  EXPECT_EQ(back.cell_class, cube.cell_class);
+  EXPECT_EQ(back.facets, cube.facets);
+  EXPECT_EQ(back.facet_class, cube.facet_class);
+  ASSERT_EQ(back.lower.size(), 1u);  // the lines; Medit has no point elements for gmsh
+  EXPECT_EQ(back.lower[0].vertices, cube.lower[1].vertices);
+  EXPECT_EQ(back.lower[0].classes, cube.lower[1].classes);
+  EXPECT_EQ(back.vertex_class, lowest_element_entity(cube));
+  EXPECT_TRUE(back.physicals.empty());
+}
+
+TEST(IoRoundTrip, MeditKeepsRefs2D) {
+  test::ScratchDir dir;
+  const MeshData square = test::classified_square();
+  write_mesh(square, dir / "square.mesh");
+  const MeshData back = read_mesh(dir / "square.mesh");
+  EXPECT_EQ(back.dim, 2);
+  EXPECT_EQ(back.xyz, square.xyz);
+  EXPECT_EQ(back.cells, square.cells);
+  EXPECT_EQ(back.cell_class, square.cell_class);
+  EXPECT_EQ(back.facets, square.facets);
+  EXPECT_EQ(back.facet_class, square.facet_class);
+  EXPECT_EQ(back.vertex_class, lowest_element_entity(square));
+}
+
+TEST(IoRoundTrip, WritingReplacesAnExistingFileAndLeavesNoTemporary) {
+  test::ScratchDir dir;
+  test::write_text(dir / "out.msh", "old content");
+  write_mesh(test::classified_square(), dir / "out.msh");
+  EXPECT_EQ(test::list_dir(dir.path()), std::vector<std::string>{"out.msh"});
+  EXPECT_TRUE(test::read_text(dir / "out.msh").starts_with("$MeshFormat\n4.1 0 8\n"));
+}
+
+}  // namespace
+}  // namespace meshswap::io
