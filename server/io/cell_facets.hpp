@@ -15,6 +15,8 @@
 #include <span>
 #include <vector>
 
+#include "io/key_runs.hpp"
+
 #include "io/mesh_data.hpp"
 
 namespace meshswap::io::detail {
@@ -41,16 +43,5 @@ struct CellFacet {
 /// Requires valid vertex indices.
 std::vector<CellFacet> cell_facets_by_key(const MeshData& mesh);
 
-/// Calls f(first, last) for each run of equal keys in a sorted vector.
-template <class F>
-void for_each_facet_group(const std::vector<CellFacet>& sorted, F&& f) {
-  std::size_t i = 0;
-  while (i < sorted.size()) {
-    std::size_t j = i + 1;
-    while (j < sorted.size() && sorted[j].key == sorted[i].key) ++j;
-    f(i, j);
-    i = j;
-  }
-}
 
 }  // namespace meshswap::io::detail

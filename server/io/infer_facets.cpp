@@ -66,7 +66,7 @@ std::vector<ModelEntity> normalize_regions(MeshData& mesh) {
 InferredFacets collect_boundary_facets(const MeshData& mesh) {
   const auto cf = cell_facets_by_key(mesh);
   std::vector<FacetSite> sites;
-  for_each_facet_group(cf, [&](std::size_t first, std::size_t last) {
+  for_each_key_run(cf, [&](std::size_t first, std::size_t last) {
     if (last - first == 1) {
       sites.push_back({cf[first].cell, cf[first].local, kOutside});
       return;
@@ -92,7 +92,7 @@ InferredFacets collect_boundary_facets(const MeshData& mesh) {
 void group_faces(const MeshData& mesh, InferredFacets& facets) {
   const auto ridges = facet_ridges(mesh, facets);
   UnionFind sets(facets.sides.size());
-  for_each_ridge(ridges, [&](std::size_t first, std::size_t last) {
+  for_each_key_run(ridges, [&](std::size_t first, std::size_t last) {
     for (std::size_t a = first; a < last; ++a)
       for (std::size_t b = a + 1; b < last; ++b) {
         const auto fa = ridges[a].facet, fb = ridges[b].facet;

@@ -61,7 +61,7 @@ std::vector<RidgeEntry> facet_ridges(const MeshData& mesh, const InferredFacets&
 FeatureRidges find_feature_ridges(const MeshData& mesh, const InferredFacets& facets) {
   const auto ridges = facet_ridges(mesh, facets);
   FeatureRidges out;
-  for_each_ridge(ridges, [&](std::size_t first, std::size_t last) {
+  for_each_key_run(ridges, [&](std::size_t first, std::size_t last) {
     std::vector<int> faces;
     for (std::size_t i = first; i < last; ++i) faces.push_back(facets.face[ridges[i].facet]);
     sort_unique(faces);

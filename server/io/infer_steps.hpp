@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "io/key_runs.hpp"
+
 #include "io/mesh_data.hpp"
 
 namespace meshswap::io::detail {
@@ -43,17 +45,6 @@ struct RidgeEntry {
 /// Every ridge of every facet, sorted by key then facet.
 std::vector<RidgeEntry> facet_ridges(const MeshData& mesh, const InferredFacets& facets);
 
-/// Calls f(first, last) for each run of equal ridge keys.
-template <class F>
-void for_each_ridge(const std::vector<RidgeEntry>& sorted, F&& f) {
-  std::size_t i = 0;
-  while (i < sorted.size()) {
-    std::size_t j = i + 1;
-    while (j < sorted.size() && sorted[j].key == sorted[i].key) ++j;
-    f(i, j);
-    i = j;
-  }
-}
 
 /// Keeps the cells' regions if all are model entities of dimension dim, else puts every cell
 /// on (dim, 1). Returns the region entities (with empty boundaries).

@@ -112,7 +112,7 @@ void check_cells(const MeshData& mesh, const std::filesystem::path& file) {
 
 void check_facet_sharing(const MeshData& mesh, const std::filesystem::path& file) {
   const auto cf = cell_facets_by_key(mesh);
-  for_each_facet_group(cf, [&](std::size_t first, std::size_t last) {
+  for_each_key_run(cf, [&](std::size_t first, std::size_t last) {
     if (last - first <= 2) return;
     std::string cells;
     for (std::size_t i = first; i < last; ++i) cells += (i > first ? ", " : "") + std::to_string(cf[i].cell);
@@ -126,7 +126,7 @@ void check_listed_facets(const MeshData& mesh, const std::filesystem::path& file
   const auto cf = cell_facets_by_key(mesh);
   const auto listed = listed_facets(mesh);
   check_listed_are_faces(mesh, listed, cf, file);
-  for_each_facet_group(cf, [&](std::size_t first, std::size_t last) {
+  for_each_key_run(cf, [&](std::size_t first, std::size_t last) {
     const bool boundary = last - first == 1;
     const bool interface = last - first == 2 && mesh.cell_class[cf[first].cell] != mesh.cell_class[cf[first + 1].cell];
     if ((!boundary && !interface) || contains_key(listed, cf[first].key)) return;

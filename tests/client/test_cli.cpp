@@ -77,6 +77,64 @@ TEST(Cli, GenerateIsDeterministic) {
   EXPECT_EQ(slurp(dir / "a.msh"), slurp(dir / "b.msh"));
 }
 
+TEST(Cli, SwapRepairsThePoorHoleMeshAndReports) {
+  TempDir dir;
+  const auto poor = dir / "hole.msh", good = dir / "good.msh", out = dir / "out.msh", report = dir / "r.json";
+  ASSERT_EQ(run_cli("generate hole '" + poor.string() + "'").exit_code, 0);
+  ASSERT_EQ(run_cli("generate hole '" + good.string() + "' --good").exit_code, 0);
+  const CliResult g = run_cli("stats '" + good.string() + "' --json");
+  const CliResult p = run_cli("stats '" + poor.string() + "' --json");
+  EXPECT_EQ(json_number(g.out, "non_delaunay_facets"), 0);  // gmsh's mesh is Delaunay
+  EXPECT_GT(json_number(p.out, "non_delaunay_facets"), 100);  // the degraded one is far from it
+  EXPECT_LT(json_number(p.out, "min_angle"), 1.0);
+  const CliResult s = run_cli("swap '" + poor.string() + "' '" + out.string() + "' --criterion delaunay,max-min-sine --report '" +
+                              report.string() + "'");
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  EXPECT_NE(s.out.find("before"), std::string::npos);
+  const std::string json = slurp(report);
+  for (const char* key : {"dim", "cells_before", "cells_after", "swaps", "steps", "swap_seconds", "linkage",
+                          "quality_before", "quality_after", "passes", "criterion"}) {
+    EXPECT_NE(json.find(std::string("\"") + key + "\""), std::string::npos) << key;
+  }
+  EXPECT_NE(json.find("\"linkage\": \"native\""), std::string::npos);
+  EXPECT_EQ(json_number(json, "cells_before"), json_number(json, "cells_after"));
+  EXPECT_GT(json_number(json, "swaps"), 100);
+  const CliResult after = run_cli("stats '" + out.string() + "' --json");
+  EXPECT_EQ(json_number(after.out, "non_delaunay_facets"), 0);
+  EXPECT_GT(json_number(after.out, "min_angle"), 30.0);
+}
+
+TEST(Cli, SwapIsDeterministicAndIdempotent) {
+  TempDir dir;
+  const auto poor = dir / "c.msh", a = dir / "a.msh", b = dir / "b.msh", again = dir / "again.msh", r = dir / "r.json";
+  ASSERT_EQ(run_cli("generate circle '" + poor.string() + "'").exit_code, 0);
+  ASSERT_EQ(run_cli("swap '" + poor.string() + "' '" + a.string() + "' --criterion min-max-angle").exit_code, 0);
+  ASSERT_EQ(run_cli("swap '" + poor.string() + "' '" + b.string() + "' --criterion min-max-angle").exit_code, 0);
+  EXPECT_EQ(slurp(a), slurp(b));
+  ASSERT_EQ(run_cli("swap '" + a.string() + "' '" + again.string() + "' --criterion min-max-angle --report '" + r.string() + "'").exit_code, 0);
+  EXPECT_EQ(json_number(slurp(r), "swaps"), 0);
+}
+
+TEST(Cli, SwapMistakesAreUsageOrInputErrorsWithoutOutput) {
+  TempDir dir;
+  const auto cube = dir / "cube.msh", out = dir / "out.msh";
+  ASSERT_EQ(run_cli("generate random-cube '" + cube.string() + "' --points 20").exit_code, 0);
+  EXPECT_EQ(run_cli("swap '" + cube.string() + "' '" + out.string() + "' --criterion fastest").exit_code, 2);
+  EXPECT_EQ(run_cli("swap '" + cube.string() + "'").exit_code, 2);
+  const CliResult three_d = run_cli("swap '" + cube.string() + "' '" + out.string() + "'");
+  EXPECT_EQ(three_d.exit_code, 3);
+  EXPECT_NE(three_d.err.find("3D"), std::string::npos);
+  EXPECT_EQ(run_cli("swap '" + (dir / "missing.msh").string() + "' '" + out.string() + "'").exit_code, 3);
+  const std::string text = slurp(cube);
+  const auto cut = dir / "cut.msh";
+  std::ofstream(cut, std::ios::binary) << text.substr(0, text.size() / 2);
+  const CliResult truncated = run_cli("swap '" + cut.string() + "' '" + out.string() + "'");
+  EXPECT_EQ(truncated.exit_code, 3);
+  EXPECT_NE(truncated.err.find(cut.string()), std::string::npos) << truncated.err;
+  EXPECT_NE(truncated.err.find("truncated"), std::string::npos) << truncated.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
 TEST(Cli, StatsOfRand1MatchesIndependentFigures) {
   const char* data = std::getenv("MESHSWAP_SHARED_DATA");
   const std::filesystem::path rand1 = data ? std::filesystem::path(data) / "rand1.vtk" : "";
