@@ -16,7 +16,12 @@ std::string swap_report_json(const MeshStats& before, const MeshStats& after, co
   j.key("steps").begin_array();
   for (const SwapStep& s : run.steps) {
     j.begin_object().key("criterion").value(swap::criterion_name(s.criterion));
-    j.key("passes").value(std::uint64_t{s.passes}).key("swaps").value(std::uint64_t{s.swaps}).end_object();
+    j.key("passes").value(std::uint64_t{s.passes}).key("swaps").value(std::uint64_t{s.swaps});
+    j.key("by_kind").begin_object();
+    for (const auto& [kind, n] : s.by_kind) j.key(kind).value(std::uint64_t{n});
+    j.end_object();
+    j.key("pass_limit_hit").value(s.pass_limit_hit);
+    j.end_object();
   }
   j.end_array();
   j.key("swap_seconds").value(run.seconds);

@@ -2,6 +2,7 @@
 // Running a list of swap criteria over a whole mesh on the embedded database (the native
 // linkage), timing the swapping alone.
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -14,12 +15,17 @@ struct SwapPlan {
   std::vector<swap::Criterion> criteria;  // run in order
   bool recursion = true;
   const swap::QualMeasure* user = nullptr;  // for Criterion::user
+  bool edge_swapping = true;                // 3D
+  bool boundary_mutable = false;            // 3D
+  int max_edge_ring = 7;                    // 3D
 };
 
 struct SwapStep {
   swap::Criterion criterion;
   std::size_t passes = 0;
   std::size_t swaps = 0;
+  std::map<std::string, std::size_t> by_kind;  // 3D: "2-3", "3-2", "2-2", "4-4", "edge-N"
+  bool pass_limit_hit = false;
 };
 
 struct SwapRun {
@@ -34,7 +40,6 @@ std::vector<swap::Criterion> parse_criteria(const std::string& list);
 /// Told the criterion, its passes so far and its swaps so far, now and then on long runs.
 using ProgressReport = std::function<void(swap::Criterion, std::size_t passes, std::size_t swaps)>;
 
-/// Throws std::invalid_argument for a 3D mesh (3D swapping is not built yet).
 SwapRun run_swaps(db::MeshDb& mesh, const SwapPlan& plan, const ProgressReport& progress = {});
 
 }  // namespace meshswap::cli

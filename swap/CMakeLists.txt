@@ -21,6 +21,12 @@ target_link_libraries(meshswap_quality PUBLIC meshswap_geometry PRIVATE meshswap
 add_library(meshswap_swap STATIC
   criteria/criterion.cpp
   swap2d/decide.cpp
+  swap3d/face_shape.cpp
+  swap3d/tet_measure.cpp
+  swap3d/edge_ring.cpp
+  swap3d/ring_dp.cpp
+  swap3d/ring_tables.cpp
+  swap3d/ring_triangle.cpp
 )
 target_include_directories(meshswap_swap PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(meshswap_swap PUBLIC meshswap_quality PRIVATE meshswap_warnings)

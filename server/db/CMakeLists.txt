@@ -7,7 +7,9 @@ add_library(meshswap_db STATIC
   geom_model.cpp
   mesh_db.cpp
   mesh_db_query.cpp
+  native_scope.cpp
   native_view_2d.cpp
+  native_view_3d.cpp
   tag_store.cpp
   validate.cpp
 )

@@ -3,28 +3,25 @@
 // "native" linkage). Handles carry generations, so an edge deleted by one swap and a new edge
 // in its slot are never confused — the same answers a view over the interface gives.
 //
-// Scope: a set (the root set: the whole mesh) and optionally an integer tag: an edge is in
-// scope when it is in the set and, with a tag, carries a non-zero value of it. Cells and edges
-// a replacement creates join the set, and new edges get the value 1 of the tag.
+// Scope and replacement: see native_scope.hpp.
 #include <array>
 #include <optional>
 #include <span>
 #include <vector>
 
-#include "db/mesh_db.hpp"
+#include "db/native_scope.hpp"
 
 namespace meshswap::db {
 
-class NativeView2D {
+class NativeView2D : public NativeScope {
  public:
   using Edge = Handle;
   using Cell = Handle;
   using Vertex = Handle;
 
-  NativeView2D(MeshDb& db, Handle set, std::optional<TagId> tag);
+  using NativeScope::NativeScope;
 
-  std::vector<Edge> edges_in_scope();
-  bool in_scope(Edge e) const;
+  std::vector<Edge> edges_in_scope() { return facets_in_scope(); }
   bool is_live(Edge e) const { return db_.facet_slots().live(e); }
   std::array<Cell, 2> edge_cells(Edge e) const {
     const auto& side = db_.facet_cells(e.index());
@@ -51,12 +48,6 @@ class NativeView2D {
   Cell cell_handle(std::uint32_t slot) const { return slot == MeshDb::kNone ? Cell{} : db_.cell_slots().handle(slot); }
   Vertex vertex_handle(std::uint32_t slot) const { return db_.vertex_slots().handle(slot); }
   Edge facet_handle(std::uint32_t slot) const { return db_.facet_slots().handle(slot); }
-  void join_scope(Handle entity, bool is_edge);
-
-  MeshDb& db_;
-  Handle set_;
-  bool whole_mesh_;
-  std::optional<TagId> tag_;
 };
 
 }  // namespace meshswap::db

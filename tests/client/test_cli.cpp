@@ -121,9 +121,7 @@ TEST(Cli, SwapMistakesAreUsageOrInputErrorsWithoutOutput) {
   ASSERT_EQ(run_cli("generate random-cube '" + cube.string() + "' --points 20").exit_code, 0);
   EXPECT_EQ(run_cli("swap '" + cube.string() + "' '" + out.string() + "' --criterion fastest").exit_code, 2);
   EXPECT_EQ(run_cli("swap '" + cube.string() + "'").exit_code, 2);
-  const CliResult three_d = run_cli("swap '" + cube.string() + "' '" + out.string() + "'");
-  EXPECT_EQ(three_d.exit_code, 3);
-  EXPECT_NE(three_d.err.find("3D"), std::string::npos);
+  EXPECT_EQ(run_cli("swap '" + cube.string() + "' '" + out.string() + "' --max-edge-ring 17").exit_code, 2);
   EXPECT_EQ(run_cli("swap '" + (dir / "missing.msh").string() + "' '" + out.string() + "'").exit_code, 3);
   const std::string text = slurp(cube);
   const auto cut = dir / "cut.msh";
@@ -133,6 +131,20 @@ TEST(Cli, SwapMistakesAreUsageOrInputErrorsWithoutOutput) {
   EXPECT_NE(truncated.err.find(cut.string()), std::string::npos) << truncated.err;
   EXPECT_NE(truncated.err.find("truncated"), std::string::npos) << truncated.err;
   EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(Cli, Swap3DReportsSwapsByKind) {
+  TempDir dir;
+  const auto cube = dir / "cube.msh", out = dir / "out.vtk", report = dir / "r.json";
+  ASSERT_EQ(run_cli("generate random-cube '" + cube.string() + "' --points 300").exit_code, 0);
+  const CliResult s = run_cli("swap '" + cube.string() + "' '" + out.string() +
+                              "' --criterion delaunay,max-min-sine --boundary-mutable --report '" + report.string() + "'");
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  const std::string json = slurp(report);
+  EXPECT_NE(json.find("\"by_kind\""), std::string::npos);
+  EXPECT_GT(json_number(json, "2-3"), 0);
+  EXPECT_EQ(json_number(json, "dim"), 3);
+  EXPECT_TRUE(std::filesystem::exists(out));
 }
 
 TEST(Cli, StatsOfRand1MatchesIndependentFigures) {

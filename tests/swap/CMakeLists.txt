@@ -16,3 +16,10 @@ target_link_libraries(test_quality PRIVATE meshswap_quality)
 # The swap kernels on the database's native view.
 meshswap_test(test_swap2d test_swap2d.cpp)
 target_link_libraries(test_swap2d PRIVATE meshswap_swap meshswap_db CGAL::CGAL)
+
+# The edge swap's choice of ring triangulation: table and dynamic programming.
+meshswap_test(test_ring test_ring.cpp)
+target_link_libraries(test_ring PRIVATE meshswap_swap)
+
+meshswap_test(test_swap3d test_swap3d.cpp)
+target_link_libraries(test_swap3d PRIVATE meshswap_swap meshswap_db meshswap_gen meshswap_io)

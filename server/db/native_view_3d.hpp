@@ -1,0 +1,54 @@
+#pragma once
+// NativeView3D: the 3D swap's view of a MeshDb, inline on the database's arrays (the
+// "native" linkage). Scope and replacement: see native_scope.hpp.
+#include <array>
+
+#include "db/native_scope.hpp"
+
+namespace meshswap::db {
+
+class NativeView3D : public NativeScope {
+ public:
+  using Face = Handle;
+  using Cell = Handle;
+  using Vertex = Handle;
+  using Model = ModelIndex;
+
+  using NativeScope::NativeScope;
+
+  std::vector<Face> faces_in_scope() { return facets_in_scope(); }
+  bool is_live(Face f) const { return db_.facet_slots().live(f); }
+  std::array<Cell, 2> face_cells(Face f) const {
+    const auto& side = db_.facet_cells(f.index());
+    return {cell_handle(side[0]), cell_handle(side[1])};
+  }
+  bool is_cell(Cell c) const { return !c.is_null(); }
+  /// Positively oriented; face i of the cell is opposite vertex i.
+  std::array<Vertex, 4> cell_vertices(Cell c) const {
+    const auto& v = db_.cell_vertices(c.index());
+    return {vertex(v[0]), vertex(v[1]), vertex(v[2]), vertex(v[3])};
+  }
+  std::array<Face, 4> cell_faces(Cell c) const {
+    const auto& f = db_.cell_facets(c.index());
+    return {face(f[0]), face(f[1]), face(f[2]), face(f[3])};
+  }
+  std::array<double, 3> coords(Vertex v) const {
+    const double* p = db_.vertex_xyz(v.index());
+    return {p[0], p[1], p[2]};
+  }
+  /// The model entity the face is classified on, and its dimension (2: a model face).
+  Model face_model(Face f) const { return db_.facet_class(f.index()); }
+  int model_dim(Model m) const { return db_.model().dim_of(m); }
+  Model cell_region(Cell c) const { return db_.cell_class(c.index()); }
+  /// new_boundary: the model face for boundary faces the replacement creates (or any value
+  /// when it creates none).
+  std::vector<Cell> replace_cells(std::span<const Cell> old_cells, std::span<const std::array<Vertex, 4>> new_cells,
+                                  Model new_boundary);
+
+ private:
+  Cell cell_handle(std::uint32_t slot) const { return slot == MeshDb::kNone ? Cell{} : db_.cell_slots().handle(slot); }
+  Vertex vertex(std::uint32_t slot) const { return db_.vertex_slots().handle(slot); }
+  Face face(std::uint32_t slot) const { return db_.facet_slots().handle(slot); }
+};
+
+}  // namespace meshswap::db

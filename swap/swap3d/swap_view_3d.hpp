@@ -1,0 +1,36 @@
+#pragma once
+// SwapView3D: all that the 3D swap asks of a mesh (one implementation per linkage; all give
+// the same answers in the same order). Scope as in swap2d/edge_swap_view.hpp.
+#include <array>
+#include <concepts>
+#include <span>
+#include <vector>
+
+namespace meshswap::swap {
+
+template <typename V>
+concept SwapView3D = requires(V& v, const V& cv, typename V::Face f, typename V::Cell c, typename V::Vertex x,
+                              typename V::Model m, std::span<const typename V::Cell> old_cells,
+                              std::span<const std::array<typename V::Vertex, 4>> new_cells) {
+  { v.faces_in_scope() } -> std::same_as<std::vector<typename V::Face>>;
+  { cv.in_scope(f) } -> std::same_as<bool>;
+  { cv.is_live(f) } -> std::same_as<bool>;
+  /// The cells on the face's two sides; is_cell() is false for the missing one on the boundary.
+  { cv.face_cells(f) } -> std::same_as<std::array<typename V::Cell, 2>>;
+  { cv.is_cell(c) } -> std::same_as<bool>;
+  /// Positively oriented; face i is opposite vertex i.
+  { cv.cell_vertices(c) } -> std::same_as<std::array<typename V::Vertex, 4>>;
+  { cv.cell_faces(c) } -> std::same_as<std::array<typename V::Face, 4>>;
+  { cv.coords(x) } -> std::same_as<std::array<double, 3>>;
+  /// Classification: the face's model entity, the dimension of a model entity (2: a model
+  /// face; 3: a region), the cell's region. Model values compare equal for the same entity.
+  { cv.face_model(f) } -> std::same_as<typename V::Model>;
+  { cv.model_dim(m) } -> std::same_as<int>;
+  { cv.cell_region(c) } -> std::same_as<typename V::Model>;
+  /// Deletes old_cells and the faces inside the cavity, creates new_cells on the old cells'
+  /// region; new boundary faces (a boundary reconfiguration) go on new_boundary. Whole or
+  /// not at all. Returns the new cells.
+  { v.replace_cells(old_cells, new_cells, m) } -> std::same_as<std::vector<typename V::Cell>>;
+};
+
+}  // namespace meshswap::swap

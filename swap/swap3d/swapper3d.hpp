@@ -1,0 +1,368 @@
+#pragma once
+// Swapper3D: 3D face and edge swapping over any SwapView3D (the paper's Swap3D).
+//
+// Each interior face inside one region is classified by face_shape.hpp and the tets around
+// the edge involved:
+//   crosses_inside                               2-3
+//   beyond_edge, the edge in 3 tets              3-2
+//   beyond_edge, the edge in N != 3 tets         edge swap of that edge   (N32)
+//   coplanar_with_edge, the edge in 4 tets       4-4 (the coplanar diagonal d-e)
+//   coplanar_with_edge, boundary edge in 2 tets  2-2, when the boundary is mutable and both
+//                                                boundary faces lie on one model face
+//   coplanar_with_edge, otherwise                edge swap of that edge   (N44)
+// A swap happens only on strict improvement: Delaunay, e strictly inside the circumsphere of
+// (a, b, c, d), face swaps only; the quality criteria, the worst tet better by more than
+// kImprovementMargin. With recursion the faces of every new tet are checked next (most recent
+// first); without, passes repeat until one swaps nothing. A swap never mixes regions, never
+// touches a face on a model face but by a 2-2 within one model face, and never inverts a tet.
+#include <algorithm>
+#include <cstddef>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geometry/predicates.hpp"
+#include "swap3d/edge_ring.hpp"
+#include "swap3d/edge_star.hpp"
+#include "swap3d/swap_view_3d.hpp"
+#include "swap3d/tet_measure.hpp"
+
+namespace meshswap::swap {
+
+struct Swap3DSettings {
+  CriterionChoice choice;
+  bool recursion = true;
+  bool edge_swapping = true;    // setEdgeSwapping
+  bool boundary_mutable = false;  // setBdryMutable
+  int max_edge_ring = 7;          // edge swaps of at most this many tets (3..16)
+  std::size_t max_passes = 1000;  // safety bound; reaching it is reported
+};
+
+struct Swap3DResult {
+  std::size_t swaps = 0;
+  std::size_t passes = 0;
+  std::map<std::string, std::size_t> by_kind;  // "2-3", "3-2", "2-2", "4-4", "edge-N"
+  bool pass_limit_hit = false;
+};
+
+template <SwapView3D View>
+class Swapper3D {
+ public:
+  using Face = typename View::Face;
+  using Cell = typename View::Cell;
+  using Vertex = typename View::Vertex;
+  using Model = typename View::Model;
+  using Progress = std::function<void(const Swap3DResult&)>;
+  static constexpr std::size_t kProgressFaces = 1 << 16;
+
+  Swapper3D(View& view, Swap3DSettings settings) : view_(view), settings_(settings) {}
+
+  /// Swaps face f if it should be (and, with recursion, what that makes swappable).
+  std::size_t swap(Face f) {
+    pending_.clear();
+    std::size_t swaps = try_face(f);
+    if (swaps && settings_.recursion) swaps += drain_pending();
+    pending_.clear();
+    return swaps;
+  }
+
+  Swap3DResult swap_all(const Progress& progress = {}) {
+    for (;;) {
+      const std::size_t before = result_.swaps;
+      std::size_t visited = 0;
+      for (Face f : view_.faces_in_scope()) {
+        swap(f);
+        if (progress && ++visited % kProgressFaces == 0) progress(result_);
+      }
+      ++result_.passes;
+      if (progress) progress(result_);
+      if (result_.swaps == before) break;
+      if (result_.passes >= settings_.max_passes) {
+        result_.pass_limit_hit = true;
+        break;
+      }
+    }
+    Swap3DResult out = result_;
+    result_ = {};
+    return out;
+  }
+
+ private:
+  using Star = EdgeStar<Vertex, Cell, Face>;
+
+  // The face (a, b, c) with d behind it in cells[0] and e in cells[1] (face_shape.hpp).
+  struct Local {
+    std::array<Vertex, 5> v;  // a b c d e
+    std::array<Point, 5> p;
+    std::array<Cell, 2> cells;
+  };
+
+  Point at(Vertex x) const { return view_.coords(x); }
+
+  std::size_t drain_pending() {
+    std::size_t swaps = 0;
+    while (!pending_.empty()) {
+      const Face f = pending_.back();
+      pending_.pop_back();
+      swaps += try_face(f);
+    }
+    return swaps;
+  }
+
+  template <typename Array, typename T>
+  static int index_of(const Array& items, const T& x) {
+    for (std::size_t k = 0; k < items.size(); ++k) {
+      if (items[k] == x) return static_cast<int>(k);
+    }
+    return -1;
+  }
+
+  std::optional<Local> local_of(Face f) const {
+    const auto cells = view_.face_cells(f);
+    if (!view_.is_cell(cells[0]) || !view_.is_cell(cells[1])) return std::nullopt;
+    if (view_.model_dim(view_.face_model(f)) != 3) return std::nullopt;  // on a model face
+    if (view_.cell_region(cells[0]) != view_.cell_region(cells[1])) return std::nullopt;
+    const auto cv = view_.cell_vertices(cells[0]);
+    const int i = index_of(view_.cell_faces(cells[0]), f);
+    Local l;
+    l.cells = cells;
+    int k = 0;
+    for (int j = 0; j < 4; ++j) {
+      if (j != i) l.v[static_cast<std::size_t>(k++)] = cv[static_cast<std::size_t>(j)];
+    }
+    l.v[3] = cv[static_cast<std::size_t>(i)];
+    for (Vertex x : view_.cell_vertices(cells[1])) {
+      if (index_of(std::array<Vertex, 3>{l.v[0], l.v[1], l.v[2]}, x) < 0) l.v[4] = x;
+    }
+    for (int j = 0; j < 5; ++j) l.p[static_cast<std::size_t>(j)] = at(l.v[static_cast<std::size_t>(j)]);
+    if (geom::orient3d(l.p[0].data(), l.p[1].data(), l.p[2].data(), l.p[3].data()) < 0) {
+      std::swap(l.v[1], l.v[2]);
+      std::swap(l.p[1], l.p[2]);
+    }
+    return l;
+  }
+
+  bool is_delaunay_criterion() const { return settings_.choice.criterion == Criterion::delaunay; }
+
+  std::size_t try_face(Face f) {
+    if (!view_.is_live(f) || !view_.in_scope(f)) return 0;
+    const auto local = local_of(f);
+    if (!local) return 0;
+    const Local& l = *local;
+    if (is_delaunay_criterion() &&
+        geom::insphere(l.p[0].data(), l.p[1].data(), l.p[2].data(), l.p[3].data(), l.p[4].data()) <= 0) {
+      return 0;  // locally Delaunay (ties included): nothing to do
+    }
+    const FaceGeometry g = classify_face(l.p[0], l.p[1], l.p[2], l.p[3], l.p[4]);
+    switch (g.shape) {
+      case FaceShape::crosses_inside: return try_2_3(l);
+      case FaceShape::beyond_edge: return try_beyond_edge(l, g.edge);
+      case FaceShape::coplanar_with_edge: return try_coplanar_edge(l, g.edge);
+      case FaceShape::unswappable: return 0;
+    }
+    return 0;
+  }
+
+  // 2-3: the new edge (e, d) with the ring a b c around it (edge_star.hpp, s = e, n = d).
+  std::size_t try_2_3(const Local& l) {
+    const std::vector<std::array<Vertex, 4>> next{
+        {l.v[4], l.v[3], l.v[0], l.v[1]}, {l.v[4], l.v[3], l.v[1], l.v[2]}, {l.v[4], l.v[3], l.v[2], l.v[0]}};
+    return apply(std::vector<Cell>{l.cells[0], l.cells[1]}, next, "2-3", {});
+  }
+
+  std::pair<Vertex, Vertex> edge_of(const Local& l, int k) const {
+    return {l.v[static_cast<std::size_t>(k)], l.v[static_cast<std::size_t>((k + 1) % 3)]};
+  }
+
+  std::size_t try_beyond_edge(const Local& l, int k) {
+    const auto [s, n] = edge_of(l, k);
+    const auto star = star_of(s, n, l.cells[0]);
+    if (!star || !star->closed || !uniform(*star)) return 0;
+    if (star->cells.size() == 3) return apply_ring(*star, {{0, 1, 2}}, "3-2", {});
+    if (is_delaunay_criterion() || !settings_.edge_swapping) return 0;
+    return try_edge_swap(*star);
+  }
+
+  std::size_t try_coplanar_edge(const Local& l, int k) {
+    const auto [s, n] = edge_of(l, k);
+    const auto star = star_of(s, n, l.cells[0]);
+    if (!star) return 0;
+    if (!star->closed) return try_2_2(l, *star);
+    if (!uniform(*star)) return 0;
+    if (star->cells.size() == 4) return try_4_4(l, *star);
+    if (is_delaunay_criterion() || !settings_.edge_swapping) return 0;
+    return try_edge_swap(*star);
+  }
+
+  // 4-4: of the ring's two diagonals, the one joining d and e (coplanar with the edge).
+  std::size_t try_4_4(const Local& l, const Star& star) {
+    const int d = index_of(star.ring, l.v[3]), e = index_of(star.ring, l.v[4]);
+    if (d < 0 || e < 0 || (d + 2) % 4 != e) return 0;
+    std::vector<std::array<int, 3>> triangles;
+    for (int other = 0; other < 4; ++other) {
+      if (other == d || other == e) continue;
+      std::array<int, 3> t{d, e, other};
+      std::sort(t.begin(), t.end());
+      triangles.push_back(t);
+    }
+    return apply_ring(star, triangles, "4-4", {});
+  }
+
+  // 2-2: the boundary edge (s, n) in the two tets of this face; the two boundary faces
+  // (s, n, d) and (s, n, e) coplanar, on one model face, become (d, e, s) and (d, e, n).
+  std::size_t try_2_2(const Local&, const Star& star) {
+    if (!settings_.boundary_mutable || star.cells.size() != 2) return 0;
+    if (view_.cell_region(star.cells[0]) != view_.cell_region(star.cells[1])) return 0;
+    const Model first = view_.face_model(star.ring_faces.front()), last = view_.face_model(star.ring_faces.back());
+    if (!(first == last) || view_.model_dim(first) != 2) return 0;
+    return apply_ring(star, {{0, 1, 2}}, "2-2", first);
+  }
+
+  std::size_t try_edge_swap(const Star& star) {
+    const int n = static_cast<int>(star.cells.size());
+    if (n < 3 || n > settings_.max_edge_ring) return 0;
+    std::vector<Point> ring;
+    for (Vertex x : star.ring) ring.push_back(at(x));
+    const CriterionChoice choice = settings_.choice;
+    const TetQuality quality = [choice](const Point& a, const Point& b, const Point& c, const Point& d) {
+      return tet_quality(choice, a, b, c, d);
+    };
+    const auto best = best_ring_triangulation(at(star.s), at(star.n), ring, quality,
+                                              n <= 7 ? RingMethod::table : RingMethod::dynamic_programming);
+    if (!best) return 0;
+    if (!improves(worst_of_cells(star.cells), best->worst)) return 0;
+    return apply_ring(star, best->triangles, "edge-" + std::to_string(n), {});
+  }
+
+  double worst_of_cells(const std::vector<Cell>& cells) const {
+    std::vector<std::array<Point, 4>> tets;
+    for (Cell c : cells) {
+      const auto v = view_.cell_vertices(c);
+      tets.push_back({at(v[0]), at(v[1]), at(v[2]), at(v[3])});
+    }
+    return worst_quality(settings_.choice, tets);
+  }
+
+  std::size_t apply_ring(const Star& star, const std::vector<std::array<int, 3>>& triangles, const std::string& kind,
+                         Model boundary) {
+    return apply(star.cells, ring_tets(star.s, star.n, star.ring, triangles), kind, boundary);
+  }
+
+  // Replaces old by next if every new tet is strictly positive and, for the quality
+  // criteria, the worst tet improves.
+  std::size_t apply(const std::vector<Cell>& old, const std::vector<std::array<Vertex, 4>>& next,
+                    const std::string& kind, Model boundary) {
+    std::vector<std::array<Point, 4>> points;
+    for (const auto& t : next) {
+      points.push_back({at(t[0]), at(t[1]), at(t[2]), at(t[3])});
+      const auto& q = points.back();
+      if (geom::orient3d(q[0].data(), q[1].data(), q[2].data(), q[3].data()) <= 0) return 0;
+    }
+    if (!is_delaunay_criterion() && !kind.starts_with("edge-") &&
+        !improves(worst_of_cells(old), worst_quality(settings_.choice, points))) {
+      return 0;
+    }
+    for (Cell c : view_.replace_cells(old, next, boundary)) {
+      for (Face f : view_.cell_faces(c)) pending_.push_back(f);
+    }
+    ++result_.by_kind[kind];
+    ++result_.swaps;
+    return 1;
+  }
+
+  // Every tet around the edge in one region and no face around it on a model face.
+  bool uniform(const Star& star) const {
+    for (Cell c : star.cells) {
+      if (!(view_.cell_region(c) == view_.cell_region(star.cells[0]))) return false;
+    }
+    for (Face f : star.ring_faces) {
+      if (view_.model_dim(view_.face_model(f)) != 3) return false;
+    }
+    return true;
+  }
+
+  /// The tets around edge (s, n), starting from a tet that has it; nullopt when the ring
+  /// grows past 16 (never swapped).
+  std::optional<Star> star_of(Vertex s, Vertex n, Cell start) const {
+    Star star{s, n, {}, {}, {}, true};
+    const auto v = view_.cell_vertices(start);
+    std::vector<Vertex> others;
+    for (Vertex x : v) {
+      if (!(x == s) && !(x == n)) others.push_back(x);
+    }
+    if (geom::orient3d(at(s).data(), at(n).data(), at(others[0]).data(), at(others[1]).data()) < 0) {
+      std::swap(others[0], others[1]);
+    }
+    star.ring = {others[0], others[1]};
+    star.cells = {start};
+    // Forward: across the face (s, n, r_last) of the last cell.
+    for (;;) {
+      const Cell cur = star.cells.back();
+      const Vertex behind = star.ring[star.ring.size() - 2];
+      const Face f = view_.cell_faces(cur)[static_cast<std::size_t>(index_of(view_.cell_vertices(cur), behind))];
+      const Cell next = other_cell(f, cur);
+      if (!view_.is_cell(next)) {
+        star.closed = false;
+        break;
+      }
+      const Vertex z = fourth_vertex(next, s, n, star.ring.back());
+      if (z == star.ring.front()) {  // closed: next is (s, n, r_{N-1}, r_0)
+        star.cells.push_back(next);
+        break;
+      }
+      if (star.ring.size() >= 17) return std::nullopt;
+      star.ring.push_back(z);
+      star.cells.push_back(next);
+    }
+    if (!star.closed) walk_backward(star);
+    fill_ring_faces(star);
+    return star;
+  }
+
+  // An open star: extend it before r_0, across the face (s, n, r_0) of its first cell.
+  void walk_backward(Star& star) const {
+    for (;;) {
+      const Cell cur = star.cells.front();
+      const Vertex ahead = star.ring[1];
+      const Face f = view_.cell_faces(cur)[static_cast<std::size_t>(index_of(view_.cell_vertices(cur), ahead))];
+      const Cell prev = other_cell(f, cur);
+      if (!view_.is_cell(prev) || star.ring.size() >= 17) return;
+      star.ring.insert(star.ring.begin(), fourth_vertex(prev, star.s, star.n, star.ring.front()));
+      star.cells.insert(star.cells.begin(), prev);
+    }
+  }
+
+  void fill_ring_faces(Star& star) const {
+    star.ring_faces.clear();
+    const std::size_t m = star.ring.size();
+    for (std::size_t i = 0; i < m; ++i) {
+      // Face (s, n, r_i): in cells[i] opposite r_{i+1}, or for the last open one in
+      // cells[i-1] opposite r_{i-1}.
+      const bool from_next = i < star.cells.size();
+      const Cell c = from_next ? star.cells[i] : star.cells[i - 1];
+      const Vertex opposite = from_next ? star.ring[(i + 1) % m] : star.ring[i - 1];
+      star.ring_faces.push_back(view_.cell_faces(c)[static_cast<std::size_t>(index_of(view_.cell_vertices(c), opposite))]);
+    }
+  }
+
+  Cell other_cell(Face f, Cell c) const {
+    const auto cells = view_.face_cells(f);
+    return cells[0] == c ? cells[1] : cells[0];
+  }
+
+  Vertex fourth_vertex(Cell c, Vertex s, Vertex n, Vertex known) const {
+    for (Vertex x : view_.cell_vertices(c)) {
+      if (!(x == s) && !(x == n) && !(x == known)) return x;
+    }
+    return known;  // not reached: a tet has four distinct vertices
+  }
+
+  View& view_;
+  Swap3DSettings settings_;
+  std::vector<Face> pending_;
+  Swap3DResult result_;
+};
+
+}  // namespace meshswap::swap
