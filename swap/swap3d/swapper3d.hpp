@@ -43,7 +43,7 @@ struct Swap3DSettings {
 struct Swap3DResult {
   std::size_t swaps = 0;
   std::size_t passes = 0;
-  std::map<std::string, std::size_t> by_kind;  // "2-3", "3-2", "2-2", "4-4", "edge-N"
+  std::map<std::string, std::size_t> by_kind;  // "2-3", "3-2", "2-2", "4-4", "edge-N", "bdry-edge-N"
   bool pass_limit_hit = false;
 };
 
@@ -156,13 +156,41 @@ class Swapper3D {
       return 0;  // locally Delaunay (ties included): nothing to do
     }
     const FaceGeometry g = classify_face(l.p[0], l.p[1], l.p[2], l.p[3], l.p[4]);
+    std::size_t swapped = 0;
     switch (g.shape) {
-      case FaceShape::crosses_inside: return try_2_3(l);
-      case FaceShape::beyond_edge: return try_beyond_edge(l, g.edge);
-      case FaceShape::coplanar_with_edge: return try_coplanar_edge(l, g.edge);
-      case FaceShape::unswappable: return 0;
+      case FaceShape::crosses_inside: swapped = try_2_3(l); break;
+      case FaceShape::beyond_edge: swapped = try_beyond_edge(l, g.edge); break;
+      case FaceShape::coplanar_with_edge: swapped = try_coplanar_edge(l, g.edge); break;
+      case FaceShape::unswappable: break;
+    }
+    return swapped ? swapped : try_boundary_edges_of(l);
+  }
+
+  // A flat boundary edge is never the edge a face's shape points at (its tets span a half
+  // space), so the face's edges that lie on a boundary face of its cells are tried on their own.
+  std::size_t try_boundary_edges_of(const Local& l) {
+    if (!settings_.boundary_mutable || is_delaunay_criterion() || !settings_.edge_swapping) return 0;
+    for (int k = 0; k < 3; ++k) {
+      const auto [s, n] = edge_of(l, k);
+      if (!on_boundary_face_of(l.cells, s, n)) continue;
+      const auto star = star_of(s, n, l.cells[0]);
+      if (star && !star->closed && star->cells.size() > 2 && try_boundary_edge_swap(*star)) return 1;
     }
     return 0;
+  }
+
+  // Whether (s, n) is an edge of a boundary face of one of these cells.
+  bool on_boundary_face_of(const std::array<Cell, 2>& cells, Vertex s, Vertex n) const {
+    for (Cell c : cells) {
+      const auto v = view_.cell_vertices(c);
+      const auto faces = view_.cell_faces(c);
+      for (std::size_t i = 0; i < 4; ++i) {
+        if (v[i] == s || v[i] == n || view_.model_dim(view_.face_model(faces[i])) != 2) continue;
+        const auto sides = view_.face_cells(faces[i]);
+        if (!view_.is_cell(sides[0]) || !view_.is_cell(sides[1])) return true;
+      }
+    }
+    return false;
   }
 
   // 2-3: the new edge (e, d) with the ring a b c around it (edge_star.hpp, s = e, n = d).
@@ -179,7 +207,9 @@ class Swapper3D {
   std::size_t try_beyond_edge(const Local& l, int k) {
     const auto [s, n] = edge_of(l, k);
     const auto star = star_of(s, n, l.cells[0]);
-    if (!star || !star->closed || !uniform(*star)) return 0;
+    if (!star) return 0;
+    if (!star->closed) return try_boundary_edge_swap(*star);
+    if (!uniform(*star)) return 0;
     if (star->cells.size() == 3) return apply_ring(*star, {{0, 1, 2}}, "3-2", {});
     if (is_delaunay_criterion() || !settings_.edge_swapping) return 0;
     return try_edge_swap(*star);
@@ -189,7 +219,7 @@ class Swapper3D {
     const auto [s, n] = edge_of(l, k);
     const auto star = star_of(s, n, l.cells[0]);
     if (!star) return 0;
-    if (!star->closed) return try_2_2(l, *star);
+    if (!star->closed) return star->cells.size() == 2 ? try_2_2(l, *star) : try_boundary_edge_swap(*star);
     if (!uniform(*star)) return 0;
     if (star->cells.size() == 4) return try_4_4(l, *star);
     if (is_delaunay_criterion() || !settings_.edge_swapping) return 0;
@@ -220,9 +250,30 @@ class Swapper3D {
     return apply_ring(star, {{0, 1, 2}}, "2-2", first);
   }
 
-  std::size_t try_edge_swap(const Star& star) {
-    const int n = static_cast<int>(star.cells.size());
-    if (n < 3 || n > settings_.max_edge_ring) return 0;
+  // A boundary edge (s, n) of N tets whose two boundary faces (s, n, r_0), (s, n, r_N) are
+  // coplanar on one model face: the open ring r_0 .. r_N triangulated, 2(N-1) tets; the
+  // boundary faces become (r_0, r_N, s) and (r_0, r_N, n) on the same model face.
+  std::size_t try_boundary_edge_swap(const Star& star) {
+    if (!settings_.boundary_mutable || is_delaunay_criterion() || !settings_.edge_swapping) return 0;
+    const Model first = view_.face_model(star.ring_faces.front()), last = view_.face_model(star.ring_faces.back());
+    if (!(first == last) || view_.model_dim(first) != 2) return 0;
+    for (std::size_t i = 1; i + 1 < star.ring_faces.size(); ++i) {
+      if (view_.model_dim(view_.face_model(star.ring_faces[i])) != 3) return 0;
+    }
+    for (Cell c : star.cells) {
+      if (!(view_.cell_region(c) == view_.cell_region(star.cells[0]))) return 0;
+    }
+    if (geom::orient3d(at(star.s).data(), at(star.n).data(), at(star.ring.front()).data(), at(star.ring.back()).data()) != 0) {
+      return 0;
+    }
+    return try_ring_swap(star, "bdry-edge-" + std::to_string(star.cells.size()), first);
+  }
+
+  std::size_t try_edge_swap(const Star& star) { return try_ring_swap(star, "edge-" + std::to_string(star.cells.size()), {}); }
+
+  std::size_t try_ring_swap(const Star& star, const std::string& kind, Model boundary) {
+    const int n = static_cast<int>(star.ring.size());
+    if (n < 3 || static_cast<int>(star.cells.size()) > settings_.max_edge_ring || n > 16) return 0;
     std::vector<Point> ring;
     for (Vertex x : star.ring) ring.push_back(at(x));
     const CriterionChoice choice = settings_.choice;
@@ -233,7 +284,7 @@ class Swapper3D {
                                               n <= 7 ? RingMethod::table : RingMethod::dynamic_programming);
     if (!best) return 0;
     if (!improves(worst_of_cells(star.cells), best->worst)) return 0;
-    return apply_ring(star, best->triangles, "edge-" + std::to_string(n), {});
+    return apply_ring(star, best->triangles, kind, boundary);
   }
 
   double worst_of_cells(const std::vector<Cell>& cells) const {
@@ -260,7 +311,7 @@ class Swapper3D {
       const auto& q = points.back();
       if (geom::orient3d(q[0].data(), q[1].data(), q[2].data(), q[3].data()) <= 0) return 0;
     }
-    if (!is_delaunay_criterion() && !kind.starts_with("edge-") &&
+    if (!is_delaunay_criterion() && !kind.starts_with("edge-") && !kind.starts_with("bdry-edge-") &&
         !improves(worst_of_cells(old), worst_quality(settings_.choice, points))) {
       return 0;
     }

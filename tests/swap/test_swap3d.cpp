@@ -213,5 +213,23 @@ TEST(Swap3D, Rand1ReachesTheReferenceQuality) {
   std::cout << "rand1: " << delaunay.swaps << " + " << sine.swaps << " swaps\n";
 }
 
+TEST(Swap3D, Rand2StaysValidWithItsVolumeAndBoundary) {
+  const auto file = shared_mesh("rand2.vtk");
+  if (!file) GTEST_SKIP() << "rand2.vtk not found beside the project (../shared/data)";
+  const io::MeshData start = io::read_mesh(*file);
+  MeshDb db = db::from_mesh_data(start);
+  swap_all(db, Criterion::delaunay);
+  swap_all(db, Criterion::max_min_sine);
+  ASSERT_TRUE(db.is_valid()) << db.problems().front();
+  const io::MeshData end = db::to_mesh_data(db);
+  EXPECT_EQ(end.vertex_count(), start.vertex_count());
+  expect_same_volumes(region_volumes(start), region_volumes(end));
+  expect_same_volumes(face_areas(start), face_areas(end));
+  const quality::QualitySummary before = quality::summarize_quality(3, start.xyz, start.cells);
+  const quality::QualitySummary after = quality::summarize_quality(3, end.xyz, end.cells);
+  EXPECT_LT(after.cells_min_below_10, before.cells_min_below_10);
+  EXPECT_GT(after.mean_min_sine, before.mean_min_sine);
+}
+
 }  // namespace
 }  // namespace meshswap::testing
