@@ -82,7 +82,9 @@ int run_swap(int argc, char** argv) {
   io::write_mesh(db::to_mesh_data(loaded.db), out);
   if (auto report = args.value("report")) write_swap_report(*report, before, after, run, "native");
 
-  std::cout << in << " -> " << out << ": " << run.swaps << " swaps in " << run.seconds << " s";
+  std::cout << in << " -> " << out << ": " << run.swaps << " swaps";
+  if (run.flips != run.swaps) std::cout << " (" << run.flips << " as face flips)";
+  std::cout << " in " << run.seconds << " s";
   for (const SwapStep& s : run.steps) {
     std::cout << "; " << swap::criterion_name(s.criterion) << " " << s.swaps << " in " << s.passes << " passes";
     for (const auto& [kind, n] : s.by_kind) std::cout << " " << kind << ":" << n;

@@ -13,10 +13,12 @@ std::string swap_report_json(const MeshStats& before, const MeshStats& after, co
   j.key("cells_before").value(std::uint64_t{before.cells});
   j.key("cells_after").value(std::uint64_t{after.cells});
   j.key("swaps").value(std::uint64_t{run.swaps});
+  j.key("flips").value(std::uint64_t{run.flips});
   j.key("steps").begin_array();
   for (const SwapStep& s : run.steps) {
     j.begin_object().key("criterion").value(swap::criterion_name(s.criterion));
     j.key("passes").value(std::uint64_t{s.passes}).key("swaps").value(std::uint64_t{s.swaps});
+    j.key("flips").value(std::uint64_t{s.flips});
     j.key("by_kind").begin_object();
     for (const auto& [kind, n] : s.by_kind) j.key(kind).value(std::uint64_t{n});
     j.end_object();

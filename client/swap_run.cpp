@@ -35,7 +35,7 @@ SwapStep swap_2d(db::MeshDb& mesh, const SwapPlan& plan, swap::Criterion c, cons
   const swap::SwapResult r = swapper.swap_all([&](const swap::SwapResult& so_far) {
     if (progress) progress(c, so_far.passes, so_far.swaps);
   });
-  return {c, r.passes, r.swaps, {}, false};
+  return {c, r.passes, r.swaps, r.swaps, {}, false};
 }
 
 SwapStep swap_3d(db::MeshDb& mesh, const SwapPlan& plan, swap::Criterion c, const ProgressReport& progress) {
@@ -50,7 +50,7 @@ SwapStep swap_3d(db::MeshDb& mesh, const SwapPlan& plan, swap::Criterion c, cons
   const swap::Swap3DResult r = swapper.swap_all([&](const swap::Swap3DResult& so_far) {
     if (progress) progress(c, so_far.passes, so_far.swaps);
   });
-  return {c, r.passes, r.swaps, r.by_kind, r.pass_limit_hit};
+  return {c, r.passes, r.swaps, r.flips, r.by_kind, r.pass_limit_hit};
 }
 
 }  // namespace
@@ -61,6 +61,7 @@ SwapRun run_swaps(db::MeshDb& mesh, const SwapPlan& plan, const ProgressReport& 
   for (swap::Criterion c : plan.criteria) {
     run.steps.push_back(mesh.dim() == 2 ? swap_2d(mesh, plan, c, progress) : swap_3d(mesh, plan, c, progress));
     run.swaps += run.steps.back().swaps;
+    run.flips += run.steps.back().flips;
   }
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;

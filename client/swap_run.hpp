@@ -24,6 +24,7 @@ struct SwapStep {
   swap::Criterion criterion;
   std::size_t passes = 0;
   std::size_t swaps = 0;
+  std::size_t flips = 0;  // 3D: swaps as elementary face flips (swap3d/swapper3d.hpp); 2D: = swaps
   std::map<std::string, std::size_t> by_kind;  // 3D: "2-3", "3-2", "2-2", "4-4", "edge-N"
   bool pass_limit_hit = false;
 };
@@ -31,6 +32,7 @@ struct SwapStep {
 struct SwapRun {
   std::vector<SwapStep> steps;
   std::size_t swaps = 0;
+  std::size_t flips = 0;
   double seconds = 0;  // swapping only: no file work, no quality summaries
 };
 

@@ -42,6 +42,10 @@ struct Swap3DSettings {
 
 struct Swap3DResult {
   std::size_t swaps = 0;
+  /// The swaps counted as elementary face flips: an edge swap of N tets is N-2 of them
+  /// (N-3 2-3 flips and a 3-2), a boundary edge swap of N tets N-1; every face swap is one.
+  /// This is how the paper's and the reference tool's swap counts add up (see the README).
+  std::size_t flips = 0;
   std::size_t passes = 0;
   std::map<std::string, std::size_t> by_kind;  // "2-3", "3-2", "2-2", "4-4", "edge-N", "bdry-edge-N"
   bool pass_limit_hit = false;
@@ -320,6 +324,13 @@ class Swapper3D {
     }
     ++result_.by_kind[kind];
     ++result_.swaps;
+    result_.flips += flips_of(kind, old.size());
+    return 1;
+  }
+
+  static std::size_t flips_of(const std::string& kind, std::size_t old_tets) {
+    if (kind.starts_with("edge-")) return old_tets - 2;
+    if (kind.starts_with("bdry-edge-")) return old_tets - 1;
     return 1;
   }
 

@@ -210,7 +210,8 @@ TEST(Swap3D, Rand1ReachesTheReferenceQuality) {
   EXPECT_EQ(end.vertex_count(), start.vertex_count());
   expect_same_volumes(region_volumes(start), region_volumes(end));
   expect_same_volumes(face_areas(start), face_areas(end));
-  std::cout << "rand1: " << delaunay.swaps << " + " << sine.swaps << " swaps\n";
+  // The reference tool's 10,931 swaps, counted as face flips, within 5%.
+  EXPECT_NEAR(static_cast<double>(delaunay.flips + sine.flips), 10931.0, 0.05 * 10931.0);
 }
 
 TEST(Swap3D, Rand2StaysValidWithItsVolumeAndBoundary) {
@@ -218,9 +219,10 @@ TEST(Swap3D, Rand2StaysValidWithItsVolumeAndBoundary) {
   if (!file) GTEST_SKIP() << "rand2.vtk not found beside the project (../shared/data)";
   const io::MeshData start = io::read_mesh(*file);
   MeshDb db = db::from_mesh_data(start);
-  swap_all(db, Criterion::delaunay);
-  swap_all(db, Criterion::max_min_sine);
+  const auto delaunay = swap_all(db, Criterion::delaunay);
+  const auto sine = swap_all(db, Criterion::max_min_sine);
   ASSERT_TRUE(db.is_valid()) << db.problems().front();
+  EXPECT_NEAR(static_cast<double>(delaunay.flips + sine.flips), 67441.0, 0.05 * 67441.0);
   const io::MeshData end = db::to_mesh_data(db);
   EXPECT_EQ(end.vertex_count(), start.vertex_count());
   expect_same_volumes(region_volumes(start), region_volumes(end));
@@ -229,6 +231,10 @@ TEST(Swap3D, Rand2StaysValidWithItsVolumeAndBoundary) {
   const quality::QualitySummary after = quality::summarize_quality(3, end.xyz, end.cells);
   EXPECT_LT(after.cells_min_below_10, before.cells_min_below_10);
   EXPECT_GT(after.mean_min_sine, before.mean_min_sine);
+  // The reference tool's output (../shared/data/README.md): 381 and 330 (its mean min sine,
+  // 0.556, is not yet reached: see the issue note).
+  EXPECT_LE(after.cells_min_below_10, 381u);
+  EXPECT_LE(after.cells_max_above_160, 330u);
 }
 
 }  // namespace
