@@ -25,7 +25,7 @@
 
 #include "geometry/predicates.hpp"
 #include "swap3d/edge_ring.hpp"
-#include "swap3d/edge_star.hpp"
+#include "swap3d/edge_walk.hpp"
 #include "swap3d/swap_view_3d.hpp"
 #include "swap3d/tet_measure.hpp"
 
@@ -345,81 +345,7 @@ class Swapper3D {
     return true;
   }
 
-  /// The tets around edge (s, n), starting from a tet that has it; nullopt when the ring
-  /// grows past 16 (never swapped).
-  std::optional<Star> star_of(Vertex s, Vertex n, Cell start) const {
-    Star star{s, n, {}, {}, {}, true};
-    const auto v = view_.cell_vertices(start);
-    std::vector<Vertex> others;
-    for (Vertex x : v) {
-      if (!(x == s) && !(x == n)) others.push_back(x);
-    }
-    if (geom::orient3d(at(s).data(), at(n).data(), at(others[0]).data(), at(others[1]).data()) < 0) {
-      std::swap(others[0], others[1]);
-    }
-    star.ring = {others[0], others[1]};
-    star.cells = {start};
-    // Forward: across the face (s, n, r_last) of the last cell.
-    for (;;) {
-      const Cell cur = star.cells.back();
-      const Vertex behind = star.ring[star.ring.size() - 2];
-      const Face f = view_.cell_faces(cur)[static_cast<std::size_t>(index_of(view_.cell_vertices(cur), behind))];
-      const Cell next = other_cell(f, cur);
-      if (!view_.is_cell(next)) {
-        star.closed = false;
-        break;
-      }
-      const Vertex z = fourth_vertex(next, s, n, star.ring.back());
-      if (z == star.ring.front()) {  // closed: next is (s, n, r_{N-1}, r_0)
-        star.cells.push_back(next);
-        break;
-      }
-      if (star.ring.size() >= 17) return std::nullopt;
-      star.ring.push_back(z);
-      star.cells.push_back(next);
-    }
-    if (!star.closed) walk_backward(star);
-    fill_ring_faces(star);
-    return star;
-  }
-
-  // An open star: extend it before r_0, across the face (s, n, r_0) of its first cell.
-  void walk_backward(Star& star) const {
-    for (;;) {
-      const Cell cur = star.cells.front();
-      const Vertex ahead = star.ring[1];
-      const Face f = view_.cell_faces(cur)[static_cast<std::size_t>(index_of(view_.cell_vertices(cur), ahead))];
-      const Cell prev = other_cell(f, cur);
-      if (!view_.is_cell(prev) || star.ring.size() >= 17) return;
-      star.ring.insert(star.ring.begin(), fourth_vertex(prev, star.s, star.n, star.ring.front()));
-      star.cells.insert(star.cells.begin(), prev);
-    }
-  }
-
-  void fill_ring_faces(Star& star) const {
-    star.ring_faces.clear();
-    const std::size_t m = star.ring.size();
-    for (std::size_t i = 0; i < m; ++i) {
-      // Face (s, n, r_i): in cells[i] opposite r_{i+1}, or for the last open one in
-      // cells[i-1] opposite r_{i-1}.
-      const bool from_next = i < star.cells.size();
-      const Cell c = from_next ? star.cells[i] : star.cells[i - 1];
-      const Vertex opposite = from_next ? star.ring[(i + 1) % m] : star.ring[i - 1];
-      star.ring_faces.push_back(view_.cell_faces(c)[static_cast<std::size_t>(index_of(view_.cell_vertices(c), opposite))]);
-    }
-  }
-
-  Cell other_cell(Face f, Cell c) const {
-    const auto cells = view_.face_cells(f);
-    return cells[0] == c ? cells[1] : cells[0];
-  }
-
-  Vertex fourth_vertex(Cell c, Vertex s, Vertex n, Vertex known) const {
-    for (Vertex x : view_.cell_vertices(c)) {
-      if (!(x == s) && !(x == n) && !(x == known)) return x;
-    }
-    return known;  // not reached: a tet has four distinct vertices
-  }
+  std::optional<Star> star_of(Vertex s, Vertex n, Cell start) const { return edge_star(view_, s, n, start); }
 
   View& view_;
   Swap3DSettings settings_;
