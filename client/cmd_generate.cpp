@@ -24,7 +24,8 @@ Generates one of the paper's test meshes and writes it to OUT (.msh, .vtk or .me
                                splitting the tetrahedron that contains them, never swapped:
                                a poor mesh like the paper's Rand1/Rand2; 6 + 3 N tetrahedra
   --seed N        random seed (default 1); the same seed gives the same mesh
-  --points N      random-cube: number of points to insert (default 1000, at most 100000000)
+  --points N      random-cube: number of points to insert (default 1000, at most 40000000:
+                  about 210 bytes each at the peak, 1.2e8 tetrahedra)
   --good          hole, circle: keep gmsh's good mesh, do not degrade it
 
 exit codes: 0 ok, 2 usage, 3 bad input (e.g. OUT cannot be written)
@@ -53,7 +54,7 @@ int run_generate(int argc, char** argv) {
       mesh = db::to_mesh_data(db);
     }
   } else if (kind == "random-cube") {
-    mesh = gen::random_cube(args.number("points", 1000, 0, 100'000'000), seed);
+    mesh = gen::random_cube(args.number("points", 1000, 0, 40'000'000), seed);
   } else {
     throw UsageError("unknown KIND '" + kind + "' (hole, circle, random-cube)");
   }
