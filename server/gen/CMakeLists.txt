@@ -2,7 +2,6 @@
 add_library(meshswap_gen STATIC
   cube_model.cpp
   face_sides.cpp
-  gmsh_mesh_2d.cpp
   hilbert.cpp
   insertion_order.cpp
   random_cube.cpp

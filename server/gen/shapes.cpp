@@ -2,13 +2,15 @@
 
 #include <gmsh.h>
 
+#include <algorithm>
 #include <initializer_list>
+#include <unordered_map>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "gen/gmsh_mesh_2d.hpp"
 #include "io/gmsh_session.hpp"
+#include "io/mesh_io.hpp"
 
 namespace meshswap::gen {
 namespace {
@@ -72,6 +74,28 @@ bool within_radius(int curve, double r) {
 
 // Builds the geometry and its physical groups with `build`,
 // meshes it and reads it back.
+std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
+  return (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
+}
+
+// Directs every facet (a, b) as it occurs in the first triangle that has it, a -> b
+// counter-clockwise, so that triangle is on its left.
+void direct_facets(io::MeshData& out) {
+  std::unordered_map<std::uint64_t, std::size_t> facet_of;
+  for (std::size_t f = 0; f < out.facet_count(); ++f) facet_of.emplace(edge_key(out.facets[2 * f], out.facets[2 * f + 1]), f);
+  std::vector<bool> directed(out.facet_count(), false);
+  for (std::size_t k = 0; k < out.cells.size(); k += 3) {
+    for (std::size_t j = 0; j < 3; ++j) {
+      const std::uint32_t a = out.cells[k + j], b = out.cells[k + (j + 1) % 3];
+      const auto it = facet_of.find(edge_key(a, b));
+      if (it == facet_of.end() || directed[it->second]) continue;
+      out.facets[2 * it->second] = a;
+      out.facets[2 * it->second + 1] = b;
+      directed[it->second] = true;
+    }
+  }
+}
+
 template <typename Build>
 io::MeshData mesh_2d(const std::string& name, double size, std::uint64_t seed, Build build) {
   io::GmshSession session;
@@ -89,7 +113,9 @@ io::MeshData mesh_2d(const std::string& name, double size, std::uint64_t seed, B
   const ModelScope model(name);
   build();
   gmsh::model::mesh::generate(2);
-  return mesh_data_from_gmsh_2d();
+  io::MeshData mesh = io::mesh_from_gmsh_model(name + " mesh (gmsh)");
+  direct_facets(mesh);
+  return mesh;
 }
 
 void build_hole() {

@@ -1,7 +1,8 @@
 #pragma once
 // The paper's 2D test meshes (Ollivier-Gooch et al. 2007), meshed by gmsh (OpenCASCADE
 // geometry, Frontal-Delaunay triangulation, uniform size), as io::MeshData of dimension 2 in
-// the plane z = 0 (layout: gmsh_mesh_2d.hpp). Good quality: the 2D swapping work degrades and
+// the plane z = 0 (as io::mesh_from_gmsh_model gives them, every boundary edge directed with
+// the domain on its left). Good quality: the 2D swapping work degrades and
 // repairs them.
 //   hole_mesh:   the square [-1,1]^2 minus the disk of radius 1/2 at the origin,
 //                about 4,300 triangles (4,320 with gmsh 4.8.4);

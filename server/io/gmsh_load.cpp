@@ -112,7 +112,9 @@ void copy_type_names(GmshModel& out) {
   }
 }
 
-GmshModel copy_model() {
+}  // namespace
+
+GmshModel copy_current_model() {
   GmshModel out;
   gmsh::vectorpair entities;
   gmsh::model::getEntities(entities);
@@ -121,8 +123,6 @@ GmshModel copy_model() {
   copy_type_names(out);
   return out;
 }
-
-}  // namespace
 
 int gmsh_nodes_per_type(int type) {
   std::string name;
@@ -154,7 +154,7 @@ GmshModel load_with_gmsh(const std::filesystem::path& file) {
   if (const auto errors = log.errors(); !errors.empty() || threw)
     throw MeshFileError(file, "gmsh could not read it: " + (errors.empty() ? std::string("no reason given") : errors));
   try {
-    return copy_model();
+    return copy_current_model();
   } catch (...) {
     const auto errors = log.errors();
     throw MeshFileError(file, "gmsh failed while extracting the mesh: " + (errors.empty() ? std::string("no reason given") : errors));

@@ -33,6 +33,9 @@ struct GmshModel {
 /// if gmsh fails. Holds a GmshSession and clears gmsh's models before and after.
 GmshModel load_with_gmsh(const std::filesystem::path& file);
 
+/// Copies gmsh's current model out (the caller holds a GmshSession).
+GmshModel copy_current_model();
+
 /// gmsh's node count for an element type (0 if unknown); needs a GmshSession.
 int gmsh_nodes_per_type(int type);
 

@@ -15,6 +15,7 @@
 //          ignores CellEntityIds), so several regions come back as one.
 #include <cstddef>
 #include <filesystem>
+#include <string>
 
 #include "io/infer_classification.hpp"
 #include "io/mesh_data.hpp"
@@ -48,6 +49,11 @@ struct ReadReport {
 /// files: in increasing order of node/element tag).
 /// Uses gmsh's global state (see GmshSession): not thread-safe, and clears gmsh's models.
 MeshData read_mesh(const std::filesystem::path& file, ReadReport* report = nullptr);
+
+/// The model gmsh holds now (one the caller built and meshed, holding a GmshSession) as
+/// read_mesh would return it from a .msh file, with the same checks; `label` names it in
+/// messages. Does not clear gmsh's models.
+MeshData mesh_from_gmsh_model(const std::string& label, ReadReport* report = nullptr);
 
 /// Writes `mesh` (which must satisfy validate_mesh_data) in the format of the file's extension.
 /// The data goes to a temporary file in the same directory, renamed into place only when
