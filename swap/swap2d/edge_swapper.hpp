@@ -11,6 +11,7 @@
 #include <functional>
 #include <vector>
 
+#include "support/index_in.hpp"
 #include "swap2d/decide.hpp"
 #include "swap2d/edge_swap_view.hpp"
 
@@ -89,22 +90,14 @@ class EdgeSwapper2D {
   Local local_configuration(Edge e, const std::array<Cell, 2>& cells) const {
     const auto left = view_.cell_vertices(cells[0]);
     const auto left_edges = view_.cell_edges(cells[0]);
-    const int i = index_of(view_.cell_edges(cells[0]), e);  // c = left[i], a and b follow it
+    const int i = index_in(view_.cell_edges(cells[0]), e);  // c = left[i], a and b follow it
     const auto right = view_.cell_vertices(cells[1]);
     const auto right_edges = view_.cell_edges(cells[1]);
-    const int j = index_of(right_edges, e);
+    const int j = index_in(right_edges, e);
     Local l{left[(i + 1) % 3], left[(i + 2) % 3], left[i], right[j], cells, {}, {}};
     l.outer = {left_edges[(i + 1) % 3], left_edges[(i + 2) % 3], right_edges[(j + 1) % 3], right_edges[(j + 2) % 3]};
     l.quad = {view_.coords(l.a), view_.coords(l.b), view_.coords(l.c), view_.coords(l.d)};
     return l;
-  }
-
-  template <typename Array, typename T>
-  static int index_of(const Array& items, const T& x) {
-    for (int k = 0; k < 3; ++k) {
-      if (items[static_cast<std::size_t>(k)] == x) return k;
-    }
-    return -1;  // not reached: the edge is an edge of its own cells
   }
 
   std::size_t drain_pending() {

@@ -6,11 +6,12 @@
 //   r_0 --/--+--\-- r_2        Closed for an interior edge (N tets, r_N = r_0); open for an
 //         \  |  /              edge on the boundary (N-1 tets, r_0 and r_{N-1} on it).
 //            s
-// The new tets of a ring triangle (r_i, r_j, r_k), i < j < k, are (r_i, r_j, r_k, n) and
-// (r_i, r_k, r_j, s): all positive exactly when the new configuration is valid.
+// The new tets of a ring triangle: see edge_ring.hpp.
 #include <array>
 #include <optional>
 #include <vector>
+
+#include "swap3d/edge_ring.hpp"
 
 namespace meshswap::swap {
 
@@ -23,17 +24,16 @@ struct EdgeStar {
   bool closed = true;
 };
 
-/// New tets for the given ring triangles.
+/// New tets for the given ring triangles (edge_ring.hpp's new_tets for each).
 template <typename Vertex>
 std::vector<std::array<Vertex, 4>> ring_tets(const Vertex& s, const Vertex& n, const std::vector<Vertex>& ring,
                                               const std::vector<std::array<int, 3>>& triangles) {
   std::vector<std::array<Vertex, 4>> out;
   for (const auto& t : triangles) {
-    const Vertex& a = ring[static_cast<std::size_t>(t[0])];
-    const Vertex& b = ring[static_cast<std::size_t>(t[1])];
-    const Vertex& c = ring[static_cast<std::size_t>(t[2])];
-    out.push_back({a, b, c, n});
-    out.push_back({a, c, b, s});
+    for (const auto& tet : new_tets(s, n, ring[static_cast<std::size_t>(t[0])], ring[static_cast<std::size_t>(t[1])],
+                                    ring[static_cast<std::size_t>(t[2])])) {
+      out.push_back(tet);
+    }
   }
   return out;
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "geometry/predicates.hpp"
+#include "support/index_in.hpp"
 #include "swap3d/edge_star.hpp"
 #include "swap3d/swap_view_3d.hpp"
 
@@ -14,17 +15,10 @@ namespace walk_detail {
 
 inline constexpr std::size_t kMaxRing = 17;  // past 16 ring vertices nothing is ever swapped
 
-template <typename Array, typename T>
-std::size_t position(const Array& items, const T& x) {
-  std::size_t k = 0;
-  while (k < items.size() && !(items[k] == x)) ++k;
-  return k;
-}
-
 /// The face of cell c opposite its vertex x.
 template <SwapView3D V>
 typename V::Face face_opposite(const V& view, typename V::Cell c, typename V::Vertex x) {
-  return view.cell_faces(c)[position(view.cell_vertices(c), x)];
+  return view.cell_faces(c)[static_cast<std::size_t>(index_in(view.cell_vertices(c), x))];
 }
 
 template <SwapView3D V>

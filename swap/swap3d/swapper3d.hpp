@@ -25,6 +25,7 @@
 
 #include "geometry/predicates.hpp"
 #include "swap3d/edge_ring.hpp"
+#include "support/index_in.hpp"
 #include "swap3d/edge_walk.hpp"
 #include "swap3d/swap_view_3d.hpp"
 #include "swap3d/tet_measure.hpp"
@@ -50,6 +51,29 @@ struct Swap3DResult {
   std::map<std::string, std::size_t> by_kind;  // "2-3", "3-2", "2-2", "4-4", "edge-N", "bdry-edge-N"
   bool pass_limit_hit = false;
 };
+
+/// What a swap was; with the number of old tets it names the report's kind and counts flips.
+enum class SwapKind { two_three, three_two, two_two, four_four, edge, boundary_edge };
+
+/// "2-3", "3-2", "2-2", "4-4", "edge-N", "bdry-edge-N" (N: the old tets).
+inline std::string kind_name(SwapKind kind, std::size_t old_tets) {
+  switch (kind) {
+    case SwapKind::two_three: return "2-3";
+    case SwapKind::three_two: return "3-2";
+    case SwapKind::two_two: return "2-2";
+    case SwapKind::four_four: return "4-4";
+    case SwapKind::edge: return "edge-" + std::to_string(old_tets);
+    case SwapKind::boundary_edge: return "bdry-edge-" + std::to_string(old_tets);
+  }
+  return "?";
+}
+
+/// See Swap3DResult::flips.
+inline std::size_t flips_of(SwapKind kind, std::size_t old_tets) {
+  if (kind == SwapKind::edge) return old_tets - 2;
+  if (kind == SwapKind::boundary_edge) return old_tets - 1;
+  return 1;
+}
 
 template <SwapView3D View>
 class Swapper3D {
@@ -115,21 +139,13 @@ class Swapper3D {
     return swaps;
   }
 
-  template <typename Array, typename T>
-  static int index_of(const Array& items, const T& x) {
-    for (std::size_t k = 0; k < items.size(); ++k) {
-      if (items[k] == x) return static_cast<int>(k);
-    }
-    return -1;
-  }
-
   std::optional<Local> local_of(Face f) const {
     const auto cells = view_.face_cells(f);
     if (!view_.is_cell(cells[0]) || !view_.is_cell(cells[1])) return std::nullopt;
     if (view_.model_dim(view_.face_model(f)) != 3) return std::nullopt;  // on a model face
     if (view_.cell_region(cells[0]) != view_.cell_region(cells[1])) return std::nullopt;
     const auto cv = view_.cell_vertices(cells[0]);
-    const int i = index_of(view_.cell_faces(cells[0]), f);
+    const int i = index_in(view_.cell_faces(cells[0]), f);
     Local l;
     l.cells = cells;
     int k = 0;
@@ -138,7 +154,7 @@ class Swapper3D {
     }
     l.v[3] = cv[static_cast<std::size_t>(i)];
     for (Vertex x : view_.cell_vertices(cells[1])) {
-      if (index_of(std::array<Vertex, 3>{l.v[0], l.v[1], l.v[2]}, x) < 0) l.v[4] = x;
+      if (index_in(std::array<Vertex, 3>{l.v[0], l.v[1], l.v[2]}, x) < 0) l.v[4] = x;
     }
     for (int j = 0; j < 5; ++j) l.p[static_cast<std::size_t>(j)] = at(l.v[static_cast<std::size_t>(j)]);
     if (geom::orient3d(l.p[0].data(), l.p[1].data(), l.p[2].data(), l.p[3].data()) < 0) {
@@ -201,7 +217,7 @@ class Swapper3D {
   std::size_t try_2_3(const Local& l) {
     const std::vector<std::array<Vertex, 4>> next{
         {l.v[4], l.v[3], l.v[0], l.v[1]}, {l.v[4], l.v[3], l.v[1], l.v[2]}, {l.v[4], l.v[3], l.v[2], l.v[0]}};
-    return apply(std::vector<Cell>{l.cells[0], l.cells[1]}, next, "2-3", {});
+    return apply(std::vector<Cell>{l.cells[0], l.cells[1]}, next, SwapKind::two_three, {});
   }
 
   std::pair<Vertex, Vertex> edge_of(const Local& l, int k) const {
@@ -214,7 +230,7 @@ class Swapper3D {
     if (!star) return 0;
     if (!star->closed) return try_boundary_edge_swap(*star);
     if (!uniform(*star)) return 0;
-    if (star->cells.size() == 3) return apply_ring(*star, {{0, 1, 2}}, "3-2", {});
+    if (star->cells.size() == 3) return apply_ring(*star, {{0, 1, 2}}, SwapKind::three_two, {});
     if (is_delaunay_criterion() || !settings_.edge_swapping) return 0;
     return try_edge_swap(*star);
   }
@@ -223,7 +239,7 @@ class Swapper3D {
     const auto [s, n] = edge_of(l, k);
     const auto star = star_of(s, n, l.cells[0]);
     if (!star) return 0;
-    if (!star->closed) return star->cells.size() == 2 ? try_2_2(l, *star) : try_boundary_edge_swap(*star);
+    if (!star->closed) return star->cells.size() == 2 ? try_2_2(*star) : try_boundary_edge_swap(*star);
     if (!uniform(*star)) return 0;
     if (star->cells.size() == 4) return try_4_4(l, *star);
     if (is_delaunay_criterion() || !settings_.edge_swapping) return 0;
@@ -232,7 +248,7 @@ class Swapper3D {
 
   // 4-4: of the ring's two diagonals, the one joining d and e (coplanar with the edge).
   std::size_t try_4_4(const Local& l, const Star& star) {
-    const int d = index_of(star.ring, l.v[3]), e = index_of(star.ring, l.v[4]);
+    const int d = index_in(star.ring, l.v[3]), e = index_in(star.ring, l.v[4]);
     if (d < 0 || e < 0 || (d + 2) % 4 != e) return 0;
     std::vector<std::array<int, 3>> triangles;
     for (int other = 0; other < 4; ++other) {
@@ -241,41 +257,48 @@ class Swapper3D {
       std::sort(t.begin(), t.end());
       triangles.push_back(t);
     }
-    return apply_ring(star, triangles, "4-4", {});
+    return apply_ring(star, triangles, SwapKind::four_four, {});
   }
 
   // 2-2: the boundary edge (s, n) in the two tets of this face; the two boundary faces
   // (s, n, d) and (s, n, e) coplanar, on one model face, become (d, e, s) and (d, e, n).
-  std::size_t try_2_2(const Local&, const Star& star) {
-    if (!settings_.boundary_mutable || star.cells.size() != 2) return 0;
-    if (view_.cell_region(star.cells[0]) != view_.cell_region(star.cells[1])) return 0;
-    const Model first = view_.face_model(star.ring_faces.front()), last = view_.face_model(star.ring_faces.back());
-    if (!(first == last) || view_.model_dim(first) != 2) return 0;
-    return apply_ring(star, {{0, 1, 2}}, "2-2", first);
+  std::size_t try_2_2(const Star& star) {
+    if (star.cells.size() != 2) return 0;
+    const auto boundary = reconnectable_boundary(star);
+    return boundary ? apply_ring(star, {{0, 1, 2}}, SwapKind::two_two, *boundary) : 0;
   }
 
   // A boundary edge (s, n) of N tets whose two boundary faces (s, n, r_0), (s, n, r_N) are
   // coplanar on one model face: the open ring r_0 .. r_N triangulated, 2(N-1) tets; the
   // boundary faces become (r_0, r_N, s) and (r_0, r_N, n) on the same model face.
   std::size_t try_boundary_edge_swap(const Star& star) {
-    if (!settings_.boundary_mutable || is_delaunay_criterion() || !settings_.edge_swapping) return 0;
-    const Model first = view_.face_model(star.ring_faces.front()), last = view_.face_model(star.ring_faces.back());
-    if (!(first == last) || view_.model_dim(first) != 2) return 0;
-    for (std::size_t i = 1; i + 1 < star.ring_faces.size(); ++i) {
-      if (view_.model_dim(view_.face_model(star.ring_faces[i])) != 3) return 0;
-    }
-    for (Cell c : star.cells) {
-      if (!(view_.cell_region(c) == view_.cell_region(star.cells[0]))) return 0;
-    }
-    if (geom::orient3d(at(star.s).data(), at(star.n).data(), at(star.ring.front()).data(), at(star.ring.back()).data()) != 0) {
-      return 0;
-    }
-    return try_ring_swap(star, "bdry-edge-" + std::to_string(star.cells.size()), first);
+    if (is_delaunay_criterion() || !settings_.edge_swapping) return 0;
+    const auto boundary = reconnectable_boundary(star);
+    return boundary ? try_ring_swap(star, SwapKind::boundary_edge, *boundary) : 0;
   }
 
-  std::size_t try_edge_swap(const Star& star) { return try_ring_swap(star, "edge-" + std::to_string(star.cells.size()), {}); }
+  // The model face of an open star's two boundary faces when the boundary is mutable and the
+  // star may reconnect them: both on that one model face and coplanar with the edge, every
+  // other face around the edge inside one region.
+  std::optional<Model> reconnectable_boundary(const Star& star) const {
+    if (!settings_.boundary_mutable) return std::nullopt;
+    const Model first = view_.face_model(star.ring_faces.front()), last = view_.face_model(star.ring_faces.back());
+    if (!(first == last) || view_.model_dim(first) != 2) return std::nullopt;
+    for (std::size_t i = 1; i + 1 < star.ring_faces.size(); ++i) {
+      if (view_.model_dim(view_.face_model(star.ring_faces[i])) != 3) return std::nullopt;
+    }
+    for (Cell c : star.cells) {
+      if (!(view_.cell_region(c) == view_.cell_region(star.cells[0]))) return std::nullopt;
+    }
+    const int side = geom::orient3d(at(star.s).data(), at(star.n).data(), at(star.ring.front()).data(),
+                                    at(star.ring.back()).data());
+    return side == 0 ? std::optional<Model>(first) : std::nullopt;
+  }
 
-  std::size_t try_ring_swap(const Star& star, const std::string& kind, Model boundary) {
+  std::size_t try_edge_swap(const Star& star) { return try_ring_swap(star, SwapKind::edge, {}); }
+
+  // The best triangulation of the star's ring (edge_ring.hpp), applied if it improves.
+  std::size_t try_ring_swap(const Star& star, SwapKind kind, Model boundary) {
     const int n = static_cast<int>(star.ring.size());
     if (n < 3 || static_cast<int>(star.cells.size()) > settings_.max_edge_ring || n > 16) return 0;
     std::vector<Point> ring;
@@ -287,8 +310,7 @@ class Swapper3D {
     const auto best = best_ring_triangulation(at(star.s), at(star.n), ring, quality,
                                               n <= 7 ? RingMethod::table : RingMethod::dynamic_programming);
     if (!best) return 0;
-    if (!improves(worst_of_cells(star.cells), best->worst)) return 0;
-    return apply_ring(star, best->triangles, kind, boundary);
+    return apply(star.cells, ring_tets(star.s, star.n, star.ring, best->triangles), kind, boundary, best->worst);
   }
 
   double worst_of_cells(const std::vector<Cell>& cells) const {
@@ -300,37 +322,32 @@ class Swapper3D {
     return worst_quality(settings_.choice, tets);
   }
 
-  std::size_t apply_ring(const Star& star, const std::vector<std::array<int, 3>>& triangles, const std::string& kind,
+  std::size_t apply_ring(const Star& star, const std::vector<std::array<int, 3>>& triangles, SwapKind kind,
                          Model boundary) {
     return apply(star.cells, ring_tets(star.s, star.n, star.ring, triangles), kind, boundary);
   }
 
   // Replaces old by next if every new tet is strictly positive and, for the quality
-  // criteria, the worst tet improves.
-  std::size_t apply(const std::vector<Cell>& old, const std::vector<std::array<Vertex, 4>>& next,
-                    const std::string& kind, Model boundary) {
+  // criteria, the worst tet improves; next_worst, when the caller knows it, is the worst
+  // quality of next.
+  std::size_t apply(const std::vector<Cell>& old, const std::vector<std::array<Vertex, 4>>& next, SwapKind kind,
+                    Model boundary, std::optional<double> next_worst = std::nullopt) {
     std::vector<std::array<Point, 4>> points;
     for (const auto& t : next) {
       points.push_back({at(t[0]), at(t[1]), at(t[2]), at(t[3])});
       const auto& q = points.back();
       if (geom::orient3d(q[0].data(), q[1].data(), q[2].data(), q[3].data()) <= 0) return 0;
     }
-    if (!is_delaunay_criterion() && !kind.starts_with("edge-") && !kind.starts_with("bdry-edge-") &&
-        !improves(worst_of_cells(old), worst_quality(settings_.choice, points))) {
-      return 0;
+    if (!is_delaunay_criterion()) {
+      if (!next_worst) next_worst = worst_quality(settings_.choice, points);
+      if (!improves(worst_of_cells(old), *next_worst)) return 0;
     }
     for (Cell c : view_.replace_cells(old, next, boundary)) {
       for (Face f : view_.cell_faces(c)) pending_.push_back(f);
     }
-    ++result_.by_kind[kind];
+    ++result_.by_kind[kind_name(kind, old.size())];
     ++result_.swaps;
     result_.flips += flips_of(kind, old.size());
-    return 1;
-  }
-
-  static std::size_t flips_of(const std::string& kind, std::size_t old_tets) {
-    if (kind.starts_with("edge-")) return old_tets - 2;
-    if (kind.starts_with("bdry-edge-")) return old_tets - 1;
     return 1;
   }
 
