@@ -77,13 +77,14 @@ int run_swap(int argc, char** argv) {
   const MeshStats before = compute_stats(loaded.db);
   const SwapRun run = run_swaps(loaded.db, plan, terminal_progress());
   if (isatty(STDERR_FILENO)) std::fprintf(stderr, "\r\033[K");  // clear the progress line
-  const MeshStats after = compute_stats(loaded.db);
+  const io::MeshData swapped = db::to_mesh_data(loaded.db);
+  const MeshStats after = compute_stats(loaded.db, swapped);
 
-  io::write_mesh(db::to_mesh_data(loaded.db), out);
+  io::write_mesh(swapped, out);
   if (auto report = args.value("report")) write_swap_report(*report, before, after, run, "native");
 
-  std::cout << in << " -> " << out << ": " << run.swaps << " swaps";
-  if (run.flips != run.swaps) std::cout << " (" << run.flips << " as face flips)";
+  std::cout << in << " -> " << out << ": " << run.swaps() << " swaps";
+  if (run.flips() != run.swaps()) std::cout << " (" << run.flips() << " as face flips)";
   std::cout << " in " << run.seconds << " s";
   for (const SwapStep& s : run.steps) {
     std::cout << "; " << swap::criterion_name(s.criterion) << " " << s.swaps << " in " << s.passes << " passes";

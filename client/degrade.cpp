@@ -1,8 +1,7 @@
 #include "degrade.hpp"
 
-#include "db/native_view_2d.hpp"
 #include "quality/angles.hpp"
-#include "swap2d/edge_swapper.hpp"
+#include "swap_run.hpp"
 
 namespace meshswap::cli {
 
@@ -12,9 +11,10 @@ double WorseningMeasure::calc_quality(std::span<const std::array<double, 3>> cel
 
 std::size_t degrade_2d(db::MeshDb& mesh) {
   const WorseningMeasure measure;
-  db::NativeView2D view(mesh, mesh.sets().root(), std::nullopt);
-  swap::EdgeSwapper2D<db::NativeView2D> swapper(view, {swap::Criterion::user, &measure}, true);
-  return swapper.swap_all().swaps;
+  SwapPlan plan;
+  plan.criteria = {swap::Criterion::user};
+  plan.user = &measure;
+  return run_swaps(mesh, plan).swaps();
 }
 
 }  // namespace meshswap::cli

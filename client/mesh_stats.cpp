@@ -8,7 +8,9 @@
 
 namespace meshswap::cli {
 
-MeshStats compute_stats(const db::MeshDb& mesh) {
+MeshStats compute_stats(const db::MeshDb& mesh) { return compute_stats(mesh, db::to_mesh_data(mesh)); }
+
+MeshStats compute_stats(const db::MeshDb& mesh, const io::MeshData& flat) {
   MeshStats s;
   s.dim = mesh.dim();
   s.vertices = mesh.count(db::EntityType::vertex);
@@ -23,7 +25,6 @@ MeshStats compute_stats(const db::MeshDb& mesh) {
     s.regions.push_back({e.ref, e.name, count});
   }
   for (const io::ModelEntity& e : mesh.model().entities()) s.model_faces += e.ref.dim == s.dim - 1;
-  const io::MeshData flat = db::to_mesh_data(mesh);
   s.quality = quality::summarize_quality(flat.dim, flat.xyz, flat.cells);
   return s;
 }

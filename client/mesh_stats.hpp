@@ -25,6 +25,8 @@ struct MeshStats {
 };
 
 MeshStats compute_stats(const db::MeshDb& mesh);
+/// The same, given the mesh's flat arrays (db::to_mesh_data of it) when the caller has them.
+MeshStats compute_stats(const db::MeshDb& mesh, const io::MeshData& flat);
 class JsonWriter;
 /// The quality figures as one JSON object (min_angle, max_angle, angle_bins, ...).
 void write_quality_json(JsonWriter& j, const quality::QualitySummary& q);

@@ -12,8 +12,8 @@ std::string swap_report_json(const MeshStats& before, const MeshStats& after, co
   j.key("dim").value(before.dim);
   j.key("cells_before").value(std::uint64_t{before.cells});
   j.key("cells_after").value(std::uint64_t{after.cells});
-  j.key("swaps").value(std::uint64_t{run.swaps});
-  j.key("flips").value(std::uint64_t{run.flips});
+  j.key("swaps").value(std::uint64_t{run.swaps()});
+  j.key("flips").value(std::uint64_t{run.flips()});
   j.key("steps").begin_array();
   for (const SwapStep& s : run.steps) {
     j.begin_object().key("criterion").value(swap::criterion_name(s.criterion));

@@ -60,8 +60,6 @@ SwapRun run_swaps(db::MeshDb& mesh, const SwapPlan& plan, const ProgressReport& 
   const auto start = std::chrono::steady_clock::now();
   for (swap::Criterion c : plan.criteria) {
     run.steps.push_back(mesh.dim() == 2 ? swap_2d(mesh, plan, c, progress) : swap_3d(mesh, plan, c, progress));
-    run.swaps += run.steps.back().swaps;
-    run.flips += run.steps.back().flips;
   }
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;

@@ -31,9 +31,16 @@ struct SwapStep {
 
 struct SwapRun {
   std::vector<SwapStep> steps;
-  std::size_t swaps = 0;
-  std::size_t flips = 0;
+  std::size_t swaps() const { return total(&SwapStep::swaps); }
+  std::size_t flips() const { return total(&SwapStep::flips); }
   double seconds = 0;  // swapping only: no file work, no quality summaries
+
+ private:
+  std::size_t total(std::size_t SwapStep::*field) const {
+    std::size_t sum = 0;
+    for (const SwapStep& s : steps) sum += s.*field;
+    return sum;
+  }
 };
 
 /// "delaunay,max-min-sine" -> the criteria; UsageError for an unknown name.
