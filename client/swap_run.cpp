@@ -1,7 +1,6 @@
 #include "swap_run.hpp"
 
 #include <chrono>
-#include <stdexcept>
 
 #include "cli_args.hpp"
 #include "db/native_view_2d.hpp"

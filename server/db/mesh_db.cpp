@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdio>
 
 #include "db/error.hpp"
 #include "geometry/predicates.hpp"
@@ -15,11 +16,11 @@ constexpr int kTetFacet[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
 // Facet i of a counter-clockwise triangle (0 1 2), opposite vertex i, with the triangle on its left.
 constexpr int kTriFacet[3][2] = {{1, 2}, {2, 0}, {0, 1}};
 
-std::string handle_text(Handle h) { return "handle 0x" + [&] {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h.value));
-  return std::string(buf);
-}(); }
+std::string handle_text(Handle h) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "handle 0x%016llx", static_cast<unsigned long long>(h.value));
+  return buf;
+}
 
 }  // namespace
 
@@ -190,8 +191,8 @@ std::pair<Handle, CreationStatus> MeshDb::create_cell(std::span<const Handle> ve
       return {cslots_.handle(c), CreationStatus::already_existed};
     }
   }
+  const std::array<std::uint32_t, 4> verts{slots[0], slots[1], slots[2], dim_ == 3 ? slots[3] : kNone};
   for (int i = 0; i <= dim_; ++i) {
-    std::array<std::uint32_t, 4> verts{slots[0], slots[1], slots[2], dim_ == 3 ? slots[3] : kNone};
     const auto fv = facet_of_cell(dim_, verts, i);
     const std::uint32_t f = find_facet(fv.data());
     if (f != kNone && fcells_[f][1] != kNone) {

@@ -9,6 +9,7 @@
 #include "quality/delaunay.hpp"
 #include "swap2d/edge_swapper.hpp"
 #include "swap2d_meshes.hpp"
+#include "validating_view.hpp"
 
 namespace meshswap::testing {
 namespace {
@@ -20,20 +21,7 @@ using swap::EdgeSwapper2D;
 
 static_assert(swap::EdgeSwapView2D<NativeView2D>);
 
-/// The native view, checking the whole database after every replacement.
-class ValidatingView : public NativeView2D {
- public:
-  ValidatingView(MeshDb& db, db::Handle set, std::optional<db::TagId> tag) : NativeView2D(db, set, tag), db_(db) {}
-  std::vector<Cell> replace_cells(std::span<const Cell> old_cells, std::span<const std::array<Vertex, 3>> new_cells) {
-    auto out = NativeView2D::replace_cells(old_cells, new_cells);
-    const auto problems = db_.problems();
-    EXPECT_TRUE(problems.empty()) << problems.front();
-    return out;
-  }
-
- private:
-  MeshDb& db_;
-};
+using ValidatingView = Validating<NativeView2D>;
 
 CellSet cell_set(const io::MeshData& d) {
   CellSet out;

@@ -15,6 +15,7 @@
 #include "io/mesh_io.hpp"
 #include "quality/summary.hpp"
 #include "swap3d/swapper3d.hpp"
+#include "validating_view.hpp"
 
 namespace meshswap::testing {
 namespace {
@@ -25,21 +26,7 @@ using swap::Criterion;
 
 static_assert(swap::SwapView3D<NativeView3D>);
 
-/// The native view, checking the whole database after every replacement.
-class ValidatingView3D : public NativeView3D {
- public:
-  ValidatingView3D(MeshDb& db, db::Handle set, std::optional<db::TagId> tag) : NativeView3D(db, set, tag), db_(db) {}
-  std::vector<Cell> replace_cells(std::span<const Cell> old_cells, std::span<const std::array<Vertex, 4>> new_cells,
-                                  Model boundary) {
-    auto out = NativeView3D::replace_cells(old_cells, new_cells, boundary);
-    const auto problems = db_.problems();
-    EXPECT_TRUE(problems.empty()) << problems.front();
-    return out;
-  }
-
- private:
-  MeshDb& db_;
-};
+using ValidatingView3D = Validating<NativeView3D>;
 
 template <typename View = NativeView3D>
 swap::Swap3DResult swap_all(MeshDb& db, Criterion c, bool boundary_mutable = true, int max_ring = 7) {
