@@ -18,7 +18,8 @@ def panel(ax, name, report):
     ax.bar([e + 2.5 for e in edges], before, width=4.5, label="before", color="#c44e52")
     ax.bar([e + 7.5 for e in edges], after, width=4.5, label="after", color="#4c72b0")
     kind = "dihedral angle" if report["dim"] == 3 else "angle"
-    ax.set_title(f"{name}: {report['swaps']} swaps ({', '.join(s['criterion'] for s in report['steps'])})")
+    counted = f"{report['swaps']} swaps" + (f", {report['flips']} flips" if report["dim"] == 3 else "")
+    ax.set_title(f"{name}: {counted} ({', '.join(s['criterion'] for s in report['steps'])})")
     ax.set_xlabel(f"{kind} (degrees, 10-degree bins)")
     ax.set_ylabel("count")
     ax.set_xlim(0, 180)

@@ -12,12 +12,17 @@
 //   coplanar_with_edge, otherwise                edge swap of that edge   (N44)
 // A swap happens only on strict improvement: Delaunay, e strictly inside the circumsphere of
 // (a, b, c, d), face swaps only; the quality criteria, the worst tet better by more than
-// kImprovementMargin. With recursion the faces of every new tet are checked next (most recent
-// first); without, passes repeat until one swaps nothing. A swap never mixes regions, never
+// kImprovementMargin. With recursion, Delaunay checks the faces of every new tet next (most
+// recent first); the quality criteria keep every face waiting in a worst-first queue
+// (worst_first_queue.hpp), so the worst tet of the mesh is always the next one worked on,
+// and the faces of new tets join the queue. Without recursion, each pass visits the faces in
+// order and passes repeat until one swaps nothing; with it, a pass is one sweep (or one queue
+// run), repeated until one swaps nothing. A swap never mixes regions, never
 // touches a face on a model face but by a 2-2 within one model face, and never inverts a tet.
 #include <algorithm>
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -29,6 +34,7 @@
 #include "swap3d/edge_walk.hpp"
 #include "swap3d/swap_view_3d.hpp"
 #include "swap3d/tet_measure.hpp"
+#include "swap3d/worst_first_queue.hpp"
 
 namespace meshswap::swap {
 
@@ -99,10 +105,10 @@ class Swapper3D {
   Swap3DResult swap_all(const Progress& progress = {}) {
     for (;;) {
       const std::size_t before = result_.swaps;
-      std::size_t visited = 0;
-      for (Face f : view_.faces_in_scope()) {
-        swap(f);
-        if (progress && ++visited % kProgressFaces == 0) progress(result_);
+      if (is_delaunay_criterion() || !settings_.recursion) {
+        sweep(progress);
+      } else {
+        run_worst_first(progress);
       }
       ++result_.passes;
       if (progress) progress(result_);
@@ -128,6 +134,43 @@ class Swapper3D {
   };
 
   Point at(Vertex x) const { return view_.coords(x); }
+
+  // Every face in scope in the view's order, each with its recursion.
+  void sweep(const Progress& progress) {
+    std::size_t visited = 0;
+    for (Face f : view_.faces_in_scope()) {
+      swap(f);
+      if (progress && ++visited % kProgressFaces == 0) progress(result_);
+    }
+  }
+
+  // Every face in scope, worst first, until the queue is empty (see the file comment).
+  void run_worst_first(const Progress& progress) {
+    WorstFirstQueue<Face> queue;
+    for (Face f : view_.faces_in_scope()) queue.push(worst_next_to(f), f);
+    std::size_t visited = 0;
+    while (!queue.empty()) {
+      const auto [key, f] = queue.pop();
+      if (!view_.is_live(f) || worst_next_to(f) != key) continue;  // stale entry
+      pending_.clear();
+      if (try_face(f)) {
+        for (Face g : pending_) queue.push(worst_next_to(g), g);
+      }
+      if (progress && ++visited % kProgressFaces == 0) progress(result_);
+    }
+    pending_.clear();
+  }
+
+  // The worst quality of the face's tets (one or two).
+  double worst_next_to(Face f) const {
+    double worst = std::numeric_limits<double>::infinity();
+    for (Cell c : view_.face_cells(f)) {
+      if (!view_.is_cell(c)) continue;
+      const auto v = view_.cell_vertices(c);
+      worst = std::min(worst, tet_quality(settings_.choice, at(v[0]), at(v[1]), at(v[2]), at(v[3])));
+    }
+    return worst;
+  }
 
   std::size_t drain_pending() {
     std::size_t swaps = 0;

@@ -201,7 +201,7 @@ TEST(Swap3D, Rand1ReachesTheReferenceQuality) {
   EXPECT_NEAR(static_cast<double>(delaunay.flips + sine.flips), 10931.0, 0.05 * 10931.0);
 }
 
-TEST(Swap3D, Rand2StaysValidWithItsVolumeAndBoundary) {
+TEST(Swap3D, Rand2ReachesTheReferenceQuality) {
   const auto file = shared_mesh("rand2.vtk");
   if (!file) GTEST_SKIP() << "rand2.vtk not found beside the project (../shared/data)";
   const io::MeshData start = io::read_mesh(*file);
@@ -214,14 +214,11 @@ TEST(Swap3D, Rand2StaysValidWithItsVolumeAndBoundary) {
   EXPECT_EQ(end.vertex_count(), start.vertex_count());
   expect_same_volumes(region_volumes(start), region_volumes(end));
   expect_same_volumes(face_areas(start), face_areas(end));
-  const quality::QualitySummary before = quality::summarize_quality(3, start.xyz, start.cells);
   const quality::QualitySummary after = quality::summarize_quality(3, end.xyz, end.cells);
-  EXPECT_LT(after.cells_min_below_10, before.cells_min_below_10);
-  EXPECT_GT(after.mean_min_sine, before.mean_min_sine);
-  // The reference tool's output (../shared/data/README.md): 381 and 330 (its mean min sine,
-  // 0.556, is not yet reached: see the issue note).
+  // The reference tool's output (../shared/data/README.md): 381, 330, 0.556.
   EXPECT_LE(after.cells_min_below_10, 381u);
   EXPECT_LE(after.cells_max_above_160, 330u);
+  EXPECT_GE(after.mean_min_sine, 0.556);
 }
 
 }  // namespace
