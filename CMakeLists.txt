@@ -12,9 +12,11 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(CTest)
 include(Warnings)
 include(Dependencies)
+include(MeshswapGlue)
 
 # One-way layering (see DESIGN.md): swap <- server <- client; tests and bench tie them.
 add_subdirectory(swap)
+add_subdirectory(generated)
 add_subdirectory(server)
 add_subdirectory(client)
 

@@ -1,4 +1,11 @@
-# client/: the meshswap command line.
+# client/: the meshswap command line, and the swap's views over the IDL's interfaces.
+add_library(meshswap_views STATIC
+  views/api_swap_view.cpp
+  views/mesh_mirror.cpp
+)
+target_include_directories(meshswap_views PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(meshswap_views PUBLIC meshswap_idl PRIVATE meshswap_warnings)
+
 add_library(meshswap_cli STATIC
   cli_args.cpp
   cmd_generate.cpp
@@ -6,15 +13,20 @@ add_library(meshswap_cli STATIC
   cmd_swap.cpp
   degrade.cpp
   json_writer.cpp
+  linkage.cpp
   mesh_loading.cpp
   mesh_stats.cpp
+  remote_run.cpp
+  spawned_server.cpp
   swap_report.cpp
   swap_run.cpp
 )
 target_include_directories(meshswap_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(meshswap_cli
-  PUBLIC meshswap_db meshswap_io meshswap_gen meshswap_quality meshswap_swap
+  PUBLIC meshswap_db meshswap_io meshswap_gen meshswap_quality meshswap_swap meshswap_views meshswap_service
   PRIVATE meshswap_warnings)
 
 add_executable(meshswap main.cpp)
 target_link_libraries(meshswap PRIVATE meshswap_cli meshswap_warnings)
+# meshswap swap --spawn-server runs the server found beside this binary.
+add_dependencies(meshswap meshswap-server)

@@ -1,4 +1,4 @@
-// meshswap swap IN OUT [--criterion C[,C...]] [--no-recursion] [--report FILE.json]
+// meshswap swap IN OUT [--criterion C[,C...]] [--no-recursion] [--report FILE.json] [--linkage L] ...
 #include <unistd.h>
 
 #include <chrono>
@@ -8,9 +8,11 @@
 #include "cli_args.hpp"
 #include "commands.hpp"
 #include "db/convert.hpp"
+#include "linkage.hpp"
 #include "mesh_loading.hpp"
 #include "mesh_stats.hpp"
 #include "quality/table.hpp"
+#include "remote_run.hpp"
 #include "swap_report.hpp"
 #include "swap_run.hpp"
 
@@ -19,6 +21,8 @@ namespace {
 
 constexpr const char* kHelp = R"(usage: meshswap swap IN OUT [--criterion C[,C...]] [--no-recursion] [--report FILE.json]
                             [--no-edge-swap] [--boundary-mutable] [--max-edge-ring N]
+                            [--linkage native|bypass|glue|remote] [--call-pattern single|block]
+                            [--connect ADDRESS | --spawn-server]
 
 Swaps the mesh IN until no swap improves it and writes the result to OUT. Vertices never
 move; the boundary and the interfaces between model regions never change (in 3D, with
@@ -34,9 +38,19 @@ Prints the quality before and after (min/max angle, dihedral in 3D, 10-degree bi
   --max-edge-ring N      3D: edge swaps of at most N tets around the edge (3..16, default 7)
   --report FILE.json     also write a JSON report: dim, cells_before, cells_after, swaps,
                          steps (criterion, passes, swaps, by_kind), swap_seconds, linkage,
-                         quality_before, quality_after
+                         call_pattern, quality_before, quality_after
+  --linkage L            how the swap reaches the mesh (the same output file every way):
+                           native  the database's own view (default)
+                           bypass  the IDL's interfaces, called directly
+                           glue    the IDL's generated stubs and skeletons, in this process
+                           remote  the generated stubs over a socket to meshswap-server, which
+                                   reads IN and writes OUT
+  --call-pattern P       for bypass, glue, remote: single (the paper's: one entity per call)
+                         or block (block calls into a mirror of the mesh; the default)
+  --connect ADDRESS      remote: the server's address, unix:PATH or tcp:[HOST:]PORT
+  --spawn-server         remote: start a meshswap-server of our own on a private socket
 
-exit codes: 0 ok, 2 usage, 3 bad input
+exit codes: 0 ok, 2 usage, 3 bad input, 4 the mesh server died or could not be reached
 )";
 
 /// Progress on stderr when it is a terminal and the run has lasted a second.
@@ -49,6 +63,10 @@ ProgressReport terminal_progress() {
   };
 }
 
+void clear_progress() {
+  if (isatty(STDERR_FILENO)) std::fprintf(stderr, "\r\033[K");
+}
+
 }  // namespace
 
 int run_swap(int argc, char** argv) {
@@ -58,6 +76,10 @@ int run_swap(int argc, char** argv) {
                                          {"boundary-mutable", false},
                                          {"max-edge-ring", true},
                                          {"report", true},
+                                         {"linkage", true},
+                                         {"call-pattern", true},
+                                         {"connect", true},
+                                         {"spawn-server", false},
                                          {"help", false}});
   if (args.has("help")) {
     std::cout << kHelp;
@@ -72,16 +94,39 @@ int run_swap(int argc, char** argv) {
   plan.boundary_mutable = args.has("boundary-mutable");
   plan.max_edge_ring = static_cast<int>(args.number("max-edge-ring", 7, 3, 16));
 
+  const auto linkage = parse_linkage(args.value("linkage").value_or("native"));
+  if (!linkage) throw UsageError("unknown linkage '" + *args.value("linkage") + "' (native, bypass, glue, remote)");
+  const auto pattern = parse_call_pattern(args.value("call-pattern").value_or("block"));
+  if (!pattern) throw UsageError("unknown call pattern '" + *args.value("call-pattern") + "' (single, block)");
+  RemoteTarget target{args.value("connect"), args.has("spawn-server")};
+  if (*linkage == Linkage::remote && target.connect.has_value() == target.spawn) {
+    throw UsageError("--linkage remote needs one of --connect ADDRESS and --spawn-server");
+  }
+  if (*linkage != Linkage::remote && (target.connect || target.spawn)) {
+    throw UsageError("--connect and --spawn-server are for --linkage remote");
+  }
+
   LoadedMesh loaded = load_mesh(in);
   std::cerr << describe_read_report(in, loaded.report);
   const MeshStats before = compute_stats(loaded.db);
-  const SwapRun run = run_swaps(loaded.db, plan, terminal_progress());
-  if (isatty(STDERR_FILENO)) std::fprintf(stderr, "\r\033[K");  // clear the progress line
-  const io::MeshData swapped = db::to_mesh_data(loaded.db);
-  const MeshStats after = compute_stats(loaded.db, swapped);
-
-  io::write_mesh(swapped, out);
-  if (auto report = args.value("report")) write_swap_report(*report, before, after, run, "native");
+  SwapRun run;
+  MeshStats after;
+  if (*linkage == Linkage::remote) {
+    run = run_remote(in, out, target, *pattern, plan, terminal_progress());
+    clear_progress();
+    after = compute_stats(load_mesh(out).db);
+  } else {
+    auto mesh = std::make_shared<api::MeshInstance>(std::move(loaded.db));
+    run = run_in_process(mesh, *linkage, *pattern, plan, terminal_progress());
+    clear_progress();
+    const io::MeshData swapped = db::to_mesh_data(mesh->db);
+    after = compute_stats(mesh->db, swapped);
+    io::write_mesh(swapped, out);
+  }
+  if (auto report = args.value("report")) {
+    const bool via_api = *linkage != Linkage::native;
+    write_swap_report(*report, before, after, run, linkage_name(*linkage), via_api ? call_pattern_name(*pattern) : "");
+  }
 
   std::cout << in << " -> " << out << ": " << run.swaps() << " swaps";
   if (run.flips() != run.swaps()) std::cout << " (" << run.flips() << " as face flips)";

@@ -3,7 +3,7 @@
 // code; errors propagate as exceptions that main maps to exit codes.
 namespace meshswap::cli {
 
-enum ExitCode : int { kOk = 0, kInternalError = 1, kUsage = 2, kBadInput = 3 };
+enum ExitCode : int { kOk = 0, kInternalError = 1, kUsage = 2, kBadInput = 3, kServerGone = 4 };
 
 int run_stats(int argc, char** argv);
 int run_generate(int argc, char** argv);

@@ -7,6 +7,8 @@
 #include "commands.hpp"
 #include "db/error.hpp"
 #include "io/mesh_io.hpp"
+#include "remote_run.hpp"
+#include "runtime/api_error.hpp"
 
 namespace {
 
@@ -19,7 +21,8 @@ commands:
   generate KIND OUT [--seed N] ...     the paper's test meshes: hole, circle, random-cube
   swap IN OUT [--criterion C,...] ...  improve a mesh by swapping
 
-'meshswap COMMAND --help' tells more. exit codes: 0 ok, 2 usage, 3 bad input.
+'meshswap COMMAND --help' tells more. exit codes: 0 ok, 2 usage, 3 bad input, 4 the mesh
+server died or could not be reached.
 )";
 
 int dispatch(int argc, char** argv) {
@@ -54,6 +57,15 @@ int main(int argc, char** argv) {
   } catch (const db::DbError& e) {
     std::cerr << "meshswap: " << e.what() << "\n";
     return cli::kBadInput;
+  } catch (const glue::ApiError& e) {  // the mesh server refused a call (a bad file, say)
+    std::cerr << "meshswap: " << e.what() << "\n";
+    return cli::kBadInput;
+  } catch (const glue::PeerGone& e) {
+    std::cerr << "meshswap: the mesh server went away: " << e.what() << "\n";
+    return cli::kServerGone;
+  } catch (const cli::ServerUnreachable& e) {
+    std::cerr << "meshswap: " << e.what() << "\n";
+    return cli::kServerGone;
   } catch (const std::exception& e) {
     std::cerr << "meshswap: internal error: " << e.what() << "\n";
     return cli::kInternalError;

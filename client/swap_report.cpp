@@ -6,7 +6,7 @@
 namespace meshswap::cli {
 
 std::string swap_report_json(const MeshStats& before, const MeshStats& after, const SwapRun& run,
-                             const std::string& linkage) {
+                             const std::string& linkage, const std::string& call_pattern) {
   JsonWriter j;
   j.begin_object();
   j.key("dim").value(before.dim);
@@ -28,6 +28,7 @@ std::string swap_report_json(const MeshStats& before, const MeshStats& after, co
   j.end_array();
   j.key("swap_seconds").value(run.seconds);
   j.key("linkage").value(linkage);
+  if (!call_pattern.empty()) j.key("call_pattern").value(call_pattern);
   j.key("quality_before");
   write_quality_json(j, before.quality);
   j.key("quality_after");
@@ -37,8 +38,8 @@ std::string swap_report_json(const MeshStats& before, const MeshStats& after, co
 }
 
 void write_swap_report(const std::string& file, const MeshStats& before, const MeshStats& after, const SwapRun& run,
-                       const std::string& linkage) {
-  io::write_text_file(file, swap_report_json(before, after, run, linkage));
+                       const std::string& linkage, const std::string& call_pattern) {
+  io::write_text_file(file, swap_report_json(before, after, run, linkage, call_pattern));
 }
 
 }  // namespace meshswap::cli

@@ -1,12 +1,10 @@
 #include "swap_run.hpp"
 
-#include <chrono>
-
 #include "cli_args.hpp"
 #include "db/native_view_2d.hpp"
 #include "db/native_view_3d.hpp"
-#include "swap2d/edge_swapper.hpp"
-#include "swap3d/swapper3d.hpp"
+#include "plan_runner.hpp"
+#include "views/api_views.hpp"
 
 namespace meshswap::cli {
 
@@ -26,42 +24,18 @@ std::vector<swap::Criterion> parse_criteria(const std::string& list) {
   return out;
 }
 
-namespace {
-
-SwapStep swap_2d(db::MeshDb& mesh, const SwapPlan& plan, swap::Criterion c, const ProgressReport& progress) {
-  db::NativeView2D view(mesh, mesh.sets().root(), std::nullopt);
-  swap::EdgeSwapper2D<db::NativeView2D> swapper(view, {c, plan.user}, plan.recursion);
-  const swap::SwapResult r = swapper.swap_all([&](const swap::SwapResult& so_far) {
-    if (progress) progress(c, so_far.passes, so_far.swaps);
-  });
-  return {c, r.passes, r.swaps, r.swaps, {}, false};
-}
-
-SwapStep swap_3d(db::MeshDb& mesh, const SwapPlan& plan, swap::Criterion c, const ProgressReport& progress) {
-  db::NativeView3D view(mesh, mesh.sets().root(), std::nullopt);
-  swap::Swap3DSettings settings;
-  settings.choice = {c, plan.user};
-  settings.recursion = plan.recursion;
-  settings.edge_swapping = plan.edge_swapping;
-  settings.boundary_mutable = plan.boundary_mutable;
-  settings.max_edge_ring = plan.max_edge_ring;
-  swap::Swapper3D<db::NativeView3D> swapper(view, settings);
-  const swap::Swap3DResult r = swapper.swap_all([&](const swap::Swap3DResult& so_far) {
-    if (progress) progress(c, so_far.passes, so_far.swaps);
-  });
-  return {c, r.passes, r.swaps, r.flips, r.by_kind, r.pass_limit_hit};
-}
-
-}  // namespace
-
 SwapRun run_swaps(db::MeshDb& mesh, const SwapPlan& plan, const ProgressReport& progress) {
-  SwapRun run;
-  const auto start = std::chrono::steady_clock::now();
-  for (swap::Criterion c : plan.criteria) {
-    run.steps.push_back(mesh.dim() == 2 ? swap_2d(mesh, plan, c, progress) : swap_3d(mesh, plan, c, progress));
-  }
-  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return run;
+  const auto root = mesh.sets().root();
+  return run_plan(
+      mesh.dim(), plan, [&] { return db::NativeView2D(mesh, root, std::nullopt); },
+      [&] { return db::NativeView3D(mesh, root, std::nullopt); }, progress);
+}
+
+SwapRun run_swaps(views::ApiMesh api, views::CallPattern pattern, const SwapPlan& plan,
+                  const ProgressReport& progress) {
+  return run_plan(
+      api.mesh.getGeometricDimension(), plan, [&] { return views::ApiView2D(api, pattern); },
+      [&] { return views::ApiView3D(api, pattern); }, progress);
 }
 
 }  // namespace meshswap::cli

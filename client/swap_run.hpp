@@ -1,6 +1,7 @@
 #pragma once
-// Running a list of swap criteria over a whole mesh on the embedded database (the native
-// linkage), timing the swapping alone.
+// Running a list of swap criteria over a whole mesh, on the embedded database's own view (the
+// native linkage) or through the IDL's interfaces (bypass, glue, remote: views/api_views.hpp),
+// timing the swapping alone.
 #include <functional>
 #include <map>
 #include <string>
@@ -8,6 +9,7 @@
 
 #include "criteria/criterion.hpp"
 #include "db/mesh_db.hpp"
+#include "views/api_mesh.hpp"
 
 namespace meshswap::cli {
 
@@ -49,6 +51,11 @@ std::vector<swap::Criterion> parse_criteria(const std::string& list);
 /// Told the criterion, its passes so far and its swaps so far, now and then on long runs.
 using ProgressReport = std::function<void(swap::Criterion, std::size_t passes, std::size_t swaps)>;
 
+/// The native linkage: the kernels on the database's own views.
 SwapRun run_swaps(db::MeshDb& mesh, const SwapPlan& plan, const ProgressReport& progress = {});
+
+/// Through the interfaces only, in the given call pattern (the mesh's root set).
+SwapRun run_swaps(views::ApiMesh api, views::CallPattern pattern, const SwapPlan& plan,
+                  const ProgressReport& progress = {});
 
 }  // namespace meshswap::cli

@@ -1,4 +1,7 @@
-# server/: the mesh database (db/), mesh files (io/), mesh generation (gen/).
+# server/: the mesh database (db/), mesh files (io/), mesh generation (gen/), the IDL's
+# interfaces on the database (api/), and the server process (service/).
 add_subdirectory(io)
 add_subdirectory(gen)
 add_subdirectory(db)
+add_subdirectory(api)
+add_subdirectory(service)

@@ -12,5 +12,6 @@ endfunction()
 get_filename_component(MESHSWAP_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
 
 add_subdirectory(swap)
+add_subdirectory(generated)
 add_subdirectory(server)
 add_subdirectory(client)

@@ -1,3 +1,4 @@
 add_subdirectory(io)
 add_subdirectory(gen)
 add_subdirectory(db)
+add_subdirectory(api)

@@ -1,0 +1,55 @@
+#pragma once
+// The steps of a SwapPlan over any pair of views (one per dimension): each criterion runs
+// swap_all on a view made fresh for it, and the run is timed from the first view to the last
+// swap (so a view's set-up — the block pattern's mirror — counts as swapping time).
+#include <chrono>
+
+#include "swap2d/edge_swapper.hpp"
+#include "swap3d/swapper3d.hpp"
+#include "swap_run.hpp"
+
+namespace meshswap::cli {
+
+template <typename View>
+SwapStep swap_step_2d(View& view, const SwapPlan& plan, swap::Criterion c, const ProgressReport& progress) {
+  swap::EdgeSwapper2D<View> swapper(view, {c, plan.user}, plan.recursion);
+  const swap::SwapResult r = swapper.swap_all([&](const swap::SwapResult& so_far) {
+    if (progress) progress(c, so_far.passes, so_far.swaps);
+  });
+  return {c, r.passes, r.swaps, r.swaps, {}, false};
+}
+
+template <typename View>
+SwapStep swap_step_3d(View& view, const SwapPlan& plan, swap::Criterion c, const ProgressReport& progress) {
+  swap::Swap3DSettings settings;
+  settings.choice = {c, plan.user};
+  settings.recursion = plan.recursion;
+  settings.edge_swapping = plan.edge_swapping;
+  settings.boundary_mutable = plan.boundary_mutable;
+  settings.max_edge_ring = plan.max_edge_ring;
+  swap::Swapper3D<View> swapper(view, settings);
+  const swap::Swap3DResult r = swapper.swap_all([&](const swap::Swap3DResult& so_far) {
+    if (progress) progress(c, so_far.passes, so_far.swaps);
+  });
+  return {c, r.passes, r.swaps, r.flips, r.by_kind, r.pass_limit_hit};
+}
+
+/// make_2d() / make_3d() return a fresh view of the mesh.
+template <typename Make2D, typename Make3D>
+SwapRun run_plan(int dim, const SwapPlan& plan, Make2D make_2d, Make3D make_3d, const ProgressReport& progress) {
+  SwapRun run;
+  const auto start = std::chrono::steady_clock::now();
+  for (swap::Criterion c : plan.criteria) {
+    if (dim == 2) {
+      auto view = make_2d();
+      run.steps.push_back(swap_step_2d(view, plan, c, progress));
+    } else {
+      auto view = make_3d();
+      run.steps.push_back(swap_step_3d(view, plan, c, progress));
+    }
+  }
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return run;
+}
+
+}  // namespace meshswap::cli

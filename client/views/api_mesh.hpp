@@ -1,0 +1,35 @@
+#pragma once
+// What a swap sees of a mesh through the IDL: the three interfaces, by reference to their
+// Apis (bound to the database directly, to a generated Stub, or to a counting decorator).
+#include <cstdint>
+#include <optional>
+
+#include "geom.glue.hpp"
+#include "mesh.glue.hpp"
+#include "rel.glue.hpp"
+
+namespace meshswap::views {
+
+using Id = std::uint64_t;  // an IDL handle: entity, set, tag or model entity; 0 is none
+
+struct ApiMesh {
+  idl::glue::MeshApi& mesh;
+  idl::glue::ModelApi& model;
+  idl::glue::RelationsApi& relations;
+};
+
+/// How the view talks to the interfaces. Both give the same answers in the same order, so
+/// the same mesh comes out.
+enum class CallPattern {
+  single,  ///< the paper's: one entity per call, nothing remembered between calls
+  block,   ///< block calls into a client-side mirror of the mesh, kept up to date by the view
+};
+
+/// The entities a swap may touch: the facets of a set (0: the root set), and when a tag is
+/// given, only those whose integer value of it is not 0. New entities join the scope.
+struct Scope {
+  Id set = 0;
+  std::optional<Id> tag;
+};
+
+}  // namespace meshswap::views

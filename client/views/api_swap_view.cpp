@@ -1,0 +1,239 @@
+#include "views/api_swap_view.hpp"
+
+#include <algorithm>
+
+namespace meshswap::views {
+
+using idl::EntityTopology;
+using idl::EntityType;
+
+namespace {
+
+EntityType type_of_dimension(int d) {
+  constexpr EntityType by_dim[] = {EntityType::VERTEX, EntityType::EDGE, EntityType::FACE, EntityType::REGION};
+  return by_dim[d];
+}
+
+bool contains(const std::vector<Id>& list, Id x) { return std::find(list.begin(), list.end(), x) != list.end(); }
+
+}  // namespace
+
+ApiSwapView::ApiSwapView(ApiMesh api, CallPattern pattern, Scope scope)
+    : api_(api), pattern_(pattern), scope_(scope), dim_(api.mesh.getGeometricDimension()) {
+  if (scope_.set == 0) scope_.set = api_.mesh.getRootSet();
+  whole_mesh_ = scope_.set == api_.mesh.getRootSet();
+  cell_type_ = type_of_dimension(dim_);
+  facet_type_ = type_of_dimension(dim_ - 1);
+  cell_topology_ = dim_ == 3 ? EntityTopology::TETRAHEDRON : EntityTopology::TRIANGLE;
+  if (pattern_ == CallPattern::block) mirror_ = std::make_unique<MeshMirror>(api_);
+}
+
+std::vector<Id> ApiSwapView::facets_in_scope() {
+  std::vector<Id> all;
+  if (pattern_ == CallPattern::block) {
+    api_.mesh.getEntities(scope_.set, facet_type_, EntityTopology::ALL_TOPOLOGIES, all);
+  } else {
+    const Id it = api_.mesh.initEntIter(scope_.set, facet_type_, EntityTopology::ALL_TOPOLOGIES);
+    Id f = 0;
+    for (bool more = true;;) {
+      api_.mesh.getNextEntIter(it, f, more);
+      if (!more) break;
+      all.push_back(f);
+    }
+    api_.mesh.endEntIter(it);
+  }
+  std::vector<Id> out;
+  for (Id f : all) {
+    if (in_scope(f)) out.push_back(f);
+  }
+  return out;
+}
+
+bool ApiSwapView::in_scope(Id f) const {
+  if (!whole_mesh_ && !api_.mesh.isEntContained(scope_.set, f)) return false;
+  if (!scope_.tag) return true;
+  std::vector<Id> tags;
+  api_.mesh.getAllTags(f, tags);
+  return contains(tags, *scope_.tag) && api_.mesh.getIntData(f, *scope_.tag) != 0;
+}
+
+std::vector<Id> ApiSwapView::adjacent(Id entity, EntityType type) const {
+  api_.mesh.getEntAdj(entity, type, work_);
+  return work_;
+}
+
+std::array<Id, 2> ApiSwapView::facet_cells(Id f) const {
+  if (mirror_) return mirror_->facet(f).cells;
+  api_.mesh.getEntAdj(f, cell_type_, work_);
+  return {work_.empty() ? 0 : work_[0], work_.size() < 2 ? 0 : work_[1]};
+}
+
+std::array<Id, 4> ApiSwapView::cell_vertices(Id c) const {
+  if (mirror_) return mirror_->cell(c).vertices;
+  api_.mesh.getEntAdj(c, EntityType::VERTEX, work_);
+  std::array<Id, 4> out{};
+  std::copy(work_.begin(), work_.end(), out.begin());
+  return out;
+}
+
+std::array<Id, 4> ApiSwapView::cell_facets(Id c) const {
+  if (mirror_) return mirror_->cell(c).facets;
+  api_.mesh.getEntAdj(c, facet_type_, work_);
+  std::array<Id, 4> out{};
+  std::copy(work_.begin(), work_.end(), out.begin());
+  return out;
+}
+
+std::array<double, 3> ApiSwapView::coords(Id v) const {
+  if (mirror_) return mirror_->coords(v);
+  std::array<double, 3> p;
+  api_.mesh.getVtxCoord(v, p[0], p[1], p[2]);
+  return p;
+}
+
+Id ApiSwapView::facet_model(Id f) const {
+  return mirror_ ? mirror_->facet(f).model : api_.relations.getEntClassification(f);
+}
+
+int ApiSwapView::model_dim(Id m) const { return mirror_ ? mirror_->model_dim(m) : api_.model.getEntType(m); }
+
+Id ApiSwapView::cell_region(Id c) const {
+  return mirror_ ? mirror_->cell(c).region : api_.relations.getEntClassification(c);
+}
+
+// ---- replacement: NativeScope::replace_cavity's steps, as IDL calls -----------------------
+
+ApiSwapView::Cavity ApiSwapView::cavity_of(std::span<const Id> old_cells) const {
+  // A facet named by two old cells lies inside the cavity; one named once bounds it.
+  Cavity cavity;
+  const std::size_t per = static_cast<std::size_t>(dim_ + 1);
+  for (Id c : old_cells) {
+    const auto facets = cell_facets(c);
+    for (std::size_t i = 0; i < per; ++i) {
+      const auto seen = std::find(cavity.kept.begin(), cavity.kept.end(), facets[i]);
+      if (seen == cavity.kept.end()) {
+        cavity.kept.push_back(facets[i]);
+      } else {
+        cavity.kept.erase(seen);
+        cavity.inner.push_back(facets[i]);
+      }
+    }
+  }
+  return cavity;
+}
+
+std::vector<Id> ApiSwapView::replace_cells(std::span<const Id> old_cells, std::span<const Id> new_cells,
+                                           Id new_boundary) {
+  const Id region = cell_region(old_cells[0]);
+  const Cavity cavity = cavity_of(old_cells);
+  delete_all(old_cells);
+  delete_all(cavity.inner);
+  if (mirror_) {
+    mirror_->forget_cells(old_cells);
+    mirror_->forget_facets(cavity.inner);
+  }
+  const std::vector<Id> cells = create_cells(new_cells, region);
+  if (mirror_) mirror_->add_cells(cells, new_cells, region);
+  const std::vector<Id> created = new_facets_of(cells, cavity);
+  classify_new_facets(created, region, new_boundary);
+  join_scope(created, true);
+  if (mirror_) {
+    mirror_->refresh_facets(created);
+    mirror_->refresh_facets(cavity.kept);
+  }
+  delete_cellless(cavity.kept);
+  return cells;
+}
+
+std::vector<Id> ApiSwapView::create_cells(std::span<const Id> new_cells, Id region) {
+  const std::size_t per = static_cast<std::size_t>(dim_ + 1);
+  const std::size_t n = new_cells.size() / per;
+  std::vector<Id> cells(n);
+  if (pattern_ == CallPattern::block) {
+    std::vector<idl::CreationStatus> statuses;
+    api_.mesh.createEntArr(cell_topology_, new_cells, cells, statuses);
+    api_.relations.setEntArrClassification(cells, std::vector<Id>(n, region));
+    join_scope(cells, false);
+    return cells;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    idl::CreationStatus status;
+    api_.mesh.createEnt(cell_topology_, new_cells.subspan(i * per, per), cells[i], status);
+    api_.relations.setEntClassification(cells[i], region);
+    join_scope(std::span(&cells[i], 1), false);
+  }
+  return cells;
+}
+
+// The facets of the new cells that are not the cavity's, in order of first appearance.
+std::vector<Id> ApiSwapView::new_facets_of(std::span<const Id> cells, const Cavity& cavity) const {
+  std::vector<Id> out;
+  const std::size_t per = static_cast<std::size_t>(dim_ + 1);
+  for (Id c : cells) {
+    const auto facets = cell_facets(c);
+    for (std::size_t i = 0; i < per; ++i) {
+      if (!contains(cavity.kept, facets[i]) && !contains(out, facets[i])) out.push_back(facets[i]);
+    }
+  }
+  return out;
+}
+
+// New facets inside the region take the region; new boundary facets (a boundary
+// reconfiguration) take the model face they were made on.
+void ApiSwapView::classify_new_facets(std::span<const Id> facets, Id region, Id new_boundary) {
+  std::vector<Id> models(facets.size());
+  for (std::size_t i = 0; i < facets.size(); ++i) {
+    const bool on_boundary = mirror_ ? false : adjacent(facets[i], cell_type_).size() == 1;
+    models[i] = on_boundary ? new_boundary : region;
+  }
+  if (mirror_) {
+    std::vector<Id> adj;
+    std::vector<std::int32_t> offsets;
+    api_.mesh.getEntArrAdj(facets, cell_type_, adj, offsets);
+    for (std::size_t i = 0; i < facets.size(); ++i) {
+      if (offsets[i + 1] - offsets[i] == 1) models[i] = new_boundary;
+    }
+    api_.relations.setEntArrClassification(facets, models);
+    return;
+  }
+  for (std::size_t i = 0; i < facets.size(); ++i) api_.relations.setEntClassification(facets[i], models[i]);
+}
+
+// Cavity facets left without a cell (a boundary reconfiguration replaced them) go too.
+void ApiSwapView::delete_cellless(std::span<const Id> kept) {
+  std::vector<Id> gone;
+  for (Id f : kept) {
+    const bool cellless = mirror_ ? mirror_->facet(f).cells[0] == 0 : adjacent(f, cell_type_).empty();
+    if (cellless) gone.push_back(f);
+  }
+  delete_all(gone);
+  if (mirror_) mirror_->forget_facets(gone);
+}
+
+void ApiSwapView::delete_all(std::span<const Id> entities) {
+  if (pattern_ == CallPattern::block) {
+    api_.mesh.deleteEntArr(entities);
+  } else {
+    for (Id e : entities) api_.mesh.deleteEnt(e);
+  }
+  if (!mirror_) dead_.insert(entities.begin(), entities.end());
+}
+
+void ApiSwapView::join_scope(std::span<const Id> entities, bool are_facets) {
+  if (entities.empty()) return;
+  if (!whole_mesh_) {
+    if (pattern_ == CallPattern::block) {
+      api_.mesh.addEntArrToSet(entities, scope_.set);
+    } else {
+      for (Id e : entities) api_.mesh.addEntToSet(e, scope_.set);
+    }
+  }
+  if (!are_facets || !scope_.tag) return;
+  if (pattern_ == CallPattern::block) {
+    api_.mesh.setIntArrData(entities, *scope_.tag, std::vector<std::int32_t>(entities.size(), 1));
+  } else {
+    for (Id e : entities) api_.mesh.setIntData(e, *scope_.tag, 1);
+  }
+}
+
+}  // namespace meshswap::views

@@ -1,0 +1,224 @@
+# The mesh interface: iMesh 1.4 names and meanings, for everything the swap service needs and
+# what a user of a mesh expects. Handles (entities, entity sets, tags, iterators) are opaque
+# 64-bit values; 0 is never a valid handle. Every call that fails raises an error carrying an
+# iBase error code (ErrorType) and a message naming the call and the reason.
+@0xf60f8f5e7f0fa47a;
+
+using Cxx = import "/capnp/c++.capnp";
+$Cxx.namespace("meshswap::idl");
+
+enum EntityType {
+  # iBase_EntityType: an entity's topological dimension.
+  vertex @0;
+  edge @1;
+  face @2;
+  region @3;
+  allTypes @4;
+  # Any type (a wildcard in queries).
+}
+
+enum EntityTopology {
+  # iMesh_EntityTopology.
+  point @0;
+  lineSegment @1;
+  polygon @2;
+  triangle @3;
+  quadrilateral @4;
+  polyhedron @5;
+  tetrahedron @6;
+  hexahedron @7;
+  prism @8;
+  pyramid @9;
+  septahedron @10;
+  allTopologies @11;
+  # Any topology (a wildcard in queries).
+}
+
+enum CreationStatus {
+  # iBase_CreationStatus: what createEnt did.
+  new @0;
+  # A new entity was made.
+  alreadyExisted @1;
+  # An entity with these lower-order entities existed and is returned.
+  createdDuplicate @2;
+  # Never returned by a database that refuses duplicates (this one).
+  creationFailed @3;
+  # Never returned: a failed creation raises an error instead.
+}
+
+enum StorageOrder {
+  # iBase_StorageOrder of coordinate arrays.
+  blocked @0;
+  # xxx...yyy...zzz...
+  interleaved @1;
+  # xyzxyz...
+}
+
+enum TagValueType {
+  # iBase_TagValueType.
+  bytes @0;
+  integer @1;
+  double @2;
+  entityHandle @3;
+  entitySetHandle @4;
+}
+
+enum ErrorType {
+  # iBase_ErrorType (iBase 1.4): the code every error of these interfaces carries.
+  success @0;
+  meshAlreadyLoaded @1;
+  fileNotFound @2;
+  fileWriteError @3;
+  nilArray @4;
+  badArraySize @5;
+  badArrayDimension @6;
+  invalidEntityHandle @7;
+  invalidEntityCount @8;
+  invalidEntityType @9;
+  invalidEntityTopology @10;
+  badTypeAndTopo @11;
+  entityCreationError @12;
+  invalidTagHandle @13;
+  tagNotFound @14;
+  tagAlreadyExists @15;
+  tagInUse @16;
+  invalidEntitysetHandle @17;
+  invalidIteratorHandle @18;
+  invalidArgument @19;
+  memoryAllocationFailed @20;
+  notSupported @21;
+  failure @22;
+}
+
+interface Mesh {
+  # One mesh instance (iMesh_Instance). Simplicial: vertices, and edges/triangles (2D) or
+  # triangles/tetrahedra (3D).
+
+  # ---- the instance ------------------------------------------------------------------------
+
+  getRootSet @0 () -> (set :UInt64);
+  # The root set: every entity of the mesh.
+  getGeometricDimension @1 () -> (dim :Int32);
+  # 2 or 3.
+  load @2 (set :UInt64, name :Text, options :Text) -> ();
+  # Reads the mesh file `name` (a path where the database runs) into the set. Options: "".
+  save @3 (set :UInt64, name :Text, options :Text) -> ();
+  # Writes the set (the root set: the whole mesh) to the file `name`. Options: "".
+
+  # ---- counts and entities -----------------------------------------------------------------
+
+  getNumOfType @4 (set :UInt64, type :EntityType) -> (count :Int32);
+  # The number of entities of this type in the set.
+  getNumOfTopo @5 (set :UInt64, topo :EntityTopology) -> (count :Int32);
+  # The number of entities of this topology in the set.
+  getEntities @6 (set :UInt64, type :EntityType, topo :EntityTopology) -> (entities :List(UInt64));
+  # Every entity of the set of this type and topology (a block call).
+  getEntType @7 (entity :UInt64) -> (type :EntityType);
+  # The entity's type.
+  getEntTopo @8 (entity :UInt64) -> (topo :EntityTopology);
+  # The entity's topology.
+  getEntArrType @9 (entities :List(UInt64)) -> (types :List(EntityType));
+  # getEntType for many entities.
+
+  # ---- iterators (they survive deletion of any entity, the next one included) --------------
+
+  initEntIter @10 (set :UInt64, type :EntityType, topo :EntityTopology) -> (iterator :UInt64);
+  # An iterator over the set's entities of this type and topology.
+  getNextEntIter @11 (iterator :UInt64) -> (entity :UInt64, hasData :Bool);
+  # The next entity; hasData false (and entity 0) at the end.
+  resetEntIter @12 (iterator :UInt64) -> ();
+  # Back to the first entity.
+  endEntIter @13 (iterator :UInt64) -> ();
+  # Frees the iterator; its handle is invalid afterwards.
+
+  # ---- adjacency and coordinates -----------------------------------------------------------
+
+  getEntAdj @14 (entity :UInt64, typeRequested :EntityType) -> (adjacent :List(UInt64));
+  # The entities of the requested type adjacent to the entity, in a fixed order: a cell's
+  # vertices (positively oriented) and facets (facet i opposite vertex i) in local order; a
+  # facet's vertices, and its cells by side (the cell it faces outward from first); a vertex's
+  # cells.
+  getEntArrAdj @15 (entities :List(UInt64), typeRequested :EntityType)
+      -> (adjacent :List(UInt64), offsets :List(Int32));
+  # getEntAdj for many entities: entity i's adjacent entities are
+  # adjacent[offsets[i] .. offsets[i+1]); offsets has one more element than entities.
+  getVtxCoord @16 (vertex :UInt64) -> (x :Float64, y :Float64, z :Float64);
+  # One vertex's coordinates.
+  getVtxArrCoords @17 (vertices :List(UInt64), order :StorageOrder) -> (coords :List(Float64));
+  # Many vertices' coordinates, 3 per vertex, in the storage order asked for.
+
+  # ---- creation and deletion (the paper's order: cells after their facets' vertices exist;
+  # ---- facets deleted only after their cells, vertices after everything on them) ----------
+
+  createVtx @18 (x :Float64, y :Float64, z :Float64) -> (vertex :UInt64);
+  # A new vertex.
+  createVtxArr @19 (order :StorageOrder, coords :List(Float64)) -> (vertices :List(UInt64));
+  # New vertices, 3 coordinates each.
+  createEnt @20 (topo :EntityTopology, lowerOrderEntities :List(UInt64))
+      -> (entity :UInt64, status :CreationStatus);
+  # An entity on these vertices (this database takes vertices for every topology): the one
+  # that exists (alreadyExisted) or a new one. A new cell must be positively oriented; its
+  # missing facets are created with it.
+  createEntArr @21 (topo :EntityTopology, lowerOrderEntities :List(UInt64))
+      -> (entities :List(UInt64), statuses :List(CreationStatus));
+  # createEnt for many entities of one topology, their vertices one after the other.
+  deleteEnt @22 (entity :UInt64) -> ();
+  # Deletes the entity; its handle is stale afterwards (detected, never reused silently).
+  deleteEntArr @23 (entities :List(UInt64)) -> ();
+  # deleteEnt for many entities, in order.
+
+  # ---- entity sets -------------------------------------------------------------------------
+
+  createEntSet @24 (isList :Bool) -> (set :UInt64);
+  # A new, empty set (isList: ordered with duplicates — this database keeps sets ordered and
+  # without duplicates either way).
+  destroyEntSet @25 (set :UInt64) -> ();
+  # Destroys the set, not its members.
+  addEntToSet @26 (entity :UInt64, set :UInt64) -> ();
+  # Adds the entity to the set (no effect if it is there).
+  addEntArrToSet @27 (entities :List(UInt64), set :UInt64) -> ();
+  # addEntToSet for many entities.
+  rmvEntFromSet @28 (entity :UInt64, set :UInt64) -> ();
+  # Removes the entity from the set (no effect if it is not there).
+  rmvEntArrFromSet @29 (entities :List(UInt64), set :UInt64) -> ();
+  # rmvEntFromSet for many entities.
+  isEntContained @30 (containingSet :UInt64, entity :UInt64) -> (contained :Bool);
+  # Whether the set holds the entity.
+  isEntArrContained @31 (containingSet :UInt64, entities :List(UInt64)) -> (contained :List(Int32));
+  # isEntContained for many entities: 1 or 0 each.
+
+  # ---- tags (on entities and on entity sets) -----------------------------------------------
+
+  createTag @32 (name :Text, size :Int32, type :TagValueType) -> (tag :UInt64);
+  # A new tag of `size` values of this type (bytes: `size` bytes) per entity.
+  destroyTag @33 (tag :UInt64, forced :Bool) -> ();
+  # Destroys the tag; without forced, only when no entity holds a value of it.
+  getTagHandle @34 (name :Text) -> (tag :UInt64);
+  # The tag of this name.
+  getTagType @35 (tag :UInt64) -> (type :TagValueType);
+  # The tag's value type.
+  setIntData @36 (entity :UInt64, tag :UInt64, value :Int32) -> ();
+  # Sets an integer tag's value on an entity or a set.
+  getIntData @37 (entity :UInt64, tag :UInt64) -> (value :Int32);
+  # An integer tag's value (error tagNotFound when the entity has none).
+  setIntArrData @38 (entities :List(UInt64), tag :UInt64, values :List(Int32)) -> ();
+  # setIntData for many entities.
+  getIntArrData @39 (entities :List(UInt64), tag :UInt64) -> (values :List(Int32));
+  # getIntData for many entities.
+  setDblData @40 (entity :UInt64, tag :UInt64, value :Float64) -> ();
+  # Sets a double tag's value.
+  getDblData @41 (entity :UInt64, tag :UInt64) -> (value :Float64);
+  # A double tag's value.
+  setEHData @42 (entity :UInt64, tag :UInt64, value :UInt64) -> ();
+  # Sets an entity-handle tag's value.
+  getEHData @43 (entity :UInt64, tag :UInt64) -> (value :UInt64);
+  # An entity-handle tag's value.
+  setData @44 (entity :UInt64, tag :UInt64, value :Data) -> ();
+  # Sets a bytes tag's value (exactly the tag's size).
+  getData @45 (entity :UInt64, tag :UInt64) -> (value :Data);
+  # A bytes tag's value.
+  rmvTag @46 (entity :UInt64, tag :UInt64) -> ();
+  # Removes the tag's value from the entity.
+  getAllTags @47 (entity :UInt64) -> (tags :List(UInt64));
+  # The tags the entity holds a value of.
+}

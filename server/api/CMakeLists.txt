@@ -1,0 +1,11 @@
+# meshswap_server_api: the IDL's Mesh, Model and Relations implemented on the database.
+add_library(meshswap_server_api STATIC
+  db_mesh.cpp
+  db_mesh_edit.cpp
+  db_mesh_files.cpp
+  db_mesh_tags.cpp
+  db_model.cpp
+  idl_types.cpp
+)
+target_include_directories(meshswap_server_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(meshswap_server_api PUBLIC meshswap_db meshswap_io meshswap_idl PRIVATE meshswap_warnings)

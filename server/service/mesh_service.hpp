@@ -1,0 +1,36 @@
+#pragma once
+// MeshService: the Service interface (idl/service.capnp) — a server's front door. Every mesh
+// it makes is the caller's own: it lives as long as the caller holds one of its interfaces
+// (over RPC: until the client lets go or its connection dies).
+#include <memory>
+
+#include "api/mesh_instance.hpp"
+#include "service.glue.hpp"
+
+namespace meshswap::service {
+
+using idl::glue::MeshApi;
+using idl::glue::ModelApi;
+using idl::glue::RelationsApi;
+
+class MeshService final : public idl::glue::ServiceApi {
+ public:
+  /// shared: the mesh offered by sharedMesh() (null: none).
+  explicit MeshService(std::shared_ptr<api::MeshInstance> shared = nullptr) : shared_(std::move(shared)) {}
+
+  void newMesh(std::int32_t dim, std::shared_ptr<MeshApi>& mesh, std::shared_ptr<ModelApi>& model,
+               std::shared_ptr<RelationsApi>& relations) override;
+  std::shared_ptr<idl::glue::Swap2DApi> newSwap2D() override;
+  std::shared_ptr<idl::glue::Swap3DApi> newSwap3D() override;
+  void sharedMesh(std::shared_ptr<MeshApi>& mesh, std::shared_ptr<ModelApi>& model,
+                  std::shared_ptr<RelationsApi>& relations) override;
+
+ private:
+  std::shared_ptr<api::MeshInstance> shared_;
+};
+
+/// The three interfaces of one mesh instance.
+void interfaces_of(const std::shared_ptr<api::MeshInstance>& instance, std::shared_ptr<MeshApi>& mesh,
+                   std::shared_ptr<ModelApi>& model, std::shared_ptr<RelationsApi>& relations);
+
+}  // namespace meshswap::service

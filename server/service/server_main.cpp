@@ -1,0 +1,122 @@
+// meshswap-server --listen unix:PATH | tcp:[HOST:]PORT [--mesh FILE]
+//
+// Serves meshswap's mesh database over Cap'n Proto RPC: each client gets the Service
+// interface (idl/service.capnp), makes meshes of its own (freed when it goes) or shares the
+// one given by --mesh, and runs the swap itself or asks the server's Swap service to.
+// Several clients at once; one client's failure or death never stops the others.
+#include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <capnp/rpc-twoparty.h>
+#include <kj/async-io.h>
+#include <kj/async-unix.h>
+
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include "api/mesh_instance.hpp"
+#include "db/convert.hpp"
+#include "io/mesh_io.hpp"
+#include "service/address.hpp"
+#include "service/mesh_service.hpp"
+
+namespace {
+
+constexpr const char* kHelp = R"(usage: meshswap-server --listen ADDRESS [--mesh FILE]
+
+Serves meshes over Cap'n Proto RPC (idl/service.capnp) until SIGTERM or SIGINT.
+  --listen unix:PATH       a Unix socket, created owner-only (a stale socket file is replaced)
+  --listen tcp:PORT        TCP on 127.0.0.1 (loopback only); PORT 0 picks a free port
+  --listen tcp:HOST:PORT   TCP on HOST: an explicit choice (0.0.0.0 listens on every interface)
+  --mesh FILE              a mesh every client can open (Service.sharedMesh)
+There is no authentication: anyone who can reach the address can read, change and save
+meshes, and make the server read and write files as its own user. Prefer a Unix socket.
+Prints "listening on ADDRESS" on stdout once it accepts connections.
+exit codes: 0 stopped by a signal, 2 usage, 3 bad input (address or mesh file)
+)";
+
+struct Options {
+  std::string listen;
+  std::optional<std::string> mesh;
+};
+
+std::optional<Options> parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help") {
+      std::cout << kHelp;
+      std::exit(0);
+    }
+    if ((a == "--listen" || a == "--mesh") && i + 1 < argc) {
+      (a == "--listen" ? o.listen : o.mesh.emplace()) = argv[++i];
+      continue;
+    }
+    std::cerr << "meshswap-server: unexpected argument '" << a << "' (see --help)\n";
+    return std::nullopt;
+  }
+  if (o.listen.empty()) {
+    std::cerr << "meshswap-server: --listen ADDRESS is required (see --help)\n";
+    return std::nullopt;
+  }
+  return o;
+}
+
+std::shared_ptr<meshswap::api::MeshInstance> load_shared(const std::optional<std::string>& file) {
+  if (!file) return nullptr;
+  meshswap::db::MeshDb db = meshswap::db::from_mesh_data(meshswap::io::read_mesh(*file));
+  const auto problems = db.problems();
+  if (!problems.empty()) throw meshswap::io::MeshFileError(*file, "invalid mesh: " + problems.front());
+  return std::make_shared<meshswap::api::MeshInstance>(std::move(db));
+}
+
+int serve(const Options& options) {
+  using namespace meshswap;
+  const service::Address address = service::parse_address(options.listen);
+  auto shared = load_shared(options.mesh);
+  if (address.kind == service::Address::Kind::unix_socket) service::clear_stale_socket(address.path);
+
+  kj::UnixEventPort::captureSignal(SIGTERM);
+  kj::UnixEventPort::captureSignal(SIGINT);
+  auto io = kj::setupAsyncIo();
+  const mode_t old_mask = umask(0077);  // the socket file: owner only
+  auto listener = io.provider->getNetwork().parseAddress(address.kj_address()).wait(io.waitScope)->listen();
+  umask(old_mask);
+
+  capnp::TwoPartyServer server(
+      kj::heap<idl::glue::ServiceSkeleton>(std::make_shared<service::MeshService>(shared), &io.waitScope));
+  auto serving = server.listen(*listener);
+  service::Address actual = address;
+  if (address.kind == service::Address::Kind::tcp) actual.port = static_cast<int>(listener->getPort());
+  std::cout << "listening on " << actual.text() << std::endl;
+
+  auto stop = io.unixEventPort.onSignal(SIGTERM).exclusiveJoin(io.unixEventPort.onSignal(SIGINT));
+  stop.exclusiveJoin(serving.then([] { return siginfo_t{}; })).wait(io.waitScope);
+  if (address.kind == service::Address::Kind::unix_socket) unlink(address.path.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const auto options = parse(argc, argv);
+  if (!options) return 2;
+  try {
+    return serve(*options);
+  } catch (const meshswap::service::AddressError& e) {
+    std::cerr << "meshswap-server: " << e.what() << "\n";
+    return 3;
+  } catch (const meshswap::io::MeshFileError& e) {
+    std::cerr << "meshswap-server: " << e.what() << "\n";
+    return 3;
+  } catch (const kj::Exception& e) {
+    std::cerr << "meshswap-server: " << e.getDescription().cStr() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "meshswap-server: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,199 @@
+// The remote linkage under stress: real server and client processes, killed mid-run; bad
+// calls over RPC; a user quality measure served by another process.
+#include <capnp/ez-rpc.h>
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "db/convert.hpp"
+#include "io/mesh_io.hpp"
+#include "runtime/api_error.hpp"
+#include "server_process.hpp"
+#include "service.glue.hpp"
+#include "service/api_qual_measure.hpp"
+#include "swap.glue.hpp"
+#include "swap_run.hpp"
+
+namespace meshswap::testing {
+namespace {
+
+using namespace std::chrono_literals;
+
+/// A random cube big enough that a remote swap in the paper's call pattern lasts seconds.
+std::filesystem::path slow_mesh(const TempDir& dir) {
+  const auto file = dir / "cube.msh";
+  const CliResult g = run_cli("generate random-cube '" + file.string() + "' --points 3000 --seed 3");
+  EXPECT_EQ(g.exit_code, 0) << g.err;
+  return file;
+}
+
+std::vector<std::string> remote_swap(const std::filesystem::path& in, const std::filesystem::path& out,
+                                     const ServerProcess& server, const char* pattern) {
+  return {MESHSWAP_BINARY, "swap", in.string(), out.string(), "--criterion", "delaunay,max-min-sine",
+          "--linkage", "remote", "--call-pattern", pattern, "--connect", server.address()};
+}
+
+TEST(Remote, ServerSurvivesAClientKilledMidSwapAndServesTheNext) {
+  TempDir dir;
+  const auto in = slow_mesh(dir);
+  const auto small = dir / "small.msh", native = dir / "native.msh";
+  ASSERT_EQ(run_cli("generate random-cube '" + small.string() + "' --points 300 --seed 5").exit_code, 0);
+  ASSERT_EQ(run_cli("swap '" + small.string() + "' '" + native.string() + "' --criterion delaunay,max-min-sine").exit_code, 0);
+  ServerProcess server(dir);
+  ASSERT_TRUE(server.listening());
+  {
+    Child doomed(remote_swap(in, dir / "doomed.msh", server, "single"), dir / "c.out", dir / "c.err");
+    std::this_thread::sleep_for(1500ms);
+    ASSERT_TRUE(doomed.running()) << "the swap ended too soon to be killed in the middle";
+    doomed.signal(SIGKILL);
+    EXPECT_EQ(doomed.wait(), 128 + SIGKILL);
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "doomed.msh"));
+  const auto next = dir / "next.msh";
+  const CliResult r = run_cli("swap '" + small.string() + "' '" + next.string() +
+                              "' --criterion delaunay,max-min-sine --linkage remote --connect " + server.address());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(slurp(next) == slurp(native));
+  EXPECT_TRUE(server.child().running());
+}
+
+TEST(Remote, ClientExitsWithCode4WhenTheServerDies) {
+  TempDir dir;
+  const auto in = slow_mesh(dir);
+  ServerProcess server(dir);
+  ASSERT_TRUE(server.listening());
+  Child client(remote_swap(in, dir / "out.msh", server, "single"), dir / "c.out", dir / "c.err");
+  std::this_thread::sleep_for(1500ms);
+  ASSERT_TRUE(client.running());
+  server.child().signal(SIGKILL);
+  EXPECT_EQ(client.wait(), 4);
+  EXPECT_NE(slurp(dir / "c.err").find("server"), std::string::npos) << slurp(dir / "c.err");
+  EXPECT_FALSE(std::filesystem::exists(dir / "out.msh"));
+}
+
+/// The iBase code of the ApiError `call` raises; -1 for none, -2 for a lost connection.
+template <typename Call>
+int error_code_of(Call call) {
+  try {
+    call();
+  } catch (const glue::ApiError& e) {
+    return e.code();
+  } catch (const glue::PeerGone&) {
+    return -2;
+  }
+  return -1;
+}
+
+TEST(Remote, BadCallsGetErrorsAndTheServerKeepsServing) {
+  TempDir dir;
+  const auto in = dir / "cube.msh";
+  ASSERT_EQ(run_cli("generate random-cube '" + in.string() + "' --points 100").exit_code, 0);
+  ServerProcess server(dir);
+  ASSERT_TRUE(server.listening());
+  capnp::EzRpcClient client("unix:" + server.socket());
+  idl::glue::ServiceStub service(client.getMain<idl::Service>(), client.getWaitScope());
+  std::shared_ptr<idl::glue::MeshApi> mesh;
+  std::shared_ptr<idl::glue::ModelApi> model;
+  std::shared_ptr<idl::glue::RelationsApi> relations;
+  service.newMesh(3, mesh, model, relations);
+  const std::uint64_t root = mesh->getRootSet();
+  mesh->load(root, in.string(), "");
+  std::vector<std::uint64_t> cells, out;
+  mesh->getEntities(root, idl::EntityType::REGION, idl::EntityTopology::ALL_TOPOLOGIES, cells);
+  ASSERT_FALSE(cells.empty());
+  double x, y, z;
+  EXPECT_EQ(error_code_of([&] { mesh->getEntAdj(0x123456789abcull, idl::EntityType::VERTEX, out); }), 7);  // forged
+  EXPECT_EQ(error_code_of([&] { mesh->getVtxCoord(cells[0], x, y, z); }), 9);  // wrong type
+  EXPECT_EQ(error_code_of([&] { mesh->getNumOfType(cells[0], idl::EntityType::VERTEX); }), 17);  // not a set
+  mesh->deleteEnt(cells[0]);
+  EXPECT_EQ(error_code_of([&] { mesh->getEntAdj(cells[0], idl::EntityType::VERTEX, out); }), 7);  // stale
+  EXPECT_EQ(error_code_of([&] { mesh->load(root, (dir / "missing.msh").string(), ""); }), 1);  // not empty
+  // A message over the receiver's limit (64 MiB) is refused; this connection may close.
+  const std::vector<std::uint64_t> huge(std::size_t{10} << 20, cells[1]);
+  std::vector<double> coords;
+  EXPECT_NE(error_code_of([&] { mesh->getVtxArrCoords(huge, idl::StorageOrder::BLOCKED, coords); }), -1);
+  // ... and the server serves the next client.
+  capnp::EzRpcClient next("unix:" + server.socket());
+  idl::glue::ServiceStub service2(next.getMain<idl::Service>(), next.getWaitScope());
+  service2.newMesh(3, mesh, model, relations);
+  EXPECT_NE(mesh->getRootSet(), 0u);
+  EXPECT_TRUE(server.child().running());
+}
+
+// ---- a user quality measure in another process --------------------------------------------
+
+/// The smallest angle's sine of a triangle given as 3 points (x, y, z each).
+double smallest_sine(std::span<const double> c) {
+  double worst = 1;
+  for (int i = 0; i < 3; ++i) {
+    const double* a = &c[static_cast<std::size_t>(3 * i)];
+    const double* b = &c[static_cast<std::size_t>(3 * ((i + 1) % 3))];
+    const double* d = &c[static_cast<std::size_t>(3 * ((i + 2) % 3))];
+    const double u[2] = {b[0] - a[0], b[1] - a[1]}, v[2] = {d[0] - a[0], d[1] - a[1]};
+    const double cross = std::abs(u[0] * v[1] - u[1] * v[0]);
+    worst = std::min(worst, cross / (std::hypot(u[0], u[1]) * std::hypot(v[0], v[1])));
+  }
+  return worst;
+}
+
+/// Worsening on purpose (the smaller the smallest sine, the "better"): nothing built in does that.
+class WorseningMeasure final : public idl::glue::QualMeasureApi {
+ public:
+  bool shouldMinimize() override { return true; }
+  double calcQuality(std::span<const double> coords) override { return smallest_sine(coords); }
+};
+
+class LocalWorsening final : public swap::QualMeasure {
+ public:
+  double calc_quality(std::span<const std::array<double, 3>> cell) const override {
+    return smallest_sine(std::span(cell.data()->data(), 3 * cell.size()));
+  }
+  bool should_minimize() const override { return true; }
+};
+
+/// Serves WorseningMeasure on `socket` in a child process until killed.
+std::unique_ptr<Child> measure_process(const std::string& socket) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    capnp::EzRpcServer server(kj::heap<idl::glue::QualMeasureSkeleton>(std::make_shared<WorseningMeasure>()),
+                              "unix:" + socket);
+    kj::NEVER_DONE.wait(server.getWaitScope());
+    _exit(0);
+  }
+  for (int i = 0; i < 300 && !std::filesystem::exists(socket); ++i) std::this_thread::sleep_for(20ms);
+  return std::make_unique<Child>(pid);
+}
+
+db::MeshDb hole_mesh(const TempDir& dir) {
+  const auto file = dir / "hole.msh";
+  EXPECT_EQ(run_cli("generate hole '" + file.string() + "' --good").exit_code, 0);
+  return db::from_mesh_data(io::read_mesh(file));
+}
+
+TEST(Remote, AUserQualMeasureInAnotherProcessIsCalledBackAndObeyed) {
+  TempDir dir;
+  const std::string socket = (dir / "measure.sock").string();
+  const auto server = measure_process(socket);
+  capnp::EzRpcClient client("unix:" + socket);
+  service::ApiQualMeasure remote(
+      std::make_shared<idl::glue::QualMeasureStub>(client.getMain<idl::QualMeasure>(), client.getWaitScope()));
+  const LocalWorsening local;
+  EXPECT_TRUE(remote.should_minimize());
+
+  db::MeshDb by_remote = hole_mesh(dir), by_local = hole_mesh(dir);
+  cli::SwapPlan plan;
+  plan.criteria = {swap::Criterion::user};
+  plan.user = &remote;
+  const cli::SwapRun r = cli::run_swaps(by_remote, plan);
+  plan.user = &local;
+  const cli::SwapRun l = cli::run_swaps(by_local, plan);
+  EXPECT_GT(r.swaps(), 100u);  // it did swap, the way the measure asks
+  EXPECT_EQ(r.swaps(), l.swaps());
+  const io::MeshData a = db::to_mesh_data(by_remote), b = db::to_mesh_data(by_local);
+  EXPECT_EQ(a.cells, b.cells);
+  EXPECT_EQ(a.xyz, b.xyz);
+}
+
+}  // namespace
+}  // namespace meshswap::testing
