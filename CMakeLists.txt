@@ -19,6 +19,7 @@ add_subdirectory(swap)
 add_subdirectory(generated)
 add_subdirectory(server)
 add_subdirectory(client)
+add_subdirectory(bench)
 
 if(BUILD_TESTING)
   add_subdirectory(tests)

@@ -49,6 +49,8 @@ Prints the quality before and after (min/max angle, dihedral in 3D, 10-degree bi
                          or block (block calls into a mirror of the mesh; the default)
   --connect ADDRESS      remote: the server's address, unix:PATH or tcp:[HOST:]PORT
   --spawn-server         remote: start a meshswap-server of our own on a private socket
+  --count-calls          bypass, glue, remote: count the interface calls per method (the
+                         report's "calls"; the counting adds its own time)
 
 exit codes: 0 ok, 2 usage, 3 bad input, 4 the mesh server died or could not be reached
 )";
@@ -80,6 +82,7 @@ int run_swap(int argc, char** argv) {
                                          {"call-pattern", true},
                                          {"connect", true},
                                          {"spawn-server", false},
+                                         {"count-calls", false},
                                          {"help", false}});
   if (args.has("help")) {
     std::cout << kHelp;
@@ -98,6 +101,8 @@ int run_swap(int argc, char** argv) {
   if (!linkage) throw UsageError("unknown linkage '" + *args.value("linkage") + "' (native, bypass, glue, remote)");
   const auto pattern = parse_call_pattern(args.value("call-pattern").value_or("block"));
   if (!pattern) throw UsageError("unknown call pattern '" + *args.value("call-pattern") + "' (single, block)");
+  const ApiCalls how{*pattern, args.has("count-calls")};
+  if (how.counted && *linkage == Linkage::native) throw UsageError("--count-calls counts interface calls: not for native");
   RemoteTarget target{args.value("connect"), args.has("spawn-server")};
   if (*linkage == Linkage::remote && target.connect.has_value() == target.spawn) {
     throw UsageError("--linkage remote needs one of --connect ADDRESS and --spawn-server");
@@ -112,12 +117,12 @@ int run_swap(int argc, char** argv) {
   SwapRun run;
   MeshStats after;
   if (*linkage == Linkage::remote) {
-    run = run_remote(in, out, target, *pattern, plan, terminal_progress());
+    run = run_remote(in, out, target, how, plan, terminal_progress());
     clear_progress();
     after = compute_stats(load_mesh(out).db);
   } else {
     auto mesh = std::make_shared<api::MeshInstance>(std::move(loaded.db));
-    run = run_in_process(mesh, *linkage, *pattern, plan, terminal_progress());
+    run = run_in_process(mesh, *linkage, how, plan, terminal_progress());
     clear_progress();
     const io::MeshData swapped = db::to_mesh_data(mesh->db);
     after = compute_stats(mesh->db, swapped);

@@ -41,7 +41,7 @@ const char* call_pattern_name(views::CallPattern pattern) {
 
 namespace {
 
-SwapRun run_glue(const std::shared_ptr<api::MeshInstance>& mesh, views::CallPattern pattern, const SwapPlan& plan,
+SwapRun run_glue(const std::shared_ptr<api::MeshInstance>& mesh, const ApiCalls& how, const SwapPlan& plan,
                  const ProgressReport& progress) {
   using namespace idl::glue;
   kj::EventLoop loop;
@@ -52,12 +52,12 @@ SwapRun run_glue(const std::shared_ptr<api::MeshInstance>& mesh, views::CallPatt
   MeshStub mesh_stub(mesh_client, wait);
   ModelStub model_stub(model_client, wait);
   RelationsStub rel_stub(rel_client, wait);
-  return run_swaps(views::ApiMesh{mesh_stub, model_stub, rel_stub}, pattern, plan, progress);
+  return run_swaps(views::ApiMesh{mesh_stub, model_stub, rel_stub}, how, plan, progress);
 }
 
 }  // namespace
 
-SwapRun run_in_process(const std::shared_ptr<api::MeshInstance>& mesh, Linkage linkage, views::CallPattern pattern,
+SwapRun run_in_process(const std::shared_ptr<api::MeshInstance>& mesh, Linkage linkage, const ApiCalls& how,
                        const SwapPlan& plan, const ProgressReport& progress) {
   switch (linkage) {
     case Linkage::native: return run_swaps(mesh->db, plan, progress);
@@ -65,9 +65,9 @@ SwapRun run_in_process(const std::shared_ptr<api::MeshInstance>& mesh, Linkage l
       api::DbMesh m(mesh);
       api::DbModel g(mesh);
       api::DbRelations r(mesh);
-      return run_swaps(views::ApiMesh{m, g, r}, pattern, plan, progress);
+      return run_swaps(views::ApiMesh{m, g, r}, how, plan, progress);
     }
-    case Linkage::glue: return run_glue(mesh, pattern, plan, progress);
+    case Linkage::glue: return run_glue(mesh, how, plan, progress);
     case Linkage::remote: break;
   }
   assert(false && "remote runs through run_remote");

@@ -23,7 +23,7 @@ std::optional<views::CallPattern> parse_call_pattern(std::string_view name);
 const char* call_pattern_name(views::CallPattern pattern);
 
 /// Runs the plan on a mesh of this process through native, bypass or glue.
-SwapRun run_in_process(const std::shared_ptr<api::MeshInstance>& mesh, Linkage linkage, views::CallPattern pattern,
+SwapRun run_in_process(const std::shared_ptr<api::MeshInstance>& mesh, Linkage linkage, const ApiCalls& how,
                        const SwapPlan& plan, const ProgressReport& progress = {});
 
 }  // namespace meshswap::cli

@@ -23,14 +23,14 @@ std::string kj_address_of(const std::string& text) {
 }
 
 SwapRun swap_remotely(idl::glue::ServiceStub& service, const std::string& in, const std::string& out,
-                      views::CallPattern pattern, const SwapPlan& plan, const ProgressReport& progress) {
+                      const ApiCalls& how, const SwapPlan& plan, const ProgressReport& progress) {
   std::shared_ptr<idl::glue::MeshApi> mesh;
   std::shared_ptr<idl::glue::ModelApi> model;
   std::shared_ptr<idl::glue::RelationsApi> relations;
   service.newMesh(3, mesh, model, relations);
   const std::uint64_t root = mesh->getRootSet();
   mesh->load(root, std::filesystem::absolute(in).string(), "");
-  SwapRun run = run_swaps(views::ApiMesh{*mesh, *model, *relations}, pattern, plan, progress);
+  SwapRun run = run_swaps(views::ApiMesh{*mesh, *model, *relations}, how, plan, progress);
   mesh->save(root, std::filesystem::absolute(out).string(), "");
   return run;
 }
@@ -38,7 +38,7 @@ SwapRun swap_remotely(idl::glue::ServiceStub& service, const std::string& in, co
 }  // namespace
 
 SwapRun run_remote(const std::string& in, const std::string& out, const RemoteTarget& target,
-                   views::CallPattern pattern, const SwapPlan& plan, const ProgressReport& progress) {
+                   const ApiCalls& how, const SwapPlan& plan, const ProgressReport& progress) {
   std::unique_ptr<SpawnedServer> spawned;
   if (target.spawn) spawned = std::make_unique<SpawnedServer>(server_beside_this_program());
   const std::string address = kj_address_of(spawned ? spawned->address() : target.connect.value_or(""));
@@ -51,7 +51,7 @@ SwapRun run_remote(const std::string& in, const std::string& out, const RemoteTa
   }
   capnp::TwoPartyClient client(*stream);
   idl::glue::ServiceStub service(client.bootstrap().castAs<idl::Service>(), io.waitScope);
-  return swap_remotely(service, in, out, pattern, plan, progress);
+  return swap_remotely(service, in, out, how, plan, progress);
 }
 
 }  // namespace meshswap::cli

@@ -23,6 +23,6 @@ struct RemoteTarget {
 };
 
 SwapRun run_remote(const std::string& in, const std::string& out, const RemoteTarget& target,
-                   views::CallPattern pattern, const SwapPlan& plan, const ProgressReport& progress = {});
+                   const ApiCalls& how, const SwapPlan& plan, const ProgressReport& progress = {});
 
 }  // namespace meshswap::cli

@@ -27,6 +27,14 @@ std::string swap_report_json(const MeshStats& before, const MeshStats& after, co
   }
   j.end_array();
   j.key("swap_seconds").value(run.seconds);
+  if (!run.calls.empty()) {
+    j.key("calls").begin_array();
+    for (const MethodCalls& c : run.calls) {
+      j.begin_object().key("method").value(c.method).key("calls").value(c.calls).key("seconds").value(c.seconds);
+      j.end_object();
+    }
+    j.end_array();
+  }
   j.key("linkage").value(linkage);
   if (!call_pattern.empty()) j.key("call_pattern").value(call_pattern);
   j.key("quality_before");

@@ -31,11 +31,33 @@ SwapRun run_swaps(db::MeshDb& mesh, const SwapPlan& plan, const ProgressReport& 
       [&] { return db::NativeView3D(mesh, root, std::nullopt); }, progress);
 }
 
-SwapRun run_swaps(views::ApiMesh api, views::CallPattern pattern, const SwapPlan& plan,
-                  const ProgressReport& progress) {
+namespace {
+
+SwapRun run_uncounted(views::ApiMesh api, views::CallPattern pattern, const SwapPlan& plan,
+                      const ProgressReport& progress) {
   return run_plan(
       api.mesh.getGeometricDimension(), plan, [&] { return views::ApiView2D(api, pattern); },
       [&] { return views::ApiView3D(api, pattern); }, progress);
+}
+
+void collect(std::string_view interface, std::span<const glue::CallStats> stats, std::vector<MethodCalls>& out) {
+  for (const glue::CallStats& s : stats) {
+    if (s.calls > 0) out.push_back({std::string(interface) + "." + std::string(s.name), s.calls, s.seconds});
+  }
+}
+
+}  // namespace
+
+SwapRun run_swaps(views::ApiMesh api, const ApiCalls& how, const SwapPlan& plan, const ProgressReport& progress) {
+  if (!how.counted) return run_uncounted(api, how.pattern, plan, progress);
+  idl::glue::MeshCounting mesh(api.mesh);
+  idl::glue::ModelCounting model(api.model);
+  idl::glue::RelationsCounting relations(api.relations);
+  SwapRun run = run_uncounted(views::ApiMesh{mesh, model, relations}, how.pattern, plan, progress);
+  collect("Mesh", mesh.stats(), run.calls);
+  collect("Model", model.stats(), run.calls);
+  collect("Relations", relations.stats(), run.calls);
+  return run;
 }
 
 }  // namespace meshswap::cli

@@ -2,6 +2,7 @@
 // Running a list of swap criteria over a whole mesh, on the embedded database's own view (the
 // native linkage) or through the IDL's interfaces (bypass, glue, remote: views/api_views.hpp),
 // timing the swapping alone.
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <string>
@@ -31,8 +32,16 @@ struct SwapStep {
   bool pass_limit_hit = false;
 };
 
+/// Calls of one interface method during a run (the generated counting decorators').
+struct MethodCalls {
+  std::string method;  // "Mesh.getEntAdj"
+  std::uint64_t calls = 0;
+  double seconds = 0;  // inside the calls, callees included
+};
+
 struct SwapRun {
   std::vector<SwapStep> steps;
+  std::vector<MethodCalls> calls;  // when counted: every method called at least once
   std::size_t swaps() const { return total(&SwapStep::swaps); }
   std::size_t flips() const { return total(&SwapStep::flips); }
   double seconds = 0;  // swapping only: no file work, no quality summaries
@@ -54,8 +63,13 @@ using ProgressReport = std::function<void(swap::Criterion, std::size_t passes, s
 /// The native linkage: the kernels on the database's own views.
 SwapRun run_swaps(db::MeshDb& mesh, const SwapPlan& plan, const ProgressReport& progress = {});
 
-/// Through the interfaces only, in the given call pattern (the mesh's root set).
-SwapRun run_swaps(views::ApiMesh api, views::CallPattern pattern, const SwapPlan& plan,
-                  const ProgressReport& progress = {});
+/// How a run through the interfaces calls them.
+struct ApiCalls {
+  views::CallPattern pattern = views::CallPattern::block;
+  bool counted = false;  // through the generated counting decorators, into SwapRun::calls
+};
+
+/// Through the interfaces only (the mesh's root set).
+SwapRun run_swaps(views::ApiMesh api, const ApiCalls& how, const SwapPlan& plan, const ProgressReport& progress = {});
 
 }  // namespace meshswap::cli

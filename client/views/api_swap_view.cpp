@@ -19,13 +19,11 @@ bool contains(const std::vector<Id>& list, Id x) { return std::find(list.begin()
 }  // namespace
 
 ApiSwapView::ApiSwapView(ApiMesh api, CallPattern pattern, Scope scope)
-    : api_(api), pattern_(pattern), scope_(scope), dim_(api.mesh.getGeometricDimension()) {
+    : api_(api), pattern_(pattern), scope_(scope), dim_(api.mesh.getGeometricDimension()), mirror_(api, pattern) {
   if (scope_.set == 0) scope_.set = api_.mesh.getRootSet();
   whole_mesh_ = scope_.set == api_.mesh.getRootSet();
-  cell_type_ = type_of_dimension(dim_);
   facet_type_ = type_of_dimension(dim_ - 1);
   cell_topology_ = dim_ == 3 ? EntityTopology::TETRAHEDRON : EntityTopology::TRIANGLE;
-  if (pattern_ == CallPattern::block) mirror_ = std::make_unique<MeshMirror>(api_);
 }
 
 std::vector<Id> ApiSwapView::facets_in_scope() {
@@ -57,50 +55,6 @@ bool ApiSwapView::in_scope(Id f) const {
   return contains(tags, *scope_.tag) && api_.mesh.getIntData(f, *scope_.tag) != 0;
 }
 
-std::vector<Id> ApiSwapView::adjacent(Id entity, EntityType type) const {
-  api_.mesh.getEntAdj(entity, type, work_);
-  return work_;
-}
-
-std::array<Id, 2> ApiSwapView::facet_cells(Id f) const {
-  if (mirror_) return mirror_->facet(f).cells;
-  api_.mesh.getEntAdj(f, cell_type_, work_);
-  return {work_.empty() ? 0 : work_[0], work_.size() < 2 ? 0 : work_[1]};
-}
-
-std::array<Id, 4> ApiSwapView::cell_vertices(Id c) const {
-  if (mirror_) return mirror_->cell(c).vertices;
-  api_.mesh.getEntAdj(c, EntityType::VERTEX, work_);
-  std::array<Id, 4> out{};
-  std::copy(work_.begin(), work_.end(), out.begin());
-  return out;
-}
-
-std::array<Id, 4> ApiSwapView::cell_facets(Id c) const {
-  if (mirror_) return mirror_->cell(c).facets;
-  api_.mesh.getEntAdj(c, facet_type_, work_);
-  std::array<Id, 4> out{};
-  std::copy(work_.begin(), work_.end(), out.begin());
-  return out;
-}
-
-std::array<double, 3> ApiSwapView::coords(Id v) const {
-  if (mirror_) return mirror_->coords(v);
-  std::array<double, 3> p;
-  api_.mesh.getVtxCoord(v, p[0], p[1], p[2]);
-  return p;
-}
-
-Id ApiSwapView::facet_model(Id f) const {
-  return mirror_ ? mirror_->facet(f).model : api_.relations.getEntClassification(f);
-}
-
-int ApiSwapView::model_dim(Id m) const { return mirror_ ? mirror_->model_dim(m) : api_.model.getEntType(m); }
-
-Id ApiSwapView::cell_region(Id c) const {
-  return mirror_ ? mirror_->cell(c).region : api_.relations.getEntClassification(c);
-}
-
 // ---- replacement: NativeScope::replace_cavity's steps, as IDL calls -----------------------
 
 ApiSwapView::Cavity ApiSwapView::cavity_of(std::span<const Id> old_cells) const {
@@ -108,7 +62,7 @@ ApiSwapView::Cavity ApiSwapView::cavity_of(std::span<const Id> old_cells) const 
   Cavity cavity;
   const std::size_t per = static_cast<std::size_t>(dim_ + 1);
   for (Id c : old_cells) {
-    const auto facets = cell_facets(c);
+    const auto facets = mirror_.cell(c).facets;
     for (std::size_t i = 0; i < per; ++i) {
       const auto seen = std::find(cavity.kept.begin(), cavity.kept.end(), facets[i]);
       if (seen == cavity.kept.end()) {
@@ -128,19 +82,14 @@ std::vector<Id> ApiSwapView::replace_cells(std::span<const Id> old_cells, std::s
   const Cavity cavity = cavity_of(old_cells);
   delete_all(old_cells);
   delete_all(cavity.inner);
-  if (mirror_) {
-    mirror_->forget_cells(old_cells);
-    mirror_->forget_facets(cavity.inner);
-  }
+  mirror_.forget(old_cells, cavity.inner);
   const std::vector<Id> cells = create_cells(new_cells, region);
-  if (mirror_) mirror_->add_cells(cells, new_cells, region);
+  mirror_.add_cells(cells, new_cells, region);
   const std::vector<Id> created = new_facets_of(cells, cavity);
+  mirror_.refresh_facet_cells(created);
   classify_new_facets(created, region, new_boundary);
   join_scope(created, true);
-  if (mirror_) {
-    mirror_->refresh_facets(created);
-    mirror_->refresh_facets(cavity.kept);
-  }
+  mirror_.refresh_facet_cells(cavity.kept);
   delete_cellless(cavity.kept);
   return cells;
 }
@@ -183,31 +132,24 @@ std::vector<Id> ApiSwapView::new_facets_of(std::span<const Id> cells, const Cavi
 void ApiSwapView::classify_new_facets(std::span<const Id> facets, Id region, Id new_boundary) {
   std::vector<Id> models(facets.size());
   for (std::size_t i = 0; i < facets.size(); ++i) {
-    const bool on_boundary = mirror_ ? false : adjacent(facets[i], cell_type_).size() == 1;
-    models[i] = on_boundary ? new_boundary : region;
+    models[i] = mirror_.facet_cells(facets[i])[1] == 0 ? new_boundary : region;
   }
-  if (mirror_) {
-    std::vector<Id> adj;
-    std::vector<std::int32_t> offsets;
-    api_.mesh.getEntArrAdj(facets, cell_type_, adj, offsets);
-    for (std::size_t i = 0; i < facets.size(); ++i) {
-      if (offsets[i + 1] - offsets[i] == 1) models[i] = new_boundary;
-    }
+  if (pattern_ == CallPattern::block) {
     api_.relations.setEntArrClassification(facets, models);
-    return;
+  } else {
+    for (std::size_t i = 0; i < facets.size(); ++i) api_.relations.setEntClassification(facets[i], models[i]);
   }
-  for (std::size_t i = 0; i < facets.size(); ++i) api_.relations.setEntClassification(facets[i], models[i]);
+  mirror_.add_facets(facets, models);
 }
 
 // Cavity facets left without a cell (a boundary reconfiguration replaced them) go too.
 void ApiSwapView::delete_cellless(std::span<const Id> kept) {
   std::vector<Id> gone;
   for (Id f : kept) {
-    const bool cellless = mirror_ ? mirror_->facet(f).cells[0] == 0 : adjacent(f, cell_type_).empty();
-    if (cellless) gone.push_back(f);
+    if (mirror_.facet_cells(f)[0] == 0) gone.push_back(f);
   }
   delete_all(gone);
-  if (mirror_) mirror_->forget_facets(gone);
+  mirror_.forget({}, gone);
 }
 
 void ApiSwapView::delete_all(std::span<const Id> entities) {
@@ -216,7 +158,7 @@ void ApiSwapView::delete_all(std::span<const Id> entities) {
   } else {
     for (Id e : entities) api_.mesh.deleteEnt(e);
   }
-  if (!mirror_) dead_.insert(entities.begin(), entities.end());
+  dead_.insert(entities.begin(), entities.end());
 }
 
 void ApiSwapView::join_scope(std::span<const Id> entities, bool are_facets) {

@@ -1,5 +1,6 @@
 #include "views/mesh_mirror.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace meshswap::views {
@@ -14,18 +15,115 @@ EntityType type_of_dimension(int d) {
   return by_dim[d];
 }
 
+std::array<Id, 2> two_sides(std::span<const Id> cells, Id facet) {
+  if (cells.size() > 2) {
+    throw std::runtime_error("Mesh.getEntAdj: facet " + std::to_string(facet) + " has more than two cells");
+  }
+  return {cells.empty() ? 0 : cells[0], cells.size() < 2 ? 0 : cells[1]};
+}
+
 }  // namespace
 
-MeshMirror::MeshMirror(ApiMesh api)
+MeshMirror::MeshMirror(ApiMesh api, CallPattern pattern)
     : api_(api),
+      pattern_(pattern),
       dim_(api.mesh.getGeometricDimension()),
       cell_type_(type_of_dimension(dim_)),
       facet_type_(type_of_dimension(dim_ - 1)) {
+  if (pattern_ == CallPattern::single) return;
   load_cells();
   load_facets();
   load_vertices();
   load_model();
 }
+
+// ---- the facts, remembered or asked for -----------------------------------------------------
+
+const CellRecord& MeshMirror::cell(Id c) {
+  const auto known = cells_.find(c);
+  if (known != cells_.end()) return known->second;
+  CellRecord r;
+  api_.mesh.getEntAdj(c, EntityType::VERTEX, adjacent_);
+  std::copy(adjacent_.begin(), adjacent_.end(), r.vertices.begin());
+  api_.mesh.getEntAdj(c, facet_type_, adjacent_);
+  std::copy(adjacent_.begin(), adjacent_.end(), r.facets.begin());
+  r.region = api_.relations.getEntClassification(c);
+  return cells_.emplace(c, r).first->second;
+}
+
+std::array<Id, 2> MeshMirror::facet_cells(Id f) {
+  if (pattern_ == CallPattern::block) return facet_cells_.at(f);
+  api_.mesh.getEntAdj(f, cell_type_, adjacent_);
+  return two_sides(adjacent_, f);
+}
+
+Id MeshMirror::facet_model(Id f) {
+  const auto known = facet_models_.find(f);
+  if (known != facet_models_.end()) return known->second;
+  return facet_models_.emplace(f, api_.relations.getEntClassification(f)).first->second;
+}
+
+const std::array<double, 3>& MeshMirror::coords(Id v) {
+  const auto known = coords_.find(v);
+  if (known != coords_.end()) return known->second;
+  std::array<double, 3> p;
+  api_.mesh.getVtxCoord(v, p[0], p[1], p[2]);
+  return coords_.emplace(v, p).first->second;
+}
+
+int MeshMirror::model_dim(Id m) {
+  const auto known = model_dims_.find(m);
+  if (known != model_dims_.end()) return known->second;
+  return model_dims_.emplace(m, api_.model.getEntType(m)).first->second;
+}
+
+// ---- after a replacement ------------------------------------------------------------------
+
+void MeshMirror::forget(std::span<const Id> cells, std::span<const Id> facets) {
+  for (Id c : cells) cells_.erase(c);
+  for (Id f : facets) {
+    facet_cells_.erase(f);
+    facet_models_.erase(f);
+  }
+}
+
+void MeshMirror::add_cells(std::span<const Id> cells, std::span<const Id> vertices, Id region) {
+  const std::size_t per = static_cast<std::size_t>(dim_ + 1);
+  if (pattern_ == CallPattern::single) {
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      CellRecord& r = cells_[cells[i]];
+      std::copy_n(vertices.begin() + static_cast<std::ptrdiff_t>(i * per), per, r.vertices.begin());
+      api_.mesh.getEntAdj(cells[i], facet_type_, adjacent_);
+      std::copy(adjacent_.begin(), adjacent_.end(), r.facets.begin());
+      r.region = region;
+    }
+    return;
+  }
+  api_.mesh.getEntArrAdj(cells, facet_type_, adjacent_, offsets_);
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    CellRecord& r = cells_[cells[i]];
+    for (std::size_t k = 0; k < per; ++k) {
+      r.vertices[k] = vertices[i * per + k];
+      r.facets[k] = adjacent_[static_cast<std::size_t>(offsets_[i]) + k];
+    }
+    r.region = region;
+  }
+}
+
+void MeshMirror::add_facets(std::span<const Id> facets, std::span<const Id> models) {
+  for (std::size_t i = 0; i < facets.size(); ++i) facet_models_[facets[i]] = models[i];
+}
+
+void MeshMirror::refresh_facet_cells(std::span<const Id> facets) {
+  if (pattern_ == CallPattern::single) return;  // never remembered
+  api_.mesh.getEntArrAdj(facets, cell_type_, adjacent_, offsets_);
+  for (std::size_t i = 0; i < facets.size(); ++i) {
+    const auto begin = adjacent_.begin() + offsets_[i], end = adjacent_.begin() + offsets_[i + 1];
+    facet_cells_[facets[i]] = two_sides(std::span<const Id>(begin, end), facets[i]);
+  }
+}
+
+// ---- the block pattern's first copy -----------------------------------------------------------
 
 void MeshMirror::load_cells() {
   std::vector<Id> cells;
@@ -33,14 +131,13 @@ void MeshMirror::load_cells() {
   api_.mesh.getEntArrAdj(cells, EntityType::VERTEX, adjacent_, offsets_);
   cells_.reserve(cells.size());
   for (std::size_t i = 0; i < cells.size(); ++i) {
-    CellRecord& r = cells_[cells[i]];
-    for (int k = offsets_[i]; k < offsets_[i + 1]; ++k) r.vertices[static_cast<std::size_t>(k - offsets_[i])] = adjacent_[static_cast<std::size_t>(k)];
+    std::copy(adjacent_.begin() + offsets_[i], adjacent_.begin() + offsets_[i + 1], cells_[cells[i]].vertices.begin());
   }
   api_.mesh.getEntArrAdj(cells, facet_type_, adjacent_, offsets_);
   api_.relations.getEntArrClassification(cells, models_);
   for (std::size_t i = 0; i < cells.size(); ++i) {
     CellRecord& r = cells_[cells[i]];
-    for (int k = offsets_[i]; k < offsets_[i + 1]; ++k) r.facets[static_cast<std::size_t>(k - offsets_[i])] = adjacent_[static_cast<std::size_t>(k)];
+    std::copy(adjacent_.begin() + offsets_[i], adjacent_.begin() + offsets_[i + 1], r.facets.begin());
     r.region = models_[i];
   }
 }
@@ -48,8 +145,11 @@ void MeshMirror::load_cells() {
 void MeshMirror::load_facets() {
   std::vector<Id> facets;
   api_.mesh.getEntities(api_.mesh.getRootSet(), facet_type_, EntityTopology::ALL_TOPOLOGIES, facets);
-  facets_.reserve(facets.size());
-  refresh_facets(facets);
+  api_.relations.getEntArrClassification(facets, models_);
+  facet_models_.reserve(facets.size());
+  facet_cells_.reserve(facets.size());
+  add_facets(facets, std::vector<Id>(models_));
+  refresh_facet_cells(facets);
 }
 
 void MeshMirror::load_vertices() {
@@ -68,40 +168,6 @@ void MeshMirror::load_model() {
     api_.model.getEntities(d, entities);
     api_.model.getEntArrType(entities, dims);
     for (std::size_t i = 0; i < entities.size(); ++i) model_dims_[entities[i]] = dims[i];
-  }
-}
-
-void MeshMirror::forget_cells(std::span<const Id> cells) {
-  for (Id c : cells) cells_.erase(c);
-}
-
-void MeshMirror::forget_facets(std::span<const Id> facets) {
-  for (Id f : facets) facets_.erase(f);
-}
-
-void MeshMirror::add_cells(std::span<const Id> cells, std::span<const Id> vertices, Id region) {
-  const std::size_t per = static_cast<std::size_t>(dim_ + 1);
-  api_.mesh.getEntArrAdj(cells, facet_type_, adjacent_, offsets_);
-  for (std::size_t i = 0; i < cells.size(); ++i) {
-    CellRecord& r = cells_[cells[i]];
-    for (std::size_t k = 0; k < per; ++k) {
-      r.vertices[k] = vertices[i * per + k];
-      r.facets[k] = adjacent_[static_cast<std::size_t>(offsets_[i]) + k];
-    }
-    r.region = region;
-  }
-}
-
-void MeshMirror::refresh_facets(std::span<const Id> facets) {
-  api_.mesh.getEntArrAdj(facets, cell_type_, adjacent_, offsets_);
-  api_.relations.getEntArrClassification(facets, models_);
-  for (std::size_t i = 0; i < facets.size(); ++i) {
-    FacetRecord& r = facets_[facets[i]];
-    r.cells = {0, 0};
-    const int n = offsets_[i + 1] - offsets_[i];
-    if (n > 2) throw std::runtime_error("Mesh.getEntArrAdj: a facet with more than two cells");
-    for (int k = 0; k < n; ++k) r.cells[static_cast<std::size_t>(k)] = adjacent_[static_cast<std::size_t>(offsets_[i] + k)];
-    r.model = models_[i];
   }
 }
 

@@ -1,10 +1,18 @@
 #pragma once
-// MeshMirror: a client-side copy of what the swap asks of a mesh — per cell its vertices,
+// MeshMirror: a client-side memory of what the swap asks of a mesh — per cell its vertices,
 // facets and region, per facet its cells and model entity, per vertex its coordinates, per
-// model entity its dimension — filled by block calls and updated by the view that owns it
-// after each replacement, from the interfaces' own answers.
+// model entity its dimension — kept up to date by the view that owns it after each
+// replacement, from the interfaces' own answers. Two ways to fill it:
 //
-// Invariant (between replacements): every record equals what the interfaces would answer now.
+//   block: everything up front, by block calls; the cells on each facet are remembered too;
+//   single (the paper's pattern: one entity per call): each fact is asked for, one entity per
+//          call, the first time it is needed, and remembered only if it cannot change while
+//          the entity lives (a cell's vertices and facets, coordinates, classification, a
+//          model entity's dimension); the cells on a facet change with every swap around it
+//          and are asked for every time.
+//
+// Invariant (between replacements): every remembered fact equals what the interfaces would
+// answer now.
 #include <array>
 #include <span>
 #include <unordered_map>
@@ -20,28 +28,23 @@ struct CellRecord {
   Id region = 0;
 };
 
-struct FacetRecord {
-  std::array<Id, 2> cells{};  // by side; 0 where there is no cell
-  Id model = 0;
-};
-
 class MeshMirror {
  public:
-  /// Copies the whole mesh (the root set) by block calls.
-  explicit MeshMirror(ApiMesh api);
+  MeshMirror(ApiMesh api, CallPattern pattern);
 
-  const CellRecord& cell(Id c) const { return cells_.at(c); }
-  const FacetRecord& facet(Id f) const { return facets_.at(f); }
-  bool has_facet(Id f) const { return facets_.contains(f); }
-  const std::array<double, 3>& coords(Id v) const { return coords_.at(v); }
-  int model_dim(Id m) const { return model_dims_.at(m); }
+  const CellRecord& cell(Id c);
+  std::array<Id, 2> facet_cells(Id f);
+  Id facet_model(Id f);
+  const std::array<double, 3>& coords(Id v);
+  int model_dim(Id m);
 
-  void forget_cells(std::span<const Id> cells);
-  void forget_facets(std::span<const Id> facets);
-  /// Records cells (their vertices flat, dim+1 each) and asks for their facets.
+  /// What a replacement tells the mirror: cells and facets gone, cells made (their vertices
+  /// flat, dim+1 each, on one region), facets made (on these model entities), and facets whose
+  /// cells changed (new facets included).
+  void forget(std::span<const Id> cells, std::span<const Id> facets);
   void add_cells(std::span<const Id> cells, std::span<const Id> vertices, Id region);
-  /// Asks again for the cells and classification of these facets.
-  void refresh_facets(std::span<const Id> facets);
+  void add_facets(std::span<const Id> facets, std::span<const Id> models);
+  void refresh_facet_cells(std::span<const Id> facets);
 
  private:
   void load_cells();
@@ -50,14 +53,16 @@ class MeshMirror {
   void load_model();
 
   ApiMesh api_;
+  CallPattern pattern_;
   int dim_;
   idl::EntityType cell_type_, facet_type_;
   std::unordered_map<Id, CellRecord> cells_;
-  std::unordered_map<Id, FacetRecord> facets_;
+  std::unordered_map<Id, std::array<Id, 2>> facet_cells_;  // block only
+  std::unordered_map<Id, Id> facet_models_;
   std::unordered_map<Id, std::array<double, 3>> coords_;
   std::unordered_map<Id, int> model_dims_;
   // work arrays, reused across calls
-  std::vector<Id> ids_, adjacent_, models_;
+  std::vector<Id> adjacent_, models_;
   std::vector<std::int32_t> offsets_;
 };
 

@@ -46,8 +46,8 @@ void read_param(CodeWriter& out, const Interface& interface, const Method& metho
     case ValueKind::capability:
       out.line(wrap_choice(held_type(param.type) + " " + param.cxx_name + " = params_.has" +
                                param.accessor + "()",
-                           "runtime::stub_for<" + param.type.glue_type + "Stub>(" + get +
-                               ", wait_)",
+                           "runtime::api_for<" + param.type.glue_type + "Skeleton, " +
+                               param.type.glue_type + "Stub>(" + get + ", wait_)",
                            "nullptr", out.column()) + ";");
       return;
   }
@@ -157,6 +157,8 @@ void emit_skeleton_class(CodeWriter& out, const Interface& interface) {
   out.access("public");
   out.line("explicit " + name + "(std::shared_ptr<" + interface.glue_name +
            "Api> impl, kj::WaitScope* wait = nullptr);");
+  out.line("/// The implementation served (what a capability of this process's own unwraps to).");
+  out.line("const std::shared_ptr<" + interface.glue_name + "Api>& impl() const { return impl_; }");
   if (!interface.all_methods.empty()) {
     out.line();
     out.access("protected");

@@ -31,8 +31,9 @@ void write_param(CodeWriter& out, const Field& param) {
 /// "<lead>has ? stub : nullptr", the Api view of a capability in the response.
 std::string received_capability(const std::string& lead, const Field& result, int column) {
   return wrap_choice(lead + "response_.has" + result.accessor + "()",
-                     "runtime::stub_for<" + result.type.glue_type + "Stub>(response_.get" +
-                         result.accessor + "(), &wait_)",
+                     "runtime::api_for<" + result.type.glue_type + "Skeleton, " +
+                         result.type.glue_type + "Stub>(response_.get" + result.accessor +
+                         "(), &wait_)",
                      "nullptr", column) + ";";
 }
 

@@ -64,4 +64,13 @@ auto send_and_wait(Request& request, kj::WaitScope& own) {
   return response.wait(scope);
 }
 
+/// Waits for `promise` on the scope the calling code may wait on.
+template <class T>
+T wait_for(kj::Promise<T>&& promise, kj::WaitScope& own) {
+  require_wait_possible();
+  kj::WaitScope& scope = current_wait_scope(own);
+  const SuspendedFiberScope suspended;
+  return promise.wait(scope);
+}
+
 }  // namespace meshswap::glue

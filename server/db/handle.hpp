@@ -9,6 +9,7 @@
 // Generations start at 1, so the value 0 is never a live handle (the null handle). After 2^29
 // reuses of one slot its generation wraps back to 1.
 #include <cstdint>
+#include <functional>
 
 namespace meshswap::db {
 
@@ -53,3 +54,9 @@ struct Handle {
 enum class CreationStatus : std::uint8_t { created_new = 0, already_existed = 1 };
 
 }  // namespace meshswap::db
+
+/// Handles as hash keys (the swap kernels keep per-cell data in hash maps).
+template <>
+struct std::hash<meshswap::db::Handle> {
+  std::size_t operator()(meshswap::db::Handle h) const noexcept { return std::hash<std::uint64_t>{}(h.value); }
+};

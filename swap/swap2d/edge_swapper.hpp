@@ -90,7 +90,7 @@ class EdgeSwapper2D {
   Local local_configuration(Edge e, const std::array<Cell, 2>& cells) const {
     const auto left = view_.cell_vertices(cells[0]);
     const auto left_edges = view_.cell_edges(cells[0]);
-    const int i = index_in(view_.cell_edges(cells[0]), e);  // c = left[i], a and b follow it
+    const int i = index_in(left_edges, e);  // c = left[i], a and b follow it
     const auto right = view_.cell_vertices(cells[1]);
     const auto right_edges = view_.cell_edges(cells[1]);
     const int j = index_in(right_edges, e);

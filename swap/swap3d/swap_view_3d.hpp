@@ -1,8 +1,10 @@
 #pragma once
 // SwapView3D: all that the 3D swap asks of a mesh (one implementation per linkage; all give
-// the same answers in the same order). Scope as in swap2d/edge_swap_view.hpp.
+// the same answers in the same order). Scope as in swap2d/edge_swap_view.hpp. Cells are
+// hashable (std::hash<Cell>): the kernel remembers each live tet's quality.
 #include <array>
 #include <concepts>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -12,6 +14,7 @@ template <typename V>
 concept SwapView3D = requires(V& v, const V& cv, typename V::Face f, typename V::Cell c, typename V::Vertex x,
                               typename V::Model m, std::span<const typename V::Cell> old_cells,
                               std::span<const std::array<typename V::Vertex, 4>> new_cells) {
+  { std::hash<typename V::Cell>{}(c) } -> std::convertible_to<std::size_t>;
   { v.faces_in_scope() } -> std::same_as<std::vector<typename V::Face>>;
   { cv.in_scope(f) } -> std::same_as<bool>;
   { cv.is_live(f) } -> std::same_as<bool>;

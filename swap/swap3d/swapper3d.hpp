@@ -26,6 +26,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "geometry/predicates.hpp"
@@ -162,14 +163,23 @@ class Swapper3D {
   }
 
   // The worst quality of the face's tets (one or two).
-  double worst_next_to(Face f) const {
+  double worst_next_to(Face f) {
     double worst = std::numeric_limits<double>::infinity();
     for (Cell c : view_.face_cells(f)) {
-      if (!view_.is_cell(c)) continue;
-      const auto v = view_.cell_vertices(c);
-      worst = std::min(worst, tet_quality(settings_.choice, at(v[0]), at(v[1]), at(v[2]), at(v[3])));
+      if (view_.is_cell(c)) worst = std::min(worst, quality_of(c));
     }
     return worst;
+  }
+
+  // A live tet's quality never changes (vertices never move), so it is computed once and
+  // kept until the tet is replaced.
+  double quality_of(Cell c) {
+    const auto known = quality_.find(c);
+    if (known != quality_.end()) return known->second;
+    const auto v = view_.cell_vertices(c);
+    const double q = tet_quality(settings_.choice, at(v[0]), at(v[1]), at(v[2]), at(v[3]));
+    quality_.emplace(c, q);
+    return q;
   }
 
   std::size_t drain_pending() {
@@ -356,13 +366,10 @@ class Swapper3D {
     return apply(star.cells, ring_tets(star.s, star.n, star.ring, best->triangles), kind, boundary, best->worst);
   }
 
-  double worst_of_cells(const std::vector<Cell>& cells) const {
-    std::vector<std::array<Point, 4>> tets;
-    for (Cell c : cells) {
-      const auto v = view_.cell_vertices(c);
-      tets.push_back({at(v[0]), at(v[1]), at(v[2]), at(v[3])});
-    }
-    return worst_quality(settings_.choice, tets);
+  double worst_of_cells(const std::vector<Cell>& cells) {
+    double worst = std::numeric_limits<double>::infinity();
+    for (Cell c : cells) worst = std::min(worst, quality_of(c));
+    return worst;
   }
 
   std::size_t apply_ring(const Star& star, const std::vector<std::array<int, 3>>& triangles, SwapKind kind,
@@ -381,17 +388,30 @@ class Swapper3D {
       const auto& q = points.back();
       if (geom::orient3d(q[0].data(), q[1].data(), q[2].data(), q[3].data()) <= 0) return 0;
     }
-    if (!is_delaunay_criterion()) {
-      if (!next_worst) next_worst = worst_quality(settings_.choice, points);
-      if (!improves(worst_of_cells(old), *next_worst)) return 0;
+    if (is_delaunay_criterion()) {
+      record(old, view_.replace_cells(old, next, boundary), kind);
+      return 1;
     }
-    for (Cell c : view_.replace_cells(old, next, boundary)) {
+    if (!next_worst) next_worst = worst_quality(settings_.choice, points);
+    if (!improves(worst_of_cells(old), *next_worst)) return 0;
+    for (Cell c : old) quality_.erase(c);
+    const std::vector<Cell> made = view_.replace_cells(old, next, boundary);
+    for (std::size_t i = 0; i < made.size(); ++i) {
+      const auto& p = points[i];
+      quality_.emplace(made[i], tet_quality(settings_.choice, p[0], p[1], p[2], p[3]));
+    }
+    record(old, made, kind);
+    return 1;
+  }
+
+  // Counts a swap and queues the faces of its new tets.
+  void record(const std::vector<Cell>& old, const std::vector<Cell>& made, SwapKind kind) {
+    for (Cell c : made) {
       for (Face f : view_.cell_faces(c)) pending_.push_back(f);
     }
     ++result_.by_kind[kind_name(kind, old.size())];
     ++result_.swaps;
     result_.flips += flips_of(kind, old.size());
-    return 1;
   }
 
   // Every tet around the edge in one region and no face around it on a model face.
@@ -410,6 +430,7 @@ class Swapper3D {
   View& view_;
   Swap3DSettings settings_;
   std::vector<Face> pending_;
+  std::unordered_map<Cell, double> quality_;  // quality_of's memory, live tets only
   Swap3DResult result_;
 };
 

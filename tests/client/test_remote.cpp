@@ -3,6 +3,7 @@
 #include <capnp/ez-rpc.h>
 
 #include <cmath>
+#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -72,6 +73,72 @@ TEST(Remote, ClientExitsWithCode4WhenTheServerDies) {
   EXPECT_FALSE(std::filesystem::exists(dir / "out.msh"));
 }
 
+TEST(Remote, TwoClientsAtOnce) {
+  TempDir dir;
+  ServerProcess server(dir);
+  ASSERT_TRUE(server.listening());
+  std::vector<std::unique_ptr<Child>> clients;
+  for (int k = 0; k < 2; ++k) {
+    const auto in = dir / ("cube" + std::to_string(k) + ".msh");
+    ASSERT_EQ(run_cli("generate random-cube '" + in.string() + "' --points 200 --seed " + std::to_string(k)).exit_code, 0);
+    ASSERT_EQ(run_cli("swap '" + in.string() + "' '" + (dir / ("native" + std::to_string(k) + ".msh")).string() +
+                      "' --criterion delaunay,max-min-sine").exit_code, 0);
+    clients.push_back(std::make_unique<Child>(remote_swap(in, dir / ("remote" + std::to_string(k) + ".msh"), server, "block"),
+                                              dir / ("c" + std::to_string(k) + ".out"), dir / ("c" + std::to_string(k) + ".err")));
+  }
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_EQ(clients[static_cast<std::size_t>(k)]->wait(), 0) << slurp(dir / ("c" + std::to_string(k) + ".err"));
+    EXPECT_TRUE(slurp(dir / ("remote" + std::to_string(k) + ".msh")) == slurp(dir / ("native" + std::to_string(k) + ".msh")));
+  }
+}
+
+/// Runs meshswap-server with these arguments to its end; its exit code, stderr in *err.
+int run_server(const std::string& args, const TempDir& dir, std::string* err) {
+  const auto file = dir / "run-server.err";
+  const int status = std::system(("'" + std::string(MESHSWAP_SERVER_BINARY) + "' " + args + " >/dev/null 2>'" +
+                                  file.string() + "'").c_str());
+  *err = slurp(file);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(Remote, AStaleSocketFileIsReplacedALiveOneIsNot) {
+  TempDir dir;
+  {
+    ServerProcess first(dir);
+    ASSERT_TRUE(first.listening());
+    first.child().signal(SIGKILL);  // dies without removing its socket file
+    first.child().wait();
+  }
+  ASSERT_TRUE(std::filesystem::exists(dir / "server.sock"));
+  ServerProcess second(dir);
+  ASSERT_TRUE(second.listening()) << slurp(dir / "server.err");
+  const auto perms = std::filesystem::status(second.socket()).permissions();
+  EXPECT_EQ(perms & (std::filesystem::perms::group_all | std::filesystem::perms::others_all),
+            std::filesystem::perms::none);  // owner only
+  std::string err;
+  EXPECT_EQ(run_server("--listen unix:" + second.socket(), dir, &err), 3);
+  EXPECT_NE(err.find("another server is listening"), std::string::npos) << err;
+  EXPECT_TRUE(second.child().running());
+  const auto plain = dir / "not-a-socket";
+  std::ofstream(plain) << "data";
+  EXPECT_EQ(run_server("--listen unix:" + plain.string(), dir, &err), 3);
+  EXPECT_NE(err.find("not a socket"), std::string::npos) << err;
+  EXPECT_EQ(slurp(plain), "data");
+}
+
+TEST(Remote, TcpListensOnLoopbackUnlessToldOtherwise) {
+  TempDir dir;
+  Child server({MESHSWAP_SERVER_BINARY, "--listen", "tcp:0"}, dir / "tcp.out", dir / "tcp.err");
+  std::string said;
+  for (int i = 0; i < 300 && (said = slurp(dir / "tcp.out")).find('\n') == std::string::npos; ++i) {
+    std::this_thread::sleep_for(20ms);
+  }
+  EXPECT_EQ(said.rfind("listening on tcp:127.0.0.1:", 0), 0u) << said << slurp(dir / "tcp.err");
+  std::string err;
+  EXPECT_EQ(run_server("--listen tcp:99999", dir, &err), 3);
+  EXPECT_NE(err.find("not a port"), std::string::npos) << err;
+}
+
 /// The iBase code of the ApiError `call` raises; -1 for none, -2 for a lost connection.
 template <typename Call>
 int error_code_of(Call call) {
@@ -119,6 +186,39 @@ TEST(Remote, BadCallsGetErrorsAndTheServerKeepsServing) {
   service2.newMesh(3, mesh, model, relations);
   EXPECT_NE(mesh->getRootSet(), 0u);
   EXPECT_TRUE(server.child().running());
+}
+
+TEST(Remote, TheServersSwapServiceSwapsAMeshTheServerHolds) {
+  TempDir dir;
+  const auto in = dir / "cube.msh", native = dir / "native.msh", out = dir / "served.msh";
+  ASSERT_EQ(run_cli("generate random-cube '" + in.string() + "' --points 300 --seed 9").exit_code, 0);
+  ASSERT_EQ(run_cli("swap '" + in.string() + "' '" + native.string() + "' --criterion delaunay,max-min-sine").exit_code, 0);
+  ServerProcess server(dir);
+  ASSERT_TRUE(server.listening());
+  capnp::EzRpcClient client("unix:" + server.socket());
+  idl::glue::ServiceStub service(client.getMain<idl::Service>(), client.getWaitScope());
+  std::shared_ptr<idl::glue::MeshApi> mesh;
+  std::shared_ptr<idl::glue::ModelApi> model;
+  std::shared_ptr<idl::glue::RelationsApi> relations;
+  service.newMesh(3, mesh, model, relations);
+  const std::uint64_t root = mesh->getRootSet();
+  mesh->load(root, in.string(), "");
+  const std::shared_ptr<idl::glue::Swap3DApi> swap = service.newSwap3D();
+  swap->setMeshData(mesh);
+  swap->setModelData(model);
+  swap->setAssocData(relations);
+  EXPECT_TRUE(swap->isEdgeSwappingAllowed());
+  EXPECT_FALSE(swap->isBdryMutable());
+  swap->setSwapType(idl::SwapType::DELAUNAY);
+  const int delaunay = swap->swapAll(root, 0);
+  swap->setSwapType(idl::SwapType::MAX_MIN_SINE);
+  EXPECT_EQ(swap->getSwapType(), idl::SwapType::MAX_MIN_SINE);
+  const int sine = swap->swapAll(root, 0);
+  EXPECT_GT(delaunay, 0);
+  EXPECT_GT(sine, 0);
+  mesh->save(root, out.string(), "");
+  EXPECT_TRUE(slurp(out) == slurp(native));
+  EXPECT_EQ(error_code_of([&] { swap->swapAll(0x42, 0); }), 17);  // not a set
 }
 
 // ---- a user quality measure in another process --------------------------------------------

@@ -71,6 +71,14 @@ TEST_P(Capabilities, ACapabilityPassedBackStillReachesItsObject) {
   EXPECT_EQ(callback->calls, (std::vector<Call>{{42, 1.0}}));
 }
 
+TEST_P(Capabilities, ACapabilityBackInTheProcessThatServesItIsItsApi) {
+  // The callback goes to the hub and comes back to this process, which serves it: it
+  // arrives as the callback itself, not as a stub on a skeleton on it (both linkages).
+  const auto callback = std::make_shared<RecordingCallback>();
+  const std::shared_ptr<CallbackApi> relayed = hub->relay(callback);
+  EXPECT_EQ(relayed.get(), callback.get());
+}
+
 TEST_P(Capabilities, NoCapabilityTravelsAsNone) {
   EXPECT_EQ(hub->relay(nullptr), nullptr);
 }
@@ -82,7 +90,11 @@ TEST_P(Capabilities, AnErrorInACallbackReachesTheOriginalCallerWithItsCode) {
     FAIL() << "a negative amount was accepted";
   } catch (const ApiError& e) {
     EXPECT_EQ(e.code(), static_cast<int>(ErrorCode::invalid_argument));
-    EXPECT_STREQ(e.what(), "Hub.addAll: Counter.add: negative amount -5");
+    // Locally the hub is reached as its implementation itself (a capability of this
+    // process's own unwraps to its Api), and so is the counter; across a connection both
+    // are called through stubs, each naming its call.
+    EXPECT_STREQ(e.what(), GetParam() == Linkage::local ? "negative amount -5"
+                                                        : "Hub.addAll: Counter.add: negative amount -5");
   }
   EXPECT_EQ(counter->total(), 1);
 }

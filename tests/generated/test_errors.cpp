@@ -25,7 +25,7 @@ TEST_P(Errors, AnApiErrorKeepsItsCodeAndMessageAndNamesTheCall) {
     api.fail(static_cast<int>(ErrorCode::tag_not_found), "no tag named 'x'");
     FAIL() << "no error";
   } catch (const ApiError& e) {
-    EXPECT_EQ(e.code(), 16);
+    EXPECT_EQ(e.code(), static_cast<int>(ErrorCode::tag_not_found));
     EXPECT_STREQ(e.what(), "Probe.fail: no tag named 'x'");
   }
 }

@@ -1,0 +1,108 @@
+// meshswap-linkage-times MESH [--criterion C,...] [--boundary-mutable] [--runs N] [--no-remote]
+//                             [--single-remote]
+//
+// The swap time of every linkage and call pattern relative to native, measured side by side:
+// each round runs every way once, in the same order, on a fresh copy of the mesh, so machine
+// drift hits every way alike; the figures are medians over the rounds. Remote runs against one
+// meshswap-server spawned for the whole measurement. The paper's call pattern over the remote
+// linkage is slow (a socket round trip per entity), so it runs only with --single-remote.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "cli_args.hpp"
+#include "db/convert.hpp"
+#include "io/mesh_io.hpp"
+#include "linkage.hpp"
+#include "remote_run.hpp"
+#include "spawned_server.hpp"
+#include "swap_run.hpp"
+
+namespace {
+
+using namespace meshswap;
+using namespace meshswap::cli;
+
+struct Way {
+  Linkage linkage;
+  views::CallPattern pattern;
+  std::string name() const {
+    return linkage == Linkage::native ? "native" : std::string(linkage_name(linkage)) + " " + call_pattern_name(pattern);
+  }
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+std::vector<Way> ways(bool remote, bool single_remote) {
+  using views::CallPattern;
+  std::vector<Way> out{{Linkage::native, CallPattern::block}};
+  for (Linkage l : {Linkage::bypass, Linkage::glue, Linkage::remote}) {
+    for (CallPattern p : {CallPattern::single, CallPattern::block}) {
+      if (l == Linkage::remote && (!remote || (p == CallPattern::single && !single_remote))) continue;
+      out.push_back({l, p});
+    }
+  }
+  return out;
+}
+
+int run(int argc, char** argv) {
+  ParsedArgs args(argc, argv, 1,
+                  {{"criterion", true}, {"boundary-mutable", false}, {"runs", true}, {"no-remote", false},
+                   {"single-remote", false}});
+  args.expect_positional(1, "MESH");
+  const std::string mesh = args.positional()[0];
+  SwapPlan plan;
+  plan.criteria = parse_criteria(args.value("criterion").value_or("delaunay"));
+  plan.boundary_mutable = args.has("boundary-mutable");
+  const int runs = static_cast<int>(args.number("runs", 5, 1, 1000));
+  const io::MeshData data = io::read_mesh(mesh);
+  const auto all = ways(!args.has("no-remote"), args.has("single-remote"));
+  std::unique_ptr<SpawnedServer> server;
+  if (!args.has("no-remote")) server = std::make_unique<SpawnedServer>(server_beside_this_program());
+  const auto out = std::filesystem::temp_directory_path() / "meshswap-linkage-times.msh";
+
+  std::map<std::string, std::vector<double>> seconds;
+  for (int round = 0; round < runs; ++round) {
+    for (const Way& w : all) {
+      SwapRun r;
+      if (w.linkage == Linkage::remote) {
+        r = run_remote(mesh, out.string(), RemoteTarget{server->address(), false}, ApiCalls{w.pattern, false}, plan);
+      } else {
+        auto instance = std::make_shared<api::MeshInstance>(db::from_mesh_data(data));
+        r = run_in_process(instance, w.linkage, ApiCalls{w.pattern, false}, plan);
+      }
+      seconds[w.name()].push_back(r.seconds);
+    }
+    std::cerr << "round " << round + 1 << "/" << runs << " done\n";
+  }
+  std::filesystem::remove(out);
+  const double native = median(seconds["native"]);
+  std::printf("%s, %d rounds, medians of the swap time (transfers included)\n", mesh.c_str(), runs);
+  std::printf("%-16s %12s %10s\n", "way", "seconds", "/ native");
+  for (const Way& w : all) {
+    const double m = median(seconds[w.name()]);
+    std::printf("%-16s %12.4f %10.2f\n", w.name().c_str(), m, m / native);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const meshswap::cli::UsageError& e) {
+    std::cerr << "meshswap-linkage-times: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "meshswap-linkage-times: " << e.what() << "\n";
+    return 1;
+  }
+}
