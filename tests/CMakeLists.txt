@@ -5,7 +5,7 @@ function(meshswap_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main GTest::gmock meshswap_warnings)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "MESHSWAP_SHARED_DATA=${MESHSWAP_SHARED_DATA}")
+    PROPERTIES TIMEOUT 900 ENVIRONMENT "MESHSWAP_SHARED_DATA=${MESHSWAP_SHARED_DATA}")
 endfunction()
 
 # The paper's test meshes live beside the project, never in it; tests skip when absent.

@@ -12,6 +12,13 @@ namespace meshswap::views {
 
 using Id = std::uint64_t;  // an IDL handle: entity, set, tag or model entity; 0 is none
 
+/// The IDL's entity type of dimension d (0..3).
+inline idl::EntityType type_of_dimension(int d) {
+  constexpr idl::EntityType by_dim[] = {idl::EntityType::VERTEX, idl::EntityType::EDGE, idl::EntityType::FACE,
+                                        idl::EntityType::REGION};
+  return by_dim[d];
+}
+
 struct ApiMesh {
   idl::glue::MeshApi& mesh;
   idl::glue::ModelApi& model;

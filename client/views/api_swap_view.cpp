@@ -9,11 +9,6 @@ using idl::EntityType;
 
 namespace {
 
-EntityType type_of_dimension(int d) {
-  constexpr EntityType by_dim[] = {EntityType::VERTEX, EntityType::EDGE, EntityType::FACE, EntityType::REGION};
-  return by_dim[d];
-}
-
 bool contains(const std::vector<Id>& list, Id x) { return std::find(list.begin(), list.end(), x) != list.end(); }
 
 }  // namespace

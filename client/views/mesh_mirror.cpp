@@ -10,11 +10,6 @@ using idl::EntityType;
 
 namespace {
 
-EntityType type_of_dimension(int d) {
-  constexpr EntityType by_dim[] = {EntityType::VERTEX, EntityType::EDGE, EntityType::FACE, EntityType::REGION};
-  return by_dim[d];
-}
-
 std::array<Id, 2> two_sides(std::span<const Id> cells, Id facet) {
   if (cells.size() > 2) {
     throw std::runtime_error("Mesh.getEntAdj: facet " + std::to_string(facet) + " has more than two cells");

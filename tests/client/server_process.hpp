@@ -65,26 +65,35 @@ class Child {
   int code_ = -1;
 };
 
-/// meshswap-server on dir/server.sock; returns once it listens.
+/// meshswap-server on dir/server.sock; returns once it listens (or has given up: see
+/// listening()). Each one writes its own dir/server-K.out and .err.
 class ServerProcess {
  public:
   explicit ServerProcess(const TempDir& dir, const std::vector<std::string>& extra = {})
-      : socket_((dir / "server.sock").string()), out_(dir / "server.out") {
+      : socket_((dir / "server.sock").string()), out_(dir / ("server-" + std::to_string(next_number()) + ".out")) {
     std::vector<std::string> argv{MESHSWAP_SERVER_BINARY, "--listen", "unix:" + socket_};
     argv.insert(argv.end(), extra.begin(), extra.end());
-    child_ = std::make_unique<Child>(argv, out_, dir / "server.err");
+    err_ = out_;
+    err_.replace_extension(".err");
+    child_ = std::make_unique<Child>(argv, out_, err_);
     for (int i = 0; i < 300 && slurp(out_).find("listening on") == std::string::npos; ++i) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
   }
   bool listening() const { return slurp(out_).find("listening on unix:" + socket_) != std::string::npos; }
   std::string address() const { return "unix:" + socket_; }
+  std::string errors() const { return slurp(err_); }
   const std::string& socket() const { return socket_; }
   Child& child() { return *child_; }
 
  private:
+  static int next_number() {
+    static int n = 0;
+    return n++;
+  }
+
   std::string socket_;
-  std::filesystem::path out_;
+  std::filesystem::path out_, err_;
   std::unique_ptr<Child> child_;
 };
 

@@ -95,7 +95,8 @@ TEST(Remote, TwoClientsAtOnce) {
 /// Runs meshswap-server with these arguments to its end; its exit code, stderr in *err.
 int run_server(const std::string& args, const TempDir& dir, std::string* err) {
   const auto file = dir / "run-server.err";
-  const int status = std::system(("'" + std::string(MESHSWAP_SERVER_BINARY) + "' " + args + " >/dev/null 2>'" +
+  // `timeout`: a server that wrongly starts serving must not hang the test.
+  const int status = std::system(("timeout 20 '" + std::string(MESHSWAP_SERVER_BINARY) + "' " + args + " >/dev/null 2>'" +
                                   file.string() + "'").c_str());
   *err = slurp(file);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -111,7 +112,7 @@ TEST(Remote, AStaleSocketFileIsReplacedALiveOneIsNot) {
   }
   ASSERT_TRUE(std::filesystem::exists(dir / "server.sock"));
   ServerProcess second(dir);
-  ASSERT_TRUE(second.listening()) << slurp(dir / "server.err");
+  ASSERT_TRUE(second.listening()) << second.errors();
   const auto perms = std::filesystem::status(second.socket()).permissions();
   EXPECT_EQ(perms & (std::filesystem::perms::group_all | std::filesystem::perms::others_all),
             std::filesystem::perms::none);  // owner only
@@ -152,20 +153,29 @@ int error_code_of(Call call) {
   return -1;
 }
 
+/// A client of `server` holding a mesh of its own, loaded from `file`.
+struct RemoteMesh {
+  RemoteMesh(const ServerProcess& server, const std::filesystem::path& file)
+      : client("unix:" + server.socket()), service(client.getMain<idl::Service>(), client.getWaitScope()) {
+    service.newMesh(3, mesh, model, relations);
+    mesh->load(mesh->getRootSet(), file.string(), "");
+  }
+  capnp::EzRpcClient client;
+  idl::glue::ServiceStub service;
+  std::shared_ptr<idl::glue::MeshApi> mesh;
+  std::shared_ptr<idl::glue::ModelApi> model;
+  std::shared_ptr<idl::glue::RelationsApi> relations;
+};
+
 TEST(Remote, BadCallsGetErrorsAndTheServerKeepsServing) {
   TempDir dir;
   const auto in = dir / "cube.msh";
   ASSERT_EQ(run_cli("generate random-cube '" + in.string() + "' --points 100").exit_code, 0);
   ServerProcess server(dir);
   ASSERT_TRUE(server.listening());
-  capnp::EzRpcClient client("unix:" + server.socket());
-  idl::glue::ServiceStub service(client.getMain<idl::Service>(), client.getWaitScope());
-  std::shared_ptr<idl::glue::MeshApi> mesh;
-  std::shared_ptr<idl::glue::ModelApi> model;
-  std::shared_ptr<idl::glue::RelationsApi> relations;
-  service.newMesh(3, mesh, model, relations);
+  RemoteMesh remote(server, in);
+  const std::shared_ptr<idl::glue::MeshApi>& mesh = remote.mesh;
   const std::uint64_t root = mesh->getRootSet();
-  mesh->load(root, in.string(), "");
   std::vector<std::uint64_t> cells, out;
   mesh->getEntities(root, idl::EntityType::REGION, idl::EntityTopology::ALL_TOPOLOGIES, cells);
   ASSERT_FALSE(cells.empty());
@@ -183,8 +193,11 @@ TEST(Remote, BadCallsGetErrorsAndTheServerKeepsServing) {
   // ... and the server serves the next client.
   capnp::EzRpcClient next("unix:" + server.socket());
   idl::glue::ServiceStub service2(next.getMain<idl::Service>(), next.getWaitScope());
-  service2.newMesh(3, mesh, model, relations);
-  EXPECT_NE(mesh->getRootSet(), 0u);
+  std::shared_ptr<idl::glue::MeshApi> mesh2;
+  std::shared_ptr<idl::glue::ModelApi> model2;
+  std::shared_ptr<idl::glue::RelationsApi> relations2;
+  service2.newMesh(3, mesh2, model2, relations2);
+  EXPECT_NE(mesh2->getRootSet(), 0u);
   EXPECT_TRUE(server.child().running());
 }
 
@@ -195,18 +208,14 @@ TEST(Remote, TheServersSwapServiceSwapsAMeshTheServerHolds) {
   ASSERT_EQ(run_cli("swap '" + in.string() + "' '" + native.string() + "' --criterion delaunay,max-min-sine").exit_code, 0);
   ServerProcess server(dir);
   ASSERT_TRUE(server.listening());
-  capnp::EzRpcClient client("unix:" + server.socket());
-  idl::glue::ServiceStub service(client.getMain<idl::Service>(), client.getWaitScope());
-  std::shared_ptr<idl::glue::MeshApi> mesh;
-  std::shared_ptr<idl::glue::ModelApi> model;
-  std::shared_ptr<idl::glue::RelationsApi> relations;
-  service.newMesh(3, mesh, model, relations);
+  RemoteMesh remote(server, in);
+  idl::glue::ServiceStub& service = remote.service;
+  const std::shared_ptr<idl::glue::MeshApi>& mesh = remote.mesh;
   const std::uint64_t root = mesh->getRootSet();
-  mesh->load(root, in.string(), "");
   const std::shared_ptr<idl::glue::Swap3DApi> swap = service.newSwap3D();
   swap->setMeshData(mesh);
-  swap->setModelData(model);
-  swap->setAssocData(relations);
+  swap->setModelData(remote.model);
+  swap->setAssocData(remote.relations);
   EXPECT_TRUE(swap->isEdgeSwappingAllowed());
   EXPECT_FALSE(swap->isBdryMutable());
   swap->setSwapType(idl::SwapType::DELAUNAY);
