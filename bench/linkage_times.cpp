@@ -1,11 +1,13 @@
 // meshswap-linkage-times MESH [--criterion C,...] [--boundary-mutable] [--runs N] [--no-remote]
-//                             [--single-remote]
+//                             [--single-remote] [--json FILE]
 //
 // The swap time of every linkage and call pattern relative to native, measured side by side:
 // each round runs every way once, in the same order, on a fresh copy of the mesh, so machine
 // drift hits every way alike; the figures are medians over the rounds. Remote runs against one
 // meshswap-server spawned for the whole measurement. The paper's call pattern over the remote
 // linkage is slow (a socket round trip per entity), so it runs only with --single-remote.
+// --json FILE also writes every round's figures: mesh, cells, swaps, passes per step, and per
+// way its seconds in every round, median and ratio to native.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +17,8 @@
 #include <vector>
 
 #include "cli_args.hpp"
+#include "io/text_file.hpp"
+#include "json_writer.hpp"
 #include "db/convert.hpp"
 #include "io/mesh_io.hpp"
 #include "linkage.hpp"
@@ -52,10 +56,38 @@ std::vector<Way> ways(bool remote, bool single_remote) {
   return out;
 }
 
+struct Timings {
+  std::vector<Way> ways;
+  std::map<std::string, std::vector<double>> seconds;  // by way name, one per round
+  SwapRun last;                                        // native's, for swaps and passes
+};
+
+void write_json(const std::string& file, const std::string& mesh, std::size_t cells, const Timings& t) {
+  JsonWriter j;
+  j.begin_object().key("mesh").value(mesh).key("cells").value(std::uint64_t{cells});
+  j.key("swaps").value(std::uint64_t{t.last.swaps()}).key("flips").value(std::uint64_t{t.last.flips()});
+  j.key("steps").begin_array();
+  for (const SwapStep& s : t.last.steps) {
+    j.begin_object().key("criterion").value(swap::criterion_name(s.criterion));
+    j.key("passes").value(std::uint64_t{s.passes}).key("swaps").value(std::uint64_t{s.swaps}).end_object();
+  }
+  j.end_array();
+  const double native = median(t.seconds.at("native"));
+  j.key("ways").begin_array();
+  for (const Way& w : t.ways) {
+    const auto& all = t.seconds.at(w.name());
+    j.begin_object().key("way").value(w.name()).key("seconds").begin_array();
+    for (double x : all) j.value(x);
+    j.end_array().key("median").value(median(all)).key("ratio").value(median(all) / native).end_object();
+  }
+  j.end_array().end_object();
+  io::write_text_file(file, j.str() + "\n");
+}
+
 int run(int argc, char** argv) {
   ParsedArgs args(argc, argv, 1,
                   {{"criterion", true}, {"boundary-mutable", false}, {"runs", true}, {"no-remote", false},
-                   {"single-remote", false}});
+                   {"single-remote", false}, {"json", true}});
   args.expect_positional(1, "MESH");
   const std::string mesh = args.positional()[0];
   SwapPlan plan;
@@ -68,7 +100,8 @@ int run(int argc, char** argv) {
   if (!args.has("no-remote")) server = std::make_unique<SpawnedServer>(server_beside_this_program());
   const auto out = std::filesystem::temp_directory_path() / "meshswap-linkage-times.msh";
 
-  std::map<std::string, std::vector<double>> seconds;
+  Timings t{all, {}, {}};
+  auto& seconds = t.seconds;
   for (int round = 0; round < runs; ++round) {
     for (const Way& w : all) {
       SwapRun r;
@@ -79,10 +112,12 @@ int run(int argc, char** argv) {
         r = run_in_process(instance, w.linkage, ApiCalls{w.pattern, false}, plan);
       }
       seconds[w.name()].push_back(r.seconds);
+      if (w.linkage == Linkage::native) t.last = r;
     }
     std::cerr << "round " << round + 1 << "/" << runs << " done\n";
   }
   std::filesystem::remove(out);
+  if (auto json = args.value("json")) write_json(*json, mesh, data.cell_count(), t);
   const double native = median(seconds["native"]);
   std::printf("%s, %d rounds, medians of the swap time (transfers included)\n", mesh.c_str(), runs);
   std::printf("%-16s %12s %10s\n", "way", "seconds", "/ native");

@@ -93,8 +93,11 @@ double triangle_max_angle(const double* a, const double* b, const double* c) {
   return triangle_extremes(a, b, c).max_angle;
 }
 
+// The same value as tet_extremes(...).min_sine, without the angles (no atan2).
 double tet_min_sine(const double* a, const double* b, const double* c, const double* d) {
-  return tet_extremes(a, b, c, d).min_sine;
+  double min_sine = std::numeric_limits<double>::infinity();
+  for (const ScaledSinCos& x : tet_dihedral_sincos(a, b, c, d)) min_sine = std::min(min_sine, x.sine());
+  return min_sine;
 }
 
 double tet_max_dihedral(const double* a, const double* b, const double* c, const double* d) {
