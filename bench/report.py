@@ -89,13 +89,15 @@ def table_vii(out):
     total = sum(max(e, 0) for e in extra.values())
     instructions = callgrind_overhead(out)
     total_ir = sum(max(v, 0) for v in instructions.values())
+    note = "" if instructions else ("\n\nNo callgrind cross-check in this run: see `callgrind.log` (CGAL's interval "
+                                    "arithmetic needs directed rounding, which valgrind does not emulate).")
     rows = ["| method | calls | glue (s) | bypass (s) | extra (s) | share of the extra time | share of the extra instructions (callgrind) |",
             "|---|---|---|---|---|---|---|"]
     for m in sorted(glue, key=lambda k: -extra[k]):
         ir = f"{100 * instructions[m] / total_ir:.1f}%" if m in instructions and total_ir else "–"
         rows.append(f"| {m} | {glue[m]['calls']:,} | {glue[m]['seconds']:.3f} | {bypass.get(m, {'seconds': 0})['seconds']:.3f} | "
                     f"{extra[m]:.3f} | {100 * max(extra[m], 0) / total:.1f}% | {ir} |")
-    return "\n".join(rows)
+    return "\n".join(rows) + note
 
 
 def main(argv):

@@ -243,27 +243,43 @@ class Swapper3D {
   // space), so the face's edges that lie on a boundary face of its cells are tried on their own.
   std::size_t try_boundary_edges_of(const Local& l) {
     if (!settings_.boundary_mutable || is_delaunay_criterion() || !settings_.edge_swapping) return 0;
+    const BoundaryOpposites opposite = boundary_opposites(l.cells);
+    if (opposite.count == 0) return 0;  // no boundary face on either cell: the common case
     for (int k = 0; k < 3; ++k) {
       const auto [s, n] = edge_of(l, k);
-      if (!on_boundary_face_of(l.cells, s, n)) continue;
+      if (!opposite.has_face_on(s, n)) continue;
       const auto star = star_of(s, n, l.cells[0]);
       if (star && !star->closed && star->cells.size() > 2 && try_boundary_edge_swap(*star)) return 1;
     }
     return 0;
   }
 
-  // Whether (s, n) is an edge of a boundary face of one of these cells.
-  bool on_boundary_face_of(const std::array<Cell, 2>& cells, Vertex s, Vertex n) const {
+  // The boundary faces of the two cells of a face, each named by its cell's vertex opposite
+  // it. An edge (s, n) of the shared face is an edge of both cells, so it lies on the boundary
+  // face opposite x exactly when x is neither s nor n.
+  struct BoundaryOpposites {
+    std::array<Vertex, 8> opposite{};
+    std::size_t count = 0;
+    bool has_face_on(Vertex s, Vertex n) const {
+      for (std::size_t i = 0; i < count; ++i) {
+        if (!(opposite[i] == s) && !(opposite[i] == n)) return true;
+      }
+      return false;
+    }
+  };
+
+  BoundaryOpposites boundary_opposites(const std::array<Cell, 2>& cells) const {
+    BoundaryOpposites out;
     for (Cell c : cells) {
       const auto v = view_.cell_vertices(c);
       const auto faces = view_.cell_faces(c);
       for (std::size_t i = 0; i < 4; ++i) {
-        if (v[i] == s || v[i] == n || view_.model_dim(view_.face_model(faces[i])) != 2) continue;
+        if (view_.model_dim(view_.face_model(faces[i])) != 2) continue;
         const auto sides = view_.face_cells(faces[i]);
-        if (!view_.is_cell(sides[0]) || !view_.is_cell(sides[1])) return true;
+        if (!view_.is_cell(sides[0]) || !view_.is_cell(sides[1])) out.opposite[out.count++] = v[i];
       }
     }
-    return false;
+    return out;
   }
 
   // 2-3: the new edge (e, d) with the ring a b c around it (edge_star.hpp, s = e, n = d).
