@@ -9,7 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libgmsh-dev gmsh libcgal-dev
   python3 python3-numpy python3-matplotlib
-  valgrind
+  valgrind time
 )
 
 missing=()
