@@ -1,21 +1,13 @@
 #include "mesh_loading.hpp"
 
-#include "db/convert.hpp"
-#include "db/error.hpp"
+#include "api/mesh_file.hpp"
 
 namespace meshswap::cli {
 
 LoadedMesh load_mesh(const std::filesystem::path& file) {
   io::ReadReport report;
-  io::MeshData data = io::read_mesh(file, &report);
-  try {
-    db::MeshDb mesh = db::from_mesh_data(data);
-    const auto problems = mesh.problems();
-    if (!problems.empty()) throw io::MeshFileError(file, "invalid mesh: " + problems.front());
-    return {std::move(mesh), report};
-  } catch (const db::DbError& e) {
-    throw io::MeshFileError(file, e.what());
-  }
+  db::MeshDb mesh = api::read_database(file, &report);
+  return {std::move(mesh), report};
 }
 
 std::string describe_read_report(const std::filesystem::path& file, const io::ReadReport& report) {

@@ -143,7 +143,7 @@ void MeshMirror::load_facets() {
   api_.relations.getEntArrClassification(facets, models_);
   facet_models_.reserve(facets.size());
   facet_cells_.reserve(facets.size());
-  add_facets(facets, std::vector<Id>(models_));
+  add_facets(facets, models_);
   refresh_facet_cells(facets);
 }
 

@@ -6,6 +6,7 @@ add_library(meshswap_server_api STATIC
   db_mesh_tags.cpp
   db_model.cpp
   idl_types.cpp
+  mesh_file.cpp
 )
 target_include_directories(meshswap_server_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(meshswap_server_api PUBLIC meshswap_db meshswap_io meshswap_idl PRIVATE meshswap_warnings)

@@ -144,9 +144,7 @@ void DbMesh::getEntArrAdj(std::span<const std::uint64_t> entities, EntityType ty
 }
 
 void DbMesh::getVtxCoord(std::uint64_t vertex, double& x, double& y, double& z) {
-  const Handle v = live_entity(vertex, "getVtxCoord");
-  if (v.kind() != db::EntityType::vertex) throw DbError(ErrorCode::invalid_entity_type, "getVtxCoord", "not a vertex");
-  const auto p = db().coords(v);
+  const auto p = db().coords(Handle{vertex});  // checks liveness and type
   x = p[0], y = p[1], z = p[2];
 }
 
@@ -158,7 +156,7 @@ void DbMesh::getVtxArrCoords(std::span<const std::uint64_t> vertices, StorageOrd
     if (v.kind() != db::EntityType::vertex) {
       throw DbError(ErrorCode::invalid_entity_type, "getVtxArrCoords", "entity " + std::to_string(i) + " is not a vertex");
     }
-    const auto p = db().coords(v);
+    const double* p = db().vertex_xyz(v.index());  // checked above
     for (std::size_t k = 0; k < 3; ++k) coords[order == StorageOrder::INTERLEAVED ? 3 * i + k : k * n + i] = p[k];
   }
 }

@@ -2,6 +2,7 @@
 #include <string>
 
 #include "api/db_mesh.hpp"
+#include "api/mesh_file.hpp"
 #include "db/convert.hpp"
 #include "db/error.hpp"
 #include "io/mesh_io.hpp"
@@ -30,16 +31,11 @@ void DbMesh::load(std::uint64_t set, std::string_view name, std::string_view opt
   }
   const std::string file(name);
   try {
-    db::MeshDb loaded = db::from_mesh_data(io::read_mesh(file));
-    const auto problems = loaded.problems();
-    if (!problems.empty()) throw io::MeshFileError(file, "invalid mesh: " + problems.front());
-    db() = std::move(loaded);
+    db() = read_database(file);
     instance_->iterators.clear();
   } catch (const io::MeshFileError& e) {
     const bool missing = !std::filesystem::exists(file);
     throw DbError(missing ? ErrorCode::file_not_found : ErrorCode::failure, call, e.what());
-  } catch (const DbError& e) {
-    throw DbError(ErrorCode::failure, call, file + ": " + e.what());
   }
 }
 

@@ -18,8 +18,7 @@
 #include <string>
 
 #include "api/mesh_instance.hpp"
-#include "db/convert.hpp"
-#include "io/mesh_io.hpp"
+#include "api/mesh_file.hpp"
 #include "service/address.hpp"
 #include "service/mesh_service.hpp"
 
@@ -67,10 +66,7 @@ std::optional<Options> parse(int argc, char** argv) {
 
 std::shared_ptr<meshswap::api::MeshInstance> load_shared(const std::optional<std::string>& file) {
   if (!file) return nullptr;
-  meshswap::db::MeshDb db = meshswap::db::from_mesh_data(meshswap::io::read_mesh(*file));
-  const auto problems = db.problems();
-  if (!problems.empty()) throw meshswap::io::MeshFileError(*file, "invalid mesh: " + problems.front());
-  return std::make_shared<meshswap::api::MeshInstance>(std::move(db));
+  return std::make_shared<meshswap::api::MeshInstance>(meshswap::api::read_database(*file));
 }
 
 int serve(const Options& options) {
