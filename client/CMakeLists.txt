@@ -1,6 +1,8 @@
 # client/: the meshswap command line, and the swap's views over the IDL's interfaces.
 add_library(meshswap_views STATIC
   views/api_swap_view.cpp
+  views/block_swap_view.cpp
+  views/local_mesh.cpp
   views/mesh_mirror.cpp
 )
 target_include_directories(meshswap_views PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -34,6 +34,12 @@ SwapStep swap_step_3d(View& view, const SwapPlan& plan, swap::Criterion c, const
   return {c, r.passes, r.swaps, r.flips, r.by_kind, r.pass_limit_hit};
 }
 
+/// A view that queues its changes sends them before the step ends.
+template <typename View>
+void finish(View& view) {
+  if constexpr (requires { view.finish(); }) view.finish();
+}
+
 /// make_2d() / make_3d() return a fresh view of the mesh.
 template <typename Make2D, typename Make3D>
 SwapRun run_plan(int dim, const SwapPlan& plan, Make2D make_2d, Make3D make_3d, const ProgressReport& progress) {
@@ -43,9 +49,11 @@ SwapRun run_plan(int dim, const SwapPlan& plan, Make2D make_2d, Make3D make_3d, 
     if (dim == 2) {
       auto view = make_2d();
       run.steps.push_back(swap_step_2d(view, plan, c, progress));
+      finish(view);
     } else {
       auto view = make_3d();
       run.steps.push_back(swap_step_3d(view, plan, c, progress));
+      finish(view);
     }
   }
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

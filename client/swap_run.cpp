@@ -5,6 +5,7 @@
 #include "db/native_view_3d.hpp"
 #include "plan_runner.hpp"
 #include "views/api_views.hpp"
+#include "views/block_views.hpp"
 
 namespace meshswap::cli {
 
@@ -35,9 +36,14 @@ namespace {
 
 SwapRun run_uncounted(views::ApiMesh api, views::CallPattern pattern, const SwapPlan& plan,
                       const ProgressReport& progress) {
+  if (pattern == views::CallPattern::block) {
+    return run_plan(
+        api.mesh.getGeometricDimension(), plan, [&] { return views::BlockView2D(api); },
+        [&] { return views::BlockView3D(api); }, progress);
+  }
   return run_plan(
-      api.mesh.getGeometricDimension(), plan, [&] { return views::ApiView2D(api, pattern); },
-      [&] { return views::ApiView3D(api, pattern); }, progress);
+      api.mesh.getGeometricDimension(), plan, [&] { return views::ApiView2D(api); },
+      [&] { return views::ApiView3D(api); }, progress);
 }
 
 void collect(std::string_view interface, std::span<const glue::CallStats> stats, std::vector<MethodCalls>& out) {

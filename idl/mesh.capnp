@@ -221,4 +221,28 @@ interface Mesh {
   # Removes the tag's value from the entity.
   getAllTags @47 (entity :UInt64) -> (tags :List(UInt64));
   # The tags the entity holds a value of.
+
+  # ---- cavity replacement (meshswap's extension: a swap's whole change in one call) --------
+
+  replaceCavities @48 (set :UInt64, tag :UInt64,
+                       oldCells :List(UInt64), oldMade :List(UInt32), oldOffsets :List(Int32),
+                       newVertices :List(UInt64), newOffsets :List(Int32), newBoundaries :List(UInt64))
+      -> (cells :List(UInt64), cellFacets :List(UInt64));
+  # Replaces cavities of cells by new cells, one cavity after the other; each is checked
+  # whole before any of it is applied, so each happens entirely or not at all.
+  # Cavity k: its old cells are oldCells[oldOffsets[k] .. oldOffsets[k+1]), where an entry
+  # whose oldMade is j > 0 stands for the j-th cell this call made (oldMade has oldCells'
+  # length; 0: the entry is a handle). Its new cells are cells newOffsets[k] .. newOffsets[k+1]
+  # of newVertices (dim+1 vertex handles each, positively oriented). The old cells must share
+  # one region and the new cells must fill exactly their space: the same volume, every facet
+  # the cavity shares with another cell covered from the same side, no facet on three cells.
+  # The old cells and the facets inside the cavity are deleted; the new cells go on the
+  # region, and new facets too, except facets left on one cell (a boundary reconfiguration:
+  # they replace boundary facets of the cavity on the model face newBoundaries[k], a model
+  # handle; 0 when the cavity makes none). Boundary facets of the cavity left with no cell
+  # are deleted. New cells and facets join `set` (unless it is the root set), and with a tag
+  # (non-zero), new facets get the integer value 1 of it.
+  # Results: every cell made, in order, and their facets (dim+1 per cell, facet i opposite
+  # vertex i) as they were when the cell was made. An error names the failing cavity; the
+  # cavities before it stay applied.
 }

@@ -28,8 +28,8 @@ struct ApiMesh {
 /// How the view talks to the interfaces. Both give the same answers in the same order, so
 /// the same mesh comes out.
 enum class CallPattern {
-  single,  ///< the paper's: one entity per call, nothing remembered between calls
-  block,   ///< block calls into a client-side mirror of the mesh, kept up to date by the view
+  single,  ///< the paper's: one entity per call; only facts that cannot change are remembered
+  block,   ///< the whole mesh by block calls into a client-side copy; changes sent in batches
 };
 
 /// The entities a swap may touch: the facets of a set (0: the root set), and when a tag is

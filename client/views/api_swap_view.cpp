@@ -13,8 +13,8 @@ bool contains(const std::vector<Id>& list, Id x) { return std::find(list.begin()
 
 }  // namespace
 
-ApiSwapView::ApiSwapView(ApiMesh api, CallPattern pattern, Scope scope)
-    : api_(api), pattern_(pattern), scope_(scope), dim_(api.mesh.getGeometricDimension()), mirror_(api, pattern) {
+ApiSwapView::ApiSwapView(ApiMesh api, Scope scope)
+    : api_(api), scope_(scope), dim_(api.mesh.getGeometricDimension()), mirror_(api) {
   if (scope_.set == 0) scope_.set = api_.mesh.getRootSet();
   whole_mesh_ = scope_.set == api_.mesh.getRootSet();
   facet_type_ = type_of_dimension(dim_ - 1);
@@ -23,18 +23,14 @@ ApiSwapView::ApiSwapView(ApiMesh api, CallPattern pattern, Scope scope)
 
 std::vector<Id> ApiSwapView::facets_in_scope() {
   std::vector<Id> all;
-  if (pattern_ == CallPattern::block) {
-    api_.mesh.getEntities(scope_.set, facet_type_, EntityTopology::ALL_TOPOLOGIES, all);
-  } else {
-    const Id it = api_.mesh.initEntIter(scope_.set, facet_type_, EntityTopology::ALL_TOPOLOGIES);
-    Id f = 0;
-    for (bool more = true;;) {
-      api_.mesh.getNextEntIter(it, f, more);
-      if (!more) break;
-      all.push_back(f);
-    }
-    api_.mesh.endEntIter(it);
+  const Id it = api_.mesh.initEntIter(scope_.set, facet_type_, EntityTopology::ALL_TOPOLOGIES);
+  Id next = 0;
+  for (bool more = true;;) {
+    api_.mesh.getNextEntIter(it, next, more);
+    if (!more) break;
+    all.push_back(next);
   }
+  api_.mesh.endEntIter(it);
   std::vector<Id> out;
   for (Id f : all) {
     if (in_scope(f)) out.push_back(f);
@@ -81,10 +77,8 @@ std::vector<Id> ApiSwapView::replace_cells(std::span<const Id> old_cells, std::s
   const std::vector<Id> cells = create_cells(new_cells, region);
   mirror_.add_cells(cells, new_cells, region);
   const std::vector<Id> created = new_facets_of(cells, cavity);
-  mirror_.refresh_facet_cells(created);
   classify_new_facets(created, region, new_boundary);
   join_scope(created, true);
-  mirror_.refresh_facet_cells(cavity.kept);
   delete_cellless(cavity.kept);
   return cells;
 }
@@ -93,13 +87,6 @@ std::vector<Id> ApiSwapView::create_cells(std::span<const Id> new_cells, Id regi
   const std::size_t per = static_cast<std::size_t>(dim_ + 1);
   const std::size_t n = new_cells.size() / per;
   std::vector<Id> cells(n);
-  if (pattern_ == CallPattern::block) {
-    std::vector<idl::CreationStatus> statuses;
-    api_.mesh.createEntArr(cell_topology_, new_cells, cells, statuses);
-    api_.relations.setEntArrClassification(cells, std::vector<Id>(n, region));
-    join_scope(cells, false);
-    return cells;
-  }
   for (std::size_t i = 0; i < n; ++i) {
     idl::CreationStatus status;
     api_.mesh.createEnt(cell_topology_, new_cells.subspan(i * per, per), cells[i], status);
@@ -129,11 +116,7 @@ void ApiSwapView::classify_new_facets(std::span<const Id> facets, Id region, Id 
   for (std::size_t i = 0; i < facets.size(); ++i) {
     models[i] = mirror_.facet_cells(facets[i])[1] == 0 ? new_boundary : region;
   }
-  if (pattern_ == CallPattern::block) {
-    api_.relations.setEntArrClassification(facets, models);
-  } else {
-    for (std::size_t i = 0; i < facets.size(); ++i) api_.relations.setEntClassification(facets[i], models[i]);
-  }
+  for (std::size_t i = 0; i < facets.size(); ++i) api_.relations.setEntClassification(facets[i], models[i]);
   mirror_.add_facets(facets, models);
 }
 
@@ -148,29 +131,17 @@ void ApiSwapView::delete_cellless(std::span<const Id> kept) {
 }
 
 void ApiSwapView::delete_all(std::span<const Id> entities) {
-  if (pattern_ == CallPattern::block) {
-    api_.mesh.deleteEntArr(entities);
-  } else {
-    for (Id e : entities) api_.mesh.deleteEnt(e);
-  }
+  for (Id e : entities) api_.mesh.deleteEnt(e);
   dead_.insert(entities.begin(), entities.end());
 }
 
 void ApiSwapView::join_scope(std::span<const Id> entities, bool are_facets) {
   if (entities.empty()) return;
   if (!whole_mesh_) {
-    if (pattern_ == CallPattern::block) {
-      api_.mesh.addEntArrToSet(entities, scope_.set);
-    } else {
-      for (Id e : entities) api_.mesh.addEntToSet(e, scope_.set);
-    }
+    for (Id e : entities) api_.mesh.addEntToSet(e, scope_.set);
   }
   if (!are_facets || !scope_.tag) return;
-  if (pattern_ == CallPattern::block) {
-    api_.mesh.setIntArrData(entities, *scope_.tag, std::vector<std::int32_t>(entities.size(), 1));
-  } else {
-    for (Id e : entities) api_.mesh.setIntData(e, *scope_.tag, 1);
-  }
+  for (Id e : entities) api_.mesh.setIntData(e, *scope_.tag, 1);
 }
 
 }  // namespace meshswap::views

@@ -1,8 +1,8 @@
 #pragma once
-// ApiSwapView: the swap's view of a mesh seen only through the IDL's interfaces (ApiMesh),
-// for either dimension; ApiView2D and ApiView3D (api_views.hpp) give it the names of the
-// swap kernels' concepts. What it knows comes from a MeshMirror (mesh_mirror.hpp: the call
-// pattern decides how it is filled). A replacement makes the database calls NativeScope
+// ApiSwapView: the swap's view of a mesh seen only through the IDL's interfaces (ApiMesh) in
+// the paper's call pattern (one entity per call), for either dimension; ApiView2D and
+// ApiView3D (api_views.hpp) give it the names of the swap kernels' concepts. What it knows
+// comes from a MeshMirror (mesh_mirror.hpp). A replacement makes the database calls NativeScope
 // (server/db/native_scope.hpp) makes, step for step and in the same order, so every linkage
 // leaves the same mesh behind.
 //
@@ -20,7 +20,7 @@ namespace meshswap::views {
 
 class ApiSwapView {
  public:
-  ApiSwapView(ApiMesh api, CallPattern pattern, Scope scope);
+  ApiSwapView(ApiMesh api, Scope scope);
 
   /// The in-scope facets, in the database's order.
   std::vector<Id> facets_in_scope();
@@ -49,7 +49,6 @@ class ApiSwapView {
   void join_scope(std::span<const Id> entities, bool are_facets);
 
   ApiMesh api_;
-  CallPattern pattern_;
   Scope scope_;
   bool whole_mesh_;
   int dim_;

@@ -1,6 +1,7 @@
 #pragma once
-// ApiView2D and ApiView3D: ApiSwapView under the names of the kernels' concepts
-// (swap2d/edge_swap_view.hpp, swap3d/swap_view_3d.hpp). Every handle is an IDL Id.
+// ApiView2D and ApiView3D: ApiSwapView (the paper's call pattern) under the names of the
+// kernels' concepts (swap2d/edge_swap_view.hpp, swap3d/swap_view_3d.hpp). Every handle is an
+// IDL Id. The block pattern's views are in block_views.hpp.
 #include <array>
 #include <span>
 #include <vector>
@@ -24,7 +25,7 @@ class ApiView2D {
   using Cell = Id;
   using Vertex = Id;
 
-  ApiView2D(ApiMesh api, CallPattern pattern, Scope scope = {}) : view_(api, pattern, scope) {}
+  explicit ApiView2D(ApiMesh api, Scope scope = {}) : view_(api, scope) {}
 
   std::vector<Edge> edges_in_scope() { return view_.facets_in_scope(); }
   bool in_scope(Edge e) const { return view_.in_scope(e); }
@@ -52,7 +53,7 @@ class ApiView3D {
   using Vertex = Id;
   using Model = Id;
 
-  ApiView3D(ApiMesh api, CallPattern pattern, Scope scope = {}) : view_(api, pattern, scope) {}
+  explicit ApiView3D(ApiMesh api, Scope scope = {}) : view_(api, scope) {}
 
   std::vector<Face> faces_in_scope() { return view_.facets_in_scope(); }
   bool in_scope(Face f) const { return view_.in_scope(f); }

@@ -19,18 +19,11 @@ std::array<Id, 2> two_sides(std::span<const Id> cells, Id facet) {
 
 }  // namespace
 
-MeshMirror::MeshMirror(ApiMesh api, CallPattern pattern)
+MeshMirror::MeshMirror(ApiMesh api)
     : api_(api),
-      pattern_(pattern),
       dim_(api.mesh.getGeometricDimension()),
       cell_type_(type_of_dimension(dim_)),
-      facet_type_(type_of_dimension(dim_ - 1)) {
-  if (pattern_ == CallPattern::single) return;
-  load_cells();
-  load_facets();
-  load_vertices();
-  load_model();
-}
+      facet_type_(type_of_dimension(dim_ - 1)) {}
 
 // ---- the facts, remembered or asked for -----------------------------------------------------
 
@@ -47,7 +40,6 @@ const CellRecord& MeshMirror::cell(Id c) {
 }
 
 std::array<Id, 2> MeshMirror::facet_cells(Id f) {
-  if (pattern_ == CallPattern::block) return facet_cells_.at(f);
   api_.mesh.getEntAdj(f, cell_type_, adjacent_);
   return two_sides(adjacent_, f);
 }
@@ -76,94 +68,22 @@ int MeshMirror::model_dim(Id m) {
 
 void MeshMirror::forget(std::span<const Id> cells, std::span<const Id> facets) {
   for (Id c : cells) cells_.erase(c);
-  for (Id f : facets) {
-    facet_cells_.erase(f);
-    facet_models_.erase(f);
-  }
+  for (Id f : facets) facet_models_.erase(f);
 }
 
 void MeshMirror::add_cells(std::span<const Id> cells, std::span<const Id> vertices, Id region) {
   const std::size_t per = static_cast<std::size_t>(dim_ + 1);
-  if (pattern_ == CallPattern::single) {
-    for (std::size_t i = 0; i < cells.size(); ++i) {
-      CellRecord& r = cells_[cells[i]];
-      std::copy_n(vertices.begin() + static_cast<std::ptrdiff_t>(i * per), per, r.vertices.begin());
-      api_.mesh.getEntAdj(cells[i], facet_type_, adjacent_);
-      std::copy(adjacent_.begin(), adjacent_.end(), r.facets.begin());
-      r.region = region;
-    }
-    return;
-  }
-  api_.mesh.getEntArrAdj(cells, facet_type_, adjacent_, offsets_);
   for (std::size_t i = 0; i < cells.size(); ++i) {
     CellRecord& r = cells_[cells[i]];
-    for (std::size_t k = 0; k < per; ++k) {
-      r.vertices[k] = vertices[i * per + k];
-      r.facets[k] = adjacent_[static_cast<std::size_t>(offsets_[i]) + k];
-    }
+    std::copy_n(vertices.begin() + static_cast<std::ptrdiff_t>(i * per), per, r.vertices.begin());
+    api_.mesh.getEntAdj(cells[i], facet_type_, adjacent_);
+    std::copy(adjacent_.begin(), adjacent_.end(), r.facets.begin());
     r.region = region;
   }
 }
 
 void MeshMirror::add_facets(std::span<const Id> facets, std::span<const Id> models) {
   for (std::size_t i = 0; i < facets.size(); ++i) facet_models_[facets[i]] = models[i];
-}
-
-void MeshMirror::refresh_facet_cells(std::span<const Id> facets) {
-  if (pattern_ == CallPattern::single) return;  // never remembered
-  api_.mesh.getEntArrAdj(facets, cell_type_, adjacent_, offsets_);
-  for (std::size_t i = 0; i < facets.size(); ++i) {
-    const auto begin = adjacent_.begin() + offsets_[i], end = adjacent_.begin() + offsets_[i + 1];
-    facet_cells_[facets[i]] = two_sides(std::span<const Id>(begin, end), facets[i]);
-  }
-}
-
-// ---- the block pattern's first copy -----------------------------------------------------------
-
-void MeshMirror::load_cells() {
-  std::vector<Id> cells;
-  api_.mesh.getEntities(api_.mesh.getRootSet(), cell_type_, EntityTopology::ALL_TOPOLOGIES, cells);
-  api_.mesh.getEntArrAdj(cells, EntityType::VERTEX, adjacent_, offsets_);
-  cells_.reserve(cells.size());
-  for (std::size_t i = 0; i < cells.size(); ++i) {
-    std::copy(adjacent_.begin() + offsets_[i], adjacent_.begin() + offsets_[i + 1], cells_[cells[i]].vertices.begin());
-  }
-  api_.mesh.getEntArrAdj(cells, facet_type_, adjacent_, offsets_);
-  api_.relations.getEntArrClassification(cells, models_);
-  for (std::size_t i = 0; i < cells.size(); ++i) {
-    CellRecord& r = cells_[cells[i]];
-    std::copy(adjacent_.begin() + offsets_[i], adjacent_.begin() + offsets_[i + 1], r.facets.begin());
-    r.region = models_[i];
-  }
-}
-
-void MeshMirror::load_facets() {
-  std::vector<Id> facets;
-  api_.mesh.getEntities(api_.mesh.getRootSet(), facet_type_, EntityTopology::ALL_TOPOLOGIES, facets);
-  api_.relations.getEntArrClassification(facets, models_);
-  facet_models_.reserve(facets.size());
-  facet_cells_.reserve(facets.size());
-  add_facets(facets, models_);
-  refresh_facet_cells(facets);
-}
-
-void MeshMirror::load_vertices() {
-  std::vector<Id> vertices;
-  std::vector<double> xyz;
-  api_.mesh.getEntities(api_.mesh.getRootSet(), EntityType::VERTEX, EntityTopology::ALL_TOPOLOGIES, vertices);
-  api_.mesh.getVtxArrCoords(vertices, idl::StorageOrder::INTERLEAVED, xyz);
-  coords_.reserve(vertices.size());
-  for (std::size_t i = 0; i < vertices.size(); ++i) coords_[vertices[i]] = {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]};
-}
-
-void MeshMirror::load_model() {
-  std::vector<Id> entities;
-  std::vector<std::int32_t> dims;
-  for (int d = 0; d <= 3; ++d) {
-    api_.model.getEntities(d, entities);
-    api_.model.getEntArrType(entities, dims);
-    for (std::size_t i = 0; i < entities.size(); ++i) model_dims_[entities[i]] = dims[i];
-  }
 }
 
 }  // namespace meshswap::views

@@ -1,15 +1,10 @@
 #pragma once
-// MeshMirror: a client-side memory of what the swap asks of a mesh — per cell its vertices,
-// facets and region, per facet its cells and model entity, per vertex its coordinates, per
-// model entity its dimension — kept up to date by the view that owns it after each
-// replacement, from the interfaces' own answers. Two ways to fill it:
-//
-//   block: everything up front, by block calls; the cells on each facet are remembered too;
-//   single (the paper's pattern: one entity per call): each fact is asked for, one entity per
-//          call, the first time it is needed, and remembered only if it cannot change while
-//          the entity lives (a cell's vertices and facets, coordinates, classification, a
-//          model entity's dimension); the cells on a facet change with every swap around it
-//          and are asked for every time.
+// MeshMirror: the single pattern's memory (the paper's: one entity per call) of what the
+// swap asks of a mesh. Each fact is asked for, one entity per call, the first time it is
+// needed, and remembered only if it cannot change while the entity lives (a cell's vertices
+// and facets, coordinates, classification, a model entity's dimension); the cells on a facet
+// change with every swap around it and are asked for every time. The view that owns it
+// tells it what a replacement changed, from the interfaces' own answers.
 //
 // Invariant (between replacements): every remembered fact equals what the interfaces would
 // answer now.
@@ -30,7 +25,7 @@ struct CellRecord {
 
 class MeshMirror {
  public:
-  MeshMirror(ApiMesh api, CallPattern pattern);
+  explicit MeshMirror(ApiMesh api);
 
   const CellRecord& cell(Id c);
   std::array<Id, 2> facet_cells(Id f);
@@ -39,31 +34,21 @@ class MeshMirror {
   int model_dim(Id m);
 
   /// What a replacement tells the mirror: cells and facets gone, cells made (their vertices
-  /// flat, dim+1 each, on one region), facets made (on these model entities), and facets whose
-  /// cells changed (new facets included).
+  /// flat, dim+1 each, on one region), facets made (on these model entities).
   void forget(std::span<const Id> cells, std::span<const Id> facets);
   void add_cells(std::span<const Id> cells, std::span<const Id> vertices, Id region);
   void add_facets(std::span<const Id> facets, std::span<const Id> models);
-  void refresh_facet_cells(std::span<const Id> facets);
 
  private:
-  void load_cells();
-  void load_facets();
-  void load_vertices();
-  void load_model();
-
   ApiMesh api_;
-  CallPattern pattern_;
   int dim_;
   idl::EntityType cell_type_, facet_type_;
   std::unordered_map<Id, CellRecord> cells_;
-  std::unordered_map<Id, std::array<Id, 2>> facet_cells_;  // block only
   std::unordered_map<Id, Id> facet_models_;
   std::unordered_map<Id, std::array<double, 3>> coords_;
   std::unordered_map<Id, int> model_dims_;
   // work arrays, reused across calls
-  std::vector<Id> adjacent_, models_;
-  std::vector<std::int32_t> offsets_;
+  std::vector<Id> adjacent_;
 };
 
 }  // namespace meshswap::views

@@ -87,6 +87,13 @@ class DbMesh final : public idl::glue::MeshApi {
   void rmvTag(std::uint64_t entity, std::uint64_t tag) override;
   void getAllTags(std::uint64_t entity, std::vector<std::uint64_t>& tags) override;
 
+  // cavity replacement
+  void replaceCavities(std::uint64_t set, std::uint64_t tag, std::span<const std::uint64_t> oldCells,
+                       std::span<const std::uint32_t> oldMade, std::span<const std::int32_t> oldOffsets,
+                       std::span<const std::uint64_t> newVertices, std::span<const std::int32_t> newOffsets,
+                       std::span<const std::uint64_t> newBoundaries, std::vector<std::uint64_t>& cells,
+                       std::vector<std::uint64_t>& cellFacets) override;
+
  private:
   db::MeshDb& db() { return instance_->db; }
   db::Handle live_set(std::uint64_t set, const char* call);

@@ -15,8 +15,6 @@ std::uint64_t model_handle(ModelIndex index) {
   return index == db::kUnclassified ? 0 : static_cast<std::uint64_t>(index) + 1;
 }
 
-namespace {
-
 /// kUnclassified for 0; otherwise the index, which must name a model entity.
 ModelIndex model_index(const db::GeomModel& model, std::uint64_t handle, const char* call) {
   if (handle == 0) return db::kUnclassified;
@@ -26,6 +24,8 @@ ModelIndex model_index(const db::GeomModel& model, std::uint64_t handle, const c
   }
   return i;
 }
+
+namespace {
 
 void check_dimension(std::int32_t dim, const char* call) {
   if (dim < 0 || dim > 3) throw DbError(ErrorCode::invalid_argument, call, "model dimension must be 0..3");

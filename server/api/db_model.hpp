@@ -11,6 +11,9 @@
 namespace meshswap::api {
 
 std::uint64_t model_handle(db::ModelIndex index);
+/// kUnclassified for 0; otherwise the index, which must name a model entity (a DbError
+/// naming call otherwise).
+db::ModelIndex model_index(const db::GeomModel& model, std::uint64_t handle, const char* call);
 
 class DbModel final : public idl::glue::ModelApi {
  public:

@@ -3,6 +3,7 @@ add_library(meshswap_db STATIC
   convert.cpp
   entity_sets.cpp
   error.cpp
+  cavity_check.cpp
   facet_index.cpp
   geom_model.cpp
   mesh_db.cpp

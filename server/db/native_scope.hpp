@@ -22,15 +22,17 @@ class NativeScope {
   std::vector<Handle> facets_in_scope();
   bool in_scope(Handle facet) const;
 
- protected:
   /// Deletes old_cells and the facets inside the cavity (named by two old cells), creates
   /// the new cells (vertex slots, positively oriented) on the old cells' region. New facets
   /// are classified on that region, except those left with one cell (a new boundary facet,
   /// from a boundary reconfiguration), which go on new_boundary. Returns the new cells.
+  /// Unchecked (the native views, and Mesh.replaceCavities after server/db/cavity_check.hpp
+  /// accepted the cavity).
   std::vector<Handle> replace_cavity(std::span<const Handle> old_cells,
                                      std::span<const std::array<std::uint32_t, 4>> new_cells,
                                      ModelIndex new_boundary);
 
+ protected:
   MeshDb& db_;
 
  private:

@@ -1,0 +1,97 @@
+#include "views/block_swap_view.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace meshswap::views {
+
+namespace {
+
+// A queue this long (vertex handles of new cells, ~8 MiB) is sent at once: it keeps every
+// message far below the transport's limit.
+constexpr std::size_t kMaxQueuedVertices = std::size_t{1} << 20;
+
+}  // namespace
+
+BlockSwapView::BlockSwapView(ApiMesh api, Scope scope)
+    : api_(api),
+      scope_(scope),
+      whole_mesh_(scope.set == 0 || scope.set == api.mesh.getRootSet()),
+      mesh_(api, scope) {
+  if (scope_.set == 0) scope_.set = api_.mesh.getRootSet();
+}
+
+std::vector<Local> BlockSwapView::facets_in_scope() {
+  std::vector<Local> out;
+  if (!replaced_ && whole_mesh_) {
+    // The copy's facets are numbered in the database's order, and nothing has changed yet.
+    for (Local f = 0; f < mesh_.facet_count(); ++f) {
+      if (mesh_.facet_live(f) && mesh_.facet_in_scope(f)) out.push_back(f);
+    }
+    return out;
+  }
+  send();
+  std::vector<Id> all;
+  api_.mesh.getEntities(scope_.set, type_of_dimension(mesh_.dim() - 1), idl::EntityTopology::ALL_TOPOLOGIES, all);
+  for (Id h : all) {
+    const Local f = mesh_.facet_of(h);
+    if (f == kNoLocal) {
+      throw std::runtime_error("Mesh.getEntities: facet " + std::to_string(h) +
+                               " is not one this swap knows (is another client changing the mesh?)");
+    }
+    if (mesh_.facet_in_scope(f)) out.push_back(f);
+  }
+  return out;
+}
+
+std::vector<Local> BlockSwapView::replace_cells(std::span<const Local> old_cells, std::span<const Local> new_cells,
+                                                Local new_boundary) {
+  if (new_boundaries_.empty()) first_made_ = static_cast<Local>(mesh_.cell_count());
+  replaced_ = true;
+  LocalReplacement r = mesh_.replace(old_cells, new_cells, new_boundary);
+  queue(old_cells, r, new_boundary);
+  if (new_vertices_.size() >= kMaxQueuedVertices) send();
+  return std::move(r.made);
+}
+
+// An old cell the database has named goes by its handle; one made by the queue itself, by
+// its place among the cells the queue makes (oldMade, 1-based).
+void BlockSwapView::queue(std::span<const Local> old_cells, const LocalReplacement& r, Local new_boundary) {
+  const auto per = static_cast<std::size_t>(mesh_.dim() + 1);
+  for (Local c : old_cells) {
+    const Id h = mesh_.cell_handle(c);
+    old_cells_.push_back(h);
+    old_made_.push_back(h != 0 ? 0 : c - first_made_ + 1);
+  }
+  old_offsets_.push_back(static_cast<std::int32_t>(old_cells_.size()));
+  for (Local c : r.made) {
+    for (std::size_t i = 0; i < per; ++i) new_vertices_.push_back(mesh_.vertex_handle(mesh_.cell(c).vertices[i]));
+  }
+  new_offsets_.push_back(static_cast<std::int32_t>(new_vertices_.size() / per));
+  new_boundaries_.push_back(r.new_boundary ? mesh_.model_handle(new_boundary) : 0);
+}
+
+void BlockSwapView::send() {
+  if (new_boundaries_.empty()) return;
+  api_.mesh.replaceCavities(scope_.set, scope_.tag.value_or(0), old_cells_, old_made_, old_offsets_, new_vertices_,
+                            new_offsets_, new_boundaries_, made_, made_facets_);
+  const auto per = static_cast<std::size_t>(mesh_.dim() + 1);
+  const std::size_t expected = mesh_.cell_count() - first_made_;
+  if (made_.size() != expected || made_facets_.size() != per * expected) {
+    throw std::runtime_error("Mesh.replaceCavities: answered for " + std::to_string(made_.size()) + " cells, " +
+                             std::to_string(expected) + " were made");
+  }
+  for (std::size_t j = 0; j < expected; ++j) {
+    const auto c = static_cast<Local>(first_made_ + j);
+    mesh_.set_cell_handle(c, made_[j]);
+    for (std::size_t i = 0; i < per; ++i) mesh_.name_facet(mesh_.cell(c).facets[i], made_facets_[per * j + i]);
+  }
+  old_cells_.clear();
+  old_made_.clear();
+  new_vertices_.clear();
+  new_boundaries_.clear();
+  old_offsets_.assign(1, 0);
+  new_offsets_.assign(1, 0);
+}
+
+}  // namespace meshswap::views

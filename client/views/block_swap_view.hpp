@@ -1,0 +1,51 @@
+#pragma once
+// BlockSwapView: the swap's view of a mesh through the IDL in the block pattern. It asks
+// the interfaces for the whole mesh once, by block calls, into a LocalMesh, and answers the
+// swap from that copy. Each replacement is made on the copy at once and queued; the queue
+// goes to the database in one Mesh.replaceCavities call when a pass asks for the facets in
+// scope (their order is the database's), when the queue is long, and at finish(). The
+// database checks each cavity whole and makes it exactly as the copy made it, so both stay
+// the same mesh and every linkage leaves the same mesh behind.
+//
+// Until finish() returns, the database may lag the copy by the queued replacements; a view
+// destroyed without finish() leaves them unsent (and the mesh valid: each cavity is whole).
+#include <span>
+#include <vector>
+
+#include "views/local_mesh.hpp"
+
+namespace meshswap::views {
+
+class BlockSwapView {
+ public:
+  BlockSwapView(ApiMesh api, Scope scope);
+
+  /// The in-scope facets in the database's order (the queue is sent first).
+  std::vector<Local> facets_in_scope();
+  bool in_scope(Local f) const { return mesh_.facet_in_scope(f); }
+  bool is_live(Local f) const { return mesh_.facet_live(f); }
+  const LocalMesh& mesh() const { return mesh_; }
+  /// See db::NativeScope::replace_cavity; new_cells holds dim+1 local vertices per cell.
+  std::vector<Local> replace_cells(std::span<const Local> old_cells, std::span<const Local> new_cells,
+                                   Local new_boundary);
+  /// Sends what is queued; afterwards the database holds the copy's mesh.
+  void finish() { send(); }
+
+ private:
+  void queue(std::span<const Local> old_cells, const LocalReplacement& r, Local new_boundary);
+  void send();
+
+  ApiMesh api_;
+  Scope scope_;
+  bool whole_mesh_;
+  LocalMesh mesh_;
+  bool replaced_ = false;  // any replacement yet (before one, the load's order is the database's)
+  // the queue: Mesh.replaceCavities' parameters, and the first local cell it makes
+  std::vector<Id> old_cells_, new_vertices_, new_boundaries_;
+  std::vector<std::uint32_t> old_made_;
+  std::vector<std::int32_t> old_offsets_{0}, new_offsets_{0};
+  Local first_made_ = 0;
+  std::vector<Id> made_, made_facets_;  // work arrays for the answer
+};
+
+}  // namespace meshswap::views

@@ -1,0 +1,251 @@
+#include "views/local_mesh.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace meshswap::views {
+
+using idl::EntityTopology;
+using idl::EntityType;
+
+namespace {
+
+std::array<Local, 3> sorted_key(std::array<Local, 3> k, int count) {
+  if (count == 2) k[2] = kNoLocal;
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
+[[noreturn]] void inconsistent(const std::string& what) {
+  throw std::runtime_error("the mesh's answers do not fit together: " + what);
+}
+
+template <typename Map>
+Local local_of(const Map& map, Id h, const char* what) {
+  const auto it = map.find(h);
+  if (it == map.end()) inconsistent(std::string(what) + " " + std::to_string(h) + " is not one of the mesh's");
+  return it->second;
+}
+
+}  // namespace
+
+LocalMesh::LocalMesh(ApiMesh api, Scope scope) : api_(api), dim_(api.mesh.getGeometricDimension()) {
+  load_vertices();
+  load_model();
+  load_facets(scope);
+  load_cells();
+}
+
+// ---- the first copy, by block calls ---------------------------------------------------------
+
+namespace {
+std::unordered_map<Id, Local> index_of(std::span<const Id> handles) {
+  std::unordered_map<Id, Local> out;
+  out.reserve(handles.size());
+  for (std::size_t i = 0; i < handles.size(); ++i) out.emplace(handles[i], static_cast<Local>(i));
+  return out;
+}
+}  // namespace
+
+void LocalMesh::load_vertices() {
+  std::vector<double> xyz;
+  api_.mesh.getEntities(api_.mesh.getRootSet(), EntityType::VERTEX, EntityTopology::ALL_TOPOLOGIES, vertex_handles_);
+  api_.mesh.getVtxArrCoords(vertex_handles_, idl::StorageOrder::INTERLEAVED, xyz);
+  if (xyz.size() != 3 * vertex_handles_.size()) inconsistent("getVtxArrCoords gave the wrong number of coordinates");
+  coords_.resize(vertex_handles_.size());
+  for (std::size_t i = 0; i < coords_.size(); ++i) coords_[i] = {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]};
+}
+
+void LocalMesh::load_model() {
+  std::vector<Id> entities;
+  std::vector<std::int32_t> dims;
+  for (int d = 0; d <= 3; ++d) {
+    api_.model.getEntities(d, entities);
+    api_.model.getEntArrType(entities, dims);
+    for (std::size_t i = 0; i < entities.size(); ++i) {
+      model_of_handle_.emplace(entities[i], static_cast<Local>(model_handles_.size()));
+      model_handles_.push_back(entities[i]);
+      model_dims_.push_back(dims[i]);
+    }
+  }
+}
+
+Local LocalMesh::local_model(Id m) const { return local_of(model_of_handle_, m, "model entity"); }
+
+void LocalMesh::load_facets(Scope scope) {
+  std::vector<Id> facets, models;
+  const Id root = api_.mesh.getRootSet();
+  const EntityType type = type_of_dimension(dim_ - 1);
+  api_.mesh.getEntities(root, type, EntityTopology::ALL_TOPOLOGIES, facets);
+  api_.relations.getEntArrClassification(facets, models);
+  facet_of_handle_ = index_of(facets);
+  facet_handles_ = facets;
+  facet_models_.resize(facets.size());
+  for (std::size_t i = 0; i < facets.size(); ++i) facet_models_[i] = local_model(models[i]);
+  facet_cells_.assign(facets.size(), {kNoLocal, kNoLocal});
+  facet_keys_.resize(facets.size());
+  facet_live_.assign(facets.size(), 1);
+  const bool whole_mesh = scope.set == 0 || scope.set == root;
+  facet_scoped_.assign(facets.size(), whole_mesh && !scope.tag ? 1 : 0);
+  if (whole_mesh && !scope.tag) return;
+  std::vector<Id> members, tags;
+  if (!whole_mesh) api_.mesh.getEntities(scope.set, type, EntityTopology::ALL_TOPOLOGIES, members);
+  for (Id h : whole_mesh ? std::span<const Id>(facets) : std::span<const Id>(members)) {
+    bool in = true;
+    if (scope.tag) {
+      api_.mesh.getAllTags(h, tags);
+      in = std::find(tags.begin(), tags.end(), *scope.tag) != tags.end() && api_.mesh.getIntData(h, *scope.tag) != 0;
+    }
+    facet_scoped_[local_of(facet_of_handle_, h, "facet")] = in ? 1 : 0;
+  }
+}
+
+void LocalMesh::load_cells() {
+  std::vector<Id> adjacent, models;
+  std::vector<std::int32_t> offsets;
+  const auto per = static_cast<std::size_t>(dim_ + 1);
+  const auto check_shape = [&](std::size_t n, const char* what) {
+    if (offsets.size() != n + 1 || adjacent.size() != per * n) inconsistent(std::string("getEntArrAdj of ") + what);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (static_cast<std::size_t>(offsets[i]) != per * i) inconsistent(std::string("getEntArrAdj of ") + what);
+    }
+  };
+  api_.mesh.getEntities(api_.mesh.getRootSet(), type_of_dimension(dim_), EntityTopology::ALL_TOPOLOGIES, cell_handles_);
+  const std::size_t n = cell_handles_.size();
+  cells_.resize(n);
+  const auto vertex_of = index_of(vertex_handles_);
+  api_.mesh.getEntArrAdj(cell_handles_, EntityType::VERTEX, adjacent, offsets);
+  check_shape(n, "cells' vertices");
+  for (std::size_t c = 0; c < n; ++c) {
+    for (std::size_t i = 0; i < per; ++i) cells_[c].vertices[i] = local_of(vertex_of, adjacent[per * c + i], "vertex");
+  }
+  api_.mesh.getEntArrAdj(cell_handles_, type_of_dimension(dim_ - 1), adjacent, offsets);
+  check_shape(n, "cells' facets");
+  api_.relations.getEntArrClassification(cell_handles_, models);
+  for (std::size_t c = 0; c < n; ++c) {
+    for (std::size_t i = 0; i < per; ++i) {
+      const Local f = local_of(facet_of_handle_, adjacent[per * c + i], "facet");
+      cells_[c].facets[i] = f;
+      facet_keys_[f] = facet_key(cells_[c].vertices, static_cast<int>(i));
+    }
+    cells_[c].region = local_model(models[c]);
+  }
+  // Each facet's cells by side, in the database's order.
+  const auto cell_of = index_of(cell_handles_);
+  api_.mesh.getEntArrAdj(facet_handles_, type_of_dimension(dim_), adjacent, offsets);
+  for (std::size_t f = 0; f < facet_handles_.size(); ++f) {
+    const auto begin = static_cast<std::size_t>(offsets[f]), end = static_cast<std::size_t>(offsets[f + 1]);
+    if (end - begin > 2) inconsistent("facet " + std::to_string(facet_handles_[f]) + " has more than two cells");
+    for (std::size_t k = begin; k < end; ++k) facet_cells_[f][k - begin] = local_of(cell_of, adjacent[k], "cell");
+  }
+}
+
+// ---- the server's names -----------------------------------------------------------------------
+
+void LocalMesh::name_facet(Local f, Id h) {
+  if (!facet_live(f)) return;
+  facet_handles_[f] = h;
+  facet_of_handle_[h] = f;
+}
+
+Local LocalMesh::facet_of(Id h) const {
+  const auto it = facet_of_handle_.find(h);
+  return it == facet_of_handle_.end() ? kNoLocal : it->second;
+}
+
+// ---- replacement: db::NativeScope::replace_cavity, step for step ------------------------------
+
+std::array<Local, 3> LocalMesh::facet_key(const std::array<Local, 4>& cell, int i) const {
+  std::array<Local, 3> k{kNoLocal, kNoLocal, kNoLocal};
+  int n = 0;
+  for (int j = 0; j <= dim_; ++j) {
+    if (j != i) k[static_cast<std::size_t>(n++)] = cell[static_cast<std::size_t>(j)];
+  }
+  return sorted_key(k, dim_);
+}
+
+Local LocalMesh::find_among(std::span<const Local> candidates, const std::array<Local, 3>& key) const {
+  for (Local f : candidates) {
+    if (facet_keys_[f] == key) return f;
+  }
+  return kNoLocal;
+}
+
+Local LocalMesh::add_facet(Local model) {
+  const auto f = static_cast<Local>(facet_models_.size());
+  facet_cells_.push_back({kNoLocal, kNoLocal});
+  facet_models_.push_back(model);
+  facet_live_.push_back(1);
+  facet_scoped_.push_back(1);  // new facets join the scope
+  facet_keys_.push_back({});
+  facet_handles_.push_back(0);
+  return f;
+}
+
+void LocalMesh::kill_facet(Local f) {
+  facet_live_[f] = 0;
+  if (facet_handles_[f] != 0) facet_of_handle_.erase(facet_handles_[f]);
+  facet_handles_[f] = 0;
+}
+
+LocalReplacement LocalMesh::replace(std::span<const Local> old_cells, std::span<const Local> new_cells,
+                                    Local new_boundary) {
+  // A facet named by two old cells lies inside the cavity and goes; one named once bounds it.
+  const Local region = cells_[old_cells[0]].region;
+  const auto per = static_cast<std::size_t>(dim_ + 1);
+  kept_.clear();
+  inner_.clear();
+  for (Local c : old_cells) {
+    for (std::size_t i = 0; i < per; ++i) {
+      const Local f = cells_[c].facets[i];
+      const auto seen = std::find(kept_.begin(), kept_.end(), f);
+      if (seen == kept_.end()) {
+        kept_.push_back(f);
+      } else {
+        kept_.erase(seen);
+        inner_.push_back(f);
+      }
+      auto& side = facet_cells_[f];  // the database's delete_cell_slot
+      if (side[0] == c) side[0] = side[1];
+      side[1] = kNoLocal;
+    }
+  }
+  for (Local f : inner_) kill_facet(f);
+  LocalReplacement out;
+  created_.clear();
+  for (std::size_t k = 0; k < new_cells.size() / per; ++k) {
+    const auto c = static_cast<Local>(cells_.size());
+    LocalCell cell;
+    std::copy_n(new_cells.begin() + static_cast<std::ptrdiff_t>(k * per), per, cell.vertices.begin());
+    cell.region = region;
+    for (std::size_t i = 0; i < per; ++i) {
+      const auto key = facet_key(cell.vertices, static_cast<int>(i));
+      Local f = find_among(kept_, key);
+      if (f == kNoLocal) f = find_among(created_, key);
+      if (f == kNoLocal) {
+        f = add_facet(region);
+        facet_keys_[f] = key;
+        created_.push_back(f);
+      }
+      auto& side = facet_cells_[f];
+      (side[0] == kNoLocal ? side[0] : side[1]) = c;
+      cell.facets[i] = f;
+    }
+    cells_.push_back(cell);
+    cell_handles_.push_back(0);
+    out.made.push_back(c);
+  }
+  for (Local f : created_) {
+    if (facet_cells_[f][1] != kNoLocal) continue;
+    facet_models_[f] = new_boundary;
+    out.new_boundary = true;
+  }
+  // Cavity facets left without a cell (a boundary reconfiguration replaced them) go too.
+  for (Local f : kept_) {
+    if (facet_cells_[f][0] == kNoLocal) kill_facet(f);
+  }
+  return out;
+}
+
+}  // namespace meshswap::views

@@ -1,0 +1,32 @@
+#pragma once
+// check_cavity: whether replacing a cavity of cells by new cells leaves a valid mesh — the
+// test Mesh.replaceCavities (idl/mesh.capnp) runs before it changes anything, so that a
+// client's swap is applied whole or not at all and never inverts or overlaps a cell.
+//
+// Accepted when, with the cavity's "kept" facets those named by one old cell and its
+// "inner" facets those named by two:
+//   - the old cells are distinct and share one region;
+//   - every new cell is positively oriented, on distinct vertices, and not a cell that exists
+//     outside the cavity;
+//   - a facet named by two new cells is named from opposite sides and is new or inner;
+//   - a facet named by one new cell is a kept facet, seen from the same side as by its old
+//     cell, or a new boundary facet (not in the mesh, or inner) on model face new_boundary;
+//   - a kept facet no new cell names is a mesh-boundary facet on model face new_boundary
+//     (boundary reconfigurations only, and both ways at once);
+//   - the new cells' volume (area) is the old cells' (relative 1e-10).
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include "db/mesh_db.hpp"
+
+namespace meshswap::db {
+
+/// Throws DbError(entity_creation_error) naming `call` and `what` (say "cavity 3") with the
+/// reason. old_cells: live cell slots; new_cells: live vertex slots (dim + 1 used each).
+void check_cavity(const MeshDb& db, std::span<const std::uint32_t> old_cells,
+                  std::span<const std::array<std::uint32_t, 4>> new_cells, ModelIndex new_boundary,
+                  const char* call, const std::string& what);
+
+}  // namespace meshswap::db

@@ -1,0 +1,244 @@
+// Mesh.replaceCavities on the database (server/api/db_mesh_cavities.cpp): each cavity whole
+// or not at all, a bad one refused with its reason, the mesh valid either way.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "../db/db_fixtures.hpp"
+#include "api/db_mesh.hpp"
+#include "api/db_model.hpp"
+#include "db/error.hpp"
+
+namespace meshswap::api {
+namespace {
+
+using idl::EntityTopology;
+using idl::EntityType;
+using Ids = std::vector<std::uint64_t>;
+using Made = std::vector<std::uint32_t>;
+using Offsets = std::vector<std::int32_t>;
+
+struct Mesh {
+  explicit Mesh(io::MeshData data) : instance(std::make_shared<MeshInstance>(db::from_mesh_data(std::move(data)))) {}
+  std::shared_ptr<MeshInstance> instance;
+  DbMesh mesh{instance};
+  std::uint64_t root = mesh.getRootSet();
+
+  Ids all(EntityType type) {
+    Ids out;
+    mesh.getEntities(root, type, EntityTopology::ALL_TOPOLOGIES, out);
+    return out;
+  }
+  /// Every cell's vertices (each cell's in order; the cells sorted): what a refused call
+  /// must leave as it was.
+  std::vector<Ids> cells_snapshot() {
+    Ids adjacent;
+    std::vector<std::int32_t> offsets;
+    mesh.getEntArrAdj(all(instance->db.dim() == 3 ? EntityType::REGION : EntityType::FACE), EntityType::VERTEX,
+                      adjacent, offsets);
+    std::vector<Ids> out;
+    for (std::size_t i = 0; i + 1 < offsets.size(); ++i) out.emplace_back(adjacent.begin() + offsets[i], adjacent.begin() + offsets[i + 1]);
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+};
+
+/// The tet (a b c d) made positive by swapping its last two vertices when it is not, the
+/// orientation computed here, independently of the database.
+std::array<std::uint64_t, 4> positive(const Ids& v, const std::vector<double>& xyz, std::array<int, 4> t) {
+  const auto p = [&](int i, int k) { return xyz[3 * static_cast<std::size_t>(t[static_cast<std::size_t>(i)]) + static_cast<std::size_t>(k)]; };
+  double a[3][3];
+  for (int i = 0; i < 3; ++i) {
+    for (int k = 0; k < 3; ++k) a[i][k] = p(i + 1, k) - p(0, k);
+  }
+  const double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+                     a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+  if (det < 0) std::swap(t[2], t[3]);
+  return {v[static_cast<std::size_t>(t[0])], v[static_cast<std::size_t>(t[1])], v[static_cast<std::size_t>(t[2])],
+          v[static_cast<std::size_t>(t[3])]};
+}
+
+/// two_tets (0 1 2 3), (1 0 2 4): the edge 3-4 crosses their shared face, so they become
+/// the three tets around it (a 2-3 swap).
+struct TwoThree {
+  Mesh m{db::testing::two_tets_data()};
+  Ids vertices = m.all(EntityType::VERTEX);
+  Ids old = m.all(EntityType::REGION);
+  Ids made_vertices;
+
+  TwoThree() {
+    const auto xyz = db::testing::two_tets_data().xyz;
+    for (auto [a, b] : {std::pair{0, 1}, {1, 2}, {2, 0}}) {
+      const auto t = positive(vertices, xyz, {a, b, 3, 4});
+      made_vertices.insert(made_vertices.end(), t.begin(), t.end());
+    }
+  }
+  void replace(const Ids& old_cells, const std::vector<std::uint32_t>& made, const Ids& new_vertices, Ids& cells,
+               Ids& facets) {
+    m.mesh.replaceCavities(m.root, 0, old_cells, made, Offsets{0, static_cast<std::int32_t>(old_cells.size())},
+                           new_vertices, Offsets{0, static_cast<std::int32_t>(new_vertices.size() / 4)}, Ids{0}, cells,
+                           facets);
+  }
+};
+
+template <typename Call>
+std::string refusal(Call call, int expected_code) {
+  try {
+    call();
+  } catch (const db::DbError& e) {
+    EXPECT_EQ(static_cast<int>(e.code()), expected_code) << e.what();
+    return e.what();
+  }
+  ADD_FAILURE() << "the call was accepted";
+  return "";
+}
+
+TEST(ReplaceCavities, TwoTetsBecomeThreeAroundTheEdge) {
+  TwoThree s;
+  Ids cells, facets;
+  s.replace(s.old, {0, 0}, s.made_vertices, cells, facets);
+  ASSERT_EQ(cells.size(), 3u);
+  Ids live = s.m.all(EntityType::REGION);
+  std::sort(live.begin(), live.end());
+  Ids sorted_cells = cells;
+  std::sort(sorted_cells.begin(), sorted_cells.end());
+  EXPECT_EQ(live, sorted_cells);
+  EXPECT_EQ(s.m.all(EntityType::FACE).size(), 9u);  // six outer faces kept, three new inside
+  Ids adjacent;
+  std::vector<std::int32_t> offsets;
+  s.m.mesh.getEntArrAdj(cells, EntityType::FACE, adjacent, offsets);
+  EXPECT_EQ(facets, adjacent);
+  for (std::uint64_t c : s.old) EXPECT_FALSE(s.m.instance->db.is_live(db::Handle{c}));
+  db::testing::expect_valid(s.m.instance->db);
+}
+
+TEST(ReplaceCavities, ALaterCavityMayReplaceCellsAnEarlierOneMade) {
+  TwoThree s;
+  // cavity 0: 2 -> 3; cavity 1: those 3 (oldMade 1, 2, 3) -> the two tets of the start.
+  Ids back;
+  for (int i : {0, 1, 2, 3, 1, 0, 2, 4}) back.push_back(s.vertices[static_cast<std::size_t>(i)]);
+  Ids old = s.old;
+  old.insert(old.end(), {0, 0, 0});
+  Ids new_vertices = s.made_vertices;
+  new_vertices.insert(new_vertices.end(), back.begin(), back.end());
+  Ids cells, facets;
+  s.m.mesh.replaceCavities(s.m.root, 0, old, Made{0, 0, 1, 2, 3}, Offsets{0, 2, 5}, new_vertices, Offsets{0, 3, 5}, Ids{0, 0},
+                           cells, facets);
+  ASSERT_EQ(cells.size(), 5u);
+  EXPECT_EQ(s.m.all(EntityType::REGION).size(), 2u);
+  for (std::uint64_t c : {cells[3], cells[4]}) EXPECT_TRUE(s.m.instance->db.is_live(db::Handle{c}));
+  EXPECT_EQ(s.m.all(EntityType::FACE).size(), 7u);
+  std::vector<Ids> expected{Ids(back.begin(), back.begin() + 4), Ids(back.begin() + 4, back.end())};
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(s.m.cells_snapshot(), expected);
+  db::testing::expect_valid(s.m.instance->db);
+}
+
+TEST(ReplaceCavities, BadCavitiesAreRefusedAndChangeNothing) {
+  struct Case {
+    const char* name;
+    int code;
+    const char* reason;
+    void (*spoil)(TwoThree&, Ids& old, std::vector<std::uint32_t>& made, Ids& new_vertices);
+  };
+  const Case cases[] = {
+      {"an inverted new cell", 12, "inverted",
+       [](TwoThree&, Ids&, std::vector<std::uint32_t>&, Ids& nv) { std::swap(nv[0], nv[1]); }},
+      {"a new cell missing (a hole)", 12, "",
+       [](TwoThree&, Ids&, std::vector<std::uint32_t>&, Ids& nv) { nv.resize(8); }},
+      {"a new cell twice (overlap)", 12, "",
+       [](TwoThree&, Ids&, std::vector<std::uint32_t>&, Ids& nv) { nv.insert(nv.end(), nv.begin(), nv.begin() + 4); }},
+      {"one old cell only", 12, "",
+       [](TwoThree&, Ids& old, std::vector<std::uint32_t>& made, Ids&) { old.resize(1); made.resize(1); }},
+      {"an old cell that is a vertex", 7, "not a live cell",
+       [](TwoThree& s, Ids& old, std::vector<std::uint32_t>&, Ids&) { old[0] = s.vertices[0]; }},
+      {"an old cell named twice", 12, "named twice",
+       [](TwoThree&, Ids& old, std::vector<std::uint32_t>&, Ids&) { old[1] = old[0]; }},
+      {"oldMade naming a cell not made", 19, "has not made",
+       [](TwoThree&, Ids&, std::vector<std::uint32_t>& made, Ids&) { made[0] = 1; }},
+      {"a new vertex that is a cell", 7, "not a live vertex",
+       [](TwoThree& s, Ids&, std::vector<std::uint32_t>&, Ids& nv) { nv[0] = s.old[0]; }},
+      {"a new cell on a repeated vertex", 12, "repeats a vertex",
+       [](TwoThree&, Ids&, std::vector<std::uint32_t>&, Ids& nv) { nv[1] = nv[0]; }},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    TwoThree s;
+    const auto before = s.m.cells_snapshot();
+    Ids old = s.old, new_vertices = s.made_vertices, cells, facets;
+    std::vector<std::uint32_t> made{0, 0};
+    c.spoil(s, old, made, new_vertices);
+    const std::string message = refusal([&] { s.replace(old, made, new_vertices, cells, facets); }, c.code);
+    EXPECT_NE(message.find("replaceCavities"), std::string::npos) << message;
+    EXPECT_NE(message.find(c.reason), std::string::npos) << message;
+    EXPECT_EQ(s.m.cells_snapshot(), before);
+    EXPECT_EQ(s.m.all(EntityType::FACE).size(), 7u);
+    db::testing::expect_valid(s.m.instance->db);
+  }
+}
+
+TEST(ReplaceCavities, OffsetsThatDoNotFitAreRefused) {
+  TwoThree s;
+  Ids cells, facets;
+  const auto call = [&](std::vector<std::int32_t> old_offsets, std::vector<std::int32_t> new_offsets) {
+    s.m.mesh.replaceCavities(s.m.root, 0, s.old, Made{0, 0}, old_offsets, s.made_vertices, new_offsets, Ids{0}, cells,
+                             facets);
+  };
+  EXPECT_NE(refusal([&] { call({0, 3}, {0, 3}); }, 5).find("oldOffsets"), std::string::npos);
+  EXPECT_NE(refusal([&] { call({0, 2}, {0, 2}); }, 5).find("newOffsets"), std::string::npos);
+  EXPECT_NE(refusal([&] { call({0, 1, 2}, {0, 3}); }, 5).find("oldOffsets"), std::string::npos);
+  EXPECT_NE(refusal([&] { call({0, 2}, {0, 3, 3}); }, 5).find("newOffsets"), std::string::npos);
+  EXPECT_EQ(s.m.all(EntityType::REGION), s.old);
+}
+
+TEST(ReplaceCavities, AFailingCavityLeavesTheOnesBeforeItApplied) {
+  TwoThree s;
+  // cavity 1 names the old cells cavity 0 already replaced.
+  Ids old = s.old;
+  old.insert(old.end(), s.old.begin(), s.old.end());
+  Ids new_vertices = s.made_vertices;
+  new_vertices.insert(new_vertices.end(), s.made_vertices.begin(), s.made_vertices.end());
+  Ids cells, facets;
+  const std::string message = refusal(
+      [&] {
+        s.m.mesh.replaceCavities(s.m.root, 0, old, Made{0, 0, 0, 0}, Offsets{0, 2, 4}, new_vertices, Offsets{0, 3, 6}, Ids{0, 0},
+                                 cells, facets);
+      },
+      7);
+  EXPECT_NE(message.find("cavity 1"), std::string::npos) << message;
+  EXPECT_EQ(s.m.all(EntityType::REGION).size(), 3u);
+  db::testing::expect_valid(s.m.instance->db);
+}
+
+TEST(ReplaceCavities, NewCellsAndFacetsJoinTheScopeSetAndTag) {
+  TwoThree s;
+  const std::uint64_t set = s.m.mesh.createEntSet(false);
+  const std::uint64_t tag = s.m.mesh.createTag("swap", 1, idl::TagValueType::INTEGER);
+  Ids cells, facets;
+  s.m.mesh.replaceCavities(set, tag, s.old, Made{0, 0}, Offsets{0, 2}, s.made_vertices, Offsets{0, 3}, Ids{0}, cells, facets);
+  for (std::uint64_t c : cells) EXPECT_TRUE(s.m.mesh.isEntContained(set, c));
+  int inner = 0;
+  for (std::uint64_t f : s.m.all(EntityType::FACE)) {
+    if (!s.m.mesh.isEntContained(set, f)) continue;
+    ++inner;
+    EXPECT_EQ(s.m.mesh.getIntData(f, tag), 1);
+  }
+  EXPECT_EQ(inner, 3);  // the new faces; the six outer faces were there before
+}
+
+TEST(ReplaceCavities, TheDiagonalOfASquareFlips) {
+  Mesh m{db::testing::square_data()};
+  const Ids v = m.all(EntityType::VERTEX);
+  const Ids old = m.all(EntityType::FACE);
+  Ids cells, facets;
+  m.mesh.replaceCavities(m.root, 0, old, Made{0, 0}, Offsets{0, 2}, Ids{v[0], v[1], v[3], v[1], v[2], v[3]}, Offsets{0, 2}, Ids{0},
+                         cells, facets);
+  std::vector<Ids> expected{{v[0], v[1], v[3]}, {v[1], v[2], v[3]}};
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(m.cells_snapshot(), expected);
+  EXPECT_EQ(facets.size(), 6u);
+  db::testing::expect_valid(m.instance->db);
+}
+
+}  // namespace
+}  // namespace meshswap::api
