@@ -44,11 +44,12 @@ double median(std::vector<double> v) {
   return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
-std::vector<Way> ways(bool remote, bool single_remote) {
+std::vector<Way> ways(bool remote, bool single_remote, bool block_only) {
   using views::CallPattern;
   std::vector<Way> out{{Linkage::native, CallPattern::block}};
   for (Linkage l : {Linkage::bypass, Linkage::glue, Linkage::remote}) {
     for (CallPattern p : {CallPattern::single, CallPattern::block}) {
+      if (p == CallPattern::single && block_only) continue;
       if (l == Linkage::remote && (!remote || (p == CallPattern::single && !single_remote))) continue;
       out.push_back({l, p});
     }
@@ -87,7 +88,7 @@ void write_json(const std::string& file, const std::string& mesh, std::size_t ce
 int run(int argc, char** argv) {
   ParsedArgs args(argc, argv, 1,
                   {{"criterion", true}, {"boundary-mutable", false}, {"runs", true}, {"no-remote", false},
-                   {"single-remote", false}, {"json", true}});
+                   {"single-remote", false}, {"block-only", false}, {"json", true}});
   args.expect_positional(1, "MESH");
   const std::string mesh = args.positional()[0];
   SwapPlan plan;
@@ -95,7 +96,7 @@ int run(int argc, char** argv) {
   plan.boundary_mutable = args.has("boundary-mutable");
   const int runs = static_cast<int>(args.number("runs", 5, 1, 1000));
   const io::MeshData data = io::read_mesh(mesh);
-  const auto all = ways(!args.has("no-remote"), args.has("single-remote"));
+  const auto all = ways(!args.has("no-remote"), args.has("single-remote"), args.has("block-only"));
   std::unique_ptr<SpawnedServer> server;
   if (!args.has("no-remote")) server = std::make_unique<SpawnedServer>(server_beside_this_program());
   const auto out = std::filesystem::temp_directory_path() / "meshswap-linkage-times.msh";

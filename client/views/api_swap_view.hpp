@@ -2,9 +2,8 @@
 // ApiSwapView: the swap's view of a mesh seen only through the IDL's interfaces (ApiMesh) in
 // the paper's call pattern (one entity per call), for either dimension; ApiView2D and
 // ApiView3D (api_views.hpp) give it the names of the swap kernels' concepts. What it knows
-// comes from a MeshMirror (mesh_mirror.hpp). A replacement makes the database calls NativeScope
-// (server/db/native_scope.hpp) makes, step for step and in the same order, so every linkage
-// leaves the same mesh behind.
+// comes from a MeshMirror (mesh_mirror.hpp). A replacement is one Mesh.replaceCavities call,
+// which the database checks whole and applies whole or not at all, as the native views do.
 //
 // Liveness: handles are never reused for another entity (iMesh leaves that open; meshswap's
 // database guarantees it with generations), and while a swap runs only this view changes the
@@ -33,7 +32,7 @@ class ApiSwapView {
   Id facet_model(Id f) const { return mirror_.facet_model(f); }
   int model_dim(Id m) const { return mirror_.model_dim(m); }
   Id cell_region(Id c) const { return mirror_.cell(c).region; }
-  /// See NativeScope::replace_cavity; new_cells holds dim+1 vertices per cell.
+  /// See Mesh.replaceCavities (idl/mesh.capnp); new_cells holds dim+1 vertices per cell.
   std::vector<Id> replace_cells(std::span<const Id> old_cells, std::span<const Id> new_cells, Id new_boundary);
 
  private:
@@ -41,19 +40,12 @@ class ApiSwapView {
     std::vector<Id> kept, inner;  // facets bounding the cavity, facets inside it
   };
   Cavity cavity_of(std::span<const Id> old_cells) const;
-  std::vector<Id> create_cells(std::span<const Id> new_cells, Id region);
-  std::vector<Id> new_facets_of(std::span<const Id> cells, const Cavity& cavity) const;
-  void classify_new_facets(std::span<const Id> facets, Id region, Id new_boundary);
-  void delete_cellless(std::span<const Id> kept);
-  void delete_all(std::span<const Id> entities);
-  void join_scope(std::span<const Id> entities, bool are_facets);
 
   ApiMesh api_;
   Scope scope_;
   bool whole_mesh_;
   int dim_;
   idl::EntityType facet_type_;
-  idl::EntityTopology cell_topology_;
   mutable MeshMirror mirror_;    // fills itself as it is asked (the single pattern)
   std::unordered_set<Id> dead_;  // facets this view deleted
 };

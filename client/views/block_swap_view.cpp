@@ -33,13 +33,13 @@ std::vector<Local> BlockSwapView::facets_in_scope() {
   send();
   std::vector<Id> all;
   api_.mesh.getEntities(scope_.set, type_of_dimension(mesh_.dim() - 1), idl::EntityTopology::ALL_TOPOLOGIES, all);
-  for (Id h : all) {
-    const Local f = mesh_.facet_of(h);
-    if (f == kNoLocal) {
-      throw std::runtime_error("Mesh.getEntities: facet " + std::to_string(h) +
+  const std::vector<Local> local = mesh_.facets_of(all);
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (local[i] == kNoLocal) {
+      throw std::runtime_error("Mesh.getEntities: facet " + std::to_string(all[i]) +
                                " is not one this swap knows (is another client changing the mesh?)");
     }
-    if (mesh_.facet_in_scope(f)) out.push_back(f);
+    if (mesh_.facet_in_scope(local[i])) out.push_back(local[i]);
   }
   return out;
 }

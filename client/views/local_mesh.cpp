@@ -79,7 +79,7 @@ void LocalMesh::load_facets(Scope scope) {
   const EntityType type = type_of_dimension(dim_ - 1);
   api_.mesh.getEntities(root, type, EntityTopology::ALL_TOPOLOGIES, facets);
   api_.relations.getEntArrClassification(facets, models);
-  facet_of_handle_ = index_of(facets);
+  const auto facet_of_handle = index_of(facets);
   facet_handles_ = facets;
   facet_models_.resize(facets.size());
   for (std::size_t i = 0; i < facets.size(); ++i) facet_models_[i] = local_model(models[i]);
@@ -97,13 +97,14 @@ void LocalMesh::load_facets(Scope scope) {
       api_.mesh.getAllTags(h, tags);
       in = std::find(tags.begin(), tags.end(), *scope.tag) != tags.end() && api_.mesh.getIntData(h, *scope.tag) != 0;
     }
-    facet_scoped_[local_of(facet_of_handle_, h, "facet")] = in ? 1 : 0;
+    facet_scoped_[local_of(facet_of_handle, h, "facet")] = in ? 1 : 0;
   }
 }
 
 void LocalMesh::load_cells() {
   std::vector<Id> adjacent, models;
   std::vector<std::int32_t> offsets;
+  const auto facet_of_handle = index_of(facet_handles_);
   const auto per = static_cast<std::size_t>(dim_ + 1);
   const auto check_shape = [&](std::size_t n, const char* what) {
     if (offsets.size() != n + 1 || adjacent.size() != per * n) inconsistent(std::string("getEntArrAdj of ") + what);
@@ -125,7 +126,7 @@ void LocalMesh::load_cells() {
   api_.relations.getEntArrClassification(cell_handles_, models);
   for (std::size_t c = 0; c < n; ++c) {
     for (std::size_t i = 0; i < per; ++i) {
-      const Local f = local_of(facet_of_handle_, adjacent[per * c + i], "facet");
+      const Local f = local_of(facet_of_handle, adjacent[per * c + i], "facet");
       cells_[c].facets[i] = f;
       facet_keys_[f] = facet_key(cells_[c].vertices, static_cast<int>(i));
     }
@@ -143,15 +144,19 @@ void LocalMesh::load_cells() {
 
 // ---- the server's names -----------------------------------------------------------------------
 
-void LocalMesh::name_facet(Local f, Id h) {
-  if (!facet_live(f)) return;
-  facet_handles_[f] = h;
-  facet_of_handle_[h] = f;
-}
-
-Local LocalMesh::facet_of(Id h) const {
-  const auto it = facet_of_handle_.find(h);
-  return it == facet_of_handle_.end() ? kNoLocal : it->second;
+std::vector<Local> LocalMesh::facets_of(std::span<const Id> handles) const {
+  std::unordered_map<Id, Local> by_handle;
+  by_handle.reserve(facet_handles_.size());
+  for (Local f = 0; f < facet_count(); ++f) {
+    if (facet_live(f)) by_handle.emplace(facet_handles_[f], f);
+  }
+  std::vector<Local> out;
+  out.reserve(handles.size());
+  for (Id h : handles) {
+    const auto it = by_handle.find(h);
+    out.push_back(it == by_handle.end() ? kNoLocal : it->second);
+  }
+  return out;
 }
 
 // ---- replacement: db::NativeScope::replace_cavity, step for step ------------------------------
@@ -185,7 +190,6 @@ Local LocalMesh::add_facet(Local model) {
 
 void LocalMesh::kill_facet(Local f) {
   facet_live_[f] = 0;
-  if (facet_handles_[f] != 0) facet_of_handle_.erase(facet_handles_[f]);
   facet_handles_[f] = 0;
 }
 

@@ -67,9 +67,11 @@ class LocalMesh {
   Id cell_handle(Local c) const { return cell_handles_[c]; }
   void set_cell_handle(Local c, Id h) { cell_handles_[c] = h; }
   /// Records the server's handle of a live facet (dead ones are not remembered).
-  void name_facet(Local f, Id h);
-  /// The local facet of a server handle; kNoLocal when unknown.
-  Local facet_of(Id h) const;
+  void name_facet(Local f, Id h) {
+    if (facet_live(f)) facet_handles_[f] = h;
+  }
+  /// The live local facet of each server handle (kNoLocal for one unknown), in their order.
+  std::vector<Local> facets_of(std::span<const Id> handles) const;
 
  private:
   void load_vertices();
@@ -94,7 +96,6 @@ class LocalMesh {
   std::vector<std::uint8_t> facet_live_, facet_scoped_;
   std::vector<std::array<Local, 3>> facet_keys_;  // sorted vertices
   std::vector<Id> facet_handles_;                 // 0: not known (yet)
-  std::unordered_map<Id, Local> facet_of_handle_;
   std::vector<int> model_dims_;
   std::vector<Id> model_handles_;
   std::unordered_map<Id, Local> model_of_handle_;

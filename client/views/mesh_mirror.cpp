@@ -71,13 +71,13 @@ void MeshMirror::forget(std::span<const Id> cells, std::span<const Id> facets) {
   for (Id f : facets) facet_models_.erase(f);
 }
 
-void MeshMirror::add_cells(std::span<const Id> cells, std::span<const Id> vertices, Id region) {
+void MeshMirror::add_cells(std::span<const Id> cells, std::span<const Id> vertices, std::span<const Id> facets,
+                           Id region) {
   const std::size_t per = static_cast<std::size_t>(dim_ + 1);
   for (std::size_t i = 0; i < cells.size(); ++i) {
     CellRecord& r = cells_[cells[i]];
     std::copy_n(vertices.begin() + static_cast<std::ptrdiff_t>(i * per), per, r.vertices.begin());
-    api_.mesh.getEntAdj(cells[i], facet_type_, adjacent_);
-    std::copy(adjacent_.begin(), adjacent_.end(), r.facets.begin());
+    std::copy_n(facets.begin() + static_cast<std::ptrdiff_t>(i * per), per, r.facets.begin());
     r.region = region;
   }
 }

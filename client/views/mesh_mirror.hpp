@@ -34,9 +34,9 @@ class MeshMirror {
   int model_dim(Id m);
 
   /// What a replacement tells the mirror: cells and facets gone, cells made (their vertices
-  /// flat, dim+1 each, on one region), facets made (on these model entities).
+  /// and facets flat, dim+1 each, on one region), facets made (on these model entities).
   void forget(std::span<const Id> cells, std::span<const Id> facets);
-  void add_cells(std::span<const Id> cells, std::span<const Id> vertices, Id region);
+  void add_cells(std::span<const Id> cells, std::span<const Id> vertices, std::span<const Id> facets, Id region);
   void add_facets(std::span<const Id> facets, std::span<const Id> models);
 
  private:
@@ -48,7 +48,7 @@ class MeshMirror {
   std::unordered_map<Id, std::array<double, 3>> coords_;
   std::unordered_map<Id, int> model_dims_;
   // work arrays, reused across calls
-  std::vector<Id> adjacent_;
+  std::vector<Id> adjacent_;  // work array
 };
 
 }  // namespace meshswap::views

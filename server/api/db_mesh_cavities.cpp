@@ -61,16 +61,16 @@ void DbMesh::replaceCavities(std::uint64_t set, std::uint64_t tag, std::span<con
   std::vector<std::uint32_t> old_slots;
   std::vector<std::array<std::uint32_t, 4>> made;
   for (std::size_t k = 0; k < cavities; ++k) {
-    const std::string what = "cavity " + std::to_string(k);
+    const auto what = [k] { return "cavity " + std::to_string(k); };
     old.clear();
     old_slots.clear();
     for (auto i = static_cast<std::size_t>(oldOffsets[k]); i < static_cast<std::size_t>(oldOffsets[k + 1]); ++i) {
       if (oldMade[i] > cells.size()) {
-        throw DbError(ErrorCode::invalid_argument, kCall, what + ": oldMade names a cell this call has not made");
+        throw DbError(ErrorCode::invalid_argument, kCall, what() + ": oldMade names a cell this call has not made");
       }
       const Handle h{oldMade[i] > 0 ? cells[oldMade[i] - 1] : oldCells[i]};
       if (h.kind() != db().cell_type() || !db().cell_slots().live(h)) {
-        throw DbError(ErrorCode::invalid_entity_handle, kCall, what + ": an old cell is not a live cell of this mesh");
+        throw DbError(ErrorCode::invalid_entity_handle, kCall, what() + ": an old cell is not a live cell of this mesh");
       }
       old.push_back(h);
       old_slots.push_back(h.index());
@@ -81,13 +81,13 @@ void DbMesh::replaceCavities(std::uint64_t set, std::uint64_t tag, std::span<con
       for (std::size_t i = 0; i < per; ++i) {
         const Handle v{newVertices[(static_cast<std::size_t>(newOffsets[k]) + c) * per + i]};
         if (v.kind() != db::EntityType::vertex || !db().vertex_slots().live(v)) {
-          throw DbError(ErrorCode::invalid_entity_handle, kCall, what + ": a new cell's vertex is not a live vertex");
+          throw DbError(ErrorCode::invalid_entity_handle, kCall, what() + ": a new cell's vertex is not a live vertex");
         }
         made[c][i] = v.index();
       }
     }
     const db::ModelIndex boundary = model_index(db().model(), newBoundaries[k], kCall);
-    db::check_cavity(db(), old_slots, made, boundary, kCall, what);
+    db::check_cavity(db(), old_slots, made, boundary, kCall, k);
     for (Handle c : scope.replace_cavity(old, made, boundary)) {
       cells.push_back(c.value);
       for (std::size_t i = 0; i < per; ++i) cellFacets.push_back(db().facet_slots().handle(db().cell_facets(c.index())[i]).value);

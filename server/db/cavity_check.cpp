@@ -32,8 +32,10 @@ bool same_side(const Facet& a, const Facet& b, int dim) {
 }
 
 Named* find_named(std::vector<Named>& list, const FacetIndex::Key& key) {
-  const auto it = std::find_if(list.begin(), list.end(), [&](const Named& n) { return n.key == key; });
-  return it == list.end() ? nullptr : &*it;
+  for (Named& n : list) {
+    if (n.key[0] == key[0] && n.key[1] == key[1] && n.key[2] == key[2]) return &n;
+  }
+  return nullptr;
 }
 
 /// Adds the cell's facets to list: a second use of a key counts on the first entry.
@@ -66,8 +68,8 @@ double volume(const MeshDb& db, const std::array<std::uint32_t, 4>& v) {
 
 class CavityCheck {
  public:
-  CavityCheck(const MeshDb& db, ModelIndex new_boundary, const char* call, const std::string& what)
-      : db_(db), new_boundary_(new_boundary), call_(call), what_(what) {}
+  CavityCheck(const MeshDb& db, ModelIndex new_boundary, const char* call, std::size_t cavity)
+      : db_(db), new_boundary_(new_boundary), call_(call), cavity_(cavity) {}
 
   void old_cells(std::span<const std::uint32_t> cells) {
     if (cells.empty()) fail("it has no old cell");
@@ -169,13 +171,13 @@ class CavityCheck {
   }
 
   [[noreturn]] void fail(const std::string& reason) const {
-    throw DbError(ErrorCode::entity_creation_error, call_, what_ + ": " + reason);
+    throw DbError(ErrorCode::entity_creation_error, call_, "cavity " + std::to_string(cavity_) + ": " + reason);
   }
 
   const MeshDb& db_;
   ModelIndex new_boundary_;
   const char* call_;
-  const std::string& what_;
+  std::size_t cavity_;
   std::span<const std::uint32_t> old_;
   std::vector<Named> olds_, news_;
   double old_volume_ = 0, new_volume_ = 0;
@@ -187,8 +189,8 @@ class CavityCheck {
 
 void check_cavity(const MeshDb& db, std::span<const std::uint32_t> old_cells,
                   std::span<const std::array<std::uint32_t, 4>> new_cells, ModelIndex new_boundary,
-                  const char* call, const std::string& what) {
-  CavityCheck check(db, new_boundary, call, what);
+                  const char* call, std::size_t cavity) {
+  CavityCheck check(db, new_boundary, call, cavity);
   check.old_cells(old_cells);
   check.new_cells(new_cells);
   check.facets();

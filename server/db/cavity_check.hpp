@@ -23,10 +23,10 @@
 
 namespace meshswap::db {
 
-/// Throws DbError(entity_creation_error) naming `call` and `what` (say "cavity 3") with the
-/// reason. old_cells: live cell slots; new_cells: live vertex slots (dim + 1 used each).
+/// Throws DbError(entity_creation_error) naming `call`, the cavity's number and the reason.
+/// old_cells: live cell slots; new_cells: live vertex slots (dim + 1 used each).
 void check_cavity(const MeshDb& db, std::span<const std::uint32_t> old_cells,
                   std::span<const std::array<std::uint32_t, 4>> new_cells, ModelIndex new_boundary,
-                  const char* call, const std::string& what);
+                  const char* call, std::size_t cavity);
 
 }  // namespace meshswap::db

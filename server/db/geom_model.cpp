@@ -34,7 +34,9 @@ ModelIndex GeomModel::at(io::ModelRef ref, const char* call) const {
 std::vector<ModelIndex> GeomModel::boundary(ModelIndex i) const {
   std::vector<ModelIndex> out;
   const io::ModelEntity& e = entity(i);
-  for (int tag : e.boundary_tags) out.push_back(*find({e.ref.dim - 1, tag < 0 ? -tag : tag}));
+  for (int tag : e.boundary_tags) {
+    if (const auto b = find({e.ref.dim - 1, tag < 0 ? -tag : tag})) out.push_back(*b);  // a tag the model lacks names nothing
+  }
   return out;
 }
 

@@ -134,6 +134,7 @@ void MeshDb::problems_of_facets(std::vector<std::string>& out) const {
     }
     if (cls_dim == dim_ - 1) {
       for (int k = 0; k < count; ++k) {
+        if (!model_.valid(ccls_[cells[k]])) continue;  // an unclassified cell is reported with the cells
         const auto bounds = model_.boundary(ccls_[cells[k]]);
         if (!bounds.empty() && std::find(bounds.begin(), bounds.end(), cls) == bounds.end()) {
           report(out, facet_name(f) + " is on a model entity that does not bound the region of " +

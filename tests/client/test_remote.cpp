@@ -167,6 +167,87 @@ struct RemoteMesh {
   std::shared_ptr<idl::glue::RelationsApi> relations;
 };
 
+/// Swaps the server's shared mesh in a child process, through stubs in `pattern`.
+std::unique_ptr<Child> shared_mesh_swapper(const ServerProcess& server, views::CallPattern pattern) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    capnp::EzRpcClient client("unix:" + server.socket());
+    idl::glue::ServiceStub service(client.getMain<idl::Service>(), client.getWaitScope());
+    std::shared_ptr<idl::glue::MeshApi> mesh;
+    std::shared_ptr<idl::glue::ModelApi> model;
+    std::shared_ptr<idl::glue::RelationsApi> relations;
+    service.sharedMesh(mesh, model, relations);
+    cli::SwapPlan plan;
+    plan.criteria = {swap::Criterion::delaunay, swap::Criterion::max_min_sine};
+    cli::run_swaps(views::ApiMesh{*mesh, *model, *relations}, cli::ApiCalls{pattern, false}, plan);
+    _exit(0);
+  }
+  return std::make_unique<Child>(pid);
+}
+
+/// The volume of a tet mesh, summed here from its coordinates.
+double volume_of(const io::MeshData& m) {
+  double sum = 0;
+  for (std::size_t c = 0; c < m.cell_count(); ++c) {
+    const auto p = [&](int i, int k) { return m.xyz[3 * m.cells[4 * c + static_cast<std::size_t>(i)] + static_cast<std::size_t>(k)]; };
+    double a[3][3];
+    for (int i = 0; i < 3; ++i) {
+      for (int k = 0; k < 3; ++k) a[i][k] = p(i + 1, k) - p(0, k);
+    }
+    sum += (a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+            a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0])) / 6;
+  }
+  return sum;
+}
+
+struct SharedMesh {
+  explicit SharedMesh(const ServerProcess& server)
+      : client("unix:" + server.socket()), service(client.getMain<idl::Service>(), client.getWaitScope()) {
+    service.sharedMesh(mesh, model, relations);
+  }
+  std::int32_t cells() { return mesh->getNumOfType(mesh->getRootSet(), idl::EntityType::REGION); }
+  capnp::EzRpcClient client;
+  idl::glue::ServiceStub service;
+  std::shared_ptr<idl::glue::MeshApi> mesh;
+  std::shared_ptr<idl::glue::ModelApi> model;
+  std::shared_ptr<idl::glue::RelationsApi> relations;
+};
+
+// Whole or not at all: every swap reaches the database as one replaceCavities call, so a
+// client killed at any moment leaves the shared mesh valid — changed, but never half-swapped.
+TEST(Remote, AClientKilledMidSwapLeavesTheSharedMeshValid) {
+  TempDir dir;
+  const auto in = dir / "cube.msh";
+  ASSERT_EQ(run_cli("generate random-cube '" + in.string() + "' --points 20000 --seed 4").exit_code, 0);
+  const io::MeshData original = io::read_mesh(in);
+  for (views::CallPattern pattern : {views::CallPattern::single, views::CallPattern::block}) {
+    SCOPED_TRACE(pattern == views::CallPattern::single ? "single" : "block");
+    ServerProcess server(dir, {"--mesh", in.string()});
+    ASSERT_TRUE(server.listening()) << server.errors();
+    const auto before = static_cast<std::int32_t>(original.cell_count());
+    {
+      // Forked before this process makes an event loop of its own (one per thread).
+      const auto doomed = shared_mesh_swapper(server, pattern);
+      SharedMesh watcher(server);
+      // Killed once the shared mesh has changed (some swaps are in), while it still swaps.
+      for (int i = 0; i < 1200 && watcher.cells() == before; ++i) std::this_thread::sleep_for(50ms);
+      ASSERT_NE(watcher.cells(), before) << "no swap reached the server within a minute";
+      ASSERT_TRUE(doomed->running()) << "the swap ended too soon to be killed in the middle";
+      doomed->signal(SIGKILL);
+      EXPECT_EQ(doomed->wait(), 128 + SIGKILL);
+    }
+    SharedMesh after_kill(server);
+    const auto saved = dir / "after-kill.msh";
+    after_kill.mesh->save(after_kill.mesh->getRootSet(), saved.string(), "");
+    // read_mesh refuses inverted, flat, duplicate or non-manifold cells and open boundaries.
+    const io::MeshData after = io::read_mesh(saved);
+    EXPECT_TRUE(db::from_mesh_data(after).is_valid());
+    EXPECT_EQ(after.vertex_count(), original.vertex_count());
+    EXPECT_NE(after.cells, original.cells);
+    EXPECT_NEAR(volume_of(after), volume_of(original), 1e-9 * volume_of(original));
+  }
+}
+
 TEST(Remote, BadCallsGetErrorsAndTheServerKeepsServing) {
   TempDir dir;
   const auto in = dir / "cube.msh";
