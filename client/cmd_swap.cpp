@@ -1,13 +1,17 @@
 // meshswap swap IN OUT [--criterion C[,C...]] [--no-recursion] [--report FILE.json] [--linkage L] ...
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
+#include <filesystem>
 #include <cstdio>
 #include <iostream>
 
 #include "cli_args.hpp"
 #include "commands.hpp"
 #include "db/convert.hpp"
+#include "io/mesh_file_error.hpp"
 #include "linkage.hpp"
 #include "mesh_loading.hpp"
 #include "mesh_stats.hpp"
@@ -69,6 +73,17 @@ void clear_progress() {
   if (isatty(STDERR_FILENO)) std::fprintf(stderr, "\r\033[K");
 }
 
+/// The report is written after OUT: a report that surely cannot be written (its directory
+/// missing or not writable, or the path a directory) is refused before any work, so that a
+/// failed swap never leaves OUT replaced.
+void check_report_path(const std::filesystem::path& file) {
+  const std::filesystem::path dir = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) throw io::MeshFileError(file, "cannot write the report: it is a directory");
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw io::MeshFileError(file, "cannot create a file in directory '" + dir.string() + "': " + std::strerror(errno));
+}
+
 }  // namespace
 
 int run_swap(int argc, char** argv) {
@@ -111,6 +126,7 @@ int run_swap(int argc, char** argv) {
     throw UsageError("--connect and --spawn-server are for --linkage remote");
   }
 
+  if (auto report = args.value("report")) check_report_path(*report);
   LoadedMesh loaded = load_mesh(in);
   std::cerr << describe_read_report(in, loaded.report);
   const MeshStats before = compute_stats(loaded.db);

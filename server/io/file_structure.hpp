@@ -5,7 +5,8 @@
 // header whose counts disagree with its blocks, any truncated Medit file); these checks make
 // every such case an error ("truncated ..." / "... declares ... holds ..."). They also catch
 // the faults on which gmsh 4.8 crashes (segmentation fault) instead of reporting them: an
-// element on an undefined node (msh 2.2: node N+1 of 1..N; msh 4.1: node -1), out-of-range
+// element on an undefined node (msh 2.2: node N+1 of 1..N; msh 4.1: node -1), a msh 4.1 node
+// tag below 0 or above INT_MAX, out-of-range
 // dimensions and tags (e.g. a $PhysicalNames dimension beyond int), a VTK point index out of
 // range or a VTK cell with fewer points than its type. Beyond that gmsh parses the content.
 #include <filesystem>

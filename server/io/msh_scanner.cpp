@@ -77,7 +77,7 @@ void MshScanner::expect_end() {
   const std::string end = "$End" + section_;
   const auto t = in_.token();
   if (t == end) return;
-  if (t.empty()) fail("truncated: the file ends before " + end);
+  if (t.empty() || (end.starts_with(t) && in_.at_end())) fail("truncated: the file ends before " + end);
   fail("$" + section_ + " section holds more than it declares (" + std::to_string(declared_) + " " + noun_ +
        "): found '" + excerpt(t) + "' where " + end + " should be (line " +
        std::to_string(in_.line()) + ")");

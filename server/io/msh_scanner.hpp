@@ -59,6 +59,7 @@ class MshScanner {
   int dim_value();             ///< an entity dimension, 0..3
   std::uint64_t size_value();  ///< a count: binary 8 bytes (size_t), or an ASCII token
   std::int64_t tag_value();    ///< a 4.1 node/element tag: binary 8 bytes, or an ASCII token
+  std::int64_t node_tag_v4();  ///< tag_value() of a 4.1 node, in the range gmsh 4.8 survives
   std::uint64_t v4_header(std::uint64_t& total);
   std::int32_t bin_i32();
   std::uint64_t bin_u64();

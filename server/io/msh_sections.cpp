@@ -86,6 +86,15 @@ std::uint64_t MshScanner::v4_header(std::uint64_t& total) {
   return blocks;
 }
 
+// gmsh 4.8 crashes (segmentation fault) on a 4.1 node tag below 0 or above INT_MAX.
+std::int64_t MshScanner::node_tag_v4() {
+  const auto tag = tag_value();
+  if (tag < 0 || tag > INT32_MAX)
+    fail("node tag " + std::to_string(tag) + " in $Nodes is out of range (0 to 2147483647) (line " +
+         std::to_string(in_.line()) + ")");
+  return tag;
+}
+
 void MshScanner::nodes_v4() {
   enter("Nodes", "entity blocks", 0);
   std::uint64_t total = 0;
@@ -99,7 +108,7 @@ void MshScanner::nodes_v4() {
     if (parametric != 0 && parametric != 1) fail("parametric flag " + std::to_string(parametric) + " in $Nodes");
     const auto n = size_value();
     const std::uint64_t per_node = 3 + (parametric == 1 && dim > 0 ? static_cast<std::uint64_t>(dim) : 0);
-    for (std::uint64_t i = 0; i < n; ++i) node_tags_.push_back(tag_value());
+    for (std::uint64_t i = 0; i < n; ++i) node_tags_.push_back(node_tag_v4());
     if (binary_) bin_skip(n, per_node * sizeof(double));
     else ascii_skip(n * per_node);
     held += n;

@@ -14,3 +14,16 @@ target_link_libraries(test_remote PRIVATE meshswap_cli)
 target_compile_definitions(test_remote PRIVATE MESHSWAP_BINARY="$<TARGET_FILE:meshswap>"
   MESHSWAP_SERVER_BINARY="$<TARGET_FILE:meshswap-server>")
 add_dependencies(test_remote meshswap meshswap-server)
+
+# Bad mesh files through the command line, one table: exit code 3, a message naming the
+# file, no output file; each run under a memory limit.
+meshswap_test(test_bad_input_cli test_bad_input_cli.cpp)
+target_compile_definitions(test_bad_input_cli PRIVATE MESHSWAP_BINARY="$<TARGET_FILE:meshswap>")
+add_dependencies(test_bad_input_cli meshswap)
+
+# The server against garbage bytes, a hundred clients in a row (memory), and its sockets.
+meshswap_test(test_faults test_faults.cpp)
+target_link_libraries(test_faults PRIVATE meshswap_cli)
+target_compile_definitions(test_faults PRIVATE MESHSWAP_BINARY="$<TARGET_FILE:meshswap>"
+  MESHSWAP_SERVER_BINARY="$<TARGET_FILE:meshswap-server>")
+add_dependencies(test_faults meshswap meshswap-server)

@@ -8,5 +8,11 @@ meshswap_test(test_server_io
   test_bad_structure.cpp
   test_bad_content.cpp
   test_write_errors.cpp
+  test_truncation.cpp
 )
 target_link_libraries(test_server_io PRIVATE meshswap_io meshswap_gmsh)
+
+# Counts that would allocate terabytes, read in a child process under a memory limit (and
+# with operator new watched, which is why this is an executable of its own).
+meshswap_test(test_server_io_limits io_test_support.cpp watched_new.cpp test_huge_counts.cpp)
+target_link_libraries(test_server_io_limits PRIVATE meshswap_io meshswap_gmsh)
