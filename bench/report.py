@@ -115,8 +115,9 @@ only (transfers to and from the client included; reading and writing files not).
 
 ## Table VI — relative time, native = 1
 
-"single" is the paper's call pattern (one entity per call), "block" block calls into a mirror
-of the mesh. The paper's TSTT column is our glue with its pattern; its -Babel column our bypass
+"single" is the paper's call pattern (one entity per call); "block" copies the mesh by block
+calls into dense local arrays, swaps on the copy and sends the swaps in batches (one
+`replaceCavities` call per pass). The paper's TSTT column is our glue with its pattern; its -Babel column our bypass
 with its pattern. The paper's call pattern over the remote linkage is not run on Rand2 (a
 socket round trip per entity: tens of minutes).
 
@@ -139,14 +140,18 @@ Figure 6 (Rand1, Rand2: dihedral angles before and after): `figure6.png`.
 
 ## Where each linkage's cost goes
 
-- **bypass**: one virtual call per query and the Api's checks (handle liveness, types), plus the
-  view's bookkeeping (its mirror of the cells, the facets it deleted).
+- **bypass**: in the paper's pattern, one virtual call per query and the Api's checks (handle
+  liveness, types), plus the view's memory of what cannot change. In the block pattern, the
+  copy (a few block calls), the copy's own replacement of each cavity, and the database's
+  check of each cavity before it makes it: the database does the replacement work native does.
 - **glue**: on top of that, per call, a Cap'n Proto request built, a local capability
   dispatched through the event loop, parameters and results copied into and out of messages.
-  The block pattern makes few, large calls, so its cost is mostly the copies; the paper's
+  The block pattern makes a few dozen large calls, so its cost is the copies; the paper's
   pattern pays the per-call cost hundreds of thousands of times.
 - **remote**: on top of the glue, a socket round trip per call (two context switches between
-  processes; a bare Unix-socket ping-pong costs about 30 µs on this machine).
+  processes; a bare Unix-socket ping-pong costs about 30 µs on this machine). The block
+  pattern makes so few calls that its remote cost is the transfer of the mesh and of the
+  batches.
 """
     with open(os.path.join(out, "REPORT.md"), "w", encoding="utf-8") as f:
         f.write(text)

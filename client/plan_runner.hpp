@@ -1,7 +1,7 @@
 #pragma once
 // The steps of a SwapPlan over any pair of views (one per dimension): each criterion runs
-// swap_all on a view made fresh for it, and the run is timed from the first view to the last
-// swap (so a view's set-up — the block pattern's mirror — counts as swapping time).
+// swap_all in turn on one view, and the run is timed from the view's making to the last
+// change sent (so a view's set-up — the block pattern's copy — counts as swapping time).
 #include <chrono>
 
 #include "swap2d/edge_swapper.hpp"
@@ -40,21 +40,22 @@ void finish(View& view) {
   if constexpr (requires { view.finish(); }) view.finish();
 }
 
-/// make_2d() / make_3d() return a fresh view of the mesh.
+/// make_2d() / make_3d() return a view of the mesh; one view serves every step, so the block
+/// pattern copies the mesh once.
 template <typename Make2D, typename Make3D>
 SwapRun run_plan(int dim, const SwapPlan& plan, Make2D make_2d, Make3D make_3d, const ProgressReport& progress) {
   SwapRun run;
   const auto start = std::chrono::steady_clock::now();
-  for (swap::Criterion c : plan.criteria) {
-    if (dim == 2) {
-      auto view = make_2d();
-      run.steps.push_back(swap_step_2d(view, plan, c, progress));
-      finish(view);
-    } else {
-      auto view = make_3d();
-      run.steps.push_back(swap_step_3d(view, plan, c, progress));
-      finish(view);
-    }
+  const auto run_steps = [&](auto& view, auto step) {
+    for (swap::Criterion c : plan.criteria) run.steps.push_back(step(view, plan, c, progress));
+    finish(view);
+  };
+  if (dim == 2) {
+    auto view = make_2d();
+    run_steps(view, [](auto& v, const SwapPlan& p, swap::Criterion c, const ProgressReport& r) { return swap_step_2d(v, p, c, r); });
+  } else {
+    auto view = make_3d();
+    run_steps(view, [](auto& v, const SwapPlan& p, swap::Criterion c, const ProgressReport& r) { return swap_step_3d(v, p, c, r); });
   }
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;

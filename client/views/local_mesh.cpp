@@ -13,7 +13,10 @@ namespace {
 
 std::array<Local, 3> sorted_key(std::array<Local, 3> k, int count) {
   if (count == 2) k[2] = kNoLocal;
-  std::sort(k.begin(), k.end());
+  // A three-comparator sorting network (kNoLocal is the largest value, so 2D keys sort too).
+  if (k[0] > k[1]) std::swap(k[0], k[1]);
+  if (k[1] > k[2]) std::swap(k[1], k[2]);
+  if (k[0] > k[1]) std::swap(k[0], k[1]);
   return k;
 }
 
@@ -172,7 +175,8 @@ std::array<Local, 3> LocalMesh::facet_key(const std::array<Local, 4>& cell, int 
 
 Local LocalMesh::find_among(std::span<const Local> candidates, const std::array<Local, 3>& key) const {
   for (Local f : candidates) {
-    if (facet_keys_[f] == key) return f;
+    const auto& k = facet_keys_[f];
+    if (k[0] == key[0] && k[1] == key[1] && k[2] == key[2]) return f;
   }
   return kNoLocal;
 }

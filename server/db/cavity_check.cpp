@@ -87,7 +87,6 @@ class CavityCheck {
     for (const Named& n : olds_) {
       if (n.uses > 2) fail("a facet is on three old cells");
     }
-    old_ = cells;
   }
 
   void new_cells(std::span<const std::array<std::uint32_t, 4>> cells) {
@@ -101,7 +100,8 @@ class CavityCheck {
         }
       }
       if (db_.orientation_of(v.data()) <= 0) fail("new cell " + std::to_string(k) + " would be inverted or flat");
-      if (exists_outside(v)) fail("new cell " + std::to_string(k) + " exists already");
+      // A new cell equal to one outside the cavity is caught by facets(): such a cell lies
+      // beyond every kept facet it shares (the wrong side) and on facets outside the cavity.
       name_facets(db_, v, nullptr, news_);
       new_volume_ += volume(db_, v);
     }
@@ -149,17 +149,6 @@ class CavityCheck {
   }
 
  private:
-  bool exists_outside(const std::array<std::uint32_t, 4>& v) const {
-    const auto n = static_cast<std::ptrdiff_t>(db_.dim() + 1);
-    for (std::uint32_t c : db_.vertex_cells(v[0])) {
-      const auto& cv = db_.cell_vertices(c);
-      if (std::is_permutation(v.begin(), v.begin() + n, cv.begin()) && std::find(old_.begin(), old_.end(), c) == old_.end()) {
-        return true;
-      }
-    }
-    return false;
-  }
-
   void grow_box(const std::array<std::uint32_t, 4>& v) {
     for (int i = 0; i <= db_.dim(); ++i) {
       const double* p = db_.vertex_xyz(v[static_cast<std::size_t>(i)]);
@@ -178,7 +167,6 @@ class CavityCheck {
   ModelIndex new_boundary_;
   const char* call_;
   std::size_t cavity_;
-  std::span<const std::uint32_t> old_;
   std::vector<Named> olds_, news_;
   double old_volume_ = 0, new_volume_ = 0;
   double lo_[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi_[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};  // old cells' box

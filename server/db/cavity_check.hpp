@@ -6,8 +6,7 @@
 // Accepted when, with the cavity's "kept" facets those named by one old cell and its
 // "inner" facets those named by two:
 //   - the old cells are distinct and share one region;
-//   - every new cell is positively oriented, on distinct vertices, and not a cell that exists
-//     outside the cavity;
+//   - every new cell is positively oriented and on distinct vertices;
 //   - a facet named by two new cells is named from opposite sides and is new or inner;
 //   - a facet named by one new cell is a kept facet, seen from the same side as by its old
 //     cell, or a new boundary facet (not in the mesh, or inner) on model face new_boundary;

@@ -158,6 +158,13 @@ TEST(ReplaceCavities, BadCavitiesAreRefusedAndChangeNothing) {
        [](TwoThree&, Ids&, std::vector<std::uint32_t>& made, Ids&) { made[0] = 1; }},
       {"a new vertex that is a cell", 7, "not a live vertex",
        [](TwoThree& s, Ids&, std::vector<std::uint32_t>&, Ids& nv) { nv[0] = s.old[0]; }},
+      {"a new cell that exists outside the cavity", 12, "",
+       [](TwoThree& s, Ids& old, std::vector<std::uint32_t>& made, Ids& nv) {
+         old.resize(1);
+         made.resize(1);
+         nv.clear();
+         for (int i : {1, 0, 2, 4}) nv.push_back(s.vertices[static_cast<std::size_t>(i)]);
+       }},
       {"a new cell on a repeated vertex", 12, "repeats a vertex",
        [](TwoThree&, Ids&, std::vector<std::uint32_t>&, Ids& nv) { nv[1] = nv[0]; }},
   };
