@@ -11,6 +11,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 # CTest before the dependencies: CGAL's config declares BUILD_TESTING OFF otherwise.
 include(CTest)
 include(Warnings)
+include(Sanitizers)
 include(Dependencies)
 include(MeshswapGlue)
 
@@ -19,8 +20,17 @@ add_subdirectory(swap)
 add_subdirectory(generated)
 add_subdirectory(server)
 add_subdirectory(client)
-add_subdirectory(bench)
+# Benchmarks and the paper reproduction; the sanitized build leaves them out.
+option(MESHSWAP_BENCH "Build the benchmarks (bench/)" ON)
+if(MESHSWAP_BENCH)
+  add_subdirectory(bench)
+endif()
 
 if(BUILD_TESTING)
   add_subdirectory(tests)
+endif()
+
+option(MESHSWAP_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(MESHSWAP_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

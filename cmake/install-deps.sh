@@ -10,6 +10,8 @@ packages=(
   libgmsh-dev gmsh libcgal-dev
   python3 python3-numpy python3-matplotlib
   valgrind time
+  clang libclang-rt-14-dev llvm   # the sanitized build (preset sanitize): clang, its sanitizer and
+                                  # libFuzzer runtimes, llvm-symbolizer for readable reports
 )
 
 missing=()

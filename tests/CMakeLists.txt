@@ -14,5 +14,14 @@ get_filename_component(MESHSWAP_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/dat
 add_subdirectory(swap)
 add_subdirectory(generated)
 add_subdirectory(server)
+# Under AddressSanitizer a process cannot run with a small RLIMIT_AS (its shadow memory is
+# reserved up front), and test_server_io_limits runs every case under one: it is left out
+# of the sanitized build, and its placeholder test excluded by the test preset `sanitize`.
+if(MESHSWAP_SANITIZE MATCHES "address" AND TARGET test_server_io_limits)
+  set_target_properties(test_server_io_limits PROPERTIES EXCLUDE_FROM_ALL ON)
+endif()
 add_subdirectory(client)
-add_subdirectory(bench)
+if(MESHSWAP_BENCH)
+  add_subdirectory(bench)   # runs the bench/ programs
+endif()
+add_subdirectory(property)

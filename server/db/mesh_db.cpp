@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "db/error.hpp"
 #include "geometry/predicates.hpp"
@@ -192,15 +193,36 @@ std::pair<Handle, CreationStatus> MeshDb::create_cell(std::span<const Handle> ve
     }
   }
   const std::array<std::uint32_t, 4> verts{slots[0], slots[1], slots[2], dim_ == 3 ? slots[3] : kNone};
+  std::array<std::uint32_t, 4> facets{kNone, kNone, kNone, kNone};  // the existing ones
   for (int i = 0; i <= dim_; ++i) {
     const auto fv = facet_of_cell(dim_, verts, i);
-    const std::uint32_t f = find_facet(fv.data());
+    const std::uint32_t f = facets[static_cast<std::size_t>(i)] = find_facet(fv.data());
     if (f != kNone && fcells_[f][1] != kNone) {
       throw DbError(ErrorCode::entity_creation_error, call, "a facet of the new cell already has two cells");
     }
   }
   if (orientation_of(slots.data()) <= 0) {
     throw DbError(ErrorCode::entity_creation_error, call, "the cell would be inverted or flat");
+  }
+  // A facet the new cell shares with a cell: the two must lie on opposite sides of it (what
+  // problems() checks), else the new cell overlaps the other.
+  for (int i = 0; i <= dim_; ++i) {
+    const std::uint32_t f = facets[static_cast<std::size_t>(i)];
+    if (f == kNone || fcells_[f][0] == kNone) continue;
+    const std::uint32_t other = fcells_[f][0];
+    std::uint32_t other_opposite = kNone;
+    for (int k = 0; k <= dim_; ++k) {
+      if (cfacets_[other][static_cast<std::size_t>(k)] == f) other_opposite = cverts_[other][static_cast<std::size_t>(k)];
+    }
+    const auto& sv = fverts_[f];
+    auto side_of = [&](std::uint32_t opposite) {
+      const std::uint32_t v[4] = {sv[0], sv[1], dim_ == 3 ? sv[2] : opposite, opposite};
+      return orientation_of(v);
+    };
+    if (side_of(verts[static_cast<std::size_t>(i)]) * side_of(other_opposite) >= 0) {
+      throw DbError(ErrorCode::entity_creation_error, call,
+                    "the cell would overlap the cell already on its facet " + std::to_string(i) + " (same side)");
+    }
   }
   return {cslots_.handle(create_cell_slot(slots.data(), cls, cls)), CreationStatus::created_new};
 }

@@ -41,8 +41,9 @@ std::size_t count_dimension(const MeshData& mesh, int dim) {
                                                 [&](const ModelEntity& e) { return e.ref.dim == dim; }));
 }
 
-/// Every check and normalisation a mesh gets after gmsh has produced it.
-MeshData checked(MeshData mesh, const std::filesystem::path& file, ReadReport* report) {
+}  // namespace
+
+MeshData detail::checked_mesh_data(MeshData mesh, const std::filesystem::path& file, ReadReport* report) {
   check_shape(mesh, file);
   check_vertex_indices(mesh, file);
   check_coordinates(mesh, file);
@@ -61,8 +62,6 @@ MeshData checked(MeshData mesh, const std::filesystem::path& file, ReadReport* r
   return mesh;
 }
 
-}  // namespace
-
 MeshData read_mesh(const std::filesystem::path& file, ReadReport* report) {
   const FileFormat format = format_of(file);
   const std::string bytes = read_file_bytes(file);
@@ -72,12 +71,12 @@ MeshData read_mesh(const std::filesystem::path& file, ReadReport* report) {
     check_structure(format, bytes, file);
     mesh = to_mesh_data(load_with_gmsh(file), format, file);
   }
-  return checked(std::move(mesh), file, report);
+  return checked_mesh_data(std::move(mesh), file, report);
 }
 
 MeshData mesh_from_gmsh_model(const std::string& label, ReadReport* report) {
   const GmshSession session;
-  return checked(to_mesh_data(copy_current_model(), FileFormat::Msh, label), label, report);
+  return checked_mesh_data(to_mesh_data(copy_current_model(), FileFormat::Msh, label), label, report);
 }
 
 }  // namespace meshswap::io

@@ -6,7 +6,17 @@
 
 #include "io/mesh_data.hpp"
 
+namespace meshswap::io {
+struct ReadReport;
+}
+
 namespace meshswap::io::detail {
+
+/// Every check and normalisation read_mesh gives what gmsh produced, in this order: shape,
+/// vertex indices, coordinates, re-orientation of inverted cells, cells, facet sharing, the
+/// inferred classification when no facet is listed, validate_mesh_data. Returns a MeshData
+/// satisfying mesh_data.hpp or throws MeshFileError(file, reason).
+MeshData checked_mesh_data(MeshData mesh, const std::filesystem::path& file, ReadReport* report);
 
 /// dim, array sizes, at least one cell.
 void check_shape(const MeshData& mesh, const std::filesystem::path& file);

@@ -76,7 +76,8 @@ class ServerProcess {
     err_ = out_;
     err_.replace_extension(".err");
     child_ = std::make_unique<Child>(argv, out_, err_);
-    for (int i = 0; i < 300 && slurp(out_).find("listening on") == std::string::npos; ++i) {
+    // Up to a minute: a server built with sanitizers loads a large --mesh slowly.
+    for (int i = 0; i < 3000 && slurp(out_).find("listening on") == std::string::npos; ++i) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
   }
