@@ -1,8 +1,11 @@
 #pragma once
 // What a swap sees of a mesh through the IDL: the three interfaces, by reference to their
 // Apis (bound to the database directly, to a generated Stub, or to a counting decorator).
+#include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
+#include <vector>
 
 #include "geom.glue.hpp"
 #include "mesh.glue.hpp"
@@ -17,6 +20,15 @@ inline idl::EntityType type_of_dimension(int d) {
   constexpr idl::EntityType by_dim[] = {idl::EntityType::VERTEX, idl::EntityType::EDGE, idl::EntityType::FACE,
                                         idl::EntityType::REGION};
   return by_dim[d];
+}
+
+/// The cells' vertices one after the other.
+template <typename T, std::size_t N>
+std::vector<T> flat(std::span<const std::array<T, N>> cells) {
+  std::vector<T> out;
+  out.reserve(N * cells.size());
+  for (const auto& c : cells) out.insert(out.end(), c.begin(), c.end());
+  return out;
 }
 
 struct ApiMesh {

@@ -10,15 +10,6 @@
 
 namespace meshswap::views {
 
-/// The cells' vertices one after the other.
-template <std::size_t N>
-std::vector<Id> flat(std::span<const std::array<Id, N>> cells) {
-  std::vector<Id> out;
-  out.reserve(N * cells.size());
-  for (const auto& c : cells) out.insert(out.end(), c.begin(), c.end());
-  return out;
-}
-
 class ApiView2D {
  public:
   using Edge = Id;

@@ -10,14 +10,6 @@
 
 namespace meshswap::views {
 
-template <std::size_t N>
-std::vector<Local> flat_local(std::span<const std::array<Local, N>> cells) {
-  std::vector<Local> out;
-  out.reserve(N * cells.size());
-  for (const auto& c : cells) out.insert(out.end(), c.begin(), c.end());
-  return out;
-}
-
 class BlockView2D {
  public:
   using Edge = Local;
@@ -37,7 +29,7 @@ class BlockView2D {
   int edge_model_dim(Edge e) const { return mesh().model_dim(mesh().facet_model(e)); }
   Local cell_region(Cell c) const { return mesh().cell(c).region; }
   std::vector<Cell> replace_cells(std::span<const Cell> old_cells, std::span<const std::array<Vertex, 3>> new_cells) {
-    return view_.replace_cells(old_cells, flat_local(new_cells), kNoLocal);
+    return view_.replace_cells(old_cells, flat(new_cells), kNoLocal);
   }
   void finish() { view_.finish(); }
 
@@ -69,7 +61,7 @@ class BlockView3D {
   Model cell_region(Cell c) const { return mesh().cell(c).region; }
   std::vector<Cell> replace_cells(std::span<const Cell> old_cells, std::span<const std::array<Vertex, 4>> new_cells,
                                   Model new_boundary) {
-    return view_.replace_cells(old_cells, flat_local(new_cells), new_boundary);
+    return view_.replace_cells(old_cells, flat(new_cells), new_boundary);
   }
   void finish() { view_.finish(); }
 

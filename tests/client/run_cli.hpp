@@ -39,11 +39,12 @@ class TempDir {
   std::filesystem::path path_;
 };
 
-/// args are appended to the binary's path as they are (the caller quotes them).
-inline CliResult run_cli(const std::string& args) {
+/// args are appended to the binary's path as they are (the caller quotes them); shell_prefix,
+/// when given, runs before the binary in the same shell (say "ulimit -v N && ").
+inline CliResult run_cli(const std::string& args, const std::string& shell_prefix = "") {
   static TempDir scratch;
   const auto out = scratch / "stdout", err = scratch / "stderr";
-  const std::string command = std::string("'") + MESHSWAP_BINARY + "' " + args + " >'" + out.string() + "' 2>'" +
+  const std::string command = shell_prefix + "'" + MESHSWAP_BINARY + "' " + args + " >'" + out.string() + "' 2>'" +
                               err.string() + "'";
   const int status = std::system(command.c_str());
   CliResult r;

@@ -211,16 +211,7 @@ constexpr const char* kMemoryLimitKiB = "2000000";
 
 /// run_cli(args) under the memory limit.
 CliResult run_limited(const std::string& args) {
-  static TempDir scratch;
-  const auto out = scratch / "stdout", err = scratch / "stderr";
-  const std::string command = std::string("ulimit -v ") + kMemoryLimitKiB + " && '" + MESHSWAP_BINARY + "' " + args +
-                              " >'" + out.string() + "' 2>'" + err.string() + "'";
-  const int status = std::system(command.c_str());
-  CliResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
+  return run_cli(args, std::string("ulimit -v ") + kMemoryLimitKiB + " && ");
 }
 
 class BadInputCli : public ::testing::TestWithParam<BadInput> {
