@@ -54,6 +54,9 @@ class BlockView3D {
   std::array<Cell, 2> face_cells(Face f) const { return mesh().facet_cells(f); }
   bool is_cell(Cell c) const { return c != kNoLocal; }
   std::array<Vertex, 4> cell_vertices(Cell c) const { return mesh().cell(c).vertices; }
+  /// Dense numbers (swap_view_3d.hpp): local ids are dense already.
+  std::size_t vertex_index(Vertex v) const { return v; }
+  std::size_t cell_index(Cell c) const { return c; }
   std::array<Face, 4> cell_faces(Cell c) const { return mesh().cell(c).facets; }
   std::array<double, 3> coords(Vertex v) const { return mesh().coords(v); }
   Model face_model(Face f) const { return mesh().facet_model(f); }

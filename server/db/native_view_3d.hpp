@@ -32,6 +32,9 @@ class NativeView3D : public NativeScope {
     const auto& f = db_.cell_facets(c.index());
     return {face(f[0]), face(f[1]), face(f[2]), face(f[3])};
   }
+  /// Dense numbers (swap_view_3d.hpp): the slots; a cell's slot is reused only once it is gone.
+  std::size_t vertex_index(Vertex v) const { return v.index(); }
+  std::size_t cell_index(Cell c) const { return c.index(); }
   std::array<double, 3> coords(Vertex v) const {
     const double* p = db_.vertex_xyz(v.index());
     return {p[0], p[1], p[2]};

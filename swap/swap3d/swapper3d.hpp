@@ -20,18 +20,22 @@
 // run), repeated until one swaps nothing. A swap never mixes regions, never
 // touches a face on a model face but by a 2-2 within one model face, and never inverts a tet.
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <functional>
 #include <limits>
 #include <map>
 #include <optional>
 #include <string>
-#include <unordered_map>
+#include <type_traits>
 #include <vector>
 
 #include "geometry/predicates.hpp"
 #include "swap3d/edge_ring.hpp"
+#include "support/edge_memo.hpp"
+#include "support/entity_values.hpp"
 #include "support/index_in.hpp"
+#include "support/touch_clock.hpp"
 #include "swap3d/edge_walk.hpp"
 #include "swap3d/swap_view_3d.hpp"
 #include "swap3d/tet_measure.hpp"
@@ -46,6 +50,9 @@ struct Swap3DSettings {
   bool boundary_mutable = false;  // setBdryMutable
   int max_edge_ring = 7;          // edge swaps of at most this many tets (3..16)
   std::size_t max_passes = 1000;  // safety bound; reaching it is reported
+  /// Pass over what cannot have changed since it was last tried (TouchClock, EdgeMemo): the
+  /// same swaps in the same order, sooner. Off only to check that claim.
+  bool skip_unchanged = true;
 };
 
 struct Swap3DResult {
@@ -82,6 +89,25 @@ inline std::size_t flips_of(SwapKind kind, std::size_t old_tets) {
   return 1;
 }
 
+/// Swaps counted by kind and old tets, named only when asked (kind_name).
+class SwapKindCounts {
+ public:
+  void count(SwapKind kind, std::size_t old_tets) { ++counts_[static_cast<std::size_t>(kind)][old_tets]; }
+  std::map<std::string, std::size_t> names() const {
+    std::map<std::string, std::size_t> out;
+    for (std::size_t k = 0; k < counts_.size(); ++k) {
+      for (std::size_t n = 0; n < counts_[k].size(); ++n) {
+        if (counts_[k][n] > 0) out[kind_name(static_cast<SwapKind>(k), n)] += counts_[k][n];
+      }
+    }
+    return out;
+  }
+
+ private:
+  static constexpr std::size_t kMaxOldTets = 17;  // an edge swap has at most 16 tets
+  std::array<std::array<std::size_t, kMaxOldTets + 1>, 6> counts_{};
+};
+
 template <SwapView3D View>
 class Swapper3D {
  public:
@@ -92,7 +118,8 @@ class Swapper3D {
   using Progress = std::function<void(const Swap3DResult&)>;
   static constexpr std::size_t kProgressFaces = 1 << 16;
 
-  Swapper3D(View& view, Swap3DSettings settings) : view_(view), settings_(settings) {}
+  Swapper3D(View& view, Swap3DSettings settings)
+      : view_(view), settings_(settings), quality_(kUnknownQuality, CellIndexOf{&view}), clock_(VertexIndexOf{&view}) {}
 
   /// Swaps face f if it should be (and, with recursion, what that makes swappable).
   std::size_t swap(Face f) {
@@ -104,8 +131,11 @@ class Swapper3D {
   }
 
   Swap3DResult swap_all(const Progress& progress = {}) {
+    std::optional<Tick> previous_pass_start;  // none during the first pass: every face is tried
     for (;;) {
       const std::size_t before = result_.swaps;
+      const Tick pass_start = clock_.now();
+      unchanged_since_ = previous_pass_start;
       if (is_delaunay_criterion() || !settings_.recursion) {
         sweep(progress);
       } else {
@@ -118,14 +148,33 @@ class Swapper3D {
         result_.pass_limit_hit = true;
         break;
       }
+      previous_pass_start = pass_start;
     }
+    unchanged_since_.reset();
     Swap3DResult out = result_;
+    out.by_kind = kinds_.names();
     result_ = {};
+    kinds_ = {};
     return out;
   }
 
  private:
   using Star = EdgeStar<Vertex, Cell, Face>;
+
+  // The view's dense numbering of vertices and of cells, where it has one (swap_view_3d.hpp).
+  struct VertexIndex {
+    const View* view;
+    std::size_t operator()(Vertex x) const { return view->vertex_index(x); }
+  };
+  struct CellIndex {
+    const View* view;
+    std::size_t operator()(Cell c) const { return view->cell_index(c); }
+  };
+  using VertexIndexOf = std::conditional_t<DenselyNumbersVertices<View>, VertexIndex, NoDenseIndex>;
+  using CellIndexOf = std::conditional_t<DenselyNumbersCells<View>, CellIndex, NoDenseIndex>;
+  using Clock = TouchClock<Vertex, VertexIndexOf>;
+  using Tick = typename Clock::Tick;
+  static constexpr double kUnknownQuality = std::numeric_limits<double>::quiet_NaN();
 
   // The face (a, b, c) with d behind it in cells[0] and e in cells[1] (face_shape.hpp).
   struct Local {
@@ -174,11 +223,10 @@ class Swapper3D {
   // A live tet's quality never changes (vertices never move), so it is computed once and
   // kept until the tet is replaced.
   double quality_of(Cell c) {
-    const auto known = quality_.find(c);
-    if (known != quality_.end()) return known->second;
+    if (const double known = quality_.get(c); !std::isnan(known)) return known;
     const auto v = view_.cell_vertices(c);
     const double q = tet_quality(settings_.choice, at(v[0]), at(v[1]), at(v[2]), at(v[3]));
-    quality_.emplace(c, q);
+    quality_.set(c, q);
     return q;
   }
 
@@ -220,7 +268,7 @@ class Swapper3D {
   bool is_delaunay_criterion() const { return settings_.choice.criterion == Criterion::delaunay; }
 
   std::size_t try_face(Face f) {
-    if (!view_.is_live(f) || !view_.in_scope(f)) return 0;
+    if (!view_.is_live(f) || !view_.in_scope(f) || unchanged_since_last_try(f)) return 0;
     const auto local = local_of(f);
     if (!local) return 0;
     const Local& l = *local;
@@ -237,6 +285,30 @@ class Swapper3D {
       case FaceShape::unswappable: break;
     }
     return swapped ? swapped : try_boundary_edges_of(l);
+  }
+
+  // Whether f is exactly as it was when the previous pass tried it (and did not swap it).
+  // Everything try_face reads (the face's two tets, the tets around its edges, their faces)
+  // is a tet holding a vertex of f or a face of one; a swap changing any of them has that
+  // vertex in its cavity, so it is stamped (TouchClock). A face made since is stamped too.
+  bool unchanged_since_last_try(Face f) const {
+    if (!unchanged_since_ || !settings_.skip_unchanged) return false;
+    const Cell c = view_.face_cells(f)[0];
+    if (!view_.is_cell(c)) return false;  // on the boundary: local_of refuses it
+    const auto v = view_.cell_vertices(c);
+    const int opposite = index_in(view_.cell_faces(c), f);
+    for (int j = 0; j < 4; ++j) {
+      if (j != opposite && clock_.touched_after(v[static_cast<std::size_t>(j)], *unchanged_since_)) return false;
+    }
+    return true;
+  }
+
+  // A new tick, and every vertex of the cavity stamped with it (before its tets go).
+  void touch_cavity(const std::vector<Cell>& old) {
+    clock_.tick();
+    for (Cell c : old) {
+      for (Vertex x : view_.cell_vertices(c)) clock_.touch(x);
+    }
   }
 
   // A flat boundary edge is never the edge a face's shape points at (its tets span a half
@@ -293,9 +365,24 @@ class Swapper3D {
     return {l.v[static_cast<std::size_t>(k)], l.v[static_cast<std::size_t>((k + 1) % 3)]};
   }
 
+  // The swaps of the edge (s, n) a face points beyond. Their outcome depends on the tets
+  // around the edge alone, so a failure stands until an end of the edge is touched (EdgeMemo).
   std::size_t try_beyond_edge(const Local& l, int k) {
     const auto [s, n] = edge_of(l, k);
-    const auto star = star_of(s, n, l.cells[0]);
+    if (failed_since_untouched(beyond_edge_failures_, s, n)) return 0;
+    const std::size_t swapped = try_beyond_edge_star(s, n, l.cells[0]);
+    if (!swapped) beyond_edge_failures_.failed(s, n, clock_.now());
+    return swapped;
+  }
+
+  bool failed_since_untouched(const EdgeMemo<Vertex, Tick>& memo, Vertex s, Vertex n) const {
+    if (!settings_.skip_unchanged) return false;
+    const Tick failed = memo.last_failure(s, n);
+    return failed > 0 && !clock_.touched_after(s, failed) && !clock_.touched_after(n, failed);
+  }
+
+  std::size_t try_beyond_edge_star(Vertex s, Vertex n, Cell start) {
+    const auto star = star_of(s, n, start);
     if (!star) return 0;
     if (!star->closed) return try_boundary_edge_swap(*star);
     if (!uniform(*star)) return 0;
@@ -366,8 +453,17 @@ class Swapper3D {
 
   std::size_t try_edge_swap(const Star& star) { return try_ring_swap(star, SwapKind::edge, {}); }
 
-  // The best triangulation of the star's ring (edge_ring.hpp), applied if it improves.
+  // The best triangulation of the star's ring (edge_ring.hpp), applied if it improves. The
+  // outcome depends on the star alone (its kind and boundary follow from it), so a failure
+  // stands until an end of the edge is touched.
   std::size_t try_ring_swap(const Star& star, SwapKind kind, Model boundary) {
+    if (failed_since_untouched(ring_failures_, star.s, star.n)) return 0;
+    const std::size_t swapped = try_ring_swap_now(star, kind, boundary);
+    if (!swapped) ring_failures_.failed(star.s, star.n, clock_.now());
+    return swapped;
+  }
+
+  std::size_t try_ring_swap_now(const Star& star, SwapKind kind, Model boundary) {
     const int n = static_cast<int>(star.ring.size());
     if (n < 3 || static_cast<int>(star.cells.size()) > settings_.max_edge_ring || n > 16) return 0;
     std::vector<Point> ring;
@@ -405,16 +501,18 @@ class Swapper3D {
       if (geom::orient3d(q[0].data(), q[1].data(), q[2].data(), q[3].data()) <= 0) return 0;
     }
     if (is_delaunay_criterion()) {
+      touch_cavity(old);
       record(old, view_.replace_cells(old, next, boundary), kind);
       return 1;
     }
     if (!next_worst) next_worst = worst_quality(settings_.choice, points);
     if (!improves(worst_of_cells(old), *next_worst)) return 0;
-    for (Cell c : old) quality_.erase(c);
+    touch_cavity(old);
+    for (Cell c : old) quality_.clear(c);
     const std::vector<Cell> made = view_.replace_cells(old, next, boundary);
     for (std::size_t i = 0; i < made.size(); ++i) {
       const auto& p = points[i];
-      quality_.emplace(made[i], tet_quality(settings_.choice, p[0], p[1], p[2], p[3]));
+      quality_.set(made[i], tet_quality(settings_.choice, p[0], p[1], p[2], p[3]));
     }
     record(old, made, kind);
     return 1;
@@ -425,7 +523,7 @@ class Swapper3D {
     for (Cell c : made) {
       for (Face f : view_.cell_faces(c)) pending_.push_back(f);
     }
-    ++result_.by_kind[kind_name(kind, old.size())];
+    kinds_.count(kind, old.size());
     ++result_.swaps;
     result_.flips += flips_of(kind, old.size());
   }
@@ -446,8 +544,13 @@ class Swapper3D {
   View& view_;
   Swap3DSettings settings_;
   std::vector<Face> pending_;
-  std::unordered_map<Cell, double> quality_;  // quality_of's memory, live tets only
+  EntityValues<Cell, double, CellIndexOf> quality_;  // quality_of's memory, live tets only (NaN: not known)
   Swap3DResult result_;
+  SwapKindCounts kinds_;  // result_.by_kind, counted without naming each swap
+  Clock clock_;
+  EdgeMemo<Vertex, Tick> beyond_edge_failures_;  // try_beyond_edge's failures
+  EdgeMemo<Vertex, Tick> ring_failures_;         // try_ring_swap's failures
+  std::optional<Tick> unchanged_since_;  // set during the passes after the first (see swap_all)
 };
 
 }  // namespace meshswap::swap

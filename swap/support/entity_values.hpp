@@ -1,0 +1,65 @@
+#pragma once
+// EntityValues: one value per entity of a view (a vertex, a cell), `absent` until set. When
+// the view numbers that kind of entity densely (DenseIndex: entity -> 0, 1, 2 ... of the
+// order of the entity count) the values are an array; otherwise a hash map on the entity.
+//
+// A dense index may be reused by a new entity once the old one is gone (the native views'
+// slots): the owner clears an entity's value when the entity goes, so a new occupant starts
+// absent.
+#include <algorithm>
+#include <cstddef>
+#include <type_traits>
+#include <unordered_map>
+#include <vector>
+
+namespace meshswap::swap {
+
+/// No dense index: a hash map is used. Made from whatever a dense index would be made from.
+struct NoDenseIndex {
+  NoDenseIndex() = default;
+  template <typename Source>
+  explicit NoDenseIndex(const Source*) {}
+};
+
+template <typename Entity, typename T, typename DenseIndex = NoDenseIndex>
+class EntityValues {
+ public:
+  EntityValues(T absent, DenseIndex index = {}) : absent_(absent), index_(index) {}
+
+  T get(Entity e) const {
+    if constexpr (kDense) {
+      const std::size_t i = index_(e);
+      return i < dense_.size() ? dense_[i] : absent_;
+    } else {
+      const auto it = hashed_.find(e);
+      return it == hashed_.end() ? absent_ : it->second;
+    }
+  }
+
+  void set(Entity e, T value) {
+    if constexpr (kDense) {
+      const std::size_t i = index_(e);
+      if (i >= dense_.size()) dense_.resize(std::max(i + 1, dense_.size() + dense_.size() / 2), absent_);
+      dense_[i] = value;
+    } else {
+      hashed_[e] = value;
+    }
+  }
+
+  void clear(Entity e) {
+    if constexpr (kDense) {
+      set(e, absent_);
+    } else {
+      hashed_.erase(e);
+    }
+  }
+
+ private:
+  static constexpr bool kDense = !std::is_same_v<DenseIndex, NoDenseIndex>;
+  T absent_;
+  DenseIndex index_;
+  std::vector<T> dense_;
+  std::unordered_map<Entity, T> hashed_;
+};
+
+}  // namespace meshswap::swap

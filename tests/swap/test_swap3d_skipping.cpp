@@ -1,0 +1,102 @@
+// Skipping what cannot have changed (Swap3DSettings::skip_unchanged: TouchClock, EdgeMemo)
+// must give the very swaps that trying everything again gives: the same cells, in the same
+// slots, for every criterion, on meshes of one and two regions.
+#include <gtest/gtest.h>
+
+#include "db/convert.hpp"
+#include "db/native_view_3d.hpp"
+#include "gen/random_cube.hpp"
+#include "support/edge_memo.hpp"
+#include "support/entity_values.hpp"
+#include "support/touch_clock.hpp"
+#include "swap3d/swapper3d.hpp"
+#include "two_region_cube.hpp"
+
+namespace meshswap::testing {
+namespace {
+
+using swap::Criterion;
+
+struct Outcome {
+  io::MeshData mesh;
+  swap::Swap3DResult result;
+};
+
+Outcome swapped(const io::MeshData& start, Criterion c, bool skip, bool boundary_mutable) {
+  db::MeshDb db = db::from_mesh_data(start);
+  db::NativeView3D view(db, db.sets().root(), std::nullopt);
+  swap::Swap3DSettings settings;
+  settings.choice = {c, nullptr};
+  settings.boundary_mutable = boundary_mutable;
+  settings.skip_unchanged = skip;
+  swap::Swapper3D<db::NativeView3D> swapper(view, settings);
+  swap::Swap3DResult r = swapper.swap_all();
+  return {db::to_mesh_data(db), r};
+}
+
+class SkippingChangesNothing : public ::testing::TestWithParam<std::tuple<Criterion, int>> {};
+
+TEST_P(SkippingChangesNothing, SameCellsSameCounts) {
+  const auto [criterion, seed] = GetParam();
+  for (bool two : {false, true}) {
+    const auto points = std::size_t{400};
+    const auto s = static_cast<std::uint64_t>(seed);
+    const io::MeshData start = two ? two_region_cube(points, s) : gen::random_cube(points, s);
+    for (bool boundary_mutable : {false, true}) {
+      const Outcome all = swapped(start, criterion, false, boundary_mutable);
+      const Outcome skipping = swapped(start, criterion, true, boundary_mutable);
+      ASSERT_GT(all.result.swaps, 0u);
+      EXPECT_EQ(skipping.result.swaps, all.result.swaps);
+      EXPECT_EQ(skipping.result.passes, all.result.passes);
+      EXPECT_EQ(skipping.result.by_kind, all.result.by_kind);
+      EXPECT_EQ(skipping.mesh.cells, all.mesh.cells) << "two regions " << two << ", mutable " << boundary_mutable;
+      EXPECT_EQ(skipping.mesh.facets, all.mesh.facets);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryCriterion, SkippingChangesNothing,
+                         ::testing::Combine(::testing::Values(Criterion::delaunay, Criterion::max_min_sine,
+                                                              Criterion::min_max_angle),
+                                            ::testing::Values(1, 2, 3)));
+
+TEST(EntityValues, DenseAndHashedAgree) {
+  const auto identity = [](std::uint32_t i) { return std::size_t{i}; };
+  swap::EntityValues<std::uint32_t, int, decltype(identity)> dense(-1, identity);
+  swap::EntityValues<std::uint32_t, int> hashed(-1);
+  for (std::uint32_t i : {5u, 0u, 70u, 5u}) {
+    dense.set(i, static_cast<int>(i) * 2);
+    hashed.set(i, static_cast<int>(i) * 2);
+  }
+  dense.clear(70);
+  hashed.clear(70);
+  for (std::uint32_t i = 0; i < 100; ++i) {
+    EXPECT_EQ(dense.get(i), hashed.get(i)) << i;
+    EXPECT_EQ(dense.get(i), (i == 0 || i == 5) ? static_cast<int>(i) * 2 : -1) << i;
+  }
+}
+
+TEST(TouchClock, AStampIsLaterThanEveryTickBeforeIt) {
+  swap::TouchClock<int> clock;
+  const auto start = clock.now();
+  EXPECT_FALSE(clock.touched_after(7, 0));  // never touched
+  clock.tick();
+  clock.touch(7);
+  EXPECT_TRUE(clock.touched_after(7, start));
+  EXPECT_FALSE(clock.touched_after(7, clock.now()));
+  EXPECT_FALSE(clock.touched_after(8, start));
+}
+
+TEST(EdgeMemo, EitherOrderNamesTheSameEdge) {
+  swap::EdgeMemo<int, std::uint64_t> memo;
+  EXPECT_EQ(memo.last_failure(1, 2), 0u);
+  memo.failed(2, 1, 5);
+  EXPECT_EQ(memo.last_failure(1, 2), 5u);
+  EXPECT_EQ(memo.last_failure(2, 1), 5u);
+  EXPECT_EQ(memo.last_failure(1, 3), 0u);
+  memo.failed(1, 2, 9);
+  EXPECT_EQ(memo.last_failure(2, 1), 9u);
+}
+
+}  // namespace
+}  // namespace meshswap::testing
