@@ -10,7 +10,6 @@ add_library(meshswap_db STATIC
   mesh_db_query.cpp
   native_scope.cpp
   native_view_2d.cpp
-  native_view_3d.cpp
   tag_store.cpp
   validate.cpp
 )

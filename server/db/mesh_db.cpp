@@ -165,6 +165,7 @@ std::uint32_t MeshDb::create_cell_slot(const std::uint32_t* vertices, ModelIndex
   if (c >= ccls_.size()) {
     cverts_.resize(c + 1);
     cfacets_.resize(c + 1);
+    cvpos_.resize(c + 1);
     ccls_.resize(c + 1);
   }
   std::array<std::uint32_t, 4> verts{vertices[0], vertices[1], vertices[2], dim_ == 3 ? vertices[3] : kNone};
@@ -176,7 +177,9 @@ std::uint32_t MeshDb::create_cell_slot(const std::uint32_t* vertices, ModelIndex
     const std::uint32_t f = create_facet_slot(fv.data(), new_facet_cls).first;
     attach_cell_to_facet(f, c);
     cfacets_[c][static_cast<std::size_t>(i)] = f;
-    vcells_[verts[static_cast<std::size_t>(i)]].push_back(c);
+    auto& around = vcells_[verts[static_cast<std::size_t>(i)]];
+    cvpos_[c][static_cast<std::size_t>(i)] = static_cast<std::uint32_t>(around.size());
+    around.push_back(c);
   }
   return c;
 }
@@ -241,11 +244,24 @@ void MeshDb::delete_cell_slot(std::uint32_t c) {
       side[0] = side[1];
     }
     side[1] = kNone;
-    auto& vc = vcells_[cverts_[c][static_cast<std::size_t>(i)]];
-    vc.erase(std::find(vc.begin(), vc.end(), c));
+    detach_cell_from_vertex(c, i);
   }
   tags_.forget(cslots_.handle(c));
   cslots_.release(c);
+}
+
+// O(1) whatever the vertex's degree: the last cell of the vertex's list takes c's place.
+void MeshDb::detach_cell_from_vertex(std::uint32_t c, int corner) {
+  const std::uint32_t v = cverts_[c][static_cast<std::size_t>(corner)];
+  auto& around = vcells_[v];
+  const std::uint32_t at = cvpos_[c][static_cast<std::size_t>(corner)];
+  const std::uint32_t moved = around.back();
+  around[at] = moved;
+  around.pop_back();
+  if (moved == c) return;
+  for (std::size_t k = 0; k < 4; ++k) {
+    if (cverts_[moved][k] == v) cvpos_[moved][k] = at;
+  }
 }
 
 void MeshDb::delete_facet_slot(std::uint32_t f) {
@@ -287,6 +303,7 @@ void MeshDb::reserve(std::size_t vertices, std::size_t facets, std::size_t cells
   facet_index_.reserve(facets);
   cverts_.reserve(cells);
   cfacets_.reserve(cells);
+  cvpos_.reserve(cells);
   ccls_.reserve(cells);
 }
 

@@ -6,8 +6,9 @@
 //
 // Per cell: its dim+1 vertices (positively oriented) and its dim+1 facets, facet i opposite
 // vertex i. Per facet: its dim vertices and the cells on its two sides (kNone where there is
-// no cell). Per vertex: coordinates and the cells that contain it. Every entity carries a
-// classification (a ModelIndex into model()).
+// no cell). Per vertex: coordinates and the cells that contain it, in no particular order (each
+// cell knows its place in its vertices' lists, so it leaves them in O(1) whatever the degree).
+// Every entity carries a classification (a ModelIndex into model()).
 //
 // Two faces of the same API:
 //  - checked calls on Handles (what the IDL exposes): stale or foreign handles are DbErrors;
@@ -135,6 +136,7 @@ class MeshDb {
 
  private:
   void attach_cell_to_facet(std::uint32_t f, std::uint32_t c);
+  void detach_cell_from_vertex(std::uint32_t c, int corner);
   std::vector<std::uint32_t> vertex_slots_of(std::span<const Handle> vertices, std::size_t expected,
                                              const char* call) const;
   const SlotAllocator& slots_of(EntityType type) const;
@@ -164,6 +166,7 @@ class MeshDb {
   SlotAllocator cslots_;
   std::vector<std::array<std::uint32_t, 4>> cverts_;
   std::vector<std::array<std::uint32_t, 4>> cfacets_;
+  std::vector<std::array<std::uint32_t, 4>> cvpos_;  // cvpos_[c][i]: where c is in vcells_[cverts_[c][i]]
   std::vector<ModelIndex> ccls_;
 };
 

@@ -11,7 +11,7 @@ class NativeView3D : public NativeScope {
  public:
   using Face = Handle;
   using Cell = Handle;
-  using Vertex = Handle;
+  using Vertex = std::uint32_t;  // the slot: a swap neither makes nor removes vertices
   using Model = ModelIndex;
 
   using NativeScope::NativeScope;
@@ -24,19 +24,16 @@ class NativeView3D : public NativeScope {
   }
   bool is_cell(Cell c) const { return !c.is_null(); }
   /// Positively oriented; face i of the cell is opposite vertex i.
-  std::array<Vertex, 4> cell_vertices(Cell c) const {
-    const auto& v = db_.cell_vertices(c.index());
-    return {vertex(v[0]), vertex(v[1]), vertex(v[2]), vertex(v[3])};
-  }
+  std::array<Vertex, 4> cell_vertices(Cell c) const { return db_.cell_vertices(c.index()); }
   std::array<Face, 4> cell_faces(Cell c) const {
     const auto& f = db_.cell_facets(c.index());
     return {face(f[0]), face(f[1]), face(f[2]), face(f[3])};
   }
   /// Dense numbers (swap_view_3d.hpp): the slots; a cell's slot is reused only once it is gone.
-  std::size_t vertex_index(Vertex v) const { return v.index(); }
+  std::size_t vertex_index(Vertex v) const { return v; }
   std::size_t cell_index(Cell c) const { return c.index(); }
   std::array<double, 3> coords(Vertex v) const {
-    const double* p = db_.vertex_xyz(v.index());
+    const double* p = db_.vertex_xyz(v);
     return {p[0], p[1], p[2]};
   }
   /// The model entity the face is classified on, and its dimension (2: a model face).
@@ -46,11 +43,12 @@ class NativeView3D : public NativeScope {
   /// new_boundary: the model face for boundary faces the replacement creates (or any value
   /// when it creates none).
   std::vector<Cell> replace_cells(std::span<const Cell> old_cells, std::span<const std::array<Vertex, 4>> new_cells,
-                                  Model new_boundary);
+                                  Model new_boundary) {
+    return replace_cavity(old_cells, new_cells, new_boundary);
+  }
 
  private:
   Cell cell_handle(std::uint32_t slot) const { return slot == MeshDb::kNone ? Cell{} : db_.cell_slots().handle(slot); }
-  Vertex vertex(std::uint32_t slot) const { return db_.vertex_slots().handle(slot); }
   Face face(std::uint32_t slot) const { return db_.facet_slots().handle(slot); }
 };
 

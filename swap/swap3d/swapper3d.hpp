@@ -188,7 +188,9 @@ class Swapper3D {
   // Every face in scope in the view's order, each with its recursion.
   void sweep(const Progress& progress) {
     std::size_t visited = 0;
-    for (Face f : view_.faces_in_scope()) {
+    const std::vector<Face> faces = view_.faces_in_scope();
+    make_memo_room(faces.size());
+    for (Face f : faces) {
       swap(f);
       if (progress && ++visited % kProgressFaces == 0) progress(result_);
     }
@@ -197,7 +199,9 @@ class Swapper3D {
   // Every face in scope, worst first, until the queue is empty (see the file comment).
   void run_worst_first(const Progress& progress) {
     WorstFirstQueue<Face> queue;
-    for (Face f : view_.faces_in_scope()) queue.push(worst_next_to(f), f);
+    const std::vector<Face> faces = view_.faces_in_scope();
+    make_memo_room(faces.size());
+    for (Face f : faces) queue.push(worst_next_to(f), f);
     std::size_t visited = 0;
     while (!queue.empty()) {
       const auto [key, f] = queue.pop();
@@ -375,6 +379,12 @@ class Swapper3D {
     return swapped;
   }
 
+  // About one edge for every two faces (a tet mesh has ~2 faces and ~1.2 edges per tet).
+  void make_memo_room(std::size_t faces) {
+    beyond_edge_failures_.reserve(faces / 2);
+    ring_failures_.reserve(faces / 2);
+  }
+
   bool failed_since_untouched(const EdgeMemo<Vertex, Tick>& memo, Vertex s, Vertex n) const {
     if (!settings_.skip_unchanged) return false;
     const Tick failed = memo.last_failure(s, n);
@@ -520,12 +530,26 @@ class Swapper3D {
 
   // Counts a swap and queues the faces of its new tets.
   void record(const std::vector<Cell>& old, const std::vector<Cell>& made, SwapKind kind) {
+    const bool outer_only = settings_.skip_unchanged && is_delaunay_criterion() &&
+                            (kind == SwapKind::two_three || kind == SwapKind::three_two);
     for (Cell c : made) {
-      for (Face f : view_.cell_faces(c)) pending_.push_back(f);
+      for (Face f : view_.cell_faces(c)) {
+        if (!outer_only || !between_new_cells(f, made)) pending_.push_back(f);
+      }
     }
     kinds_.count(kind, old.size());
     ++result_.swaps;
     result_.flips += flips_of(kind, old.size());
+  }
+
+  // A face inside the cavity of a Delaunay 2-3 or 3-2 flip is locally Delaunay: of the two
+  // triangulations of the five points exactly one is Delaunay (they are not cospherical, as
+  // the flip was strict), and the flip chose it. Trying such a face would find nothing, so
+  // only the cavity's outer faces are queued.
+  bool between_new_cells(Face f, const std::vector<Cell>& made) const {
+    const auto sides = view_.face_cells(f);
+    const auto is_new = [&](Cell c) { return std::find(made.begin(), made.end(), c) != made.end(); };
+    return view_.is_cell(sides[0]) && view_.is_cell(sides[1]) && is_new(sides[0]) && is_new(sides[1]);
   }
 
   // Every tet around the edge in one region and no face around it on a model face.
