@@ -113,6 +113,11 @@ std::pair<std::uint32_t, CreationStatus> MeshDb::create_facet_slot(const std::ui
   if (std::uint32_t f = facet_index_.find(key); f != FacetIndex::kNotFound) {
     return {f, CreationStatus::already_existed};
   }
+  return {new_facet_slot(vertices, key, cls), CreationStatus::created_new};
+}
+
+std::uint32_t MeshDb::new_facet_slot(const std::uint32_t* vertices, const FacetIndex::Key& key, ModelIndex cls) {
+  assert(facet_index_.find(key) == FacetIndex::kNotFound && "a facet on these vertices exists");
   const std::uint32_t f = fslots_.allocate();
   if (f >= fcls_.size()) {
     fverts_.resize(f + 1);
@@ -124,7 +129,7 @@ std::pair<std::uint32_t, CreationStatus> MeshDb::create_facet_slot(const std::ui
   fcls_[f] = cls;
   for (int i = 0; i < dim_; ++i) ++vfacet_uses_[vertices[i]];
   facet_index_.insert(key, f);
-  return {f, CreationStatus::created_new};
+  return f;
 }
 
 std::vector<std::uint32_t> MeshDb::vertex_slots_of(std::span<const Handle> vertices, std::size_t expected,
@@ -161,6 +166,26 @@ void MeshDb::attach_cell_to_facet(std::uint32_t f, std::uint32_t c) {
 }
 
 std::uint32_t MeshDb::create_cell_slot(const std::uint32_t* vertices, ModelIndex cls, ModelIndex new_facet_cls) {
+  return make_cell_slot(vertices, cls, [&](const std::array<std::uint32_t, 3>& fv) {
+    return create_facet_slot(fv.data(), new_facet_cls).first;
+  });
+}
+
+std::uint32_t MeshDb::create_cell_slot_among(const std::uint32_t* vertices, ModelIndex cls, ModelIndex new_facet_cls,
+                                             NearbyFacets& nearby) {
+  return make_cell_slot(vertices, cls, [&](const std::array<std::uint32_t, 3>& fv) {
+    const FacetIndex::Key key = FacetIndex::key_of(fv.data(), dim_);
+    for (const auto& [known, f] : nearby) {
+      if (known == key) return f;
+    }
+    const std::uint32_t f = new_facet_slot(fv.data(), key, new_facet_cls);
+    nearby.emplace_back(key, f);
+    return f;
+  });
+}
+
+template <typename FacetOf>
+std::uint32_t MeshDb::make_cell_slot(const std::uint32_t* vertices, ModelIndex cls, FacetOf facet_of) {
   const std::uint32_t c = cslots_.allocate();
   if (c >= ccls_.size()) {
     cverts_.resize(c + 1);
@@ -173,8 +198,7 @@ std::uint32_t MeshDb::create_cell_slot(const std::uint32_t* vertices, ModelIndex
   ccls_[c] = cls;
   cfacets_[c] = {kNone, kNone, kNone, kNone};
   for (int i = 0; i <= dim_; ++i) {
-    const auto fv = facet_of_cell(dim_, verts, i);
-    const std::uint32_t f = create_facet_slot(fv.data(), new_facet_cls).first;
+    const std::uint32_t f = facet_of(facet_of_cell(dim_, verts, i));
     attach_cell_to_facet(f, c);
     cfacets_[c][static_cast<std::size_t>(i)] = f;
     auto& around = vcells_[verts[static_cast<std::size_t>(i)]];

@@ -128,6 +128,14 @@ class MeshDb {
   /// Creates the cell on these vertex slots, finding or creating its facets; new facets
   /// take new_facet_cls. Precondition: live, distinct vertices; no such cell yet.
   std::uint32_t create_cell_slot(const std::uint32_t* vertices, ModelIndex cls, ModelIndex new_facet_cls);
+  /// Facets by vertex set, the few a cavity's new cells may be made on.
+  using NearbyFacets = std::vector<std::pair<FacetIndex::Key, std::uint32_t>>;
+  /// create_cell_slot inside a cavity: each facet of the cell is one of `nearby` or new (and
+  /// then joins it); the whole mesh's facet index is not searched. Precondition: no facet
+  /// but those of `nearby` has the vertices of a facet of the cell (the cavity touches no
+  /// facet outside it: what cavity_check.hpp checks of a cavity from outside).
+  std::uint32_t create_cell_slot_among(const std::uint32_t* vertices, ModelIndex cls, ModelIndex new_facet_cls,
+                                       NearbyFacets& nearby);
   void delete_cell_slot(std::uint32_t c);
   void delete_facet_slot(std::uint32_t f);
   void reserve(std::size_t vertices, std::size_t facets, std::size_t cells);
@@ -135,6 +143,9 @@ class MeshDb {
   int orientation_of(const std::uint32_t* vertices) const;
 
  private:
+  std::uint32_t new_facet_slot(const std::uint32_t* vertices, const FacetIndex::Key& key, ModelIndex cls);
+  template <typename FacetOf>
+  std::uint32_t make_cell_slot(const std::uint32_t* vertices, ModelIndex cls, FacetOf facet_of);
   void attach_cell_to_facet(std::uint32_t f, std::uint32_t c);
   void detach_cell_from_vertex(std::uint32_t c, int corner);
   std::vector<std::uint32_t> vertex_slots_of(std::span<const Handle> vertices, std::size_t expected,

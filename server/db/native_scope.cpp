@@ -61,10 +61,14 @@ std::vector<Handle> NativeScope::replace_cavity(std::span<const Handle> old_cell
     db_.delete_cell_slot(c.index());
   }
   for (std::uint32_t f : inner) db_.delete_facet_slot(f);
+  // The new cells are made on the kept facets and on facets they make themselves, nothing
+  // else (the cavity touches no facet outside it), so facets are found among those.
+  MeshDb::NearbyFacets nearby;
+  for (std::uint32_t f : kept) nearby.emplace_back(FacetIndex::key_of(db_.facet_vertices(f).data(), db_.dim()), f);
   std::vector<Handle> out;
   std::vector<std::uint32_t> created;
   for (const auto& cell : new_cells) {
-    const std::uint32_t c = db_.create_cell_slot(cell.data(), region, region);
+    const std::uint32_t c = db_.create_cell_slot_among(cell.data(), region, region, nearby);
     out.push_back(db_.cell_slots().handle(c));
     join_scope(out.back(), false);
     for (std::uint32_t f : db_.cell_facets(c)) {

@@ -27,7 +27,8 @@ class NativeScope {
   /// are classified on that region, except those left with one cell (a new boundary facet,
   /// from a boundary reconfiguration), which go on new_boundary. Returns the new cells.
   /// Unchecked (the native views, and Mesh.replaceCavities after server/db/cavity_check.hpp
-  /// accepted the cavity).
+  /// accepted the cavity): the new cells' facets are looked for only among the cavity's
+  /// kept facets and the ones the new cells make, so a cavity must touch no facet outside.
   std::vector<Handle> replace_cavity(std::span<const Handle> old_cells,
                                      std::span<const std::array<std::uint32_t, 4>> new_cells,
                                      ModelIndex new_boundary);

@@ -37,13 +37,15 @@ typename V::Vertex fourth_vertex(const V& view, typename V::Cell c, typename V::
   return known;  // not reached: a tet has four distinct vertices
 }
 
-// An open star: extend it before r_0, across the face (s, n, r_0) of its first cell.
+// An open star: extend it before r_0, across the face (s, n, r_0) of its first cell; false
+// when the ring would grow past max_ring.
 template <SwapView3D V, typename Star>
-void walk_backward(const V& view, Star& star) {
+bool walk_backward(const V& view, Star& star, std::size_t max_ring) {
   for (;;) {
     const auto cur = star.cells.front();
     const auto prev = across(view, face_opposite(view, cur, star.ring[1]), cur);
-    if (!view.is_cell(prev) || star.ring.size() >= kMaxRing) return;
+    if (!view.is_cell(prev)) return true;
+    if (star.ring.size() >= max_ring) return false;
     star.ring.insert(star.ring.begin(), fourth_vertex(view, prev, star.s, star.n, star.ring.front()));
     star.cells.insert(star.cells.begin(), prev);
   }
@@ -64,10 +66,11 @@ void fill_ring_faces(const V& view, Star& star) {
 }  // namespace walk_detail
 
 /// The tets around edge (s, n), starting from `start`, which has it; nullopt when the ring
-/// grows past 16 vertices (never swapped).
+/// grows past max_ring vertices (at most kMaxRing: past 16 nothing is ever swapped).
 template <SwapView3D V>
 std::optional<EdgeStar<typename V::Vertex, typename V::Cell, typename V::Face>> edge_star(
-    const V& view, typename V::Vertex s, typename V::Vertex n, typename V::Cell start) {
+    const V& view, typename V::Vertex s, typename V::Vertex n, typename V::Cell start,
+    std::size_t max_ring = walk_detail::kMaxRing) {
   using namespace walk_detail;
   EdgeStar<typename V::Vertex, typename V::Cell, typename V::Face> star{s, n, {}, {}, {}, true};
   std::vector<typename V::Vertex> others;
@@ -90,10 +93,10 @@ std::optional<EdgeStar<typename V::Vertex, typename V::Cell, typename V::Face>> 
     const auto z = fourth_vertex(view, next, s, n, star.ring.back());
     star.cells.push_back(next);
     if (z == star.ring.front()) break;  // closed: next is (s, n, r_{N-1}, r_0)
-    if (star.ring.size() >= kMaxRing) return std::nullopt;
+    if (star.ring.size() >= max_ring) return std::nullopt;
     star.ring.push_back(z);
   }
-  if (!star.closed) walk_backward(view, star);
+  if (!star.closed && !walk_backward(view, star, max_ring)) return std::nullopt;
   fill_ring_faces(view, star);
   return star;
 }

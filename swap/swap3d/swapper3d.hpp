@@ -201,7 +201,10 @@ class Swapper3D {
     WorstFirstQueue<Face> queue;
     const std::vector<Face> faces = view_.faces_in_scope();
     make_memo_room(faces.size());
-    for (Face f : faces) queue.push(worst_next_to(f), f);
+    std::vector<typename WorstFirstQueue<Face>::Entry> start;
+    start.reserve(faces.size());
+    for (Face f : faces) start.push_back({worst_next_to(f), f});
+    queue.start(std::move(start));
     std::size_t visited = 0;
     while (!queue.empty()) {
       const auto [key, f] = queue.pop();
@@ -563,7 +566,18 @@ class Swapper3D {
     return true;
   }
 
-  std::optional<Star> star_of(Vertex s, Vertex n, Cell start) const { return edge_star(view_, s, n, start); }
+  std::optional<Star> star_of(Vertex s, Vertex n, Cell start) const {
+    return edge_star(view_, s, n, start, largest_useful_ring());
+  }
+
+  // The longest ring any swap here could use: Delaunay swaps edges of 3 tets (3-2) and 4
+  // (4-4) or boundary edges of 2 (2-2, a ring of 3); the quality criteria also edges of up to
+  // max_edge_ring tets (a closed ring of that many vertices, an open one of one more).
+  std::size_t largest_useful_ring() const {
+    if (is_delaunay_criterion()) return 4;
+    const auto edge_ring = static_cast<std::size_t>(std::max(settings_.max_edge_ring, 3)) + 1;
+    return std::min(std::max<std::size_t>(4, edge_ring), walk_detail::kMaxRing);
+  }
 
   View& view_;
   Swap3DSettings settings_;

@@ -6,8 +6,12 @@
 // pushed again with its new key; so an entry whose key no longer matches the face is stale
 // (a fresher entry exists, or the face is gone) and is dropped by the caller. Equal keys pop
 // in push order, so the order of work depends only on the mesh.
+//
+// A pass starts with every face at once (start()): those are sorted once and popped from the
+// front of the array; faces pushed later wait in a heap. Each pop takes the smaller of the two
+// fronts by (key, push order), a total order, so this pops exactly what one heap would.
+#include <algorithm>
 #include <cstddef>
-#include <cstdint>
 #include <functional>
 #include <queue>
 #include <utility>
@@ -23,7 +27,19 @@ class WorstFirstQueue {
     Face face;
   };
 
-  bool empty() const { return heap_.empty(); }
+  /// The faces a pass starts with, keys given, in push order. Precondition: the queue is empty.
+  void start(std::vector<Entry> entries) {
+    sorted_.clear();
+    next_ = 0;
+    faces_.clear();
+    for (const Entry& e : entries) {
+      sorted_.push_back({e.key, faces_.size()});
+      faces_.push_back(e.face);
+    }
+    std::sort(sorted_.begin(), sorted_.end());
+  }
+
+  bool empty() const { return next_ == sorted_.size() && heap_.empty(); }
 
   void push(double key, Face face) {
     heap_.push({key, faces_.size()});
@@ -31,14 +47,21 @@ class WorstFirstQueue {
   }
 
   Entry pop() {
-    const auto [key, at] = heap_.top();
-    heap_.pop();
-    return {key, faces_[at]};
+    Keyed top;
+    if (heap_.empty() || (next_ < sorted_.size() && sorted_[next_] < heap_.top())) {
+      top = sorted_[next_++];
+    } else {
+      top = heap_.top();
+      heap_.pop();
+    }
+    return {top.first, faces_[top.second]};
   }
 
  private:
   using Keyed = std::pair<double, std::size_t>;  // key, push order
-  std::priority_queue<Keyed, std::vector<Keyed>, std::greater<Keyed>> heap_;
+  std::vector<Keyed> sorted_;                      // the starting faces, sorted; popped from next_
+  std::size_t next_ = 0;
+  std::priority_queue<Keyed, std::vector<Keyed>, std::greater<Keyed>> heap_;  // pushed later
   std::vector<Face> faces_;
 };
 
