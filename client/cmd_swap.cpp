@@ -41,7 +41,7 @@ Prints the quality before and after (min/max angle, dihedral in 3D, 10-degree bi
   --boundary-mutable     3D: allow 2-2 swaps of coplanar boundary faces on one model face
   --max-edge-ring N      3D: edge swaps of at most N tets around the edge (3..16, default 7)
   --report FILE.json     also write a JSON report: dim, cells_before, cells_after, swaps,
-                         steps (criterion, passes, swaps, by_kind), swap_seconds, linkage,
+                         steps (criterion, passes, swaps, by_kind, seconds), swap_seconds, linkage,
                          call_pattern, quality_before, quality_after
   --linkage L            how the swap reaches the mesh (the same output file every way):
                            native  the database's own view (default)

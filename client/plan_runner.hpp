@@ -47,7 +47,11 @@ SwapRun run_plan(int dim, const SwapPlan& plan, Make2D make_2d, Make3D make_3d, 
   SwapRun run;
   const auto start = std::chrono::steady_clock::now();
   const auto run_steps = [&](auto& view, auto step) {
-    for (swap::Criterion c : plan.criteria) run.steps.push_back(step(view, plan, c, progress));
+    for (swap::Criterion c : plan.criteria) {
+      const auto step_start = std::chrono::steady_clock::now();
+      run.steps.push_back(step(view, plan, c, progress));
+      run.steps.back().seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
+    }
     finish(view);
   };
   if (dim == 2) {

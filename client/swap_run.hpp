@@ -30,6 +30,7 @@ struct SwapStep {
   std::size_t flips = 0;  // 3D: swaps as elementary face flips (swap3d/swapper3d.hpp); 2D: = swaps
   std::map<std::string, std::size_t> by_kind;  // 3D: "2-3", "3-2", "2-2", "4-4", "edge-N"
   bool pass_limit_hit = false;
+  double seconds = 0;  // this step's swap_all (the view's making and the last sends are the run's)
 };
 
 /// Calls of one interface method during a run (the generated counting decorators').

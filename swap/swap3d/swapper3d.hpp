@@ -208,7 +208,8 @@ class Swapper3D {
     std::size_t visited = 0;
     while (!queue.empty()) {
       const auto [key, f] = queue.pop();
-      if (!view_.is_live(f) || worst_next_to(f) != key) continue;  // stale entry
+      // Unchanged faces first: the cheaper test, and such a face is never stale.
+      if (!view_.is_live(f) || unchanged_since_last_try(f) || worst_next_to(f) != key) continue;  // or stale
       pending_.clear();
       if (try_face(f)) {
         for (Face g : pending_) queue.push(worst_next_to(g), g);
