@@ -41,7 +41,7 @@ void FacetIndex::insert(const Key& key, std::uint32_t facet) {
       ++live_;
       return;
     }
-    assert(e.key != key);
+    assert(!same(e.key, key));
   }
 }
 

@@ -116,8 +116,9 @@ std::pair<std::uint32_t, CreationStatus> MeshDb::create_facet_slot(const std::ui
   return {new_facet_slot(vertices, key, cls), CreationStatus::created_new};
 }
 
+// Precondition: no facet has these vertices (the callers have looked, in the index or among
+// a cavity's facets; a second search here would cost what create_cell_slot_among saves).
 std::uint32_t MeshDb::new_facet_slot(const std::uint32_t* vertices, const FacetIndex::Key& key, ModelIndex cls) {
-  assert(facet_index_.find(key) == FacetIndex::kNotFound && "a facet on these vertices exists");
   const std::uint32_t f = fslots_.allocate();
   if (f >= fcls_.size()) {
     fverts_.resize(f + 1);
