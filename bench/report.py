@@ -58,46 +58,118 @@ def table_vi(out):
     return "\n".join(rows), rounds
 
 
-def callgrind_overhead(out):
-    """Per method: inclusive instructions in the Stub minus those in the database's own method."""
-    path = os.path.join(out, "callgrind.txt")
+# One function of `callgrind_annotate --inclusive=yes`: "1,234 (5.6%)  FILE:FUNCTION [OBJECT]".
+ANNOTATE_LINE = re.compile(r"^\s*([\d,]+) \([^)]*\)\s+[^:\s]*:(.+?)(?: \[[^\]]*\])?$")
+ANNOTATE_TOTAL = re.compile(r"^\s*([\d,]+) \([^)]*\)\s+PROGRAM TOTALS$")
+# The function itself (anchored: not a template of it such as call_remote<...Stub::m...>).
+STUB = re.compile(r"^(?:\w+::)*glue::(Mesh|Model|Relations)Stub::(\w+)\(")
+DB = re.compile(r"^(?:\w+::)*api::Db(Mesh|Model|Relations)::(\w+)\(")
+
+
+def annotated(out, linkage):
+    """Inclusive instructions per function of callgrind-LINKAGE.txt, and the run's total."""
+    path = os.path.join(out, f"callgrind-{linkage}.txt")
     if not os.path.exists(path):
-        return {}
-    stub, impl = {}, {}
-    pattern = re.compile(r"^\s*([\d,]+) \([^)]*\)\s+\S*?:?(.*?)\(")
-    for line in open(path, encoding="utf-8", errors="replace"):
-        m = pattern.match(line)
-        if not m:
-            continue
-        count, name = int(m.group(1).replace(",", "")), m.group(2)
-        g = re.search(r"glue::(Mesh|Model|Relations)Stub::(\w+)$", name)
-        d = re.search(r"api::Db(Mesh|Model|Relations)::(\w+)$", name)
-        if g:
-            stub[f"{g.group(1)}.{g.group(2)}"] = max(count, stub.get(f"{g.group(1)}.{g.group(2)}", 0))
-        elif d:
-            impl[f"{d.group(1)}.{d.group(2)}"] = max(count, impl.get(f"{d.group(1)}.{d.group(2)}", 0))
-    return {m: stub[m] - impl.get(m, 0) for m in stub}
+        return None, None
+    functions, total = {}, None
+    with open(path, encoding="utf-8", errors="replace") as f:
+        for line in f:
+            if t := ANNOTATE_TOTAL.match(line):
+                total = int(t.group(1).replace(",", ""))
+            elif m := ANNOTATE_LINE.match(line):
+                # With -g, the code a function inlined from a header is listed as HEADER:FUNCTION,
+                # with part of its cost; the entry its callers reach holds it all: keep the largest.
+                count, name = int(m.group(1).replace(",", "")), m.group(2)
+                functions[name] = max(count, functions.get(name, 0))
+    return functions, total
+
+
+def per_method(functions, pattern):
+    """Interface.method -> inclusive instructions of the functions PATTERN names."""
+    found = {}
+    for name, count in functions.items():
+        m = pattern.match(name)
+        if m:
+            key = f"{m.group(1)}.{m.group(2)}"
+            found[key] = max(count, found.get(key, 0))
+    return found
+
+
+def callgrind_overhead(out):
+    """The glue's extra instructions, from the two callgrind runs (the swap only): per method, the
+    stub's method (inclusive) less the database's method it reaches, in the glue run; and in all,
+    the glue run less the bypass run. None when the cross-check did not run."""
+    glue, glue_total = annotated(out, "glue")
+    _, bypass_total = annotated(out, "bypass")
+    if not glue or glue_total is None or bypass_total is None:
+        return None
+    stub, impl = per_method(glue, STUB), per_method(glue, DB)
+    methods = {m: stub[m] - impl.get(m, 0) for m in stub}
+    return {"methods": methods, "glue": glue_total, "bypass": bypass_total, "extra": glue_total - bypass_total}
+
+
+def no_callgrind_note(out):
+    path = os.path.join(out, "callgrind-skipped.txt")
+    why = open(path, encoding="utf-8").read().strip() if os.path.exists(path) else "its output is missing"
+    return (f"\n\nNo callgrind cross-check in this run: {why}. (It needs valgrind and the build of preset "
+            "`callgrind`, whose CGAL does not rely on directed rounding, which valgrind does not emulate.)")
+
+
+def swaps(out, name):
+    path = os.path.join(out, f"{name}.json")
+    return load(path)["swaps"] if os.path.exists(path) else None
+
+
+def ratio_line(out, glue, bypass, ir):
+    """Below Table VII: the whole swap, glue against bypass, in instructions and in time."""
+    parts = []
+    if ir:
+        parts.append(f"instructions (callgrind, the swap only): glue {ir['glue']:,}, bypass {ir['bypass']:,}, "
+                     f"ratio {ir['glue'] / ir['bypass']:.2f}")
+    parts.append(f"time (the counting runs' swap time): glue {glue['swap_seconds']:.3f} s, "
+                 f"bypass {bypass['swap_seconds']:.3f} s, ratio {glue['swap_seconds'] / bypass['swap_seconds']:.2f}")
+    times = os.path.join(out, "rand1-times.json")
+    if os.path.exists(times):
+        ways = {w["way"]: w for w in load(times)["ways"]}
+        if "glue single" in ways and "bypass single" in ways:
+            parts.append(f"time uncounted (Table VI): ratio {ways['glue single']['median'] / ways['bypass single']['median']:.2f}")
+    line = "Glue against bypass, the whole swap: " + "; ".join(parts) + "."
+    if ir:
+        made = {w: swaps(out, f"rand1-callgrind-{w}") for w in ("glue", "bypass")}
+        if made["glue"] == made["bypass"] == glue["swaps"]:
+            line += f" The callgrind runs made the same {glue['swaps']:,} swaps as the counting runs."
+        else:
+            line += (f" The callgrind runs made {made['glue']} (glue) and {made['bypass']} (bypass) swaps, the counting "
+                     f"runs {glue['swaps']:,}: under valgrind some predicates were decided otherwise, so the instructions "
+                     "are those of another swap.")
+    return line
 
 
 def table_vii(out):
     glue_path, bypass_path = (os.path.join(out, f"rand1-calls-{w}.json") for w in ("glue", "bypass"))
     if not (os.path.exists(glue_path) and os.path.exists(bypass_path)):
         return "(Rand1 not found: no Table VII)"
-    glue = {c["method"]: c for c in load(glue_path)["calls"]}
-    bypass = {c["method"]: c for c in load(bypass_path)["calls"]}
+    glue_run, bypass_run = load(glue_path), load(bypass_path)
+    glue = {c["method"]: c for c in glue_run["calls"]}
+    bypass = {c["method"]: c for c in bypass_run["calls"]}
     extra = {m: glue[m]["seconds"] - bypass.get(m, {"seconds": 0})["seconds"] for m in glue}
     total = sum(max(e, 0) for e in extra.values())
-    instructions = callgrind_overhead(out)
-    total_ir = sum(max(v, 0) for v in instructions.values())
-    note = "" if instructions else ("\n\nNo callgrind cross-check in this run: see `callgrind.log` (CGAL's interval "
-                                    "arithmetic needs directed rounding, which valgrind does not emulate).")
+    ir = callgrind_overhead(out)
+
+    def share(instructions):
+        return f"{100 * instructions / ir['extra']:.1f}%" if ir and ir["extra"] else "–"
+
     rows = ["| method | calls | glue (s) | bypass (s) | extra (s) | share of the extra time | share of the extra instructions (callgrind) |",
             "|---|---|---|---|---|---|---|"]
     for m in sorted(glue, key=lambda k: -extra[k]):
-        ir = f"{100 * instructions[m] / total_ir:.1f}%" if m in instructions and total_ir else "–"
+        cell = share(ir["methods"][m]) if ir and m in ir["methods"] else "–"
         rows.append(f"| {m} | {glue[m]['calls']:,} | {glue[m]['seconds']:.3f} | {bypass.get(m, {'seconds': 0})['seconds']:.3f} | "
-                    f"{extra[m]:.3f} | {100 * max(extra[m], 0) / total:.1f}% | {ir} |")
-    return "\n".join(rows) + note
+                    f"{extra[m]:.3f} | {100 * max(extra[m], 0) / total:.1f}% | {cell} |")
+    if ir:
+        outside = ir["extra"] - sum(v for m, v in ir["methods"].items() if m in glue)
+        rows.append(f"| outside these methods' stubs | | | | | | {share(outside)} |")
+    note = "" if ir else no_callgrind_note(out)
+    return "\n".join(rows) + note + "\n\n" + ratio_line(out, glue_run, bypass_run, ir)
 
 
 def main(argv):
@@ -128,8 +200,14 @@ Raw figures: `*-times.json`, `*-times.txt`.
 ## Table VII — where the glue's extra time goes (Rand1, paper's call pattern)
 
 From the generated counting decorators: per method, the time inside the calls through the glue
-less the time inside the same calls made directly (bypass); cross-checked with callgrind's
-instruction counts (the stub's method, inclusive, less the database's method it reaches).
+less the time inside the same calls made directly (bypass); its share is of the sum of those.
+Cross-checked with callgrind's instruction counts, on the same swap without the decorators,
+counted inside the swap only: per method, the stub's method (inclusive) less the database's
+method it reaches; its share is of all the extra instructions of the glue (the glue run's less
+the bypass run's), the rest being spent outside the stubs. Valgrind rounds to nearest, so the
+callgrind runs use a build of their own (preset `callgrind`). In it, CGAL widens its intervals
+in software instead of relying on directed rounding: its predicates stay right under valgrind
+but cost more, so it serves to count instructions, not to time or to make meshes.
 
 {table_vii(out)}
 

@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
 # The paper's Table VI, Table VII and Figures 5/6, reproduced on this machine, then set
 # beside the paper's (README: ./run paper). Writes OUT_DIR/REPORT.md and what it is made of.
-#   usage: bench/reproduce.sh BUILD_DIR OUT_DIR DATA_DIR
+#   usage: bench/reproduce.sh BUILD_DIR OUT_DIR DATA_DIR [CALLGRIND_BUILD_DIR]
 #   RUNS=N: rounds (default 5); CASES="hole rand1": only these cases (default all four)
+#   CALLGRIND_BUILD_DIR (or CALLGRIND_BUILD=DIR): the build of preset callgrind, used only to
+#   count instructions for Table VII's cross-check (default: BUILD_DIR/../callgrind)
 set -euo pipefail
 build=$1
 out=$2
 data=$3
+cg_build=${4:-${CALLGRIND_BUILD:-$build/../callgrind}}
 runs=${RUNS:-5}
 wanted=" ${CASES:-hole circle rand1 rand2} "
 bin="$build/client"
@@ -39,6 +42,53 @@ for c in "${cases[@]}"; do
     --json "$out/$name-times.json" >"$out/$name-times.txt"
 done
 
+# Table VII's cross-check: the same swap as Table VII's, under callgrind, once per linkage, with
+# the instructions counted inside the swap only (run_in_process: the linkage's set-up and the
+# swap; not reading, checking or writing files). Valgrind rounds every floating-point operation
+# to nearest, so an ordinary build fails CGAL's start-up check of directed rounding (and its
+# interval filters would not be conservative). The callgrind preset's build tells CGAL to assume
+# round-to-nearest, and CGAL then widens each interval by one ulp in software. The predicates
+# stay right under valgrind but cost more, so that build is for counting instructions only.
+# report.py checks that its runs made the trusted runs' swaps. Without valgrind or that build,
+# Table VII stands on the counting decorators alone, and callgrind-skipped.txt says why.
+callgrind_cross_check() {
+  rm -f "$out"/callgrind.* "$out"/callgrind-* "$out"/rand1-callgrind-*
+  local why=""
+  if ! command -v valgrind >/dev/null || ! command -v callgrind_annotate >/dev/null; then
+    why="valgrind (with callgrind_annotate) is not installed"
+  elif [ ! -x "$cg_build/client/meshswap" ]; then
+    why="no build of preset callgrind at $cg_build (cmake --preset callgrind && cmake --build --preset callgrind --target meshswap)"
+  else
+    for linkage in glue bypass; do
+      echo "== Table VII cross-check: callgrind, $linkage (minutes)" >&2
+      if ! callgrind_run "$linkage"; then
+        why="callgrind failed on the $linkage run (see callgrind-$linkage.log)"
+        rm -f "$out"/callgrind-*.txt
+        break
+      fi
+    done
+  fi
+  if [ -n "$why" ]; then
+    echo "reproduce: no callgrind cross-check: $why" >&2
+    echo "$why" >"$out/callgrind-skipped.txt"
+  fi
+}
+
+# callgrind_run LINKAGE: callgrind-LINKAGE.out (raw), .log (valgrind's), .txt (every function,
+# inclusive) and rand1-callgrind-LINKAGE.json (the run's report: its swaps); the mesh is dropped.
+callgrind_run() {
+  local linkage=$1 rc=0
+  valgrind --tool=callgrind --toggle-collect='meshswap::cli::run_in_process*' \
+    --callgrind-out-file="$out/callgrind-$linkage.out" \
+    "$cg_build/client/meshswap" swap "$data/rand1.vtk" "$out/rand1-callgrind-$linkage.msh" \
+    --criterion delaunay,max-min-sine --boundary-mutable --linkage "$linkage" --call-pattern single \
+    --report "$out/rand1-callgrind-$linkage.json" >/dev/null 2>"$out/callgrind-$linkage.log" || rc=$?
+  rm -f "$out/rand1-callgrind-$linkage.msh"
+  [ "$rc" -eq 0 ] || return "$rc"
+  callgrind_annotate --inclusive=yes --threshold=100 --auto=no "$out/callgrind-$linkage.out" \
+    >"$out/callgrind-$linkage.txt" 2>>"$out/callgrind-$linkage.log"
+}
+
 if [ -f "$data/rand1.vtk" ] && [[ "$wanted" == *" rand1 "* ]]; then
   echo "== Table VII: calls per interface method, Rand1, paper's call pattern" >&2
   for linkage in bypass glue; do
@@ -47,20 +97,7 @@ if [ -f "$data/rand1.vtk" ] && [[ "$wanted" == *" rand1 "* ]]; then
       --report "$out/rand1-calls-$linkage.json" >/dev/null
     rm -f "$out/rand1-$linkage.msh"
   done
-  # CGAL's interval filters need the FPU's directed rounding, which valgrind does not emulate;
-  # its start-up check then aborts the run. Table VII stands on the counting decorators alone
-  # when that happens (REPORT.md says so).
-  if command -v valgrind >/dev/null; then
-    echo "== Table VII cross-check: callgrind (a few minutes)" >&2
-    if valgrind --tool=callgrind --callgrind-out-file="$out/callgrind.out" "$bin/meshswap" swap "$data/rand1.vtk" \
-      "$out/rand1-callgrind.msh" --criterion delaunay,max-min-sine --boundary-mutable --linkage glue \
-      --call-pattern single >/dev/null 2>"$out/callgrind.log"; then
-      callgrind_annotate --inclusive=yes --threshold=100 "$out/callgrind.out" >"$out/callgrind.txt" 2>/dev/null
-    else
-      echo "reproduce: callgrind failed (see callgrind.log): no cross-check" >&2
-    fi
-    rm -f "$out/rand1-callgrind.msh"
-  fi
+  callgrind_cross_check
 fi
 
 figure() {  # figure OUT.png NAME...: the reports there are
