@@ -57,6 +57,7 @@ class BlockView3D {
   /// Dense numbers (swap_view_3d.hpp): local ids are dense already.
   std::size_t vertex_index(Vertex v) const { return v; }
   std::size_t cell_index(Cell c) const { return c; }
+  std::size_t face_index(Face f) const { return f; }
   std::array<Face, 4> cell_faces(Cell c) const { return mesh().cell(c).facets; }
   std::array<double, 3> coords(Vertex v) const { return mesh().coords(v); }
   Model face_model(Face f) const { return mesh().facet_model(f); }

@@ -32,6 +32,7 @@ class NativeView3D : public NativeScope {
   /// Dense numbers (swap_view_3d.hpp): the slots; a cell's slot is reused only once it is gone.
   std::size_t vertex_index(Vertex v) const { return v; }
   std::size_t cell_index(Cell c) const { return c.index(); }
+  std::size_t face_index(Face f) const { return f.index(); }
   std::array<double, 3> coords(Vertex v) const {
     const double* p = db_.vertex_xyz(v);
     return {p[0], p[1], p[2]};

@@ -1,10 +1,10 @@
 #pragma once
-// TouchClock: when each vertex was last in a swap's cavity, so that a pass after the first
-// can pass over the facets that cannot have changed since the pass before.
+// TouchClock: when each vertex was last in a swap's cavity, so that the swap can pass over
+// what cannot have changed since it last failed there.
 //
-// The clock ticks once per swap; touch(v) stamps v with the current tick. A pass records the
-// tick it starts at; in the pass after it, a facet none of whose vertices is stamped later
-// than that is exactly as it was when that pass tried it (and it did not swap then).
+// The clock ticks once per swap; touch(v) stamps v with the current tick. A failed attempt
+// records now(); a facet (an edge) none of whose vertices is stamped later than that is
+// exactly as it was then, and the attempt would fail again.
 //
 // Invariant: a vertex never touched has stamp 0; the clock starts at tick 1, so every tick
 // it has shown is later than a stamp of 0.

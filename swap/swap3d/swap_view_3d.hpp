@@ -36,9 +36,10 @@ concept SwapView3D = requires(V& v, const V& cv, typename V::Face f, typename V:
   { v.replace_cells(old_cells, new_cells, m) } -> std::same_as<std::vector<typename V::Cell>>;
 };
 
-/// Optional: a view whose vertices (cells) are numbered 0, 1, 2 ... up to about their count
-/// says so with vertex_index (cell_index), and the kernel keeps its per-vertex (per-cell)
-/// data in arrays rather than hash maps. A cell's number may be reused once it is gone.
+/// Optional: a view whose vertices (cells, faces) are numbered 0, 1, 2 ... up to about their
+/// count says so with vertex_index (cell_index, face_index), and the kernel keeps its
+/// per-vertex (per-cell, per-face) data in arrays rather than hash maps. A cell's or a face's
+/// number may be reused once it is gone.
 template <typename V>
 concept DenselyNumbersVertices = requires(const V& cv, typename V::Vertex x) {
   { cv.vertex_index(x) } -> std::convertible_to<std::size_t>;
@@ -46,6 +47,10 @@ concept DenselyNumbersVertices = requires(const V& cv, typename V::Vertex x) {
 template <typename V>
 concept DenselyNumbersCells = requires(const V& cv, typename V::Cell c) {
   { cv.cell_index(c) } -> std::convertible_to<std::size_t>;
+};
+template <typename V>
+concept DenselyNumbersFaces = requires(const V& cv, typename V::Face f) {
+  { cv.face_index(f) } -> std::convertible_to<std::size_t>;
 };
 
 }  // namespace meshswap::swap

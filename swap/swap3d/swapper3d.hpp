@@ -119,7 +119,11 @@ class Swapper3D {
   static constexpr std::size_t kProgressFaces = 1 << 16;
 
   Swapper3D(View& view, Swap3DSettings settings)
-      : view_(view), settings_(settings), quality_(kUnknownQuality, CellIndexOf{&view}), clock_(VertexIndexOf{&view}) {}
+      : view_(view),
+        settings_(settings),
+        quality_(kUnknownQuality, CellIndexOf{&view}),
+        clock_(VertexIndexOf{&view}),
+        last_failure_(0, FaceIndexOf{&view}) {}
 
   /// Swaps face f if it should be (and, with recursion, what that makes swappable).
   std::size_t swap(Face f) {
@@ -131,11 +135,8 @@ class Swapper3D {
   }
 
   Swap3DResult swap_all(const Progress& progress = {}) {
-    std::optional<Tick> previous_pass_start;  // none during the first pass: every face is tried
     for (;;) {
       const std::size_t before = result_.swaps;
-      const Tick pass_start = clock_.now();
-      unchanged_since_ = previous_pass_start;
       if (is_delaunay_criterion() || !settings_.recursion) {
         sweep(progress);
       } else {
@@ -148,9 +149,7 @@ class Swapper3D {
         result_.pass_limit_hit = true;
         break;
       }
-      previous_pass_start = pass_start;
     }
-    unchanged_since_.reset();
     Swap3DResult out = result_;
     out.by_kind = kinds_.names();
     result_ = {};
@@ -172,6 +171,11 @@ class Swapper3D {
   };
   using VertexIndexOf = std::conditional_t<DenselyNumbersVertices<View>, VertexIndex, NoDenseIndex>;
   using CellIndexOf = std::conditional_t<DenselyNumbersCells<View>, CellIndex, NoDenseIndex>;
+  struct FaceIndex {
+    const View* view;
+    std::size_t operator()(Face f) const { return view->face_index(f); }
+  };
+  using FaceIndexOf = std::conditional_t<DenselyNumbersFaces<View>, FaceIndex, NoDenseIndex>;
   using Clock = TouchClock<Vertex, VertexIndexOf>;
   using Tick = typename Clock::Tick;
   static constexpr double kUnknownQuality = std::numeric_limits<double>::quiet_NaN();
@@ -275,8 +279,15 @@ class Swapper3D {
 
   bool is_delaunay_criterion() const { return settings_.choice.criterion == Criterion::delaunay; }
 
+  // Tries f unless it is unchanged since it last failed; remembers a failure.
   std::size_t try_face(Face f) {
     if (!view_.is_live(f) || !view_.in_scope(f) || unchanged_since_last_try(f)) return 0;
+    const std::size_t swapped = try_face_now(f);
+    if (!swapped && settings_.skip_unchanged) last_failure_.set(f, clock_.now());
+    return swapped;
+  }
+
+  std::size_t try_face_now(Face f) {
     const auto local = local_of(f);
     if (!local) return 0;
     const Local& l = *local;
@@ -295,18 +306,19 @@ class Swapper3D {
     return swapped ? swapped : try_boundary_edges_of(l);
   }
 
-  // Whether f is exactly as it was when the previous pass tried it (and did not swap it).
+  // Whether f is exactly as it was when it last failed (TouchClock; never tried: false).
   // Everything try_face reads (the face's two tets, the tets around its edges, their faces)
   // is a tet holding a vertex of f or a face of one; a swap changing any of them has that
   // vertex in its cavity, so it is stamped (TouchClock). A face made since is stamped too.
   bool unchanged_since_last_try(Face f) const {
-    if (!unchanged_since_ || !settings_.skip_unchanged) return false;
+    const Tick failed = settings_.skip_unchanged ? last_failure_.get(f) : 0;
+    if (failed == 0) return false;
     const Cell c = view_.face_cells(f)[0];
     if (!view_.is_cell(c)) return false;  // on the boundary: local_of refuses it
     const auto v = view_.cell_vertices(c);
     const int opposite = index_in(view_.cell_faces(c), f);
     for (int j = 0; j < 4; ++j) {
-      if (j != opposite && clock_.touched_after(v[static_cast<std::size_t>(j)], *unchanged_since_)) return false;
+      if (j != opposite && clock_.touched_after(v[static_cast<std::size_t>(j)], failed)) return false;
     }
     return true;
   }
@@ -589,7 +601,7 @@ class Swapper3D {
   Clock clock_;
   EdgeMemo<Vertex, Tick> beyond_edge_failures_;  // try_beyond_edge's failures
   EdgeMemo<Vertex, Tick> ring_failures_;         // try_ring_swap's failures
-  std::optional<Tick> unchanged_since_;  // set during the passes after the first (see swap_all)
+  EntityValues<Face, Tick, FaceIndexOf> last_failure_;  // when each face last failed (0: never)
 };
 
 }  // namespace meshswap::swap
