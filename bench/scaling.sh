@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Scaling of the native swap (Delaunay then max-min sine) on random-cube meshes of about
-# 10^4 .. 10^7 tets: swap time, time per tet, swaps per second, peak memory of the process.
+# 10^4 .. 10^7 tets: the tets before and after (Delaunay makes ~6.5 per point, the generator
+# ~3), each step's seconds, swap time per tet before, swaps per second, and the peak memory of
+# the whole `meshswap swap` process (reading and writing the file included).
 #   usage: bench/scaling.sh BUILD_DIR OUT_DIR [POINTS...]   (default: 3300 33000 330000 3300000)
 set -euo pipefail
 build=$1
@@ -10,7 +12,8 @@ sizes=("$@")
 [ ${#sizes[@]} -eq 0 ] && sizes=(3300 33000 330000 3300000)
 meshswap="$build/client/meshswap"
 mkdir -p "$out"
-printf '%10s %10s %10s %12s %12s %12s %10s\n' points tets swaps "swap s" "us/tet" "swaps/s" "peak MiB"
+printf '%10s %10s %10s %10s %10s %10s %10s %10s %10s %10s\n' points tets "tets after" swaps "Delaunay s" \
+  "sine s" "swap s" "us/tet" "swaps/s" "peak MiB"
 for n in "${sizes[@]}"; do
   mesh="$out/cube-$n.msh"
   "$meshswap" generate random-cube "$mesh" --points "$n" --seed 1 >/dev/null
@@ -21,7 +24,9 @@ import json, sys
 r = json.load(open(sys.argv[1]))
 rss_kib = int(open(sys.argv[2]).read().split()[-1])
 tets, s, swaps = r["cells_before"], r["swap_seconds"], r["swaps"]
-print(f"{sys.argv[3]:>10} {tets:>10} {swaps:>10} {s:>12.3f} {1e6 * s / tets:>12.2f} {swaps / s:>12.0f} {rss_kib / 1024:>10.0f}")
+steps = [st.get("seconds", float("nan")) for st in r["steps"]]
+print(f"{sys.argv[3]:>10} {tets:>10} {r['cells_after']:>10} {swaps:>10} {steps[0]:>10.2f} {steps[1]:>10.2f} {s:>10.2f} "
+      f"{1e6 * s / tets:>10.2f} {swaps / s:>10.0f} {rss_kib / 1024:>10.0f}")
 PY
   rm -f "$mesh" "$out/cube-$n-swapped.msh"
 done
