@@ -19,6 +19,9 @@
 // order and passes repeat until one swaps nothing; with it, a pass is one sweep (or one queue
 // run), repeated until one swaps nothing. A swap never mixes regions, never
 // touches a face on a model face but by a 2-2 within one model face, and never inverts a tet.
+// Attempts whose outcome is known are not made (a face or an edge none of whose vertices a
+// swap has touched since it last failed: TouchClock, EdgeMemo); which swaps happen, and in
+// which order, never depends on that (test_swap3d_skipping.cpp).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
