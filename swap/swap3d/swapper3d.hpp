@@ -216,9 +216,9 @@ class Swapper3D {
     while (!queue.empty()) {
       const auto [key, f] = queue.pop();
       // Unchanged faces first: the cheaper test, and such a face is never stale.
-      if (!view_.is_live(f) || unchanged_since_last_try(f) || worst_next_to(f) != key) continue;  // or stale
+      if (!worth_trying(f) || worst_next_to(f) != key) continue;  // or stale
       pending_.clear();
-      if (try_face(f)) {
+      if (attempt(f)) {
         for (Face g : pending_) queue.push(worst_next_to(g), g);
       }
       if (progress && ++visited % kProgressFaces == 0) progress(result_);
@@ -282,9 +282,13 @@ class Swapper3D {
 
   bool is_delaunay_criterion() const { return settings_.choice.criterion == Criterion::delaunay; }
 
-  // Tries f unless it is unchanged since it last failed; remembers a failure.
-  std::size_t try_face(Face f) {
-    if (!view_.is_live(f) || !view_.in_scope(f) || unchanged_since_last_try(f)) return 0;
+  std::size_t try_face(Face f) { return worth_trying(f) ? attempt(f) : 0; }
+
+  // Live, in scope, and not unchanged since it last failed.
+  bool worth_trying(Face f) const { return view_.is_live(f) && view_.in_scope(f) && !unchanged_since_last_try(f); }
+
+  // Tries f (worth_trying) and remembers a failure.
+  std::size_t attempt(Face f) {
     const std::size_t swapped = try_face_now(f);
     if (!swapped && settings_.skip_unchanged) last_failure_.set(f, clock_.now());
     return swapped;
@@ -392,9 +396,16 @@ class Swapper3D {
   // around the edge alone, so a failure stands until an end of the edge is touched (EdgeMemo).
   std::size_t try_beyond_edge(const Local& l, int k) {
     const auto [s, n] = edge_of(l, k);
-    if (failed_since_untouched(beyond_edge_failures_, s, n)) return 0;
-    const std::size_t swapped = try_beyond_edge_star(s, n, l.cells[0]);
-    if (!swapped) beyond_edge_failures_.failed(s, n, clock_.now());
+    return remembering(beyond_edge_failures_, s, n, [&] { return try_beyond_edge_star(s, n, l.cells[0]); });
+  }
+
+  // try_edge() on the edge (s, n), unless it failed there since neither end was touched; a
+  // failure is remembered in memo.
+  template <typename Try>
+  std::size_t remembering(EdgeMemo<Vertex, Tick>& memo, Vertex s, Vertex n, Try try_edge) {
+    if (failed_since_untouched(memo, s, n)) return 0;
+    const std::size_t swapped = try_edge();
+    if (!swapped) memo.failed(s, n, clock_.now());
     return swapped;
   }
 
@@ -486,10 +497,7 @@ class Swapper3D {
   // outcome depends on the star alone (its kind and boundary follow from it), so a failure
   // stands until an end of the edge is touched.
   std::size_t try_ring_swap(const Star& star, SwapKind kind, Model boundary) {
-    if (failed_since_untouched(ring_failures_, star.s, star.n)) return 0;
-    const std::size_t swapped = try_ring_swap_now(star, kind, boundary);
-    if (!swapped) ring_failures_.failed(star.s, star.n, clock_.now());
-    return swapped;
+    return remembering(ring_failures_, star.s, star.n, [&] { return try_ring_swap_now(star, kind, boundary); });
   }
 
   std::size_t try_ring_swap_now(const Star& star, SwapKind kind, Model boundary) {
@@ -591,8 +599,8 @@ class Swapper3D {
   // max_edge_ring tets (a closed ring of that many vertices, an open one of one more).
   std::size_t largest_useful_ring() const {
     if (is_delaunay_criterion()) return 4;
-    const auto edge_ring = static_cast<std::size_t>(std::max(settings_.max_edge_ring, 3)) + 1;
-    return std::min(std::max<std::size_t>(4, edge_ring), walk_detail::kMaxRing);
+    const int longest = std::clamp(settings_.max_edge_ring + 1, 4, static_cast<int>(walk_detail::kMaxRing));
+    return static_cast<std::size_t>(longest);
   }
 
   View& view_;
