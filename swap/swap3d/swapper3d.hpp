@@ -395,8 +395,9 @@ class Swapper3D {
   // The swaps of the edge (s, n) a face points beyond. Their outcome depends on the tets
   // around the edge alone, so a failure stands until an end of the edge is touched (EdgeMemo).
   std::size_t try_beyond_edge(const Local& l, int k) {
-    const auto [s, n] = edge_of(l, k);
-    return remembering(beyond_edge_failures_, s, n, [&] { return try_beyond_edge_star(s, n, l.cells[0]); });
+    const std::pair<Vertex, Vertex> edge = edge_of(l, k);  // not a structured binding: clang 14 cannot capture one
+    return remembering(beyond_edge_failures_, edge.first, edge.second,
+                       [&] { return try_beyond_edge_star(edge.first, edge.second, l.cells[0]); });
   }
 
   // try_edge() on the edge (s, n), unless it failed there since neither end was touched; a
