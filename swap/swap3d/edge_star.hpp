@@ -8,27 +8,36 @@
 //            s
 // The new tets of a ring triangle: see edge_ring.hpp.
 #include <array>
-#include <optional>
-#include <vector>
+#include <cstddef>
+#include <span>
 
+#include "support/fixed_vector.hpp"
 #include "swap3d/edge_ring.hpp"
 
 namespace meshswap::swap {
 
+/// The longest ring ever walked: past 16 ring vertices nothing is ever swapped (17: an open
+/// ring of a boundary edge in 16 tets).
+inline constexpr std::size_t kMaxStarRing = 17;
+
 template <typename Vertex, typename Cell, typename Face>
 struct EdgeStar {
   Vertex s, n;
-  std::vector<Vertex> ring;
-  std::vector<Cell> cells;         ///< cells[i] = (s, n, r_i, r_{i+1})
-  std::vector<Face> ring_faces;    ///< ring_faces[i] = (s, n, r_i)
+  FixedVector<Vertex, kMaxStarRing> ring;
+  FixedVector<Cell, kMaxStarRing> cells;       ///< cells[i] = (s, n, r_i, r_{i+1})
+  FixedVector<Face, kMaxStarRing> ring_faces;  ///< ring_faces[i] = (s, n, r_i)
   bool closed = true;
 };
 
+/// The new tets of a ring swap: two per ring triangle, at most kMaxStarRing - 2 triangles.
+template <typename Vertex>
+using RingTets = FixedVector<std::array<Vertex, 4>, 2 * (kMaxStarRing - 2)>;
+
 /// New tets for the given ring triangles (edge_ring.hpp's new_tets for each).
 template <typename Vertex>
-std::vector<std::array<Vertex, 4>> ring_tets(const Vertex& s, const Vertex& n, const std::vector<Vertex>& ring,
-                                              const std::vector<std::array<int, 3>>& triangles) {
-  std::vector<std::array<Vertex, 4>> out;
+RingTets<Vertex> ring_tets(const Vertex& s, const Vertex& n, std::span<const Vertex> ring,
+                           std::span<const std::array<int, 3>> triangles) {
+  RingTets<Vertex> out;
   for (const auto& t : triangles) {
     for (const auto& tet : new_tets(s, n, ring[static_cast<std::size_t>(t[0])], ring[static_cast<std::size_t>(t[1])],
                                     ring[static_cast<std::size_t>(t[2])])) {

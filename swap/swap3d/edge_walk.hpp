@@ -3,17 +3,14 @@
 // any tet that has the edge, by crossing the faces (s, n, r_i) from tet to tet.
 #include <optional>
 #include <utility>
-#include <vector>
 
-#include "geometry/predicates.hpp"
 #include "support/index_in.hpp"
+#include "support/permutation_parity.hpp"
 #include "swap3d/edge_star.hpp"
 #include "swap3d/swap_view_3d.hpp"
 
 namespace meshswap::swap {
 namespace walk_detail {
-
-inline constexpr std::size_t kMaxRing = 17;  // past 16 ring vertices nothing is ever swapped
 
 /// The face of cell c opposite its vertex x.
 template <SwapView3D V>
@@ -46,8 +43,8 @@ bool walk_backward(const V& view, Star& star, std::size_t max_ring) {
     const auto prev = across(view, face_opposite(view, cur, star.ring[1]), cur);
     if (!view.is_cell(prev)) return true;
     if (star.ring.size() >= max_ring) return false;
-    star.ring.insert(star.ring.begin(), fourth_vertex(view, prev, star.s, star.n, star.ring.front()));
-    star.cells.insert(star.cells.begin(), prev);
+    star.ring.push_front(fourth_vertex(view, prev, star.s, star.n, star.ring.front()));
+    star.cells.push_front(prev);
   }
 }
 
@@ -66,23 +63,26 @@ void fill_ring_faces(const V& view, Star& star) {
 }  // namespace walk_detail
 
 /// The tets around edge (s, n), starting from `start`, which has it; nullopt when the ring
-/// grows past max_ring vertices (at most kMaxRing: past 16 nothing is ever swapped).
+/// grows past max_ring vertices (at most kMaxStarRing).
 template <SwapView3D V>
 std::optional<EdgeStar<typename V::Vertex, typename V::Cell, typename V::Face>> edge_star(
     const V& view, typename V::Vertex s, typename V::Vertex n, typename V::Cell start,
-    std::size_t max_ring = walk_detail::kMaxRing) {
+    std::size_t max_ring = kMaxStarRing) {
   using namespace walk_detail;
   EdgeStar<typename V::Vertex, typename V::Cell, typename V::Face> star{s, n, {}, {}, {}, true};
-  std::vector<typename V::Vertex> others;
-  for (auto x : view.cell_vertices(start)) {
-    if (!(x == s) && !(x == n)) others.push_back(x);
+  // (s, n, r_0, r_1) must be positive. start is positive in its own vertex order, so
+  // (s, n, o_0, o_1), its other two vertices in that order, is positive exactly when it is
+  // an even permutation of it.
+  const auto cv = view.cell_vertices(start);
+  std::array<int, 4> order{index_in(cv, s), index_in(cv, n), 0, 0};
+  std::size_t k = 2;
+  for (int i = 0; i < 4; ++i) {
+    if (i != order[0] && i != order[1]) order[k++] = i;
   }
-  if (geom::orient3d(view.coords(s).data(), view.coords(n).data(), view.coords(others[0]).data(),
-                     view.coords(others[1]).data()) < 0) {
-    std::swap(others[0], others[1]);
-  }
-  star.ring = {others[0], others[1]};
-  star.cells = {start};
+  if (!is_even_permutation(order)) std::swap(order[2], order[3]);
+  star.ring.push_back(cv[static_cast<std::size_t>(order[2])]);
+  star.ring.push_back(cv[static_cast<std::size_t>(order[3])]);
+  star.cells.push_back(start);
   for (;;) {  // forward: across the face (s, n, r_last) of the last cell
     const auto cur = star.cells.back();
     const auto next = across(view, face_opposite(view, cur, star.ring[star.ring.size() - 2]), cur);

@@ -29,6 +29,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -37,7 +38,9 @@
 #include "swap3d/edge_ring.hpp"
 #include "support/edge_memo.hpp"
 #include "support/entity_values.hpp"
+#include "support/fixed_vector.hpp"
 #include "support/index_in.hpp"
+#include "support/permutation_parity.hpp"
 #include "support/touch_clock.hpp"
 #include "swap3d/edge_walk.hpp"
 #include "swap3d/swap_view_3d.hpp"
@@ -272,11 +275,10 @@ class Swapper3D {
     for (Vertex x : view_.cell_vertices(cells[1])) {
       if (index_in(std::array<Vertex, 3>{l.v[0], l.v[1], l.v[2]}, x) < 0) l.v[4] = x;
     }
+    // (a, b, c, d) must be positive: it is cells[0]'s own order with d moved from place i
+    // to the end, i.e. 3 - i transpositions, so it is negative exactly when i is even.
+    if (i % 2 == 0) std::swap(l.v[1], l.v[2]);
     for (int j = 0; j < 5; ++j) l.p[static_cast<std::size_t>(j)] = at(l.v[static_cast<std::size_t>(j)]);
-    if (geom::orient3d(l.p[0].data(), l.p[1].data(), l.p[2].data(), l.p[3].data()) < 0) {
-      std::swap(l.v[1], l.v[2]);
-      std::swap(l.p[1], l.p[2]);
-    }
     return l;
   }
 
@@ -331,7 +333,7 @@ class Swapper3D {
   }
 
   // A new tick, and every vertex of the cavity stamped with it (before its tets go).
-  void touch_cavity(const std::vector<Cell>& old) {
+  void touch_cavity(std::span<const Cell> old) {
     clock_.tick();
     for (Cell c : old) {
       for (Vertex x : view_.cell_vertices(c)) clock_.touch(x);
@@ -382,10 +384,12 @@ class Swapper3D {
   }
 
   // 2-3: the new edge (e, d) with the ring a b c around it (edge_star.hpp, s = e, n = d).
+  // The new tets are positive: (e, d, a, b) is an even permutation of (a, b, e, d), which
+  // classify_face found positive for crosses_inside, and so on around the ring.
   std::size_t try_2_3(const Local& l) {
-    const std::vector<std::array<Vertex, 4>> next{
-        {l.v[4], l.v[3], l.v[0], l.v[1]}, {l.v[4], l.v[3], l.v[1], l.v[2]}, {l.v[4], l.v[3], l.v[2], l.v[0]}};
-    return apply(std::vector<Cell>{l.cells[0], l.cells[1]}, next, SwapKind::two_three, {});
+    const std::array<std::array<Vertex, 4>, 3> next{{
+        {l.v[4], l.v[3], l.v[0], l.v[1]}, {l.v[4], l.v[3], l.v[1], l.v[2]}, {l.v[4], l.v[3], l.v[2], l.v[0]}}};
+    return apply(l.cells, next, SwapKind::two_three, {}, NewTets::known_positive);
   }
 
   std::pair<Vertex, Vertex> edge_of(const Local& l, int k) const {
@@ -427,7 +431,7 @@ class Swapper3D {
     if (!star) return 0;
     if (!star->closed) return try_boundary_edge_swap(*star);
     if (!uniform(*star)) return 0;
-    if (star->cells.size() == 3) return apply_ring(*star, {{0, 1, 2}}, SwapKind::three_two, {});
+    if (star->cells.size() == 3) return apply_ring(*star, kWholeTriangle, SwapKind::three_two, {});
     if (is_delaunay_criterion() || !settings_.edge_swapping) return 0;
     return try_edge_swap(*star);
   }
@@ -447,12 +451,13 @@ class Swapper3D {
   std::size_t try_4_4(const Local& l, const Star& star) {
     const int d = index_in(star.ring, l.v[3]), e = index_in(star.ring, l.v[4]);
     if (d < 0 || e < 0 || (d + 2) % 4 != e) return 0;
-    std::vector<std::array<int, 3>> triangles;
+    std::array<std::array<int, 3>, 2> triangles{};
+    std::size_t made = 0;
     for (int other = 0; other < 4; ++other) {
       if (other == d || other == e) continue;
       std::array<int, 3> t{d, e, other};
       std::sort(t.begin(), t.end());
-      triangles.push_back(t);
+      triangles[made++] = t;
     }
     return apply_ring(star, triangles, SwapKind::four_four, {});
   }
@@ -462,7 +467,7 @@ class Swapper3D {
   std::size_t try_2_2(const Star& star) {
     if (star.cells.size() != 2) return 0;
     const auto boundary = reconnectable_boundary(star);
-    return boundary ? apply_ring(star, {{0, 1, 2}}, SwapKind::two_two, *boundary) : 0;
+    return boundary ? apply_ring(star, kWholeTriangle, SwapKind::two_two, *boundary) : 0;
   }
 
   // A boundary edge (s, n) of N tets whose two boundary faces (s, n, r_0), (s, n, r_N) are
@@ -504,7 +509,7 @@ class Swapper3D {
   std::size_t try_ring_swap_now(const Star& star, SwapKind kind, Model boundary) {
     const int n = static_cast<int>(star.ring.size());
     if (n < 3 || static_cast<int>(star.cells.size()) > settings_.max_edge_ring || n > 16) return 0;
-    std::vector<Point> ring;
+    FixedVector<Point, kMaxStarRing> ring;
     for (Vertex x : star.ring) ring.push_back(at(x));
     const CriterionChoice choice = settings_.choice;
     const TetQuality quality = [choice](const Point& a, const Point& b, const Point& c, const Point& d) {
@@ -513,37 +518,46 @@ class Swapper3D {
     const auto best = best_ring_triangulation(at(star.s), at(star.n), ring, quality,
                                               n <= 7 ? RingMethod::table : RingMethod::dynamic_programming);
     if (!best) return 0;
-    return apply(star.cells, ring_tets(star.s, star.n, star.ring, best->triangles), kind, boundary, best->worst);
+    // best_ring_triangulation made every new tet strictly positive.
+    return apply(star.cells, ring_tets(star.s, star.n, std::span<const Vertex>(star.ring), best->triangles), kind,
+                 boundary, NewTets::known_positive, best->worst);
   }
 
-  double worst_of_cells(const std::vector<Cell>& cells) {
+  double worst_of_cells(std::span<const Cell> cells) {
     double worst = std::numeric_limits<double>::infinity();
     for (Cell c : cells) worst = std::min(worst, quality_of(c));
     return worst;
   }
 
-  std::size_t apply_ring(const Star& star, const std::vector<std::array<int, 3>>& triangles, SwapKind kind,
+  std::size_t apply_ring(const Star& star, std::span<const std::array<int, 3>> triangles, SwapKind kind,
                          Model boundary) {
-    return apply(star.cells, ring_tets(star.s, star.n, star.ring, triangles), kind, boundary);
+    return apply(star.cells, ring_tets(star.s, star.n, std::span<const Vertex>(star.ring), triangles), kind,
+                 boundary, NewTets::to_check);
   }
+
+  // Whether apply must check that the new tets are strictly positive, or the caller has.
+  enum class NewTets { to_check, known_positive };
+  static constexpr std::array<std::array<int, 3>, 1> kWholeTriangle{{{0, 1, 2}}};  // a ring of 3
 
   // Replaces old by next if every new tet is strictly positive and, for the quality
   // criteria, the worst tet improves; next_worst, when the caller knows it, is the worst
   // quality of next.
-  std::size_t apply(const std::vector<Cell>& old, const std::vector<std::array<Vertex, 4>>& next, SwapKind kind,
-                    Model boundary, std::optional<double> next_worst = std::nullopt) {
-    std::vector<std::array<Point, 4>> points;
+  std::size_t apply(std::span<const Cell> old, std::span<const std::array<Vertex, 4>> next, SwapKind kind,
+                    Model boundary, NewTets check, std::optional<double> next_worst = std::nullopt) {
+    FixedVector<std::array<Point, 4>, RingTets<Vertex>::capacity()> points;
     for (const auto& t : next) {
       points.push_back({at(t[0]), at(t[1]), at(t[2]), at(t[3])});
       const auto& q = points.back();
-      if (geom::orient3d(q[0].data(), q[1].data(), q[2].data(), q[3].data()) <= 0) return 0;
+      if (check == NewTets::to_check && geom::orient3d(q[0].data(), q[1].data(), q[2].data(), q[3].data()) <= 0) {
+        return 0;
+      }
     }
     if (is_delaunay_criterion()) {
       touch_cavity(old);
       record(old, view_.replace_cells(old, next, boundary), kind);
       return 1;
     }
-    if (!next_worst) next_worst = worst_quality(settings_.choice, points);
+    if (!next_worst) next_worst = worst_quality(settings_.choice, std::span<const std::array<Point, 4>>(points));
     if (!improves(worst_of_cells(old), *next_worst)) return 0;
     touch_cavity(old);
     for (Cell c : old) quality_.clear(c);
@@ -557,7 +571,7 @@ class Swapper3D {
   }
 
   // Counts a swap and queues the faces of its new tets.
-  void record(const std::vector<Cell>& old, const std::vector<Cell>& made, SwapKind kind) {
+  void record(std::span<const Cell> old, const std::vector<Cell>& made, SwapKind kind) {
     const bool outer_only = settings_.skip_unchanged && is_delaunay_criterion() &&
                             (kind == SwapKind::two_three || kind == SwapKind::three_two);
     for (Cell c : made) {
@@ -600,7 +614,7 @@ class Swapper3D {
   // max_edge_ring tets (a closed ring of that many vertices, an open one of one more).
   std::size_t largest_useful_ring() const {
     if (is_delaunay_criterion()) return 4;
-    const int longest = std::clamp(settings_.max_edge_ring + 1, 4, static_cast<int>(walk_detail::kMaxRing));
+    const int longest = std::clamp(settings_.max_edge_ring + 1, 4, static_cast<int>(kMaxStarRing));
     return static_cast<std::size_t>(longest);
   }
 
