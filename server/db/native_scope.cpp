@@ -46,7 +46,11 @@ std::vector<Handle> NativeScope::replace_cavity(std::span<const Handle> old_cell
   // A facet named by two old cells lies inside the cavity and goes; a facet named once
   // bounds the cavity and stays (even on the mesh boundary, where it has no cell for a moment).
   const ModelIndex region = db_.cell_class(old_cells[0].index());
-  std::vector<std::uint32_t> kept, inner;
+  auto& [kept, inner, created, nearby] = scratch_;
+  kept.clear();
+  inner.clear();
+  created.clear();
+  nearby.clear();
   for (Handle c : old_cells) {
     for (std::uint32_t f : db_.cell_facets(c.index())) {
       if (f == MeshDb::kNone) continue;
@@ -63,10 +67,9 @@ std::vector<Handle> NativeScope::replace_cavity(std::span<const Handle> old_cell
   for (std::uint32_t f : inner) db_.delete_facet_slot(f);
   // The new cells are made on the kept facets and on facets they make themselves, nothing
   // else (the cavity touches no facet outside it), so facets are found among those.
-  MeshDb::NearbyFacets nearby;
   for (std::uint32_t f : kept) nearby.emplace_back(FacetIndex::key_of(db_.facet_vertices(f).data(), db_.dim()), f);
   std::vector<Handle> out;
-  std::vector<std::uint32_t> created;
+  out.reserve(new_cells.size());
   for (const auto& cell : new_cells) {
     const std::uint32_t c = db_.create_cell_slot_among(cell.data(), region, region, nearby);
     out.push_back(db_.cell_slots().handle(c));

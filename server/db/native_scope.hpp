@@ -39,6 +39,14 @@ class NativeScope {
  private:
   void join_scope(Handle entity, bool is_facet);
 
+  // replace_cavity's working lists, kept between calls so that a swap allocates nothing but
+  // its answer; cleared at the start of each call.
+  struct CavityScratch {
+    std::vector<std::uint32_t> kept, inner, created;
+    MeshDb::NearbyFacets nearby;
+  };
+
+  CavityScratch scratch_;
   Handle set_;
   bool whole_mesh_;
   std::optional<TagId> tag_;
