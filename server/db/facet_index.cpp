@@ -4,11 +4,6 @@
 
 namespace meshswap::db {
 
-namespace {
-// Three compares, not a call to memcmp: this is the hot path of every facet lookup.
-bool same(const FacetIndex::Key& a, const FacetIndex::Key& b) { return a[0] == b[0] && a[1] == b[1] && a[2] == b[2]; }
-}  // namespace
-
 std::uint64_t FacetIndex::hash(const Key& k) {
   // Mix each 32-bit slot with a distinct odd multiplier, then fold the high bits down.
   std::uint64_t h = k[0] * 0x9E3779B97F4A7C15ull;
@@ -23,7 +18,7 @@ std::uint32_t FacetIndex::find(const Key& key) const {
   for (std::size_t i = probe_start(key);; i = (i + 1) & mask) {
     const Entry& e = table_[i];
     if (e.facet == kNotFound) return kNotFound;
-    if (e.facet != kTombstone && same(e.key, key)) return e.facet;
+    if (e.facet != kTombstone && same_key(e.key, key)) return e.facet;
   }
 }
 
@@ -41,7 +36,7 @@ void FacetIndex::insert(const Key& key, std::uint32_t facet) {
       ++live_;
       return;
     }
-    assert(!same(e.key, key));
+    assert(!same_key(e.key, key));
   }
 }
 
@@ -50,7 +45,7 @@ void FacetIndex::erase(const Key& key) {
   for (std::size_t i = probe_start(key);; i = (i + 1) & mask) {
     Entry& e = table_[i];
     assert(e.facet != kNotFound);
-    if (e.facet != kTombstone && same(e.key, key)) {
+    if (e.facet != kTombstone && same_key(e.key, key)) {
       e.facet = kTombstone;
       --live_;
       ++tombstones_;

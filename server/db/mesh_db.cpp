@@ -177,7 +177,7 @@ std::uint32_t MeshDb::create_cell_slot_among(const std::uint32_t* vertices, Mode
   return make_cell_slot(vertices, cls, [&](const std::array<std::uint32_t, 3>& fv) {
     const FacetIndex::Key key = FacetIndex::key_of(fv.data(), dim_);
     for (const auto& [known, f] : nearby) {
-      if (known == key) return f;
+      if (FacetIndex::same_key(known, key)) return f;
     }
     const std::uint32_t f = new_facet_slot(fv.data(), key, new_facet_cls);
     nearby.emplace_back(key, f);

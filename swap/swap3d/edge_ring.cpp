@@ -24,9 +24,10 @@ void check_arguments(std::size_t size, const TetQuality& quality, RingMethod met
 }  // namespace
 
 std::optional<RingChoice> best_ring_triangulation(const Point& s, const Point& n, std::span<const Point> ring,
-                                                  const TetQuality& quality, RingMethod method) {
+                                                  const TetQuality& quality, RingMethod method,
+                                                  std::optional<double> must_beat) {
   check_arguments(ring.size(), quality, method);
-  const RingProblem p{s, n, ring, quality};
+  const RingProblem p{s, n, ring, quality, must_beat};
   return method == RingMethod::table ? best_by_table(p) : best_by_dynamic_programming(p);
 }
 

@@ -56,17 +56,24 @@ enum class RingMethod { table, dynamic_programming };
 /// The valid triangulation (every new tet strictly positive, exact orient3d) that maximizes
 /// the worst new-tet quality; std::nullopt when none is valid.
 ///
+/// must_beat: only triangulations whose worst quality is above it are wanted (a swap must
+/// beat the old tets' worst); std::nullopt when there is none. The answer, when there is one,
+/// is the same as without it, but candidates at or below it end the search of every
+/// triangulation holding them, so fewer are evaluated.
+///
 /// Tie rule (both methods, so they always return the same choice): among triangulations with
 /// exactly equal worst quality, the one whose sorted triangle list is lexicographically
 /// smallest.
 ///
-/// `quality` is called only on positive tets, twice per candidate ring triangle (i, j, k)
-/// whose two tets are both positive, at most once per triangle: table calls it for all such
-/// triangles (2·C(N, 3) times when all are), dynamic_programming only for those it reaches.
+/// `quality` is called only on positive tets, at most twice per candidate ring triangle
+/// (i, j, k) whose two tets are both positive, and at most once per triangle. With no
+/// must_beat, table calls it for all such triangles (2·C(N, 3) times when all are),
+/// dynamic_programming only for those it reaches.
 ///
 /// Preconditions: the ring convention above (every old tet positive). Throws
 /// std::invalid_argument for an N outside the method's range or an empty `quality`.
 std::optional<RingChoice> best_ring_triangulation(const Point& s, const Point& n, std::span<const Point> ring,
-                                                  const TetQuality& quality, RingMethod method);
+                                                  const TetQuality& quality, RingMethod method,
+                                                  std::optional<double> must_beat = std::nullopt);
 
 }  // namespace meshswap::swap

@@ -63,13 +63,41 @@ std::array<RingTable, kMaxTableRing + 1> build_tables() {
   return out;
 }
 
-/// The worst of the triangulation's candidate qualities; std::nullopt when one is invalid.
-std::optional<double> worst_of(const std::vector<int>& triangulation, const std::vector<std::optional<double>>& q) {
+constexpr std::size_t kMaxCandidates = 35;  // C(7, 3)
+
+/// ring_triangle_quality of each candidate of the table, evaluated when first asked for.
+class CandidateQualities {
+ public:
+  CandidateQualities(const RingProblem& p, const RingTable& table) : p_(p), table_(table) {
+    assert(table.triangles.size() <= kMaxCandidates);
+  }
+  std::optional<double> operator()(int candidate) {
+    const auto c = static_cast<std::size_t>(candidate);
+    if (!known_[c]) {
+      const auto& t = table_.triangles[c];
+      q_[c] = ring_triangle_quality(p_, t[0], t[1], t[2]);
+      known_[c] = true;
+    }
+    return q_[c];
+  }
+
+ private:
+  const RingProblem& p_;
+  const RingTable& table_;
+  std::array<std::optional<double>, kMaxCandidates> q_{};
+  std::array<bool, kMaxCandidates> known_{};
+};
+
+/// The worst of the triangulation's candidate qualities, when it is valid and beats `beat`;
+/// std::nullopt otherwise. Candidates after the one that decides it are not evaluated.
+std::optional<double> worst_of(const std::vector<int>& triangulation, CandidateQualities& q,
+                               std::optional<double> beat) {
   std::optional<double> worst;
   for (const int t : triangulation) {
-    const auto& qt = q[static_cast<std::size_t>(t)];
+    const auto qt = q(t);
     if (!qt) return std::nullopt;
     worst = worst ? std::min(*worst, *qt) : *qt;
+    if (beat && !(*worst > *beat)) return std::nullopt;
   }
   return worst;
 }
@@ -84,16 +112,13 @@ const RingTable& ring_table(int n) {
 
 std::optional<RingChoice> best_by_table(const RingProblem& p) {
   const RingTable& table = ring_table(p.size());
-  std::vector<std::optional<double>> q;
-  q.reserve(table.triangles.size());
-  for (const auto& t : table.triangles) q.push_back(ring_triangle_quality(p, t[0], t[1], t[2]));
-
+  CandidateQualities q(p, table);
   // Strictly better only: among equal worst values the first, lexicographically smallest, stays.
   const std::vector<int>* chosen = nullptr;
   double best = 0.0;
   for (const auto& triangulation : table.triangulations) {
-    const auto worst = worst_of(triangulation, q);
-    if (worst && (!chosen || *worst > best)) {
+    const auto worst = worst_of(triangulation, q, chosen ? std::optional<double>(best) : std::nullopt);
+    if (worst) {
       chosen = &triangulation;
       best = *worst;
     }

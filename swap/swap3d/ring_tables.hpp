@@ -1,6 +1,7 @@
 #pragma once
 // The paper's Table I: every triangulation of the ring polygon for N = 3 .. 7, written over
-// the C(N, 3) candidate ring triangles so that each candidate is evaluated once.
+// the C(N, 3) candidate ring triangles so that each candidate is evaluated at most once
+// (when a triangulation still in the running first needs it).
 //
 //     N                  3   4   5   6   7
 //     triangulations     1   2   5  14  42     (Catalan numbers C_{N-2})

@@ -15,7 +15,12 @@ std::optional<double> ring_triangle_quality(const RingProblem& p, int i, int j, 
   }
   const auto& up = tets[0];
   const auto& down = tets[1];
-  return std::min(p.quality(up[0], up[1], up[2], up[3]), p.quality(down[0], down[1], down[2], down[3]));
+  const auto wanted = [&](double q) { return !p.must_beat || q > *p.must_beat; };
+  const double upper = p.quality(up[0], up[1], up[2], up[3]);
+  if (!wanted(upper)) return std::nullopt;
+  const double worse = std::min(upper, p.quality(down[0], down[1], down[2], down[3]));
+  if (!wanted(worse)) return std::nullopt;
+  return worse;
 }
 
 }  // namespace meshswap::swap

@@ -515,8 +515,10 @@ class Swapper3D {
     const TetQuality quality = [choice](const Point& a, const Point& b, const Point& c, const Point& d) {
       return tet_quality(choice, a, b, c, d);
     };
+    // Only a triangulation that would pass apply's improves() is of use.
     const auto best = best_ring_triangulation(at(star.s), at(star.n), ring, quality,
-                                              n <= 7 ? RingMethod::table : RingMethod::dynamic_programming);
+                                              n <= 7 ? RingMethod::table : RingMethod::dynamic_programming,
+                                              improvement_threshold(worst_of_cells(star.cells)));
     if (!best) return 0;
     // best_ring_triangulation made every new tet strictly positive.
     return apply(star.cells, ring_tets(star.s, star.n, std::span<const Vertex>(star.ring), best->triangles), kind,

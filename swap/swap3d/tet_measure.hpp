@@ -17,7 +17,10 @@ double tet_quality(const CriterionChoice& choice, const Point& a, const Point& b
 /// The smallest tet_quality over tets given as 4 points each.
 double worst_quality(const CriterionChoice& choice, std::span<const std::array<Point, 4>> tets);
 
+/// What a configuration must be above to beat one whose worst is `now`.
+inline double improvement_threshold(double now) { return now + kImprovementMargin; }
+
 /// True when `next` beats `now` by more than kImprovementMargin.
-inline bool improves(double now, double next) { return next > now + kImprovementMargin; }
+inline bool improves(double now, double next) { return next > improvement_threshold(now); }
 
 }  // namespace meshswap::swap

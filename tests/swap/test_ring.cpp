@@ -404,7 +404,7 @@ TEST(RingChoice, EachCandidateTetIsEvaluatedOnce) {
     if (n <= 7) {
       CountingQuality table{min_sine};
       ASSERT_TRUE(solve(g, table.function(), RingMethod::table));
-      EXPECT_EQ(table.calls, all) << "N = " << n;
+      EXPECT_LE(table.calls, all) << "N = " << n;
     }
     CountingQuality dp{min_sine};
     ASSERT_TRUE(solve(g, dp.function(), RingMethod::dynamic_programming));
@@ -416,9 +416,39 @@ TEST(RingChoice, EachCandidateTetIsEvaluatedOnce) {
     CountingQuality table{min_sine}, dp{min_sine};
     solve(g, table.function(), RingMethod::table);
     solve(g, dp.function(), RingMethod::dynamic_programming);
-    EXPECT_EQ(table.calls, 2 * valid_candidates(g));
-    EXPECT_LE(dp.calls, table.calls);
+    EXPECT_LE(table.calls, 2 * valid_candidates(g));
+    EXPECT_LE(dp.calls, 2 * valid_candidates(g));
   }
+}
+
+TEST(RingChoice, MustBeatGivesTheSameChoiceOrNone) {
+  // With a bound, the answer is the unbounded one when its worst is above the bound, and
+  // none otherwise; the bounds tried lie below, at and above each ring's optimum.
+  std::mt19937_64 rng(35);
+  int kept = 0, refused = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const int n = 3 + trial % 8;
+    const Ring g = random_ring(rng, n);
+    const auto methods = n <= 7 ? std::vector<RingMethod>{RingMethod::table, RingMethod::dynamic_programming}
+                                : std::vector<RingMethod>{RingMethod::dynamic_programming};
+    for (const auto m : methods) {
+      const auto unbounded = solve(g, min_sine, m);
+      if (!unbounded) continue;
+      for (const double bound : {unbounded->worst - 0.1, unbounded->worst - 1e-9, unbounded->worst, unbounded->worst + 0.05}) {
+        SCOPED_TRACE(::testing::Message() << "N = " << n << ", trial " << trial << ", bound " << bound);
+        const auto bounded = swap::best_ring_triangulation(g.s, g.n, g.r, min_sine, m, bound);
+        if (unbounded->worst > bound) {
+          expect_same(bounded, unbounded);
+          ++kept;
+        } else {
+          EXPECT_FALSE(bounded);
+          ++refused;
+        }
+      }
+    }
+  }
+  EXPECT_GT(kept, 1000);
+  EXPECT_GT(refused, 1000);
 }
 
 TEST(RingChoice, ArgumentsOutsideTheMethodsRangeThrow) {
