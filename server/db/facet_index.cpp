@@ -54,6 +54,12 @@ void FacetIndex::erase(const Key& key) {
   }
 }
 
+void FacetIndex::clear() {
+  table_ = {};
+  live_ = 0;
+  tombstones_ = 0;
+}
+
 void FacetIndex::reserve(std::size_t facets) {
   if (4 * facets > 3 * table_.size()) rebuild(2 * facets);
 }

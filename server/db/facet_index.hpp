@@ -40,6 +40,8 @@ class FacetIndex {
   void erase(const Key& key);
   std::uint32_t size() const { return live_; }
   void reserve(std::size_t facets);
+  /// Empties the index and frees its table.
+  void clear();
 
  private:
   struct Entry {

@@ -105,12 +105,33 @@ std::array<double, 3> MeshDb::coords(Handle vertex) const {
 }
 
 std::uint32_t MeshDb::find_facet(const std::uint32_t* vertices) const {
-  return facet_index_.find(FacetIndex::key_of(vertices, dim_));
+  return facet_index().find(FacetIndex::key_of(vertices, dim_));
+}
+
+void MeshDb::let_facet_index_lapse() {
+  if (!facet_index_current_) return;
+  facet_index_.clear();
+  facet_index_current_ = false;
+}
+
+const FacetIndex& MeshDb::facet_index() const {
+  if (!facet_index_current_) {
+    facet_index_.reserve(fslots_.live_count());
+    for (std::uint32_t f = 0; f < fverts_.size(); ++f) {
+      if (!fslots_.live(f)) continue;
+      // A second facet on the same vertices (never made by this class) stays out, so that
+      // problems() reports it rather than an assertion stopping the rebuild.
+      const FacetIndex::Key key = FacetIndex::key_of(fverts_[f].data(), dim_);
+      if (facet_index_.find(key) == FacetIndex::kNotFound) facet_index_.insert(key, f);
+    }
+    facet_index_current_ = true;
+  }
+  return facet_index_;
 }
 
 std::pair<std::uint32_t, CreationStatus> MeshDb::create_facet_slot(const std::uint32_t* vertices, ModelIndex cls) {
   const FacetIndex::Key key = FacetIndex::key_of(vertices, dim_);
-  if (std::uint32_t f = facet_index_.find(key); f != FacetIndex::kNotFound) {
+  if (std::uint32_t f = facet_index().find(key); f != FacetIndex::kNotFound) {
     return {f, CreationStatus::already_existed};
   }
   return {new_facet_slot(vertices, key, cls), CreationStatus::created_new};
@@ -129,7 +150,7 @@ std::uint32_t MeshDb::new_facet_slot(const std::uint32_t* vertices, const FacetI
   fcells_[f] = {kNone, kNone};
   fcls_[f] = cls;
   for (int i = 0; i < dim_; ++i) ++vfacet_uses_[vertices[i]];
-  facet_index_.insert(key, f);
+  if (facet_index_current_) facet_index_.insert(key, f);
   return f;
 }
 
@@ -291,7 +312,7 @@ void MeshDb::detach_cell_from_vertex(std::uint32_t c, int corner) {
 
 void MeshDb::delete_facet_slot(std::uint32_t f) {
   assert(fcells_[f][0] == kNone);
-  facet_index_.erase(FacetIndex::key_of(fverts_[f].data(), dim_));
+  if (facet_index_current_) facet_index_.erase(FacetIndex::key_of(fverts_[f].data(), dim_));
   for (int i = 0; i < dim_; ++i) --vfacet_uses_[fverts_[f][static_cast<std::size_t>(i)]];
   tags_.forget(fslots_.handle(f));
   fslots_.release(f);
@@ -325,7 +346,7 @@ void MeshDb::reserve(std::size_t vertices, std::size_t facets, std::size_t cells
   fverts_.reserve(facets);
   fcells_.reserve(facets);
   fcls_.reserve(facets);
-  facet_index_.reserve(facets);
+  if (facet_index_current_) facet_index_.reserve(facets);
   cverts_.reserve(cells);
   cfacets_.reserve(cells);
   cvpos_.reserve(cells);

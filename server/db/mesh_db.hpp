@@ -117,6 +117,11 @@ class MeshDb {
   ModelIndex cell_class(std::uint32_t c) const { return ccls_[c]; }
   /// The facet with exactly these vertex slots, or kNone.
   std::uint32_t find_facet(const std::uint32_t* vertices) const;
+  /// Stops keeping the index of facets by vertices and frees it, until a lookup needs it
+  /// (find_facet, create_facet_slot, createEnt, problems()), which rebuilds it from the live
+  /// facets, O(facets). For a run of cavity replacements that never looks a facet up: the
+  /// native swap, whose cavities find their facets among their own (create_cell_slot_among).
+  void let_facet_index_lapse();
   /// The vertex slots of facet i of a cell with these vertices, in the outward orientation
   /// (3D: the remaining vertex is behind; 2D: the cell is on the left).
   static std::array<std::uint32_t, 3> facet_of_cell(int dim, const std::array<std::uint32_t, 4>& cell, int i);
@@ -144,6 +149,8 @@ class MeshDb {
 
  private:
   std::uint32_t new_facet_slot(const std::uint32_t* vertices, const FacetIndex::Key& key, ModelIndex cls);
+  /// The facet index, rebuilt first if it lapsed.
+  const FacetIndex& facet_index() const;
   template <typename FacetOf>
   std::uint32_t make_cell_slot(const std::uint32_t* vertices, ModelIndex cls, FacetOf facet_of);
   void attach_cell_to_facet(std::uint32_t f, std::uint32_t c);
@@ -172,7 +179,10 @@ class MeshDb {
   std::vector<std::array<std::uint32_t, 3>> fverts_;
   std::vector<std::array<std::uint32_t, 2>> fcells_;
   std::vector<ModelIndex> fcls_;
-  FacetIndex facet_index_;
+  // Every live facet by its vertices, while facet_index_current_; empty while it has lapsed
+  // (let_facet_index_lapse). Rebuilt by the const lookups, hence mutable.
+  mutable FacetIndex facet_index_;
+  mutable bool facet_index_current_ = true;
 
   SlotAllocator cslots_;
   std::vector<std::array<std::uint32_t, 4>> cverts_;

@@ -45,6 +45,7 @@ class NativeView3D : public NativeScope {
   /// when it creates none).
   std::vector<Cell> replace_cells(std::span<const Cell> old_cells, std::span<const std::array<Vertex, 4>> new_cells,
                                   Model new_boundary) {
+    db_.let_facet_index_lapse();  // the swap never looks a facet up by its vertices
     return replace_cavity(old_cells, new_cells, new_boundary);
   }
 

@@ -31,8 +31,8 @@ std::vector<std::string> MeshDb::problems() const {
   problems_of_cells(out);
   problems_of_facets(out);
   problems_of_vertices(out);
-  if (facet_index_.size() != fslots_.live_count()) {
-    report(out, "facet index holds " + std::to_string(facet_index_.size()) + " facets, mesh has " +
+  if (facet_index().size() != fslots_.live_count()) {
+    report(out, "facet index holds " + std::to_string(facet_index().size()) + " facets, mesh has " +
                     std::to_string(fslots_.live_count()));
   }
   return out;

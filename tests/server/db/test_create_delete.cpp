@@ -97,6 +97,27 @@ TEST(CreateDelete, RebuildAfterDeletionReusesSlotsAndStaysValid) {
   expect_valid(db);
 }
 
+TEST(CreateDelete, LapsedFacetIndexIsRebuiltWhenLookedUp) {
+  // Cell 1 goes while the index has lapsed, then comes back on the same vertices: its
+  // facets are found again (no new facet), and the existing shared facet is found by createEnt.
+  MeshDb db = from_mesh_data(testing::two_tets_data());
+  db.let_facet_index_lapse();
+  std::vector<Handle> v;
+  for (std::uint32_t i : {1u, 0u, 2u, 4u}) v.push_back(db.vertex_slots().handle(i));
+  db.delete_entity(db.cell_slots().handle(1));
+  db.let_facet_index_lapse();
+  auto [c, status] = db.create_cell(v, 1);
+  EXPECT_EQ(status, CreationStatus::created_new);
+  EXPECT_EQ(db.count(EntityType::face), 7u);
+  db.let_facet_index_lapse();
+  const std::vector<Handle> shared{db.vertex_slots().handle(2), db.vertex_slots().handle(0), db.vertex_slots().handle(1)};
+  auto [f, facet_status] = db.create_facet(shared, 1);
+  EXPECT_EQ(facet_status, CreationStatus::already_existed);
+  EXPECT_EQ(f, db.facet_slots().handle(db.cell_facets(0)[3]));
+  db.let_facet_index_lapse();
+  expect_valid(db);
+}
+
 TEST(CreateDelete, AdjacencyIsSymmetric) {
   MeshDb db = from_mesh_data(testing::two_tets_data());
   for (Handle c : {db.cell_slots().handle(0), db.cell_slots().handle(1)}) {
