@@ -17,6 +17,8 @@
 #include <utility>
 #include <vector>
 
+#include "support/radix_sort.hpp"
+
 namespace meshswap::swap {
 
 template <typename Face>
@@ -36,7 +38,7 @@ class WorstFirstQueue {
       sorted_.push_back({e.key, faces_.size()});
       faces_.push_back(e.face);
     }
-    std::sort(sorted_.begin(), sorted_.end());
+    sort_by_key(sorted_);  // push order rises along entries: the order of (key, push order)
   }
 
   bool empty() const { return next_ == sorted_.size() && heap_.empty(); }

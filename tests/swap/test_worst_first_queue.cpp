@@ -1,6 +1,8 @@
 // WorstFirstQueue pops by (key, push order), whether a face came with start() or push():
-// checked against a plain sort of everything pushed, with pushes between pops.
+// checked against a plain sort of everything pushed, with pushes between pops. sort_by_key,
+// which sorts the starting faces, against std::sort.
 #include <algorithm>
+#include <limits>
 #include <random>
 #include <utility>
 #include <vector>
@@ -43,6 +45,36 @@ TEST(WorstFirstQueue, PopsByKeyThenPushOrder) {
   EXPECT_EQ(popped, expected);
   EXPECT_EQ(popped.size(), 400u);
   EXPECT_TRUE(waiting.empty());
+}
+
+}  // namespace
+}  // namespace meshswap::testing
+
+namespace meshswap::testing {
+namespace {
+
+TEST(SortByKey, SameAsStdSortByKeyThenPayload) {
+  // Many ties, both zeros, infinities, negatives, tiny and huge magnitudes.
+  std::mt19937_64 rng(42);
+  const std::vector<double> pool = {0.0, -0.0, 1.0, -1.0, 0.5, 1e-300, -1e-300, 3e300, -3e300,
+                                    std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                                    std::numeric_limits<double>::denorm_min(), 0.25, 0.2500000000000001};
+  for (std::size_t n : {0u, 1u, 2u, 17u, 1000u, 20000u}) {
+    std::vector<std::pair<double, std::size_t>> items;
+    for (std::size_t i = 0; i < n; ++i) {
+      const bool from_pool = rng() % 2 == 0;
+      const double key = from_pool ? pool[rng() % pool.size()] : std::uniform_real_distribution<double>(-2, 2)(rng);
+      items.push_back({key, i});
+    }
+    auto expected = items;
+    // std::sort by (key, payload); -0.0 == 0.0 there, so ties across the two zeros go by payload.
+    std::sort(expected.begin(), expected.end());
+    swap::sort_by_key(items);
+    ASSERT_EQ(items.size(), expected.size());
+    for (std::size_t i = 0; i < n; ++i) {
+      EXPECT_EQ(items[i].second, expected[i].second) << "n = " << n << ", place " << i;
+    }
+  }
 }
 
 }  // namespace

@@ -1,0 +1,52 @@
+#pragma once
+// sort_by_key: a stable sort of (key, payload) pairs by a double key, least significant byte
+// first (LSD radix, 8 passes of 256 buckets, the passes where every key has the same byte
+// skipped). Stable, so equal keys keep their input order: for pairs whose payloads rise in
+// input order, the result is std::sort's by (key, payload). O(n) against std::sort's
+// O(n log n) comparisons, for the worst-first queue's start of every pass.
+#include <array>
+#include <bit>
+#include <cassert>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace meshswap::swap {
+
+/// An unsigned integer ordered as the double is (no NaN); -0.0 and 0.0 give the same one.
+inline std::uint64_t ordered_bits(double x) {
+  assert(!std::isnan(x));
+  const auto bits = std::bit_cast<std::uint64_t>(x + 0.0);  // -0.0 + 0.0 is +0.0
+  constexpr std::uint64_t kSign = std::uint64_t{1} << 63;
+  return (bits & kSign) ? ~bits : (bits | kSign);
+}
+
+template <typename Payload>
+void sort_by_key(std::vector<std::pair<double, Payload>>& items) {
+  constexpr int kBytes = 8;
+  std::vector<std::uint64_t> keys(items.size());
+  std::array<std::array<std::size_t, 256>, kBytes> counts{};
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    keys[i] = ordered_bits(items[i].first);
+    for (int b = 0; b < kBytes; ++b) ++counts[static_cast<std::size_t>(b)][(keys[i] >> (8 * b)) & 0xff];
+  }
+  std::vector<std::pair<double, Payload>> other(items.size());
+  std::vector<std::uint64_t> other_keys(items.size());
+  for (int b = 0; b < kBytes; ++b) {
+    auto& count = counts[static_cast<std::size_t>(b)];
+    if (items.empty() || count[(keys[0] >> (8 * b)) & 0xff] == items.size()) continue;  // one bucket
+    std::size_t start = 0;
+    for (auto& c : count) start += std::exchange(c, start);  // now: each bucket's first place
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const std::size_t to = count[(keys[i] >> (8 * b)) & 0xff]++;
+      other[to] = items[i];
+      other_keys[to] = keys[i];
+    }
+    items.swap(other);
+    keys.swap(other_keys);
+  }
+}
+
+}  // namespace meshswap::swap
