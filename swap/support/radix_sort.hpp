@@ -23,29 +23,27 @@ inline std::uint64_t ordered_bits(double x) {
   return (bits & kSign) ? ~bits : (bits | kSign);
 }
 
+/// One extra array of items is the only memory it takes (the key bits are recomputed each pass).
 template <typename Payload>
 void sort_by_key(std::vector<std::pair<double, Payload>>& items) {
   constexpr int kBytes = 8;
-  std::vector<std::uint64_t> keys(items.size());
+  const auto byte_of = [](const std::pair<double, Payload>& item, int b) {
+    return static_cast<std::size_t>((ordered_bits(item.first) >> (8 * b)) & 0xff);
+  };
   std::array<std::array<std::size_t, 256>, kBytes> counts{};
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    keys[i] = ordered_bits(items[i].first);
-    for (int b = 0; b < kBytes; ++b) ++counts[static_cast<std::size_t>(b)][(keys[i] >> (8 * b)) & 0xff];
+  for (const auto& item : items) {
+    const std::uint64_t bits = ordered_bits(item.first);
+    for (int b = 0; b < kBytes; ++b) ++counts[static_cast<std::size_t>(b)][(bits >> (8 * b)) & 0xff];
   }
-  std::vector<std::pair<double, Payload>> other(items.size());
-  std::vector<std::uint64_t> other_keys(items.size());
+  std::vector<std::pair<double, Payload>> other;
   for (int b = 0; b < kBytes; ++b) {
     auto& count = counts[static_cast<std::size_t>(b)];
-    if (items.empty() || count[(keys[0] >> (8 * b)) & 0xff] == items.size()) continue;  // one bucket
+    if (items.empty() || count[byte_of(items[0], b)] == items.size()) continue;  // all in one bucket
     std::size_t start = 0;
     for (auto& c : count) start += std::exchange(c, start);  // now: each bucket's first place
-    for (std::size_t i = 0; i < items.size(); ++i) {
-      const std::size_t to = count[(keys[i] >> (8 * b)) & 0xff]++;
-      other[to] = items[i];
-      other_keys[to] = keys[i];
-    }
+    other.resize(items.size());
+    for (const auto& item : items) other[count[byte_of(item, b)]++] = item;
     items.swap(other);
-    keys.swap(other_keys);
   }
 }
 

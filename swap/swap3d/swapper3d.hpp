@@ -209,12 +209,9 @@ class Swapper3D {
   // Every face in scope, worst first, until the queue is empty (see the file comment).
   void run_worst_first(const Progress& progress) {
     WorstFirstQueue<Face> queue;
-    const std::vector<Face> faces = view_.faces_in_scope();
+    std::vector<Face> faces = view_.faces_in_scope();
     make_memo_room(faces.size());
-    std::vector<typename WorstFirstQueue<Face>::Entry> start;
-    start.reserve(faces.size());
-    for (Face f : faces) start.push_back({worst_next_to(f), f});
-    queue.start(std::move(start));
+    queue.start(std::move(faces), [&](Face f) { return worst_next_to(f); });
     std::size_t visited = 0;
     while (!queue.empty()) {
       const auto [key, f] = queue.pop();

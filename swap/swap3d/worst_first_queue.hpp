@@ -29,16 +29,16 @@ class WorstFirstQueue {
     Face face;
   };
 
-  /// The faces a pass starts with, keys given, in push order. Precondition: the queue is empty.
-  void start(std::vector<Entry> entries) {
-    sorted_.clear();
+  /// The faces a pass starts with, in push order, each keyed by key_of(face). Precondition:
+  /// the queue is empty. The faces are kept, not copied: a pass's largest arrays are these.
+  template <typename KeyOf>
+  void start(std::vector<Face> faces, KeyOf key_of) {
+    faces_ = std::move(faces);
     next_ = 0;
-    faces_.clear();
-    for (const Entry& e : entries) {
-      sorted_.push_back({e.key, faces_.size()});
-      faces_.push_back(e.face);
-    }
-    sort_by_key(sorted_);  // push order rises along entries: the order of (key, push order)
+    sorted_.clear();
+    sorted_.reserve(faces_.size());
+    for (std::size_t i = 0; i < faces_.size(); ++i) sorted_.push_back({key_of(faces_[i]), i});
+    sort_by_key(sorted_);  // push order rises along sorted_: the order of (key, push order)
   }
 
   bool empty() const { return next_ == sorted_.size() && heap_.empty(); }

@@ -18,14 +18,16 @@ TEST(WorstFirstQueue, PopsByKeyThenPushOrder) {
   std::mt19937 random(7);
   std::uniform_int_distribution<int> key(0, 20);  // few keys: many ties
   swap::WorstFirstQueue<int> queue;
-  std::vector<swap::WorstFirstQueue<int>::Entry> start;
+  std::vector<int> start;
+  std::vector<double> start_key;
   std::vector<std::pair<double, int>> waiting;  // (key, face); faces are numbered in push order
   int next_face = 0;
   for (; next_face < 200; ++next_face) {
-    start.push_back({static_cast<double>(key(random)), next_face});
-    waiting.emplace_back(start.back().key, next_face);
+    start.push_back(next_face);
+    start_key.push_back(static_cast<double>(key(random)));
+    waiting.emplace_back(start_key.back(), next_face);
   }
-  queue.start(start);
+  queue.start(start, [&](int face) { return start_key[static_cast<std::size_t>(face)]; });
   std::vector<int> popped, expected;
   while (!queue.empty()) {
     const auto e = queue.pop();
@@ -46,12 +48,6 @@ TEST(WorstFirstQueue, PopsByKeyThenPushOrder) {
   EXPECT_EQ(popped.size(), 400u);
   EXPECT_TRUE(waiting.empty());
 }
-
-}  // namespace
-}  // namespace meshswap::testing
-
-namespace meshswap::testing {
-namespace {
 
 TEST(SortByKey, SameAsStdSortByKeyThenPayload) {
   // Many ties, both zeros, infinities, negatives, tiny and huge magnitudes.
