@@ -1,22 +1,27 @@
 #!/usr/bin/env bash
 # Scaling of the native swap (Delaunay then max-min sine) on random-cube meshes of about
-# 10^4 .. 10^7 tets: the tets before and after (Delaunay makes ~6.5 per point, the generator
-# ~3), each step's seconds, swap time per tet before, swaps per second, and the peak memory of
-# the whole `meshswap swap` process (reading and writing the file included).
-#   usage: bench/scaling.sh BUILD_DIR OUT_DIR [POINTS...]   (default: 3300 33000 330000 3300000)
+# 10^4 .. 10^7 tets: the tets before and after (split layout: Delaunay makes ~6.5 per point,
+# the generator ~3), each step's seconds, swap time per tet before, swaps per second, and the
+# peak memory of the whole `meshswap swap` process (reading and writing the file included).
+#   usage: [LAYOUT=split|grid] bench/scaling.sh BUILD_DIR OUT_DIR [POINTS...]
+#          (default: split, 3300 33000 330000 3300000)
+# LAYOUT is random-cube's --layout. split's meshes need more swaps per tet the larger they
+# are; grid's (POINTS is then about the vertex count, ~6 tets each) need a bounded number.
 set -euo pipefail
 build=$1
 out=$2
 shift 2
 sizes=("$@")
 [ ${#sizes[@]} -eq 0 ] && sizes=(3300 33000 330000 3300000)
+layout=${LAYOUT:-split}
 meshswap="$build/client/meshswap"
 mkdir -p "$out"
+echo "layout: $layout"
 printf '%10s %10s %10s %10s %10s %10s %10s %10s %10s %10s\n' points tets "tets after" swaps "Delaunay s" \
   "sine s" "swap s" "us/tet" "swaps/s" "peak MiB"
 for n in "${sizes[@]}"; do
   mesh="$out/cube-$n.msh"
-  "$meshswap" generate random-cube "$mesh" --points "$n" --seed 1 >/dev/null
+  "$meshswap" generate random-cube "$mesh" --points "$n" --seed 1 --layout "$layout" >/dev/null
   /usr/bin/time -f '%M' -o "$out/rss-$n.txt" "$meshswap" swap "$mesh" "$out/cube-$n-swapped.msh" \
     --criterion delaunay,max-min-sine --report "$out/cube-$n.json" >/dev/null
   python3 - "$out/cube-$n.json" "$out/rss-$n.txt" "$n" <<'PY'

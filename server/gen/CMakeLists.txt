@@ -1,9 +1,10 @@
-# server/gen: the test meshes, generated as io::MeshData (random cube; gmsh's hole and circle).
+# server/gen: the test meshes, generated as io::MeshData (random cube, jittered grid cube; gmsh's hole and circle).
 add_library(meshswap_gen STATIC
   cube_model.cpp
   face_sides.cpp
   hilbert.cpp
   insertion_order.cpp
+  jittered_grid.cpp
   random_cube.cpp
   random_points.cpp
   shapes.cpp

@@ -77,6 +77,51 @@ TEST(Cli, GenerateIsDeterministic) {
   EXPECT_EQ(slurp(dir / "a.msh"), slurp(dir / "b.msh"));
 }
 
+TEST(Cli, GenerateLayoutSplitIsTheDefault) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("generate random-cube '" + (dir / "a.msh").string() + "' --points 300 --seed 3").exit_code, 0);
+  ASSERT_EQ(run_cli("generate random-cube '" + (dir / "b.msh").string() + "' --points 300 --seed 3 --layout split").exit_code, 0);
+  EXPECT_EQ(slurp(dir / "a.msh"), slurp(dir / "b.msh"));
+}
+
+// 1000 points: round(cbrt(1000)) - 1 = 9 small cubes per axis, 10^3 vertices, 6 * 9^3 tets.
+TEST(Cli, GenerateGridLayoutThenStatsAndSwap) {
+  TempDir dir;
+  const auto cube = dir / "grid.msh", out = dir / "out.msh", report = dir / "r.json";
+  const CliResult g = run_cli("generate random-cube '" + cube.string() + "' --layout grid --points 1000 --seed 5");
+  ASSERT_EQ(g.exit_code, 0) << g.err;
+  const CliResult s = run_cli("stats '" + cube.string() + "' --json");
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  EXPECT_EQ(json_number(s.out, "cells"), 6 * 9 * 9 * 9);
+  EXPECT_EQ(json_number(s.out, "vertices"), 10 * 10 * 10);
+  EXPECT_EQ(json_number(s.out, "model_faces"), 6);
+  EXPECT_GT(json_number(s.out, "non_delaunay_facets"), 0);
+  const CliResult w = run_cli("swap '" + cube.string() + "' '" + out.string() +
+                              "' --criterion delaunay,max-min-sine --report '" + report.string() + "'");
+  ASSERT_EQ(w.exit_code, 0) << w.err;
+  const std::string json = slurp(report);
+  EXPECT_EQ(json_number(json, "cells_before"), 6 * 9 * 9 * 9);
+  EXPECT_GT(json_number(json, "swaps"), 0);
+  const CliResult after = run_cli("stats '" + out.string() + "' --json");
+  ASSERT_EQ(after.exit_code, 0) << after.err;
+  EXPECT_EQ(json_number(after.out, "vertices"), 10 * 10 * 10);
+  EXPECT_GT(json_number(after.out, "mean_min_sine"), json_number(s.out, "mean_min_sine"));
+}
+
+TEST(Cli, GenerateLayoutMistakesAreUsageErrorsWithoutOutput) {
+  TempDir dir;
+  const auto file = dir / "out.msh";
+  const CliResult bad = run_cli("generate random-cube '" + file.string() + "' --layout hexagonal");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--layout"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("hexagonal"), std::string::npos) << bad.err;
+  const CliResult other_kind = run_cli("generate hole '" + file.string() + "' --layout grid");
+  EXPECT_EQ(other_kind.exit_code, 2);
+  EXPECT_NE(other_kind.err.find("--layout 'grid'"), std::string::npos) << other_kind.err;
+  EXPECT_EQ(run_cli("generate random-cube '" + file.string() + "' --layout").exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(file));
+}
+
 TEST(Cli, SwapRepairsThePoorHoleMeshAndReports) {
   TempDir dir;
   const auto poor = dir / "hole.msh", good = dir / "good.msh", out = dir / "out.msh", report = dir / "r.json";
