@@ -117,4 +117,13 @@ int cell_orientation(const io::MeshData& mesh, std::size_t c) {
   return geom::orient3d(point(mesh, v[0]), point(mesh, v[1]), point(mesh, v[2]), point(mesh, v[3]));
 }
 
+void expect_positive_cells_filling(const io::MeshData& mesh, double total) {
+  long double sum = 0;
+  for (std::size_t c = 0; c < mesh.cell_count(); ++c) {
+    ASSERT_EQ(cell_orientation(mesh, c), 1) << "cell " << c;
+    sum += cell_measure(mesh, c);
+  }
+  EXPECT_NEAR(static_cast<double>(sum), total, total * 1e-12);
+}
+
 }  // namespace meshswap::gen::test

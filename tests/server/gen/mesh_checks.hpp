@@ -27,4 +27,8 @@ int cell_orientation(const io::MeshData& mesh, std::size_t c);
 
 const double* point(const io::MeshData& mesh, std::uint32_t v);
 
+/// Every cell strictly positive (exact), and their measures summing to `total` (relative
+/// tolerance 1e-12): a mesh of the domain without inverted cells or gaps of volume.
+void expect_positive_cells_filling(const io::MeshData& mesh, double total);
+
 }  // namespace meshswap::gen::test

@@ -65,16 +65,8 @@ TEST_F(RandomCube, CountsFollowFromSixTetsAndThreeMorePerPoint) {
   test::expect_consistent(mesh());
 }
 
-TEST_F(RandomCube, EveryTetIsPositivelyOriented) {
-  for (std::size_t c = 0; c < mesh().cell_count(); ++c) {
-    ASSERT_EQ(test::cell_orientation(mesh(), c), 1) << "tet " << c;
-  }
-}
-
-TEST_F(RandomCube, VolumesSumToTheCube) {
-  long double volume = 0;
-  for (std::size_t c = 0; c < mesh().cell_count(); ++c) volume += test::cell_measure(mesh(), c);
-  EXPECT_NEAR(static_cast<double>(volume), 8.0, 8.0 * 1e-12);
+TEST_F(RandomCube, EveryTetIsPositiveAndTheyFillTheCube) {
+  test::expect_positive_cells_filling(mesh(), 8.0);
 }
 
 TEST_F(RandomCube, FacetsOnOneTetAreExactlyTheListedOnes) {
