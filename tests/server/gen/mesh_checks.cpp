@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <map>
 #include <set>
 
 #include "geometry/predicates.hpp"
@@ -124,6 +126,49 @@ void expect_positive_cells_filling(const io::MeshData& mesh, double total) {
     sum += cell_measure(mesh, c);
   }
   EXPECT_NEAR(static_cast<double>(sum), total, total * 1e-12);
+}
+
+int cube_face_plane(const io::MeshData& mesh, const std::uint32_t* tri) {
+  for (int a = 0; a < 3; ++a) {
+    for (const double s : {-1.0, 1.0}) {
+      if (point(mesh, tri[0])[a] == s && point(mesh, tri[1])[a] == s && point(mesh, tri[2])[a] == s) {
+        return 2 * a + static_cast<int>(s + 1) / 2;
+      }
+    }
+  }
+  return -1;
+}
+
+namespace {
+double triangle_area(const double* a, const double* b, const double* c) {
+  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+  return std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) / 2;
+}
+}  // namespace
+
+void expect_facets_tile_cube_faces(const io::MeshData& mesh, double area_tolerance) {
+  const double centre[3] = {0, 0, 0};
+  std::map<int, std::set<io::ModelRef>> classes_on_plane;
+  long double area[6] = {};
+  for (std::size_t f = 0; f < mesh.facet_count(); ++f) {
+    const std::uint32_t* tri = &mesh.facets[3 * f];
+    const int plane = cube_face_plane(mesh, tri);
+    ASSERT_GE(plane, 0) << "facet " << f << " is not on a cube face";
+    EXPECT_EQ(geom::orient3d(point(mesh, tri[0]), point(mesh, tri[1]), point(mesh, tri[2]), centre), -1)
+        << "facet " << f << " does not face outwards";
+    classes_on_plane[plane].insert(mesh.facet_class[f]);
+    area[plane] += triangle_area(point(mesh, tri[0]), point(mesh, tri[1]), point(mesh, tri[2]));
+  }
+  ASSERT_EQ(classes_on_plane.size(), 6u);
+  std::set<io::ModelRef> all;
+  for (const auto& [plane, classes] : classes_on_plane) {
+    EXPECT_EQ(classes.size(), 1u) << "plane " << plane;
+    EXPECT_NEAR(static_cast<double>(area[plane]), 4.0, area_tolerance) << "plane " << plane;
+    all.insert(*classes.begin());
+  }
+  EXPECT_EQ(all.size(), 6u);
 }
 
 }  // namespace meshswap::gen::test

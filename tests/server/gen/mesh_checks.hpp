@@ -31,4 +31,13 @@ const double* point(const io::MeshData& mesh, std::uint32_t v);
 /// tolerance 1e-12): a mesh of the domain without inverted cells or gaps of volume.
 void expect_positive_cells_filling(const io::MeshData& mesh, double total);
 
+/// The side of the cube [-1,1]^3 that holds the triangle: the plane x_a = s (a in 0..2,
+/// s = -1 or +1) as 2 a + (s + 1) / 2; -1 if none does.
+int cube_face_plane(const io::MeshData& mesh, const std::uint32_t* tri);
+
+/// The listed facets of a mesh of the cube [-1,1]^3: each on a side, facing outwards, each
+/// side on one model face of its own, and the facets of a side covering its area 4 (to
+/// within area_tolerance).
+void expect_facets_tile_cube_faces(const io::MeshData& mesh, double area_tolerance);
+
 }  // namespace meshswap::gen::test

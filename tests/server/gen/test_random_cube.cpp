@@ -25,26 +25,6 @@ bool strictly_inside_cube(const double* p) {
   return std::abs(p[0]) < 1 && std::abs(p[1]) < 1 && std::abs(p[2]) < 1;
 }
 
-// The plane x_a = s (a in 0..2, s = -1 or +1) that holds the three vertices, as
-// 2 a + (s + 1) / 2; -1 if none does.
-int cube_face_plane(const io::MeshData& mesh, const std::uint32_t* tri) {
-  for (int a = 0; a < 3; ++a) {
-    for (const double s : {-1.0, 1.0}) {
-      if (point(mesh, tri[0])[a] == s && point(mesh, tri[1])[a] == s && point(mesh, tri[2])[a] == s) {
-        return 2 * a + static_cast<int>(s + 1) / 2;
-      }
-    }
-  }
-  return -1;
-}
-
-double triangle_area(const double* a, const double* b, const double* c) {
-  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-  const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-  return std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) / 2;
-}
-
 class RandomCube : public testing::Test {
  protected:
   static void SetUpTestSuite() { mesh_ = new io::MeshData(random_cube(kPoints, 42)); }
@@ -74,26 +54,7 @@ TEST_F(RandomCube, FacetsOnOneTetAreExactlyTheListedOnes) {
 }
 
 TEST_F(RandomCube, ListedFacetsTileTheSixFacesOutwardsEachFaceOneClass) {
-  const double centre[3] = {0, 0, 0};
-  std::map<int, std::set<io::ModelRef>> classes_on_plane;
-  long double area[6] = {};
-  for (std::size_t f = 0; f < mesh().facet_count(); ++f) {
-    const std::uint32_t* tri = &mesh().facets[3 * f];
-    const int plane = cube_face_plane(mesh(), tri);
-    ASSERT_GE(plane, 0) << "facet " << f << " is not on a cube face";
-    EXPECT_EQ(geom::orient3d(point(mesh(), tri[0]), point(mesh(), tri[1]), point(mesh(), tri[2]), centre), -1)
-        << "facet " << f << " does not face outwards";
-    classes_on_plane[plane].insert(mesh().facet_class[f]);
-    area[plane] += triangle_area(point(mesh(), tri[0]), point(mesh(), tri[1]), point(mesh(), tri[2]));
-  }
-  ASSERT_EQ(classes_on_plane.size(), 6u);
-  std::set<io::ModelRef> all;
-  for (const auto& [plane, classes] : classes_on_plane) {
-    EXPECT_EQ(classes.size(), 1u) << "plane " << plane;
-    EXPECT_EQ(area[plane], 4) << "plane " << plane;
-    all.insert(*classes.begin());
-  }
-  EXPECT_EQ(all.size(), 6u);
+  test::expect_facets_tile_cube_faces(mesh(), 0.0);
 }
 
 TEST_F(RandomCube, CornersOnDistinctModelVerticesPointsOnTheRegion) {
@@ -155,7 +116,7 @@ TEST_F(RandomCube, ModelFacesAreBoundedByTheEdgesOnTheirPlane) {
   for (const auto& e : mesh().model) boundary[e.ref] = e.boundary_tags;
   const io::LowerElements& lines = mesh().lower[0].dim == 1 ? mesh().lower[0] : mesh().lower[1];
   for (std::size_t f = 0; f < mesh().facet_count(); ++f) {
-    const int plane = cube_face_plane(mesh(), &mesh().facets[3 * f]);
+    const int plane = test::cube_face_plane(mesh(), &mesh().facets[3 * f]);
     std::vector<int> on_plane;
     for (std::size_t k = 0; k < 12; ++k) {
       const double* a = point(mesh(), lines.vertices[2 * k]);
