@@ -6,7 +6,6 @@
 #include <array>
 #include <cassert>
 #include <cstddef>
-#include <initializer_list>
 #include <span>
 
 namespace meshswap::swap {
@@ -14,15 +13,8 @@ namespace meshswap::swap {
 template <typename T, std::size_t N>
 class FixedVector {
  public:
-  FixedVector() = default;
-  FixedVector(std::initializer_list<T> items) {
-    for (const T& x : items) push_back(x);
-  }
-
   static constexpr std::size_t capacity() { return N; }
   std::size_t size() const { return size_; }
-  bool empty() const { return size_ == 0; }
-  bool full() const { return size_ == N; }
 
   void push_back(const T& x) {
     assert(size_ < N);
@@ -35,7 +27,6 @@ class FixedVector {
     items_[0] = x;
     ++size_;
   }
-  void clear() { size_ = 0; }
 
   T& operator[](std::size_t i) {
     assert(i < size_);
@@ -54,8 +45,6 @@ class FixedVector {
   T* end() { return items_.data() + size_; }
   const T* begin() const { return items_.data(); }
   const T* end() const { return items_.data() + size_; }
-  T* data() { return items_.data(); }
-  const T* data() const { return items_.data(); }
 
   operator std::span<const T>() const { return {items_.data(), size_}; }
 
