@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "io/key_order.hpp"
+
 namespace meshswap::io::detail {
 namespace {
 constexpr int kTetFacets[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
@@ -41,7 +43,7 @@ std::vector<CellFacet> cell_facets_by_key(const MeshData& mesh) {
     }
   }
   std::sort(out.begin(), out.end(), [](const CellFacet& a, const CellFacet& b) {
-    return a.key != b.key ? a.key < b.key : a.cell < b.cell;
+    return key_then_less(a.key, a.cell, b.key, b.cell);
   });
   return out;
 }

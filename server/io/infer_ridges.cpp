@@ -3,6 +3,7 @@
 
 #include "io/cell_facets.hpp"
 #include "io/infer_steps.hpp"
+#include "io/key_order.hpp"
 #include "io/union_find.hpp"
 
 namespace meshswap::io::detail {
@@ -53,7 +54,7 @@ std::vector<RidgeEntry> facet_ridges(const MeshData& mesh, const InferredFacets&
     }
   }
   std::sort(out.begin(), out.end(), [](const RidgeEntry& a, const RidgeEntry& b) {
-    return a.key != b.key ? a.key < b.key : a.facet < b.facet;
+    return key_then_less(a.key, a.facet, b.key, b.facet);
   });
   return out;
 }

@@ -44,20 +44,20 @@ std::size_t count_dimension(const MeshData& mesh, int dim) {
 }  // namespace
 
 MeshData detail::checked_mesh_data(MeshData mesh, const std::filesystem::path& file, ReadReport* report) {
-  check_shape(mesh, file);
-  check_vertex_indices(mesh, file);
-  check_coordinates(mesh, file);
+  check_arrays(mesh, file);
   ReadReport r;
   r.reoriented_cells = reorient_cells(mesh);
   r.all_reoriented = r.reoriented_cells == mesh.cell_count();
-  check_cells(mesh, file);
-  check_facet_sharing(mesh, file);
+  check_cell_structure(mesh, file);
   if (mesh.facets.empty()) {
     infer_boundary_classification(mesh);
     r.classification_inferred = true;
     r.inferred_model_faces = count_dimension(mesh, mesh.dim - 1);
   }
-  validate_mesh_data(mesh, file);
+  // The cell checks read only cells and vertices, which inference leaves alone; the arrays
+  // are checked again for what it added (facets, classes, the model).
+  check_arrays(mesh, file);
+  check_facets_and_classification(mesh, file);
   if (report) *report = r;
   return mesh;
 }

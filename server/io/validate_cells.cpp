@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "io/cell_facets.hpp"
+#include "io/key_order.hpp"
 #include "io/cell_geometry.hpp"
 #include "io/mesh_file_error.hpp"
 #include "io/text_format.hpp"
@@ -72,7 +73,7 @@ std::vector<Listed> listed_facets(const MeshData& mesh) {
   for (std::size_t f = 0; f < out.size(); ++f)
     out[f] = {facet_key(std::span(mesh.facets).subspan(f * per, per)), f};
   std::sort(out.begin(), out.end(), [](const Listed& a, const Listed& b) {
-    return a.key != b.key ? a.key < b.key : a.facet < b.facet;
+    return key_then_less(a.key, a.facet, b.key, b.facet);
   });
   return out;
 }

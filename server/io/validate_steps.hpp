@@ -12,11 +12,20 @@ struct ReadReport;
 
 namespace meshswap::io::detail {
 
-/// Every check and normalisation read_mesh gives what gmsh produced, in this order: shape,
-/// vertex indices, coordinates, re-orientation of inverted cells, cells, facet sharing, the
-/// inferred classification when no facet is listed, validate_mesh_data. Returns a MeshData
-/// satisfying mesh_data.hpp or throws MeshFileError(file, reason).
+/// Every check and normalisation read_mesh gives what gmsh produced, in this order:
+/// check_arrays, re-orientation of inverted cells, check_cell_structure, the inferred
+/// classification when no facet is listed, check_arrays again, and
+/// check_facets_and_classification: all of validate_mesh_data, each cell check once.
+/// Returns a MeshData satisfying mesh_data.hpp or throws MeshFileError(file, reason).
 MeshData checked_mesh_data(MeshData mesh, const std::filesystem::path& file, ReadReport* report);
+
+/// validate_mesh_data is these three, in this order.
+/// check_shape, check_vertex_indices, check_coordinates.
+void check_arrays(const MeshData& mesh, const std::filesystem::path& file);
+/// check_cells, check_facet_sharing: they read the cells and vertices alone.
+void check_cell_structure(const MeshData& mesh, const std::filesystem::path& file);
+/// check_listed_facets, check_classification.
+void check_facets_and_classification(const MeshData& mesh, const std::filesystem::path& file);
 
 /// dim, array sizes, at least one cell.
 void check_shape(const MeshData& mesh, const std::filesystem::path& file);
