@@ -512,12 +512,12 @@ class Swapper3D {
     const TetQuality quality = [choice](const Point& a, const Point& b, const Point& c, const Point& d) {
       return tet_quality(choice, a, b, c, d);
     };
-    // Only a triangulation that would pass apply's improves() is of use.
+    // Only a triangulation that improves on the old tets is of use: the answer, if any, does.
     const auto best = best_ring_triangulation(at(star.s), at(star.n), ring, quality,
                                               n <= 7 ? RingMethod::table : RingMethod::dynamic_programming,
                                               improvement_threshold(worst_of_cells(star.cells)));
     if (!best) return 0;
-    // best_ring_triangulation made every new tet strictly positive.
+    // best_ring_triangulation made every new tet strictly positive, and beat the old worst.
     return apply(star.cells, ring_tets(star.s, star.n, std::span<const Vertex>(star.ring), best->triangles), kind,
                  boundary, NewTets::known_positive, best->worst);
   }
@@ -540,7 +540,7 @@ class Swapper3D {
 
   // Replaces old by next if every new tet is strictly positive and, for the quality
   // criteria, the worst tet improves; next_worst, when the caller knows it, is the worst
-  // quality of next.
+  // quality of next, already known to improve on old's (the ring search was told to beat it).
   std::size_t apply(std::span<const Cell> old, std::span<const std::array<Vertex, 4>> next, SwapKind kind,
                     Model boundary, NewTets check, std::optional<double> next_worst = std::nullopt) {
     FixedVector<std::array<Point, 4>, RingTets<Vertex>::capacity()> points;
@@ -556,8 +556,10 @@ class Swapper3D {
       record(old, view_.replace_cells(old, next, boundary), kind);
       return 1;
     }
-    if (!next_worst) next_worst = worst_quality(settings_.choice, std::span<const std::array<Point, 4>>(points));
-    if (!improves(worst_of_cells(old), *next_worst)) return 0;
+    if (!next_worst) {
+      next_worst = worst_quality(settings_.choice, std::span<const std::array<Point, 4>>(points));
+      if (!improves(worst_of_cells(old), *next_worst)) return 0;
+    }
     touch_cavity(old);
     for (Cell c : old) quality_.clear(c);
     const std::vector<Cell> made = view_.replace_cells(old, next, boundary);
