@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "io/cell_facets.hpp"
-#include "io/key_order.hpp"
 #include "io/cell_geometry.hpp"
+#include "io/key_order.hpp"
 #include "io/mesh_file_error.hpp"
 #include "io/text_format.hpp"
 #include "io/validate_steps.hpp"
@@ -80,21 +80,21 @@ std::vector<Listed> listed_facets(const MeshData& mesh) {
 
 bool contains_key(const std::vector<CellFacet>& cf, const FacetKey& key) {
   auto it = std::lower_bound(cf.begin(), cf.end(), key,
-                             [](const CellFacet& e, const FacetKey& k) { return e.key < k; });
-  return it != cf.end() && it->key == key;
+                             [](const CellFacet& e, const FacetKey& k) { return compare_keys(e.key, k) < 0; });
+  return it != cf.end() && same_key(it->key, key);
 }
 
 bool contains_key(const std::vector<Listed>& listed, const FacetKey& key) {
   auto it = std::lower_bound(listed.begin(), listed.end(), key,
-                             [](const Listed& e, const FacetKey& k) { return e.key < k; });
-  return it != listed.end() && it->key == key;
+                             [](const Listed& e, const FacetKey& k) { return compare_keys(e.key, k) < 0; });
+  return it != listed.end() && same_key(it->key, key);
 }
 
 void check_listed_are_faces(const MeshData& mesh, const std::vector<Listed>& listed,
                             const std::vector<CellFacet>& cf, const std::filesystem::path& file) {
   for (std::size_t i = 0; i < listed.size(); ++i) {
     const auto& l = listed[i];
-    if (i > 0 && listed[i - 1].key == l.key)
+    if (i > 0 && same_key(listed[i - 1].key, l.key))
       throw MeshFileError(file, "facet " + describe_key(l.key, mesh.dim) + " is listed twice (facets " +
                                     std::to_string(listed[i - 1].facet) + " and " +
                                     std::to_string(l.facet) + ")");
