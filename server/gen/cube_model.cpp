@@ -99,4 +99,8 @@ std::vector<io::ModelEntity> model() {
   return out;
 }
 
+std::vector<io::PhysicalGroup> physicals() {
+  return {{2, 1, "boundary", {1, 2, 3, 4, 5, 6}}, {3, 1, "domain", {1}}};
+}
+
 }  // namespace meshswap::gen::cube

@@ -41,4 +41,12 @@ io::ModelRef face_of(const std::array<std::uint32_t, 3>& corners);
 /// Model vertices, edges, faces and the region, each with the tags of its boundary.
 std::vector<io::ModelEntity> model();
 
+/// The generated cubes' physical groups: "boundary" (2, 1: all six faces), "domain" (3, 1).
+std::vector<io::PhysicalGroup> physicals();
+
+/// Outward orientation of the face opposite vertex i of a positive tet (v0 v1 v2 v3): the
+/// right-hand normal of (a, b, c) points away from vertex i (io/cell_facets.hpp's order).
+inline constexpr std::array<std::array<unsigned, 3>, 4> kOutwardFace = {{
+    {1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}}};
+
 }  // namespace meshswap::gen::cube

@@ -37,11 +37,6 @@ constexpr int kMaxHalvings = 4;
 // Each coordinate of a displacement is at most this fraction of h.
 constexpr double kJitter = 0.4;
 
-// Outward orientation of the face opposite vertex i of a positive tet (v0 v1 v2 v3): the
-// right-hand normal of (a, b, c) points away from vertex i.
-constexpr std::array<std::array<unsigned, 3>, 4> kOutwardFace = {{
-    {1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}}};
-
 bool bit(std::uint32_t c, std::size_t axis) { return ((c >> axis) & 1u) != 0; }
 
 // round(cbrt(n)) in integers: the m with (2m - 1)^3 <= 8n < (2m + 1)^3 (never a tie: (2m + 1)^3
@@ -212,7 +207,7 @@ std::vector<std::pair<std::size_t, unsigned>> kuhn_faces_on(std::size_t axis, st
   std::vector<std::pair<std::size_t, unsigned>> faces;
   for (std::size_t t = 0; t < kuhn.size() / 4; ++t) {
     for (unsigned i = 0; i < 4; ++i) {
-      const auto& f = kOutwardFace[i];
+      const auto& f = cube::kOutwardFace[i];
       const auto on_side = [&](unsigned m) { return bit(kuhn[4 * t + m], axis) == (side == 1); };
       if (std::all_of(f.begin(), f.end(), on_side)) faces.emplace_back(t, i);
     }
@@ -223,7 +218,7 @@ std::vector<std::pair<std::size_t, unsigned>> kuhn_faces_on(std::size_t axis, st
 
 // Model face (2, 2 axis + side + 1) is the cube's side x_axis = side (cube_model.hpp): its
 // k^2 squares are the sides of the small cubes with q[axis] = 0 or k - 1. Tets are positive,
-// so each face opposite a vertex, oriented by kOutwardFace, faces out of its tet: outwards.
+// so each face opposite a vertex, oriented by cube::kOutwardFace, faces out of its tet: outwards.
 void add_boundary(const Grid& g, const std::vector<std::uint32_t>& kuhn, io::MeshData& out) {
   out.facets.reserve(3 * 12 * g.k * g.k);
   out.facet_class.reserve(12 * g.k * g.k);
@@ -240,7 +235,7 @@ void add_boundary(const Grid& g, const std::vector<std::uint32_t>& kuhn, io::Mes
           q[b2] = s2;
           const std::uint32_t* tet0 = &out.cells[4 * 6 * g.cube(q)];
           for (const auto& [t, i] : faces) {
-            for (const unsigned m : kOutwardFace[i]) out.facets.push_back(tet0[4 * t + m]);
+            for (const unsigned m : cube::kOutwardFace[i]) out.facets.push_back(tet0[4 * t + m]);
             out.facet_class.push_back(ref);
           }
         }
@@ -291,7 +286,7 @@ io::MeshData jittered_grid_cube(std::size_t points, std::uint64_t seed) {
   add_boundary(g, kuhn, out);
   add_lower(g, out);
   out.model = cube::model();
-  out.physicals = {{2, 1, "boundary", {1, 2, 3, 4, 5, 6}}, {3, 1, "domain", {1}}};
+  out.physicals = cube::physicals();
   return out;
 }
 

@@ -17,11 +17,6 @@ namespace {
 
 constexpr std::size_t kMaxPoints = ((std::size_t{TetSplitMesh::kNone} - 3) / 4 - 6) / 3;
 
-// Outward orientation of the face opposite vertex i of a positive tet (v0 v1 v2 v3): the
-// right-hand normal of (a, b, c) points away from vertex i.
-constexpr std::array<std::array<unsigned, 3>, 4> kOutwardFace = {{
-    {1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}}};
-
 void insert_points(TetSplitMesh& mesh, RandomPoints& source, std::size_t count) {
   for (std::size_t missing = count; missing > 0;) {
     std::vector<double> xyz;
@@ -41,7 +36,7 @@ void add_boundary(const TetSplitMesh& mesh, io::MeshData& out) {
   std::vector<std::pair<io::ModelRef, std::array<std::uint32_t, 3>>> faces;
   for (const std::uint32_t f : mesh.boundary_faces()) {
     std::array<std::uint32_t, 3> tri{};
-    for (unsigned k = 0; k < 3; ++k) tri[k] = mesh.vertex(f >> 2, kOutwardFace[f & 3][k]);
+    for (unsigned k = 0; k < 3; ++k) tri[k] = mesh.vertex(f >> 2, cube::kOutwardFace[f & 3][k]);
     faces.emplace_back(cube::face_of(tri), tri);
   }
   std::sort(faces.begin(), faces.end());
@@ -77,7 +72,7 @@ io::MeshData to_mesh_data(TetSplitMesh mesh) {
   out.cells = std::move(a.tets);
   add_lower(out);
   out.model = cube::model();
-  out.physicals = {{2, 1, "boundary", {1, 2, 3, 4, 5, 6}}, {3, 1, "domain", {1}}};
+  out.physicals = cube::physicals();
   return out;
 }
 
