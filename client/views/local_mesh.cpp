@@ -199,22 +199,29 @@ void LocalMesh::kill_facet(Local f) {
 
 LocalReplacement LocalMesh::replace(std::span<const Local> old_cells, std::span<const Local> new_cells,
                                     Local new_boundary) {
-  // A facet named by two old cells lies inside the cavity and goes; one named once bounds it.
+  // A facet between two old cells lies inside the cavity and goes; any other facet of an old
+  // cell bounds it. (Told apart before any cell leaves its facets.)
   const Local region = cells_[old_cells[0]].region;
   const auto per = static_cast<std::size_t>(dim_ + 1);
   kept_.clear();
   inner_.clear();
-  for (Local c : old_cells) {
+  for (std::size_t k = 0; k < old_cells.size(); ++k) {
+    const Local c = old_cells[k];
     for (std::size_t i = 0; i < per; ++i) {
       const Local f = cells_[c].facets[i];
-      const auto seen = std::find(kept_.begin(), kept_.end(), f);
-      if (seen == kept_.end()) {
+      const auto& side = facet_cells_[f];
+      const Local other = side[0] == c ? side[1] : side[0];
+      const auto at = std::find(old_cells.begin(), old_cells.end(), other);
+      if (at == old_cells.end()) {
         kept_.push_back(f);
-      } else {
-        kept_.erase(seen);
-        inner_.push_back(f);
+      } else if (static_cast<std::size_t>(at - old_cells.begin()) < k) {
+        inner_.push_back(f);  // once, from its second cell
       }
-      auto& side = facet_cells_[f];  // the database's delete_cell_slot
+    }
+  }
+  for (Local c : old_cells) {
+    for (std::size_t i = 0; i < per; ++i) {
+      auto& side = facet_cells_[cells_[c].facets[i]];  // the database's delete_cell_slot
       if (side[0] == c) side[0] = side[1];
       side[1] = kNoLocal;
     }

@@ -55,6 +55,9 @@ void DbMesh::replaceCavities(std::uint64_t set, std::uint64_t tag, std::span<con
     }
   }
   db::NativeScope scope(db(), live_set(set, kCall), scope_tag);
+  // The checks find facets on cells (MeshDb::find_facet) and the replacements among their
+  // cavity's: keeping the index up to date for every facet made and dropped is wasted.
+  db().let_facet_index_lapse();
   cells.clear();
   cellFacets.clear();
   std::vector<Handle> old;

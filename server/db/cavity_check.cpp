@@ -108,14 +108,15 @@ class CavityCheck {
   }
 
   void facets() {
+    unsure_.clear();
     for (const Named& n : news_) {
       if (n.uses > 2) fail("a facet would be on three new cells");
       Named* old = find_named(olds_, n.key);
       const bool inner = old && old->uses == 2;
-      const bool elsewhere = !old && db_.find_facet(n.key.data()) != MeshDb::kNone;
       if (n.uses == 2) {
         if (n.one_sided) fail("two new cells overlap across a facet");
-        if (elsewhere || (old && !inner)) fail("two new cells would meet on a facet of another cell");
+        if (old && !inner) fail("two new cells would meet on a facet of another cell");
+        if (!old) unsure_.push_back(&n);
         continue;
       }
       if (old && !inner) {
@@ -123,7 +124,7 @@ class CavityCheck {
         old->matched = true;
         continue;
       }
-      if (elsewhere) fail("a new cell would touch a facet outside the cavity");
+      if (!old) unsure_.push_back(&n);
       ++new_boundary_facets_;
     }
     for (const Named& o : olds_) {
@@ -135,6 +136,24 @@ class CavityCheck {
     if ((new_boundary_facets_ > 0) != (dropped_boundary_facets_ > 0)) fail("its new cells do not fill the cavity");
     if (new_boundary_facets_ > 0 && (!db_.model().valid(new_boundary_) || db_.model().dim_of(new_boundary_) != db_.dim() - 1)) {
       fail("new boundary facets need a model entity of dimension " + std::to_string(db_.dim() - 1));
+    }
+    facets_elsewhere();
+  }
+
+  // A new facet that is not the cavity's must not be in the mesh already. It need not be
+  // looked up when the new cells keep the cavity's boundary: then every new cell is
+  // positive and the new cells' boundary is the old cells' (each kept facet covered once,
+  // from the old side; every other facet twice, from opposite sides), so the new cells
+  // cover each point of the cavity exactly once and nothing outside it. A new facet is then
+  // inside the cavity, where no cell of the (valid) mesh around it has a facet. So each is
+  // looked up only where that does not hold: a boundary reconfiguration changes the
+  // boundary, and a facet on no cell may lie anywhere.
+  void facets_elsewhere() const {
+    if (new_boundary_facets_ == 0 && db_.facets_on_no_cell() == 0) return;
+    for (const Named* n : unsure_) {
+      if (db_.find_facet(n->key.data()) == MeshDb::kNone) continue;
+      fail(n->uses == 2 ? "two new cells would meet on a facet of another cell"
+                        : "a new cell would touch a facet outside the cavity");
     }
   }
 
@@ -168,6 +187,7 @@ class CavityCheck {
   const char* call_;
   std::size_t cavity_;
   std::vector<Named> olds_, news_;
+  std::vector<const Named*> unsure_;  // new facets not the cavity's (facets_elsewhere)
   double old_volume_ = 0, new_volume_ = 0;
   double lo_[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi_[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};  // old cells' box
   int new_boundary_facets_ = 0, dropped_boundary_facets_ = 0;

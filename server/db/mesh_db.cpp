@@ -105,7 +105,31 @@ std::array<double, 3> MeshDb::coords(Handle vertex) const {
 }
 
 std::uint32_t MeshDb::find_facet(const std::uint32_t* vertices) const {
+  if (!facet_index_current_ && cell_less_facets_ == 0) return find_facet_on_cells(vertices);
   return facet_index().find(FacetIndex::key_of(vertices, dim_));
+}
+
+// A facet on a cell is that cell's facet opposite the cell's one vertex not on it: so it is
+// found among the cells of any of its vertices.
+std::uint32_t MeshDb::find_facet_on_cells(const std::uint32_t* vertices) const {
+  const auto on_facet = [&](std::uint32_t v) {
+    for (int k = 0; k < dim_; ++k) {
+      if (vertices[k] == v) return true;
+    }
+    return false;
+  };
+  for (std::uint32_t c : vcells_[vertices[0]]) {
+    int off = -1, shared = 0;
+    for (int i = 0; i <= dim_; ++i) {
+      if (on_facet(cverts_[c][static_cast<std::size_t>(i)])) {
+        ++shared;
+      } else {
+        off = i;
+      }
+    }
+    if (shared == dim_) return cfacets_[c][static_cast<std::size_t>(off)];
+  }
+  return kNone;
 }
 
 void MeshDb::let_facet_index_lapse() {
@@ -148,6 +172,7 @@ std::uint32_t MeshDb::new_facet_slot(const std::uint32_t* vertices, const FacetI
   }
   fverts_[f] = {vertices[0], vertices[1], dim_ == 3 ? vertices[2] : kNone};
   fcells_[f] = {kNone, kNone};
+  ++cell_less_facets_;
   fcls_[f] = cls;
   for (int i = 0; i < dim_; ++i) ++vfacet_uses_[vertices[i]];
   if (facet_index_current_) facet_index_.insert(key, f);
@@ -184,7 +209,12 @@ std::pair<Handle, CreationStatus> MeshDb::create_facet(std::span<const Handle> v
 void MeshDb::attach_cell_to_facet(std::uint32_t f, std::uint32_t c) {
   auto& side = fcells_[f];
   assert(side[1] == kNone && "a facet is on at most two cells");
-  (side[0] == kNone ? side[0] : side[1]) = c;
+  if (side[0] == kNone) {
+    side[0] = c;
+    --cell_less_facets_;
+  } else {
+    side[1] = c;
+  }
 }
 
 std::uint32_t MeshDb::create_cell_slot(const std::uint32_t* vertices, ModelIndex cls, ModelIndex new_facet_cls) {
@@ -290,6 +320,7 @@ void MeshDb::delete_cell_slot(std::uint32_t c) {
       side[0] = side[1];
     }
     side[1] = kNone;
+    if (side[0] == kNone) ++cell_less_facets_;
     detach_cell_from_vertex(c, i);
   }
   tags_.forget(cslots_.handle(c));
@@ -312,6 +343,7 @@ void MeshDb::detach_cell_from_vertex(std::uint32_t c, int corner) {
 
 void MeshDb::delete_facet_slot(std::uint32_t f) {
   assert(fcells_[f][0] == kNone);
+  --cell_less_facets_;
   if (facet_index_current_) facet_index_.erase(FacetIndex::key_of(fverts_[f].data(), dim_));
   for (int i = 0; i < dim_; ++i) --vfacet_uses_[fverts_[f][static_cast<std::size_t>(i)]];
   tags_.forget(fslots_.handle(f));

@@ -115,13 +115,17 @@ class MeshDb {
   ModelIndex vertex_class(std::uint32_t v) const { return vcls_[v]; }
   ModelIndex facet_class(std::uint32_t f) const { return fcls_[f]; }
   ModelIndex cell_class(std::uint32_t c) const { return ccls_[c]; }
-  /// The facet with exactly these vertex slots, or kNone.
+  /// The facet with exactly these vertex slots, or kNone. While the index has lapsed and
+  /// every facet is on a cell, it is found among the cells of its first vertex instead.
   std::uint32_t find_facet(const std::uint32_t* vertices) const;
   /// Stops keeping the index of facets by vertices and frees it, until a lookup needs it
   /// (find_facet, create_facet_slot, createEnt, problems()), which rebuilds it from the live
   /// facets, O(facets). For a run of cavity replacements that never looks a facet up: the
-  /// native swap, whose cavities find their facets among their own (create_cell_slot_among).
+  /// native swap, whose cavities find their facets among their own (create_cell_slot_among),
+  /// and Mesh.replaceCavities, whose checks find facets on cells (find_facet).
   void let_facet_index_lapse();
+  /// Live facets on no cell (made alone by createEnt, or left by deleteEnt of their cells).
+  std::uint32_t facets_on_no_cell() const { return cell_less_facets_; }
   /// The vertex slots of facet i of a cell with these vertices, in the outward orientation
   /// (3D: the remaining vertex is behind; 2D: the cell is on the left).
   static std::array<std::uint32_t, 3> facet_of_cell(int dim, const std::array<std::uint32_t, 4>& cell, int i);
@@ -154,6 +158,8 @@ class MeshDb {
   template <typename FacetOf>
   std::uint32_t make_cell_slot(const std::uint32_t* vertices, ModelIndex cls, FacetOf facet_of);
   void attach_cell_to_facet(std::uint32_t f, std::uint32_t c);
+  /// find_facet without the index: precondition, every live facet is on a cell.
+  std::uint32_t find_facet_on_cells(const std::uint32_t* vertices) const;
   void detach_cell_from_vertex(std::uint32_t c, int corner);
   std::vector<std::uint32_t> vertex_slots_of(std::span<const Handle> vertices, std::size_t expected,
                                              const char* call) const;
@@ -183,6 +189,9 @@ class MeshDb {
   // (let_facet_index_lapse). Rebuilt by the const lookups, hence mutable.
   mutable FacetIndex facet_index_;
   mutable bool facet_index_current_ = true;
+  // Invariant: the number of live facets on no cell (also, for a moment, inside a cavity
+  // replacement).
+  std::uint32_t cell_less_facets_ = 0;
 
   SlotAllocator cslots_;
   std::vector<std::array<std::uint32_t, 4>> cverts_;

@@ -28,6 +28,7 @@ bool same_set(const std::uint32_t* a, const std::uint32_t* b, int n) {
 
 std::vector<std::string> MeshDb::problems() const {
   std::vector<std::string> out;
+  facet_index();  // rebuilt first if it lapsed: the facet checks look facets up in it, duplicates included
   problems_of_cells(out);
   problems_of_facets(out);
   problems_of_vertices(out);
@@ -77,6 +78,7 @@ void MeshDb::problems_of_cells(std::vector<std::string>& out) const {
 
 void MeshDb::problems_of_facets(std::vector<std::string>& out) const {
   std::vector<std::uint32_t> uses(vslots_.size(), 0);
+  std::uint32_t cell_less = 0;
   for (std::uint32_t f = 0; f < fslots_.size(); ++f) {
     if (!fslots_.live(f)) continue;
     const auto& fv = fverts_[f];
@@ -88,6 +90,7 @@ void MeshDb::problems_of_facets(std::vector<std::string>& out) const {
     if (find_facet(fv.data()) != f) report(out, facet_name(f) + " is not found by its vertices (duplicate?)");
     const auto& side = fcells_[f];
     if (side[0] == kNone && side[1] != kNone) report(out, facet_name(f) + " has a second cell but no first");
+    if (side[0] == kNone) ++cell_less;
     std::uint32_t cells[2];
     int count = 0;
     for (std::uint32_t c : side) {
@@ -145,6 +148,9 @@ void MeshDb::problems_of_facets(std::vector<std::string>& out) const {
   }
   for (std::uint32_t v = 0; v < vslots_.size(); ++v) {
     if (vslots_.live(v) && uses[v] != vfacet_uses_[v]) report(out, "vertex " + std::to_string(v) + ": facet count is off");
+  }
+  if (cell_less != cell_less_facets_) {
+    report(out, std::to_string(cell_less) + " facets are on no cell, the count says " + std::to_string(cell_less_facets_));
   }
 }
 

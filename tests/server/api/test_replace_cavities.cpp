@@ -184,6 +184,25 @@ TEST(ReplaceCavities, BadCavitiesAreRefusedAndChangeNothing) {
   }
 }
 
+// The new cells' inner facets need no lookup while every facet is on a cell (cavity_check's
+// facets_elsewhere); a facet on no cell may be anywhere, and one on the new edge's vertices
+// would be made twice.
+TEST(ReplaceCavities, ANewFacetAlreadyThereOnNoCellIsRefused) {
+  TwoThree s;
+  // a facet on vertices 0, 3, 4 (on the model face): one the first and third new cells share
+  auto& db = s.m.instance->db;
+  const std::vector<db::Handle> lone{db::Handle{s.vertices[0]}, db::Handle{s.vertices[3]}, db::Handle{s.vertices[4]}};
+  db.create_facet(lone, 0);
+  ASSERT_EQ(db.facets_on_no_cell(), 1u);
+  const auto before = s.m.cells_snapshot();
+  Ids cells, facets;
+  const std::string message = refusal([&] { s.replace(s.old, Made{0, 0}, s.made_vertices, cells, facets); }, 12);
+  EXPECT_NE(message.find("two new cells would meet on a facet of another cell"), std::string::npos) << message;
+  EXPECT_EQ(s.m.cells_snapshot(), before);
+  EXPECT_EQ(s.m.all(EntityType::FACE).size(), 8u);
+  db::testing::expect_valid(db);
+}
+
 TEST(ReplaceCavities, OffsetsThatDoNotFitAreRefused) {
   TwoThree s;
   Ids cells, facets;

@@ -118,6 +118,34 @@ TEST(CreateDelete, LapsedFacetIndexIsRebuiltWhenLookedUp) {
   expect_valid(db);
 }
 
+TEST(CreateDelete, FacetsOnNoCellAreCountedAndTheOthersFoundOnTheirCells) {
+  MeshDb db = from_mesh_data(testing::two_tets_data());
+  EXPECT_EQ(db.facets_on_no_cell(), 0u);
+  db.let_facet_index_lapse();
+  // Every facet is on a cell: found among the cells of its first vertex, the index left lapsed.
+  const std::uint32_t shared[] = {2, 0, 1}, missing[] = {3, 4, 0};
+  EXPECT_EQ(db.find_facet(shared), db.cell_facets(0)[3]);
+  EXPECT_EQ(db.find_facet(missing), MeshDb::kNone);
+  const auto cells_of = [&](std::initializer_list<std::uint32_t> slots) {
+    std::vector<Handle> v;
+    for (std::uint32_t i : slots) v.push_back(db.vertex_slots().handle(i));
+    return v;
+  };
+  db.delete_entity(db.cell_slots().handle(1));  // its three facets not shared are left on no cell
+  EXPECT_EQ(db.facets_on_no_cell(), 3u);
+  db.let_facet_index_lapse();
+  auto [lone, status] = db.create_facet(cells_of({3, 4, 0}), 0);
+  EXPECT_EQ(status, CreationStatus::created_new);
+  EXPECT_EQ(db.facets_on_no_cell(), 4u);
+  db.let_facet_index_lapse();
+  EXPECT_EQ(db.find_facet(missing), lone.index());  // through the index: a facet on no cell is on no cell's list
+  db.create_cell(cells_of({1, 0, 2, 4}), 1);
+  EXPECT_EQ(db.facets_on_no_cell(), 1u);
+  db.delete_entity(lone);
+  EXPECT_EQ(db.facets_on_no_cell(), 0u);
+  expect_valid(db);
+}
+
 TEST(CreateDelete, AdjacencyIsSymmetric) {
   MeshDb db = from_mesh_data(testing::two_tets_data());
   for (Handle c : {db.cell_slots().handle(0), db.cell_slots().handle(1)}) {
