@@ -41,6 +41,22 @@ class NativeView3D : public NativeScope {
   Model face_model(Face f) const { return db_.facet_class(f.index()); }
   int model_dim(Model m) const { return db_.model().dim_of(m); }
   Model cell_region(Cell c) const { return db_.cell_class(c.index()); }
+  /// Prefetching (swap_view_3d.hpp's PrefetchesAhead): what is_live and face_cells read;
+  /// then, reading only that, what the face's cells' handles, vertices and faces read; what
+  /// coords reads.
+  void prefetch_face(Face f) const {
+    db_.facet_slots().prefetch(f.index());
+    __builtin_prefetch(&db_.facet_cells(f.index()));
+  }
+  void prefetch_cells_of(Face f) const {
+    for (std::uint32_t c : db_.facet_cells(f.index())) {
+      if (c == MeshDb::kNone) continue;
+      db_.cell_slots().prefetch(c);
+      __builtin_prefetch(&db_.cell_vertices(c));
+      __builtin_prefetch(&db_.cell_facets(c));
+    }
+  }
+  void prefetch_vertex(Vertex v) const { __builtin_prefetch(db_.vertex_xyz(v)); }
   /// new_boundary: the model face for boundary faces the replacement creates (or any value
   /// when it creates none).
   std::vector<Cell> replace_cells(std::span<const Cell> old_cells, std::span<const std::array<Vertex, 4>> new_cells,

@@ -42,6 +42,11 @@ class SlotAllocator {
   bool live(Handle h) const {
     return h.kind() == kind_ && live(h.index()) && generation_[h.index()] == h.generation();
   }
+  /// Fetches what live(slot) reads into the cache (a hint: see swap/support/prefetch.hpp).
+  void prefetch(std::uint32_t slot) const {
+    __builtin_prefetch(generation_.data() + slot);
+    __builtin_prefetch(alive_.data() + slot);
+  }
   Handle handle(std::uint32_t slot) const { return Handle::make(kind_, generation_[slot], slot); }
 
   std::uint32_t size() const { return static_cast<std::uint32_t>(alive_.size()); }

@@ -12,6 +12,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "support/prefetch.hpp"
+
 namespace meshswap::swap {
 
 /// No dense index: a hash map is used. Made from whatever a dense index would be made from.
@@ -46,6 +48,12 @@ class EntityValues {
     }
   }
 
+  /// Fetches e's value into the cache ahead of a get (support/prefetch.hpp); dense only.
+  void prefetch(Entity e) const {
+    if constexpr (kDense) {
+      if (const std::size_t i = index_(e); i < dense_.size()) swap::prefetch(&dense_[i]);
+    }
+  }
   void clear(Entity e) {
     if constexpr (kDense) {
       set(e, absent_);

@@ -28,6 +28,7 @@ class TouchClock {
 
   /// True when v was touched at a tick after `since`.
   bool touched_after(Vertex v, Tick since) const { return stamps_.get(v) > since; }
+  void prefetch(Vertex v) const { stamps_.prefetch(v); }
 
  private:
   Tick now_ = 1;

@@ -214,6 +214,7 @@ class Swapper3D {
     queue.start(std::move(faces), [&](Face f) { return worst_next_to(f); });
     std::size_t visited = 0;
     while (!queue.empty()) {
+      prefetch_ahead(queue);
       const auto [key, f] = queue.pop();
       // Unchanged faces first: the cheaper test, and such a face is never stale.
       if (!worth_trying(f) || worst_next_to(f) != key) continue;  // or stale
@@ -224,6 +225,32 @@ class Swapper3D {
       if (progress && ++visited % kProgressFaces == 0) progress(result_);
     }
     pending_.clear();
+  }
+
+  // Worst-first order is no order in memory, so each pop would wait for the face's data.
+  // What a pop reads is fetched ahead, in three steps kPrefetchStep pops apart, each step
+  // reading only what the one before fetched: the face (liveness, its cells, its last
+  // failure), then its cells (handles, vertices, faces), then their qualities and vertices
+  // (stamps, coordinates). A hint only: nothing it reads decides anything.
+  static constexpr std::size_t kPrefetchStep = 8;
+  void prefetch_ahead(const WorstFirstQueue<Face>& queue) const {
+    if constexpr (PrefetchesAhead<View>) {
+      if (const Face* f = queue.upcoming(3 * kPrefetchStep)) {
+        view_.prefetch_face(*f);
+        last_failure_.prefetch(*f);
+      }
+      if (const Face* f = queue.upcoming(2 * kPrefetchStep); f && view_.is_live(*f)) view_.prefetch_cells_of(*f);
+      if (const Face* f = queue.upcoming(kPrefetchStep); f && view_.is_live(*f)) {
+        for (Cell c : view_.face_cells(*f)) {
+          if (!view_.is_cell(c)) continue;
+          quality_.prefetch(c);
+          for (Vertex x : view_.cell_vertices(c)) {
+            clock_.prefetch(x);
+            view_.prefetch_vertex(x);
+          }
+        }
+      }
+    }
   }
 
   // The worst quality of the face's tets (one or two).

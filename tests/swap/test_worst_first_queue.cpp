@@ -1,6 +1,6 @@
 // WorstFirstQueue pops by (key, push order), whether a face came with start() or push():
 // checked against a plain sort of everything pushed, with pushes between pops. sort_by_key,
-// which sorts the starting faces, against std::sort.
+// which sorts the starting faces, against std::sort. What upcoming() names ahead.
 #include <algorithm>
 #include <limits>
 #include <random>
@@ -47,6 +47,23 @@ TEST(WorstFirstQueue, PopsByKeyThenPushOrder) {
   EXPECT_EQ(popped, expected);
   EXPECT_EQ(popped.size(), 400u);
   EXPECT_TRUE(waiting.empty());
+}
+
+TEST(WorstFirstQueue, UpcomingNamesTheStartingFacesInTheOrderTheyWillPop) {
+  swap::WorstFirstQueue<int> queue;
+  const std::vector<double> keys{3, 1, 2, 1, 0};
+  queue.start({0, 1, 2, 3, 4}, [&](int face) { return keys[static_cast<std::size_t>(face)]; });
+  ASSERT_NE(queue.upcoming(4), nullptr);
+  EXPECT_EQ(*queue.upcoming(4), 0);
+  EXPECT_EQ(queue.upcoming(5), nullptr);
+  queue.push(0.5, 9);  // pushed faces are not named: upcoming looks at the starting faces only
+  std::vector<int> named{*queue.upcoming(0)}, popped;
+  while (!queue.empty()) {
+    popped.push_back(queue.pop().face);
+    if (const int* next = queue.upcoming(0)) named.push_back(*next);
+  }
+  EXPECT_EQ(popped, (std::vector<int>{4, 9, 1, 3, 2, 0}));
+  EXPECT_EQ(named, (std::vector<int>{4, 1, 1, 3, 2, 0}));
 }
 
 TEST(SortByKey, SameAsStdSortByKeyThenPayload) {
