@@ -57,6 +57,10 @@ class NativeView3D : public NativeScope {
     }
   }
   void prefetch_vertex(Vertex v) const { __builtin_prefetch(db_.vertex_xyz(v)); }
+  template <typename Fn>
+  void for_each_cell_around(Vertex v, Fn fn) const {
+    for (std::uint32_t c : db_.vertex_cells(v)) fn(db_.cell_slots().handle(c));
+  }
   /// new_boundary: the model face for boundary faces the replacement creates (or any value
   /// when it creates none).
   std::vector<Cell> replace_cells(std::span<const Cell> old_cells, std::span<const std::array<Vertex, 4>> new_cells,

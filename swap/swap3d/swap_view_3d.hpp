@@ -64,4 +64,11 @@ concept PrefetchesAhead = requires(const V& cv, typename V::Face f, typename V::
   cv.prefetch_vertex(x);
 };
 
+/// Optional: a view that can list the cells around a vertex, for_each_cell_around(x, fn),
+/// lets the worst-first passes hold back the faces that cannot be tried (swapper3d.hpp).
+template <typename V>
+concept EnumeratesCellsAround = requires(const V& cv, typename V::Vertex x) {
+  cv.for_each_cell_around(x, [](typename V::Cell) {});
+};
+
 }  // namespace meshswap::swap

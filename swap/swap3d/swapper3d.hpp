@@ -129,7 +129,9 @@ class Swapper3D {
         settings_(settings),
         quality_(kUnknownQuality, CellIndexOf{&view}),
         clock_(VertexIndexOf{&view}),
-        last_failure_(0, FaceIndexOf{&view}) {}
+        last_failure_(0, FaceIndexOf{&view}),
+        start_order_(0, FaceIndexOf{&view}),
+        held_(0, FaceIndexOf{&view}) {}
 
   /// Swaps face f if it should be (and, with recursion, what that makes swappable).
   std::size_t swap(Face f) {
@@ -211,7 +213,7 @@ class Swapper3D {
     WorstFirstQueue<Face> queue;
     std::vector<Face> faces = view_.faces_in_scope();
     make_memo_room(faces.size());
-    queue.start(std::move(faces), [&](Face f) { return worst_next_to(f); });
+    start_pass(queue, std::move(faces));
     std::size_t visited = 0;
     while (!queue.empty()) {
       prefetch_ahead(queue);
@@ -225,6 +227,53 @@ class Swapper3D {
       if (progress && ++visited % kProgressFaces == 0) progress(result_);
     }
     pending_.clear();
+    held_queue_ = nullptr;
+  }
+
+  // ---- holding back the faces that cannot be tried ------------------------------------------
+  // A face unchanged since it last failed when a pass starts stays so, and is dropped when
+  // popped, unless a swap touches one of its vertices before its turn. So such a face is
+  // held back from the queue, and revived (queued at the place it would have had) when a
+  // swap first touches a vertex of one of the cells it bounds: every face of every cell
+  // around each vertex of the cavity, before the cavity's tets go. Until then its tets are
+  // those of the pass's start, so its key is what it would have been. The queue then pops
+  // exactly what it would have popped, less faces that would have been dropped.
+  //
+  // Invariant: held_[f] is 1 exactly for the live faces held back in this pass and not yet
+  // revived (a face goes only with a cavity, whose vertices revive it first).
+  static constexpr bool kCanHold = DenselyNumbersFaces<View> && EnumeratesCellsAround<View>;
+
+  void start_pass(WorstFirstQueue<Face>& queue, std::vector<Face> faces) {
+    const auto key_of = [&](Face f) { return worst_next_to(f); };
+    if (!kCanHold || !settings_.skip_unchanged) return queue.start(std::move(faces), key_of);
+    pass_start_ = clock_.now();
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < faces.size(); ++i) {
+      const Face f = faces[i];
+      start_order_.set(f, static_cast<std::uint32_t>(i));
+      const bool hold = unchanged_since_last_try(f);
+      held_.set(f, hold ? 1 : 0);
+      if (!hold) faces[kept++] = f;
+    }
+    faces.resize(kept);
+    queue.start(std::move(faces), key_of, [this](Face f) { return start_order_.get(f); });
+    held_queue_ = &queue;
+  }
+
+  // Called for each vertex of a cavity before the cavity's tets go.
+  void revive_around(Vertex x) {
+    if (!held_queue_ || clock_.touched_after(x, pass_start_)) return;  // none held here since then
+    if constexpr (kCanHold) {
+      view_.for_each_cell_around(x, [&](Cell c) {
+        for (Face g : view_.cell_faces(c)) {
+          if (!held_.get(g)) continue;
+          held_.set(g, 0);
+          const double key = worst_next_to(g);
+          const std::uint32_t order = start_order_.get(g);
+          if (held_queue_->still_to_come(key, order)) held_queue_->revive(key, order, g);
+        }
+      });
+    }
   }
 
   // Worst-first order is no order in memory, so each pop would wait for the face's data.
@@ -356,11 +405,15 @@ class Swapper3D {
     return true;
   }
 
-  // A new tick, and every vertex of the cavity stamped with it (before its tets go).
+  // A new tick, and every vertex of the cavity stamped with it (before its tets go), after
+  // reviving the faces held back around it.
   void touch_cavity(std::span<const Cell> old) {
     clock_.tick();
     for (Cell c : old) {
-      for (Vertex x : view_.cell_vertices(c)) clock_.touch(x);
+      for (Vertex x : view_.cell_vertices(c)) {
+        revive_around(x);
+        clock_.touch(x);
+      }
     }
   }
 
@@ -656,6 +709,11 @@ class Swapper3D {
   EdgeMemo<Vertex, Tick> beyond_edge_failures_;  // try_beyond_edge's failures
   EdgeMemo<Vertex, Tick> ring_failures_;         // try_ring_swap's failures
   EntityValues<Face, Tick, FaceIndexOf> last_failure_;  // when each face last failed (0: never)
+  // holding back (start_pass): this pass's queue while it holds faces back, its start
+  EntityValues<Face, std::uint32_t, FaceIndexOf> start_order_;  // place in the pass's start list
+  EntityValues<Face, std::uint8_t, FaceIndexOf> held_;
+  WorstFirstQueue<Face>* held_queue_ = nullptr;
+  Tick pass_start_ = 0;
 };
 
 }  // namespace meshswap::swap

@@ -66,6 +66,57 @@ TEST(WorstFirstQueue, UpcomingNamesTheStartingFacesInTheOrderTheyWillPop) {
   EXPECT_EQ(named, (std::vector<int>{4, 1, 1, 3, 2, 0}));
 }
 
+// A queue started without some faces, which are revived now and then, pops what the queue
+// started with all of them pops, less the faces held back and not revived before their turn;
+// still_to_come says whether that turn has come.
+TEST(WorstFirstQueue, RevivedFacesPopWhereTheyWouldHavePopped) {
+  std::mt19937 random(11);
+  std::uniform_int_distribution<int> key(0, 12);  // many ties, among starting, revived and pushed faces
+  for (int round = 0; round < 20; ++round) {
+    std::vector<double> start_key;
+    std::vector<int> all, kept;
+    std::vector<char> held;
+    for (int f = 0; f < 300; ++f) {
+      all.push_back(f);
+      start_key.push_back(static_cast<double>(key(random)));
+      held.push_back(random() % 3 == 0 ? 1 : 0);
+      if (!held.back()) kept.push_back(f);
+    }
+    const auto key_of = [&](int f) { return start_key[static_cast<std::size_t>(f)]; };
+    swap::WorstFirstQueue<int> whole, partial;
+    whole.start(all, key_of);
+    partial.start(kept, key_of, [](int f) { return static_cast<std::uint32_t>(f); });
+    std::vector<char> popped(300, 0);  // by the whole queue
+    int next_face = 300;
+    while (!whole.empty()) {
+      const auto e = whole.pop();
+      if (e.face < 300) popped[static_cast<std::size_t>(e.face)] = 1;
+      if (e.face < 300 && held[static_cast<std::size_t>(e.face)] == 1) continue;  // never revived: not in partial
+      ASSERT_FALSE(partial.empty());
+      const auto p = partial.pop();  // a face held back pops here only if revived in time
+      ASSERT_EQ(p.face, e.face) << "round " << round;
+      ASSERT_EQ(p.key, e.key);
+      // Both queues at the same place (as while the kernel tries the face just popped):
+      // revive a few held faces, push a face.
+      for (int tries = 0; tries < 3; ++tries) {
+        const auto h = static_cast<std::size_t>(random() % 300);
+        if (held[h] != 1) continue;
+        const bool to_come = partial.still_to_come(start_key[h], static_cast<std::uint32_t>(h));
+        ASSERT_EQ(to_come, !popped[h]) << "face " << h;
+        held[h] = 2;  // revived, or (already passed by the whole queue) passed over for good
+        if (to_come) partial.revive(start_key[h], static_cast<std::uint32_t>(h), static_cast<int>(h));
+      }
+      if (next_face < 600 && random() % 2 == 0) {
+        const double pushed = static_cast<double>(key(random));
+        whole.push(pushed, next_face);
+        partial.push(pushed, next_face);
+        ++next_face;
+      }
+    }
+    EXPECT_TRUE(partial.empty());
+  }
+}
+
 TEST(SortByKey, SameAsStdSortByKeyThenPayload) {
   // Many ties, both zeros, infinities, negatives, tiny and huge magnitudes.
   std::mt19937_64 rng(42);
