@@ -20,8 +20,9 @@
 // run), repeated until one swaps nothing. A swap never mixes regions, never
 // touches a face on a model face but by a 2-2 within one model face, and never inverts a tet.
 // Attempts whose outcome is known are not made (a face or an edge none of whose vertices a
-// swap has touched since it last failed: TouchClock, EdgeMemo); which swaps happen, and in
-// which order, never depends on that (test_swap3d_skipping.cpp).
+// swap has touched since it last failed: TouchClock, EdgeMemo; a worst-first pass holds such
+// faces back from its queue until a swap touches them); which swaps happen, and in which
+// order, never depends on that (test_swap3d_skipping.cpp).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -211,6 +212,10 @@ class Swapper3D {
   // Every face in scope, worst first, until the queue is empty (see the file comment).
   void run_worst_first(const Progress& progress) {
     WorstFirstQueue<Face> queue;
+    const struct Unhold {
+      Swapper3D* s;
+      ~Unhold() { s->held_queue_ = nullptr; }  // however the pass ends
+    } unhold{this};
     std::vector<Face> faces = view_.faces_in_scope();
     make_memo_room(faces.size());
     start_pass(queue, std::move(faces));
@@ -227,7 +232,6 @@ class Swapper3D {
       if (progress && ++visited % kProgressFaces == 0) progress(result_);
     }
     pending_.clear();
-    held_queue_ = nullptr;
   }
 
   // ---- holding back the faces that cannot be tried ------------------------------------------
@@ -709,8 +713,9 @@ class Swapper3D {
   EdgeMemo<Vertex, Tick> beyond_edge_failures_;  // try_beyond_edge's failures
   EdgeMemo<Vertex, Tick> ring_failures_;         // try_ring_swap's failures
   EntityValues<Face, Tick, FaceIndexOf> last_failure_;  // when each face last failed (0: never)
-  // holding back (start_pass): this pass's queue while it holds faces back, its start
-  EntityValues<Face, std::uint32_t, FaceIndexOf> start_order_;  // place in the pass's start list
+  // Holding back (start_pass): each starting face's place in the pass's start list, which
+  // are held back, the pass's queue while it holds some, and the tick the pass started at.
+  EntityValues<Face, std::uint32_t, FaceIndexOf> start_order_;
   EntityValues<Face, std::uint8_t, FaceIndexOf> held_;
   WorstFirstQueue<Face>* held_queue_ = nullptr;
   Tick pass_start_ = 0;

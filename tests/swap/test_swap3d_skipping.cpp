@@ -1,5 +1,5 @@
-// Skipping what cannot have changed (Swap3DSettings::skip_unchanged: TouchClock, EdgeMemo)
-// must give the very swaps that trying everything again gives: the same cells, in the same
+// Skipping what cannot have changed (Swap3DSettings::skip_unchanged: TouchClock, EdgeMemo,
+// and the worst-first passes' holding back of unchanged faces) must give the very swaps that trying everything again gives: the same cells, in the same
 // slots, for every criterion, on meshes of one and two regions.
 #include <gtest/gtest.h>
 
