@@ -13,7 +13,8 @@
 // (Every starting face was pushed before every face in the heap.)
 //
 // A caller may hold some starting faces back, ones it knows would be dropped when popped,
-// and revive() any of them later, while its place is still to come: it then pops there.
+// and revive() any of them later, while its place is still to come: it waits in a heap of
+// its own and pops there. The pop then takes the smallest of three fronts.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
