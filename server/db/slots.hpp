@@ -42,7 +42,7 @@ class SlotAllocator {
   bool live(Handle h) const {
     return h.kind() == kind_ && live(h.index()) && generation_[h.index()] == h.generation();
   }
-  /// Fetches what live(slot) reads into the cache (a hint: see swap/support/prefetch.hpp).
+  /// Asks for what live(slot) reads to be fetched into the cache (a hint: it reads nothing).
   void prefetch(std::uint32_t slot) const {
     __builtin_prefetch(generation_.data() + slot);
     __builtin_prefetch(alive_.data() + slot);

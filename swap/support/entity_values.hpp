@@ -12,8 +12,6 @@
 #include <unordered_map>
 #include <vector>
 
-#include "support/prefetch.hpp"
-
 namespace meshswap::swap {
 
 /// No dense index: a hash map is used. Made from whatever a dense index would be made from.
@@ -48,10 +46,10 @@ class EntityValues {
     }
   }
 
-  /// Fetches e's value into the cache ahead of a get (support/prefetch.hpp); dense only.
+  /// Asks for e's value to be fetched into the cache ahead of a get (a hint); dense only.
   void prefetch(Entity e) const {
     if constexpr (kDense) {
-      if (const std::size_t i = index_(e); i < dense_.size()) swap::prefetch(&dense_[i]);
+      if (const std::size_t i = index_(e); i < dense_.size()) __builtin_prefetch(&dense_[i]);
     }
   }
   void clear(Entity e) {
