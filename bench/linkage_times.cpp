@@ -8,7 +8,10 @@
 // linkage is slow (a socket round trip per entity), so it runs only with --single-remote.
 // --json FILE also writes every round's figures: mesh, cells, swaps, passes per step, and per
 // way its seconds in every round, median and ratio to native.
+#include <time.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -61,7 +64,20 @@ struct Timings {
   std::vector<Way> ways;
   std::map<std::string, std::vector<double>> seconds;  // by way name, one per round
   SwapRun last;                                        // native's, for swaps and passes
+  // Remote ways only, per round: the whole run (the server's load and save too), its wall
+  // seconds and the CPU seconds of client and server together.
+  std::map<std::string, std::vector<double>> whole_wall, whole_cpu;
 };
+
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+double wall_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
 
 void write_json(const std::string& file, const std::string& mesh, std::size_t cells, const Timings& t) {
   JsonWriter j;
@@ -101,13 +117,16 @@ int run(int argc, char** argv) {
   if (!args.has("no-remote")) server = std::make_unique<SpawnedServer>(server_beside_this_program());
   const auto out = std::filesystem::temp_directory_path() / "meshswap-linkage-times.msh";
 
-  Timings t{all, {}, {}};
+  Timings t{all, {}, {}, {}, {}};
   auto& seconds = t.seconds;
   for (int round = 0; round < runs; ++round) {
     for (const Way& w : all) {
       SwapRun r;
       if (w.linkage == Linkage::remote) {
+        const double wall = wall_seconds(), cpu = process_cpu_seconds() + server->cpu_seconds();
         r = run_remote(mesh, out.string(), RemoteTarget{server->address(), false}, ApiCalls{w.pattern, false}, plan);
+        t.whole_wall[w.name()].push_back(wall_seconds() - wall);
+        t.whole_cpu[w.name()].push_back(process_cpu_seconds() + server->cpu_seconds() - cpu);
       } else {
         auto instance = std::make_shared<api::MeshInstance>(db::from_mesh_data(data));
         r = run_in_process(instance, w.linkage, ApiCalls{w.pattern, false}, plan);
@@ -125,6 +144,12 @@ int run(int argc, char** argv) {
   for (const Way& w : all) {
     const double m = median(seconds[w.name()]);
     std::printf("%-16s %12.4f %10.2f\n", w.name().c_str(), m, m / native);
+  }
+  // The server applies the block pattern's batches while the client swaps on, so the remote
+  // block's swap time is shorter than the CPU time both spend: both are shown.
+  for (const auto& [name, walls] : t.whole_wall) {
+    std::printf("%s, the whole run (the server's load and save too): %.4f s wall, %.4f s CPU of client and server\n",
+                name.c_str(), median(walls), median(t.whole_cpu.at(name)));
   }
   return 0;
 }

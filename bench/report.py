@@ -188,8 +188,9 @@ only (transfers to and from the client included; reading and writing files not).
 ## Table VI — relative time, native = 1
 
 "single" is the paper's call pattern (one entity per call); "block" copies the mesh by block
-calls into dense local arrays, swaps on the copy and sends the swaps in batches (one
-`replaceCavities` call per pass). The paper's TSTT column is our glue with its pattern; its -Babel column our bypass
+calls into dense local arrays, swaps on the copy and sends the swaps in batches of ~1,300 on
+a cavity stream (`streamCavities`, unanswered: over a socket the server applies one batch while
+the client computes the next; the handles made are collected once per pass). The paper's TSTT column is our glue with its pattern; its -Babel column our bypass
 with its pattern. The paper's call pattern over the remote linkage is not run on Rand2 (a
 socket round trip per entity: tens of minutes).
 

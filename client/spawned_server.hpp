@@ -19,6 +19,8 @@ class SpawnedServer {
 
   /// Where to connect ("unix:PATH").
   const std::string& address() const { return address_; }
+  /// The CPU seconds (user and system) the server has used so far, to the kernel's tick.
+  double cpu_seconds() const;
 
  private:
   void wait_until_listening(int from_child);

@@ -245,4 +245,25 @@ interface Mesh {
   # Results: every cell made, in order, and their facets (dim+1 per cell, facet i opposite
   # vertex i) as they were when the cell was made. An error names the failing cavity; the
   # cavities before it stay applied.
+
+  openCavityStream @49 (set :UInt64, tag :UInt64) -> (stream :UInt64);
+  # A cavity stream: replaceCavities in batches that need not wait for one another, so that a
+  # client can compute the next batch while the mesh applies the last (streamCavities), and
+  # that answer together (collectCavities). New cells and facets join `set`, and get `tag`, as
+  # in replaceCavities. The handle is the caller's until closeCavityStream.
+  streamCavities @50 (stream :UInt64,
+                      oldCells :List(UInt64), oldMade :List(UInt32), oldOffsets :List(Int32),
+                      newVertices :List(UInt64), newOffsets :List(Int32), newBoundaries :List(UInt64))
+      -> stream;
+  # Applies the cavities as replaceCavities does, one after the other, except that an oldMade
+  # j > 0 stands for the j-th cell the stream has made since its last collectCavities (over
+  # every batch). Unanswered: the first failure (the batch and cavity named; the cavities before
+  # it stay applied, none after it is) ends the stream, and every later call on it fails with
+  # that error.
+  collectCavities @51 (stream :UInt64) -> (cells :List(UInt64), cellFacets :List(UInt64));
+  # Every cell the stream has made since its last collectCavities, in order, and their facets
+  # (as replaceCavities answers), once every batch sent before is applied; the count of
+  # streamCavities' oldMade starts again. Fails with the stream's failure, if any.
+  closeCavityStream @52 (stream :UInt64) -> ();
+  # Frees the stream (failed or not); its handle is invalid afterwards.
 }

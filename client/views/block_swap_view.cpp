@@ -7,9 +7,11 @@ namespace meshswap::views {
 
 namespace {
 
-// A queue this long (vertex handles of new cells, ~8 MiB) is sent at once: it keeps every
-// message far below the transport's limit.
-constexpr std::size_t kMaxQueuedVertices = std::size_t{1} << 20;
+// A queue this long (vertex handles of new cells, 128 KiB; ~1,300 cavities of a 3D swap) is
+// sent as one batch: small enough for a socket's buffer, so that it leaves at once and the
+// database starts on it while the swap makes the next; large enough that the calls cost
+// nothing beside the cavities.
+constexpr std::size_t kBatchVertices = std::size_t{1} << 14;
 
 }  // namespace
 
@@ -30,7 +32,7 @@ std::vector<Local> BlockSwapView::facets_in_scope() {
     }
     return out;
   }
-  send();
+  collect();
   std::vector<Id> all;
   api_.mesh.getEntities(scope_.set, type_of_dimension(mesh_.dim() - 1), idl::EntityTopology::ALL_TOPOLOGIES, all);
   const std::vector<Local> local = mesh_.facets_of(all);
@@ -46,16 +48,16 @@ std::vector<Local> BlockSwapView::facets_in_scope() {
 
 std::vector<Local> BlockSwapView::replace_cells(std::span<const Local> old_cells, std::span<const Local> new_cells,
                                                 Local new_boundary) {
-  if (new_boundaries_.empty()) first_made_ = static_cast<Local>(mesh_.cell_count());
-  replaced_ = true;
+  if (!uncollected_) first_made_ = static_cast<Local>(mesh_.cell_count());
+  uncollected_ = replaced_ = true;
   LocalReplacement r = mesh_.replace(old_cells, new_cells, new_boundary);
   queue(old_cells, r, new_boundary);
-  if (new_vertices_.size() >= kMaxQueuedVertices) send();
+  if (new_vertices_.size() >= kBatchVertices) send_batch();
   return std::move(r.made);
 }
 
-// An old cell the database has named goes by its handle; one made by the queue itself, by
-// its place among the cells the queue makes (oldMade, 1-based).
+// An old cell the database has named goes by its handle; one made since the last collect, by
+// its place among the cells made since (oldMade, 1-based).
 void BlockSwapView::queue(std::span<const Local> old_cells, const LocalReplacement& r, Local new_boundary) {
   const auto per = static_cast<std::size_t>(mesh_.dim() + 1);
   for (Local c : old_cells) {
@@ -71,14 +73,27 @@ void BlockSwapView::queue(std::span<const Local> old_cells, const LocalReplaceme
   new_boundaries_.push_back(r.new_boundary ? mesh_.model_handle(new_boundary) : 0);
 }
 
-void BlockSwapView::send() {
+void BlockSwapView::send_batch() {
   if (new_boundaries_.empty()) return;
-  api_.mesh.replaceCavities(scope_.set, scope_.tag.value_or(0), old_cells_, old_made_, old_offsets_, new_vertices_,
-                            new_offsets_, new_boundaries_, made_, made_facets_);
+  if (stream_ == 0) stream_ = api_.mesh.openCavityStream(scope_.set, scope_.tag.value_or(0));
+  api_.mesh.streamCavities(stream_, old_cells_, old_made_, old_offsets_, new_vertices_, new_offsets_,
+                           new_boundaries_);
+  old_cells_.clear();
+  old_made_.clear();
+  new_vertices_.clear();
+  new_boundaries_.clear();
+  old_offsets_.assign(1, 0);
+  new_offsets_.assign(1, 0);
+}
+
+void BlockSwapView::collect() {
+  if (!uncollected_) return;
+  send_batch();
+  api_.mesh.collectCavities(stream_, made_, made_facets_);
   const auto per = static_cast<std::size_t>(mesh_.dim() + 1);
   const std::size_t expected = mesh_.cell_count() - first_made_;
   if (made_.size() != expected || made_facets_.size() != per * expected) {
-    throw std::runtime_error("Mesh.replaceCavities: answered for " + std::to_string(made_.size()) + " cells, " +
+    throw std::runtime_error("Mesh.collectCavities: answered for " + std::to_string(made_.size()) + " cells, " +
                              std::to_string(expected) + " were made");
   }
   for (std::size_t j = 0; j < expected; ++j) {
@@ -86,12 +101,14 @@ void BlockSwapView::send() {
     mesh_.set_cell_handle(c, made_[j]);
     for (std::size_t i = 0; i < per; ++i) mesh_.name_facet(mesh_.cell(c).facets[i], made_facets_[per * j + i]);
   }
-  old_cells_.clear();
-  old_made_.clear();
-  new_vertices_.clear();
-  new_boundaries_.clear();
-  old_offsets_.assign(1, 0);
-  new_offsets_.assign(1, 0);
+  uncollected_ = false;
+}
+
+void BlockSwapView::finish() {
+  collect();
+  if (stream_ == 0) return;
+  api_.mesh.closeCavityStream(stream_);
+  stream_ = 0;
 }
 
 }  // namespace meshswap::views

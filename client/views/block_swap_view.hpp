@@ -2,13 +2,17 @@
 // BlockSwapView: the swap's view of a mesh through the IDL in the block pattern. It asks
 // the interfaces for the whole mesh once, by block calls, into a LocalMesh, and answers the
 // swap from that copy. Each replacement is made on the copy at once and queued; the queue
-// goes to the database in one Mesh.replaceCavities call when a pass asks for the facets in
-// scope (their order is the database's), when the queue is long, and at finish(). The
-// database checks each cavity whole and makes it exactly as the copy made it, so both stay
-// the same mesh and every linkage leaves the same mesh behind.
+// goes to the database as a batch of a cavity stream (Mesh.streamCavities, unanswered, so the
+// swap goes on while the database applies it: over a socket, at the same time) whenever it
+// holds kBatchVertices new cells' vertices. When a pass asks for the facets in scope (their
+// order is the database's) and at finish(), the last batch goes and the handles of the cells
+// made are collected (Mesh.collectCavities). The database checks each cavity whole and makes
+// it exactly as the copy made it, so both stay the same mesh and every linkage leaves the
+// same mesh behind.
 //
-// Until finish() returns, the database may lag the copy by the queued replacements; a view
-// destroyed without finish() leaves them unsent (and the mesh valid: each cavity is whole).
+// Until finish() returns, the database may lag the copy by the replacements sent and queued;
+// a view destroyed without finish() leaves the queue unsent and its stream open (and the
+// mesh valid: each cavity is whole).
 #include <span>
 #include <vector>
 
@@ -28,23 +32,29 @@ class BlockSwapView {
   /// See db::NativeScope::replace_cavity; new_cells holds dim+1 local vertices per cell.
   std::vector<Local> replace_cells(std::span<const Local> old_cells, std::span<const Local> new_cells,
                                    Local new_boundary);
-  /// Sends what is queued; afterwards the database holds the copy's mesh.
-  void finish() { send(); }
+  /// Sends what is queued and closes the stream; afterwards the database holds the copy's mesh.
+  void finish();
 
  private:
   void queue(std::span<const Local> old_cells, const LocalReplacement& r, Local new_boundary);
-  void send();
+  /// Sends the queue as one batch of the stream (opened first, if need be).
+  void send_batch();
+  /// Sends the queue, and names the cells made since the last collect with their handles.
+  void collect();
 
   ApiMesh api_;
   Scope scope_;
   bool whole_mesh_;
   LocalMesh mesh_;
   bool replaced_ = false;  // any replacement yet (before one, the load's order is the database's)
-  // the queue: Mesh.replaceCavities' parameters, and the first local cell it makes
+  Id stream_ = 0;          // the cavity stream, once opened
+  // The queue: Mesh.streamCavities' parameters. Cells made since the last collect have no
+  // handle yet; they are named by their place among those (oldMade), from first_made_ on.
   std::vector<Id> old_cells_, new_vertices_, new_boundaries_;
   std::vector<std::uint32_t> old_made_;
   std::vector<std::int32_t> old_offsets_{0}, new_offsets_{0};
-  Local first_made_ = 0;
+  bool uncollected_ = false;  // cells made since the last collect
+  Local first_made_ = 0;      // the first of them
   std::vector<Id> made_, made_facets_;  // work arrays for the answer
 };
 

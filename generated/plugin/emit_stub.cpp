@@ -1,5 +1,7 @@
 // XStub: XApi over a capnp X::Client. Each call builds the request, sends it, waits for the
 // response and converts it; every failure surfaces as ApiError or PeerGone naming the call.
+// A streaming call (`-> stream`) is sent without waiting: its failure is raised by the stub's
+// next call (runtime/stream_calls.hpp).
 #include "emit.hpp"
 
 namespace meshswap::plugin {
@@ -64,9 +66,12 @@ void emit_stub_method(CodeWriter& out, const Interface& interface, const Method&
   const bool returns = method.returns_value();
   out.open(std::string(returns ? "return " : "") + "runtime::call_remote(\"" + method.call_name +
            "\", " + (returns ? "[&]() -> " + api_return(method) + " {" : "[&] {"));
+  if (interface.has_streaming) out.line("streams_.raise_failure();");
   out.line("auto request_ = client_." + method.idl_name + "Request();");
   for (const Field& param : method.params) write_param(out, param);
-  if (method.results.empty()) {
+  if (method.streaming) {
+    out.line("streams_.sent(\"" + method.call_name + "\", request_.send(), wait_);");
+  } else if (method.results.empty()) {
     out.line("runtime::send_and_wait(request_, wait_);");
   } else {
     out.line("const auto response_ = runtime::send_and_wait(request_, wait_);");
@@ -88,6 +93,10 @@ void emit_stub_class(CodeWriter& out, const Interface& interface) {
   out.line("/// " + interface.glue_name + "Api through a Cap'n Proto client: each call sends one "
            "request and waits\n/// for its response. Failures are ApiError or PeerGone, naming "
            "the call.");
+  if (interface.has_streaming) {
+    out.line("/// A streaming call is sent without waiting; its failure is raised by the next "
+             "call of this stub.");
+  }
   out.open("class " + name + " final : public " + interface.glue_name + "Api {");
   out.access("public");
   out.line(name + "(" + client + " client, kj::WaitScope& wait);");
@@ -103,6 +112,10 @@ void emit_stub_class(CodeWriter& out, const Interface& interface) {
   out.access("private");
   out.line(client + " client_;");
   out.line("kj::WaitScope& wait_;");
+  if (interface.has_streaming) {
+    out.line("// The streaming calls sent; each call first raises a failure among them.");
+    out.line("::meshswap::glue::StreamCalls streams_;");
+  }
   out.close("};");
 }
 

@@ -30,6 +30,8 @@ struct Method {
   std::string doc;
   std::vector<Field> params;
   std::vector<Field> results;
+  /// `-> stream`: no results; the stub sends it without waiting (runtime/stream_calls.hpp).
+  bool streaming = false;
 
   /// Exactly one result, and a scalar, enum or capability: it is the return value.
   bool returns_value() const {
@@ -48,6 +50,7 @@ struct Interface {
   std::vector<Method> own_methods;      // the Api's pure virtuals, in declaration order
   std::vector<Method> all_methods;      // bases' (depth first, each once), then own
   bool serves_in_fibers = false;        // some method receives a capability
+  bool has_streaming = false;           // some method is `-> stream`
 };
 
 struct FileModel {

@@ -137,6 +137,7 @@ Interface FileReader::read_interface(const capnp::InterfaceSchema& schema) {
     for (const Field& param : method.params) {
       if (param.type.kind == ValueKind::capability) result.serves_in_fibers = true;
     }
+    if (method.streaming) result.has_streaming = true;
   }
   return result;
 }
@@ -166,7 +167,6 @@ Method FileReader::read_method(const capnp::InterfaceSchema& schema,
   if (proto.getImplicitParameters().size() > 0) {
     throw PluginError(where + ": generic methods are not supported");
   }
-  if (method.isStreaming()) throw PluginError(where + ": streaming methods are not supported");
   if (renamed_for_cxx(proto)) throw PluginError(where + ": $Cxx.name is not supported");
   if (is_cxx_keyword(result.idl_name)) throw PluginError(where + ": the name is a C++ keyword");
   for (std::string_view reserved : kReservedMethodNames) {
@@ -181,8 +181,12 @@ Method FileReader::read_method(const capnp::InterfaceSchema& schema,
   result.doc = doc_of_member(schema.getProto().getId(), method.getIndex());
   result.params = read_fields(method.getParamType(), {file, interface_name, result.idl_name,
                                                       "param", ""});
-  result.results = read_fields(method.getResultType(), {file, interface_name, result.idl_name,
-                                                        "result", ""});
+  result.streaming = method.isStreaming();
+  // A streaming method's result type is capnp's empty StreamResult: it has no results.
+  if (!result.streaming) {
+    result.results = read_fields(method.getResultType(), {file, interface_name, result.idl_name,
+                                                          "result", ""});
+  }
   for (Field& out : result.results) {
     const auto clashes = [&](const std::string& name) {
       return std::any_of(result.params.begin(), result.params.end(),

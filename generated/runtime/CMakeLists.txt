@@ -2,6 +2,7 @@
 # serving, value copies, call statistics).
 add_library(meshswap_glue_runtime STATIC
   serve.cpp
+  stream_calls.cpp
   wait_scope.cpp
   wire_error.cpp
   wire_values.cpp

@@ -5,6 +5,7 @@
 #include "runtime/call_stats.hpp"
 #include "runtime/capabilities.hpp"
 #include "runtime/serve.hpp"
+#include "runtime/stream_calls.hpp"
 #include "runtime/wait_scope.hpp"
 #include "runtime/wire_error.hpp"
 #include "runtime/wire_values.hpp"

@@ -93,8 +93,31 @@ class DbMesh final : public idl::glue::MeshApi {
                        std::span<const std::uint64_t> newVertices, std::span<const std::int32_t> newOffsets,
                        std::span<const std::uint64_t> newBoundaries, std::vector<std::uint64_t>& cells,
                        std::vector<std::uint64_t>& cellFacets) override;
+  std::uint64_t openCavityStream(std::uint64_t set, std::uint64_t tag) override;
+  void streamCavities(std::uint64_t stream, std::span<const std::uint64_t> oldCells,
+                      std::span<const std::uint32_t> oldMade, std::span<const std::int32_t> oldOffsets,
+                      std::span<const std::uint64_t> newVertices, std::span<const std::int32_t> newOffsets,
+                      std::span<const std::uint64_t> newBoundaries) override;
+  void collectCavities(std::uint64_t stream, std::vector<std::uint64_t>& cells,
+                       std::vector<std::uint64_t>& cellFacets) override;
+  void closeCavityStream(std::uint64_t stream) override;
 
  private:
+  /// replaceCavities' parameters.
+  struct Cavities {
+    std::span<const std::uint64_t> oldCells;
+    std::span<const std::uint32_t> oldMade;
+    std::span<const std::int32_t> oldOffsets;
+    std::span<const std::uint64_t> newVertices;
+    std::span<const std::int32_t> newOffsets;
+    std::span<const std::uint64_t> newBoundaries;
+  };
+  /// Applies the cavities in order, each checked whole first. The cells made, and their
+  /// facets, are appended to cells and cellFacets; oldMade j > 0 names cells[j - 1].
+  void apply_cavities(std::uint64_t set, std::uint64_t tag, const Cavities& cavities, std::vector<std::uint64_t>& cells,
+                      std::vector<std::uint64_t>& cellFacets, const char* call);
+  CavityStream& cavity_stream(std::uint64_t stream, const char* call);
+
   db::MeshDb& db() { return instance_->db; }
   db::Handle live_set(std::uint64_t set, const char* call);
   db::Handle live_entity(std::uint64_t entity, const char* call);

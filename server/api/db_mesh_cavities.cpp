@@ -1,5 +1,6 @@
-// DbMesh: Mesh.replaceCavities — each cavity checked whole (db/cavity_check.hpp), then
-// replaced the way the native views replace it (db::NativeScope::replace_cavity).
+// DbMesh: Mesh.replaceCavities and the cavity streams — each cavity checked whole
+// (db/cavity_check.hpp), then replaced the way the native views replace it
+// (db::NativeScope::replace_cavity).
 #include <string>
 
 #include "api/db_mesh.hpp"
@@ -18,18 +19,24 @@ namespace {
 
 constexpr const char* kCall = "replaceCavities";
 
-void check_offsets(std::span<const std::int32_t> offsets, std::size_t cavities, std::size_t total, const char* what) {
+void check_offsets(std::span<const std::int32_t> offsets, std::size_t cavities, std::size_t total, const char* what,
+                   const char* call) {
   if (offsets.size() != cavities + 1) {
-    throw DbError(ErrorCode::bad_array_size, kCall, std::string(what) + " needs one entry more than newBoundaries");
+    throw DbError(ErrorCode::bad_array_size, call, std::string(what) + " needs one entry more than newBoundaries");
   }
   if (offsets[0] != 0 || static_cast<std::size_t>(offsets[cavities]) != total) {
-    throw DbError(ErrorCode::bad_array_size, kCall, std::string(what) + " must run from 0 to the number of entries");
+    throw DbError(ErrorCode::bad_array_size, call, std::string(what) + " must run from 0 to the number of entries");
   }
   for (std::size_t k = 0; k < cavities; ++k) {
     if (offsets[k + 1] <= offsets[k]) {
-      throw DbError(ErrorCode::bad_array_size, kCall, std::string(what) + " gives cavity " + std::to_string(k) + " no entry");
+      throw DbError(ErrorCode::bad_array_size, call, std::string(what) + " gives cavity " + std::to_string(k) + " no entry");
     }
   }
+}
+
+/// A failed stream's failure, as an error of this call.
+void raise_failure_of(const CavityStream& s, const char* call) {
+  if (s.failure) throw DbError(static_cast<ErrorCode>(s.failure->first), call, s.failure->second);
 }
 
 }  // namespace
@@ -39,27 +46,35 @@ void DbMesh::replaceCavities(std::uint64_t set, std::uint64_t tag, std::span<con
                              std::span<const std::uint64_t> newVertices, std::span<const std::int32_t> newOffsets,
                              std::span<const std::uint64_t> newBoundaries, std::vector<std::uint64_t>& cells,
                              std::vector<std::uint64_t>& cellFacets) {
+  cells.clear();
+  cellFacets.clear();
+  apply_cavities(set, tag, {oldCells, oldMade, oldOffsets, newVertices, newOffsets, newBoundaries}, cells, cellFacets,
+                 kCall);
+}
+
+void DbMesh::apply_cavities(std::uint64_t set, std::uint64_t tag, const Cavities& in, std::vector<std::uint64_t>& cells,
+                            std::vector<std::uint64_t>& cellFacets, const char* call) {
   const std::size_t per = static_cast<std::size_t>(db().cell_size());
-  const std::size_t cavities = newBoundaries.size();
-  if (oldMade.size() != oldCells.size()) throw DbError(ErrorCode::bad_array_size, kCall, "oldMade and oldCells differ in length");
-  if (newVertices.size() % per != 0) {
-    throw DbError(ErrorCode::bad_array_size, kCall, "newVertices is not a multiple of " + std::to_string(per));
+  const std::size_t cavities = in.newBoundaries.size();
+  if (in.oldMade.size() != in.oldCells.size()) {
+    throw DbError(ErrorCode::bad_array_size, call, "oldMade and oldCells differ in length");
   }
-  check_offsets(oldOffsets, cavities, oldCells.size(), "oldOffsets");
-  check_offsets(newOffsets, cavities, newVertices.size() / per, "newOffsets");
+  if (in.newVertices.size() % per != 0) {
+    throw DbError(ErrorCode::bad_array_size, call, "newVertices is not a multiple of " + std::to_string(per));
+  }
+  check_offsets(in.oldOffsets, cavities, in.oldCells.size(), "oldOffsets", call);
+  check_offsets(in.newOffsets, cavities, in.newVertices.size() / per, "newOffsets", call);
   std::optional<db::TagId> scope_tag;
   if (tag != 0) {
     scope_tag = static_cast<db::TagId>(tag);
-    if (tag > UINT32_MAX || db().tags().info(*scope_tag, kCall).type != db::TagType::integer) {
-      throw DbError(ErrorCode::invalid_tag_handle, kCall, "the scope's tag is not an integer tag");
+    if (tag > UINT32_MAX || db().tags().info(*scope_tag, call).type != db::TagType::integer) {
+      throw DbError(ErrorCode::invalid_tag_handle, call, "the scope's tag is not an integer tag");
     }
   }
-  db::NativeScope scope(db(), live_set(set, kCall), scope_tag);
+  db::NativeScope scope(db(), live_set(set, call), scope_tag);
   // The checks find facets on cells (MeshDb::find_facet) and the replacements among their
   // cavity's: keeping the index up to date for every facet made and dropped is wasted.
   db().let_facet_index_lapse();
-  cells.clear();
-  cellFacets.clear();
   std::vector<Handle> old;
   std::vector<std::uint32_t> old_slots;
   std::vector<std::array<std::uint32_t, 4>> made;
@@ -67,35 +82,92 @@ void DbMesh::replaceCavities(std::uint64_t set, std::uint64_t tag, std::span<con
     const auto what = [k] { return "cavity " + std::to_string(k); };
     old.clear();
     old_slots.clear();
-    for (auto i = static_cast<std::size_t>(oldOffsets[k]); i < static_cast<std::size_t>(oldOffsets[k + 1]); ++i) {
-      if (oldMade[i] > cells.size()) {
-        throw DbError(ErrorCode::invalid_argument, kCall, what() + ": oldMade names a cell this call has not made");
+    for (auto i = static_cast<std::size_t>(in.oldOffsets[k]); i < static_cast<std::size_t>(in.oldOffsets[k + 1]); ++i) {
+      if (in.oldMade[i] > cells.size()) {
+        throw DbError(ErrorCode::invalid_argument, call, what() + ": oldMade names a cell it has not made");
       }
-      const Handle h{oldMade[i] > 0 ? cells[oldMade[i] - 1] : oldCells[i]};
+      const Handle h{in.oldMade[i] > 0 ? cells[in.oldMade[i] - 1] : in.oldCells[i]};
       if (h.kind() != db().cell_type() || !db().cell_slots().live(h)) {
-        throw DbError(ErrorCode::invalid_entity_handle, kCall, what() + ": an old cell is not a live cell of this mesh");
+        throw DbError(ErrorCode::invalid_entity_handle, call, what() + ": an old cell is not a live cell of this mesh");
       }
       old.push_back(h);
       old_slots.push_back(h.index());
     }
-    made.assign(static_cast<std::size_t>(newOffsets[k + 1] - newOffsets[k]), {db::MeshDb::kNone, db::MeshDb::kNone,
-                                                                                db::MeshDb::kNone, db::MeshDb::kNone});
+    made.assign(static_cast<std::size_t>(in.newOffsets[k + 1] - in.newOffsets[k]),
+                {db::MeshDb::kNone, db::MeshDb::kNone, db::MeshDb::kNone, db::MeshDb::kNone});
     for (std::size_t c = 0; c < made.size(); ++c) {
       for (std::size_t i = 0; i < per; ++i) {
-        const Handle v{newVertices[(static_cast<std::size_t>(newOffsets[k]) + c) * per + i]};
+        const Handle v{in.newVertices[(static_cast<std::size_t>(in.newOffsets[k]) + c) * per + i]};
         if (v.kind() != db::EntityType::vertex || !db().vertex_slots().live(v)) {
-          throw DbError(ErrorCode::invalid_entity_handle, kCall, what() + ": a new cell's vertex is not a live vertex");
+          throw DbError(ErrorCode::invalid_entity_handle, call, what() + ": a new cell's vertex is not a live vertex");
         }
         made[c][i] = v.index();
       }
     }
-    const db::ModelIndex boundary = model_index(db().model(), newBoundaries[k], kCall);
-    db::check_cavity(db(), old_slots, made, boundary, kCall, k);
+    const db::ModelIndex boundary = model_index(db().model(), in.newBoundaries[k], call);
+    db::check_cavity(db(), old_slots, made, boundary, call, k);
     for (Handle c : scope.replace_cavity(old, made, boundary)) {
       cells.push_back(c.value);
       for (std::size_t i = 0; i < per; ++i) cellFacets.push_back(db().facet_slots().handle(db().cell_facets(c.index())[i]).value);
     }
   }
+}
+
+// ---- cavity streams -------------------------------------------------------------------------
+
+std::uint64_t DbMesh::openCavityStream(std::uint64_t set, std::uint64_t tag) {
+  const char* call = "openCavityStream";
+  live_set(set, call);
+  if (tag != 0 && (tag > UINT32_MAX || db().tags().info(static_cast<db::TagId>(tag), call).type != db::TagType::integer)) {
+    throw DbError(ErrorCode::invalid_tag_handle, call, "the scope's tag is not an integer tag");
+  }
+  const std::uint64_t handle = instance_->next_cavity_stream++;
+  instance_->cavity_streams[handle] = CavityStream{set, tag, 0, {}, {}, std::nullopt};
+  return handle;
+}
+
+CavityStream& DbMesh::cavity_stream(std::uint64_t stream, const char* call) {
+  const auto found = instance_->cavity_streams.find(stream);
+  if (found == instance_->cavity_streams.end()) {
+    throw DbError(ErrorCode::invalid_argument, call, "no such cavity stream (never opened, or closed)");
+  }
+  return found->second;
+}
+
+// A failed stream stays failed: the batches after the failure were sent on the assumption
+// that it had not failed, so none of them may be applied.
+void DbMesh::streamCavities(std::uint64_t stream, std::span<const std::uint64_t> oldCells,
+                            std::span<const std::uint32_t> oldMade, std::span<const std::int32_t> oldOffsets,
+                            std::span<const std::uint64_t> newVertices, std::span<const std::int32_t> newOffsets,
+                            std::span<const std::uint64_t> newBoundaries) {
+  const char* call = "streamCavities";
+  CavityStream& s = cavity_stream(stream, call);
+  raise_failure_of(s, call);
+  const std::size_t batch = s.batches++;
+  try {
+    apply_cavities(s.set, s.tag, {oldCells, oldMade, oldOffsets, newVertices, newOffsets, newBoundaries}, s.cells,
+                   s.cell_facets, call);
+  } catch (const glue::ApiError& e) {
+    s.failure.emplace(e.code(), "cavity stream " + std::to_string(stream) + " failed in batch " +
+                                    std::to_string(batch) + ": " + e.what());
+    raise_failure_of(s, call);
+  }
+}
+
+void DbMesh::collectCavities(std::uint64_t stream, std::vector<std::uint64_t>& cells,
+                             std::vector<std::uint64_t>& cellFacets) {
+  const char* call = "collectCavities";
+  CavityStream& s = cavity_stream(stream, call);
+  raise_failure_of(s, call);
+  cells.swap(s.cells);
+  cellFacets.swap(s.cell_facets);
+  s.cells.clear();
+  s.cell_facets.clear();
+}
+
+void DbMesh::closeCavityStream(std::uint64_t stream) {
+  cavity_stream(stream, "closeCavityStream");
+  instance_->cavity_streams.erase(stream);
 }
 
 }  // namespace meshswap::api

@@ -33,7 +33,7 @@ bool same_side(const Facet& a, const Facet& b, int dim) {
 
 Named* find_named(std::vector<Named>& list, const FacetIndex::Key& key) {
   for (Named& n : list) {
-    if (n.key[0] == key[0] && n.key[1] == key[1] && n.key[2] == key[2]) return &n;
+    if (FacetIndex::same_key(n.key, key)) return &n;
   }
   return nullptr;
 }

@@ -30,8 +30,11 @@ class FacetIndex {
     return k;
   }
 
-  /// Key equality, compared inline (std::array's == calls memcmp, which costs more here).
-  static bool same_key(const Key& a, const Key& b) { return a[0] == b[0] && a[1] == b[1] && a[2] == b[2]; }
+  /// Key equality, compared inline and with one branch (std::array's == calls memcmp, and
+  /// three short-circuit tests mispredict: most comparisons in a short list fail).
+  static bool same_key(const Key& a, const Key& b) {
+    return ((a[0] ^ b[0]) | (a[1] ^ b[1]) | (a[2] ^ b[2])) == 0;
+  }
 
   std::uint32_t find(const Key& key) const;
   /// Precondition: key is not present.

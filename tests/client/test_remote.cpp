@@ -213,7 +213,7 @@ struct SharedMesh {
   std::shared_ptr<idl::glue::RelationsApi> relations;
 };
 
-// Whole or not at all: every swap reaches the database as one replaceCavities call, so a
+// Whole or not at all: every swap reaches the database as one cavity, checked whole, so a
 // client killed at any moment leaves the shared mesh valid — changed, but never half-swapped.
 TEST(Remote, AClientKilledMidSwapLeavesTheSharedMeshValid) {
   TempDir dir;

@@ -9,6 +9,7 @@ meshswap_test(test_generated
   test_counting.cpp
   test_errors.cpp
   test_round_trip.cpp
+  test_streaming.cpp
 )
 target_link_libraries(test_generated PRIVATE glue_probe_idl)
 

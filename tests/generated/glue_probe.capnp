@@ -12,6 +12,10 @@ interface Counter {
 
   add @0 (amount :Int64) -> (total :Int64);
   # Adds to the running total and returns the new total.
+
+  push @1 (amount :Int64) -> stream;
+  # Adds to the running total, unanswered (a streaming method). A negative amount fails it,
+  # and every later call fails after it.
 }
 
 interface Probe extends(Base.Named) {

@@ -32,16 +32,33 @@ class CounterImpl final : public CounterApi {
   explicit CounterImpl(std::int64_t start) : total_(start) {}
 
   std::int64_t add(std::int64_t amount) override {
+    raise_push_failure();
     if (amount < 0) {
       throw ApiError(ErrorCode::invalid_argument, "negative amount " + std::to_string(amount));
     }
     return total_ += amount;
   }
 
+  // A failed push is kept and raised by every later call: the stub may see a streaming
+  // call's failure only after its next call's answer.
+  void push(std::int64_t amount) override {
+    raise_push_failure();
+    if (amount < 0) {
+      push_failure_ = "negative amount " + std::to_string(amount);
+      raise_push_failure();
+    }
+    total_ += amount;
+  }
+
   std::int64_t total() const { return total_; }
 
  private:
+  void raise_push_failure() const {
+    if (!push_failure_.empty()) throw ApiError(ErrorCode::invalid_argument, "a push failed: " + push_failure_);
+  }
+
   std::int64_t total_;
+  std::string push_failure_;  // empty: no push has failed
 };
 
 /// Records every call; says "stop" at index `stop_at`, and turns down negative weights.

@@ -82,6 +82,7 @@ class DisconnectedCounter final : public CounterApi {
   std::int64_t add(std::int64_t) override {
     kj::throwFatalException(KJ_EXCEPTION(DISCONNECTED, "the line went dead"));
   }
+  void push(std::int64_t) override { kj::throwFatalException(KJ_EXCEPTION(DISCONNECTED, "the line went dead")); }
 };
 
 TEST(PeerGoneTest, AKjDisconnectFromTheServerSideIsPeerGone) {
@@ -94,6 +95,22 @@ TEST(PeerGoneTest, AKjDisconnectFromTheServerSideIsPeerGone) {
     FAIL() << "no error";
   } catch (const PeerGone& e) {
     EXPECT_NE(std::string(e.what()).find("Counter.add: peer disconnected: the line went dead"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(PeerGoneTest, AStreamingCallThatFindsThePeerGoneIsRaisedByTheNextCall) {
+  kj::EventLoop loop;
+  kj::WaitScope wait(loop);
+  Counter::Client client = kj::heap<glue::CounterSkeleton>(std::make_shared<DisconnectedCounter>());
+  glue::CounterStub stub(client, wait);
+  stub.push(1);  // sent, and served while the stub lets the loop run; nothing waits for it
+  try {
+    stub.add(1);
+    FAIL() << "no error";
+  } catch (const PeerGone& e) {
+    EXPECT_NE(std::string(e.what()).find("Counter.push: peer disconnected: the line went dead"),
               std::string::npos)
         << e.what();
   }
@@ -122,6 +139,7 @@ class ForwardingCounter final : public CounterApi {
  public:
   explicit ForwardingCounter(std::shared_ptr<CounterApi> target) : target_(std::move(target)) {}
   std::int64_t add(std::int64_t amount) override { return target_->add(amount); }
+  void push(std::int64_t amount) override { target_->push(amount); }
 
  private:
   std::shared_ptr<CounterApi> target_;

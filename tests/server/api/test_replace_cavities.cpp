@@ -266,5 +266,90 @@ TEST(ReplaceCavities, TheDiagonalOfASquareFlips) {
   db::testing::expect_valid(m.instance->db);
 }
 
+
+// ---- cavity streams: replaceCavities in batches, answered at collectCavities ---------------
+
+/// The two tets of the start, (0 1 2 3) and (1 0 2 4): what the 2-3's three tets go back to.
+Ids start_tets(const TwoThree& s) {
+  Ids out;
+  for (int i : {0, 1, 2, 3, 1, 0, 2, 4}) out.push_back(s.vertices[static_cast<std::size_t>(i)]);
+  return out;
+}
+
+TEST(CavityStreams, ABatchNamesTheCellsOfTheBatchesBeforeIt) {
+  TwoThree s;
+  const std::uint64_t stream = s.m.mesh.openCavityStream(s.m.root, 0);
+  s.m.mesh.streamCavities(stream, s.old, Made{0, 0}, Offsets{0, 2}, s.made_vertices, Offsets{0, 3}, Ids{0});
+  EXPECT_EQ(s.m.all(EntityType::REGION).size(), 3u);  // applied at once, though unanswered
+  // the 2-3's three tets, by their place among the stream's cells (oldMade 1, 2, 3)
+  s.m.mesh.streamCavities(stream, Ids{0, 0, 0}, Made{1, 2, 3}, Offsets{0, 3}, start_tets(s), Offsets{0, 2}, Ids{0});
+  Ids cells, facets;
+  s.m.mesh.collectCavities(stream, cells, facets);
+  ASSERT_EQ(cells.size(), 5u);
+  EXPECT_EQ(facets.size(), 20u);
+  Ids live = s.m.all(EntityType::REGION);
+  std::sort(live.begin(), live.end());
+  Ids last_two{cells[3], cells[4]};
+  std::sort(last_two.begin(), last_two.end());
+  EXPECT_EQ(live, last_two);
+  db::testing::expect_valid(s.m.instance->db);
+}
+
+TEST(CavityStreams, CollectingAnswersTheCellsMadeSinceAndStartsTheCountAgain) {
+  TwoThree s;
+  const std::uint64_t stream = s.m.mesh.openCavityStream(s.m.root, 0);
+  s.m.mesh.streamCavities(stream, s.old, Made{0, 0}, Offsets{0, 2}, s.made_vertices, Offsets{0, 3}, Ids{0});
+  Ids three, facets;
+  s.m.mesh.collectCavities(stream, three, facets);
+  ASSERT_EQ(three.size(), 3u);
+  // oldMade 1 would now stand for a cell made after the collect: there is none yet
+  const std::string message = refusal(
+      [&] {
+        s.m.mesh.streamCavities(stream, Ids{0, three[1], three[2]}, Made{1, 0, 0}, Offsets{0, 3}, start_tets(s),
+                                Offsets{0, 2}, Ids{0});
+      },
+      19);
+  EXPECT_NE(message.find("has not made"), std::string::npos) << message;
+  EXPECT_EQ(s.m.all(EntityType::REGION).size(), 3u);
+  db::testing::expect_valid(s.m.instance->db);
+}
+
+TEST(CavityStreams, AFailedBatchEndsTheStreamAndEveryLaterCallSaysWhy) {
+  TwoThree s;
+  const std::uint64_t stream = s.m.mesh.openCavityStream(s.m.root, 0);
+  s.m.mesh.streamCavities(stream, s.old, Made{0, 0}, Offsets{0, 2}, s.made_vertices, Offsets{0, 3}, Ids{0});
+  // batch 1 names the cells batch 0 replaced
+  const auto bad_batch = [&] {
+    s.m.mesh.streamCavities(stream, s.old, Made{0, 0}, Offsets{0, 2}, s.made_vertices, Offsets{0, 3}, Ids{0});
+  };
+  const std::string message = refusal(bad_batch, 7);
+  EXPECT_NE(message.find("batch 1"), std::string::npos) << message;
+  EXPECT_NE(message.find("cavity 0: an old cell is not a live cell"), std::string::npos) << message;
+  // a good batch after it is refused too, with the same error, and so is collecting
+  const auto good_batch = [&] {
+    s.m.mesh.streamCavities(stream, Ids{0, 0, 0}, Made{1, 2, 3}, Offsets{0, 3}, start_tets(s), Offsets{0, 2}, Ids{0});
+  };
+  const std::string failure = message.substr(message.find("cavity stream"));
+  EXPECT_EQ(refusal(good_batch, 7), "streamCavities: " + failure);
+  Ids cells, facets;
+  EXPECT_EQ(refusal([&] { s.m.mesh.collectCavities(stream, cells, facets); }, 7), "collectCavities: " + failure);
+  EXPECT_EQ(s.m.all(EntityType::REGION).size(), 3u);  // batch 0 stays applied
+  db::testing::expect_valid(s.m.instance->db);
+  s.m.mesh.closeCavityStream(stream);
+}
+
+TEST(CavityStreams, BadHandlesAreRefused) {
+  TwoThree s;
+  Ids cells, facets;
+  EXPECT_NE(refusal([&] { s.m.mesh.openCavityStream(s.old[0], 0); }, 17).find("openCavityStream"), std::string::npos);
+  EXPECT_NE(refusal([&] { s.m.mesh.collectCavities(77, cells, facets); }, 19).find("no such cavity stream"),
+            std::string::npos);
+  const std::uint64_t stream = s.m.mesh.openCavityStream(s.m.root, 0);
+  s.m.mesh.closeCavityStream(stream);
+  EXPECT_NE(refusal([&] { s.m.mesh.closeCavityStream(stream); }, 19).find("closeCavityStream: no such cavity stream"),
+            std::string::npos);
+  EXPECT_EQ(s.m.all(EntityType::REGION), s.old);
+}
+
 }  // namespace
 }  // namespace meshswap::api
