@@ -173,10 +173,10 @@ std::array<Local, 3> LocalMesh::facet_key(const std::array<Local, 4>& cell, int 
   return sorted_key(k, dim_);
 }
 
-Local LocalMesh::find_among(std::span<const Local> candidates, const std::array<Local, 3>& key) const {
-  for (Local f : candidates) {
-    const auto& k = facet_keys_[f];
-    if (k[0] == key[0] && k[1] == key[1] && k[2] == key[2]) return f;
+// One branch per candidate: most comparisons fail, and three short-circuit tests mispredict.
+Local LocalMesh::find_nearby(const std::array<Local, 3>& key) const {
+  for (const auto& [k, f] : nearby_) {
+    if (((k[0] ^ key[0]) | (k[1] ^ key[1]) | (k[2] ^ key[2])) == 0) return f;
   }
   return kNoLocal;
 }
@@ -229,6 +229,10 @@ LocalReplacement LocalMesh::replace(std::span<const Local> old_cells, std::span<
   for (Local f : inner_) kill_facet(f);
   LocalReplacement out;
   created_.clear();
+  // The new cells' facets are the kept ones and those they make themselves (the cavity
+  // touches no facet outside it): each is found among those, keys kept side by side.
+  nearby_.clear();
+  for (Local f : kept_) nearby_.emplace_back(facet_keys_[f], f);
   for (std::size_t k = 0; k < new_cells.size() / per; ++k) {
     const auto c = static_cast<Local>(cells_.size());
     LocalCell cell;
@@ -236,12 +240,12 @@ LocalReplacement LocalMesh::replace(std::span<const Local> old_cells, std::span<
     cell.region = region;
     for (std::size_t i = 0; i < per; ++i) {
       const auto key = facet_key(cell.vertices, static_cast<int>(i));
-      Local f = find_among(kept_, key);
-      if (f == kNoLocal) f = find_among(created_, key);
+      Local f = find_nearby(key);
       if (f == kNoLocal) {
         f = add_facet(region);
         facet_keys_[f] = key;
         created_.push_back(f);
+        nearby_.emplace_back(key, f);
       }
       auto& side = facet_cells_[f];
       (side[0] == kNoLocal ? side[0] : side[1]) = c;

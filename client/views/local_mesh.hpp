@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <span>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "views/api_mesh.hpp"
@@ -81,8 +82,8 @@ class LocalMesh {
   Local local_model(Id m) const;
   Local add_facet(Local model);
   void kill_facet(Local f);
-  /// The facet with these vertices among candidates, or kNoLocal.
-  Local find_among(std::span<const Local> candidates, const std::array<Local, 3>& key) const;
+  /// The facet with these vertices among nearby_, or kNoLocal.
+  Local find_nearby(const std::array<Local, 3>& key) const;
   std::array<Local, 3> facet_key(const std::array<Local, 4>& cell, int i) const;
 
   ApiMesh api_;
@@ -101,6 +102,7 @@ class LocalMesh {
   std::unordered_map<Id, Local> model_of_handle_;
   // work arrays
   std::vector<Local> kept_, inner_, created_;
+  std::vector<std::pair<std::array<Local, 3>, Local>> nearby_;  // a replacement's facets: key, facet
 };
 
 }  // namespace meshswap::views

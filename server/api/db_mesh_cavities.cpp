@@ -78,6 +78,7 @@ void DbMesh::apply_cavities(std::uint64_t set, std::uint64_t tag, const Cavities
   std::vector<Handle> old;
   std::vector<std::uint32_t> old_slots;
   std::vector<std::array<std::uint32_t, 4>> made;
+  db::CavityChecker checker;
   for (std::size_t k = 0; k < cavities; ++k) {
     const auto what = [k] { return "cavity " + std::to_string(k); };
     old.clear();
@@ -105,7 +106,7 @@ void DbMesh::apply_cavities(std::uint64_t set, std::uint64_t tag, const Cavities
       }
     }
     const db::ModelIndex boundary = model_index(db().model(), in.newBoundaries[k], call);
-    db::check_cavity(db(), old_slots, made, boundary, call, k);
+    checker.check(db(), old_slots, made, boundary, call, k);
     for (Handle c : scope.replace_cavity(old, made, boundary)) {
       cells.push_back(c.value);
       for (std::size_t i = 0; i < per; ++i) cellFacets.push_back(db().facet_slots().handle(db().cell_facets(c.index())[i]).value);

@@ -8,19 +8,20 @@
 
 namespace meshswap::db {
 
-namespace {
-
-using Facet = std::array<std::uint32_t, 3>;  // vertex slots, outward order (2D: the first 2)
-
-/// A facet of the cavity as one of its cells names it.
-struct Named {
+struct CavityChecker::Named {
   FacetIndex::Key key;
-  Facet outward;
+  std::array<std::uint32_t, 3> outward;  // vertex slots, outward order (2D: the first 2)
   int uses = 1;
   std::uint32_t slot = MeshDb::kNone;  // old cells' facets: the facet's slot
   bool matched = false;                // a kept facet some new cell names
   bool one_sided = false;              // named twice from the same side: the cells overlap
 };
+
+namespace {
+
+using Facet = std::array<std::uint32_t, 3>;  // vertex slots, outward order (2D: the first 2)
+
+using Named = CavityChecker::Named;
 
 /// Whether b is a as seen from the same side: the same cyclic order (2D: the same order).
 bool same_side(const Facet& a, const Facet& b, int dim) {
@@ -68,8 +69,14 @@ double volume(const MeshDb& db, const std::array<std::uint32_t, 4>& v) {
 
 class CavityCheck {
  public:
-  CavityCheck(const MeshDb& db, ModelIndex new_boundary, const char* call, std::size_t cavity)
-      : db_(db), new_boundary_(new_boundary), call_(call), cavity_(cavity) {}
+  // The lists are the checker's work arrays: emptied here, filled by this cavity.
+  CavityCheck(const MeshDb& db, ModelIndex new_boundary, const char* call, std::size_t cavity, std::vector<Named>& olds,
+              std::vector<Named>& news, std::vector<const Named*>& unsure)
+      : db_(db), new_boundary_(new_boundary), call_(call), cavity_(cavity), olds_(olds), news_(news), unsure_(unsure) {
+    olds_.clear();
+    news_.clear();
+    unsure_.clear();
+  }
 
   void old_cells(std::span<const std::uint32_t> cells) {
     if (cells.empty()) fail("it has no old cell");
@@ -108,7 +115,6 @@ class CavityCheck {
   }
 
   void facets() {
-    unsure_.clear();
     for (const Named& n : news_) {
       if (n.uses > 2) fail("a facet would be on three new cells");
       Named* old = find_named(olds_, n.key);
@@ -186,8 +192,9 @@ class CavityCheck {
   ModelIndex new_boundary_;
   const char* call_;
   std::size_t cavity_;
-  std::vector<Named> olds_, news_;
-  std::vector<const Named*> unsure_;  // new facets not the cavity's (facets_elsewhere)
+  std::vector<Named>& olds_;
+  std::vector<Named>& news_;
+  std::vector<const Named*>& unsure_;  // new facets not the cavity's (facets_elsewhere)
   double old_volume_ = 0, new_volume_ = 0;
   double lo_[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi_[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};  // old cells' box
   int new_boundary_facets_ = 0, dropped_boundary_facets_ = 0;
@@ -195,10 +202,13 @@ class CavityCheck {
 
 }  // namespace
 
-void check_cavity(const MeshDb& db, std::span<const std::uint32_t> old_cells,
-                  std::span<const std::array<std::uint32_t, 4>> new_cells, ModelIndex new_boundary,
-                  const char* call, std::size_t cavity) {
-  CavityCheck check(db, new_boundary, call, cavity);
+CavityChecker::CavityChecker() = default;
+CavityChecker::~CavityChecker() = default;
+
+void CavityChecker::check(const MeshDb& db, std::span<const std::uint32_t> old_cells,
+                          std::span<const std::array<std::uint32_t, 4>> new_cells, ModelIndex new_boundary,
+                          const char* call, std::size_t cavity) {
+  CavityCheck check(db, new_boundary, call, cavity, olds_, news_, unsure_);
   check.old_cells(old_cells);
   check.new_cells(new_cells);
   check.facets();

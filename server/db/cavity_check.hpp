@@ -17,15 +17,31 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "db/mesh_db.hpp"
 
 namespace meshswap::db {
 
-/// Throws DbError(entity_creation_error) naming `call`, the cavity's number and the reason.
-/// old_cells: live cell slots; new_cells: live vertex slots (dim + 1 used each).
-void check_cavity(const MeshDb& db, std::span<const std::uint32_t> old_cells,
-                  std::span<const std::array<std::uint32_t, 4>> new_cells, ModelIndex new_boundary,
-                  const char* call, std::size_t cavity);
+/// Checks cavities one after another, its work arrays kept from one to the next.
+class CavityChecker {
+ public:
+  CavityChecker();
+  ~CavityChecker();
+  CavityChecker(const CavityChecker&) = delete;
+  CavityChecker& operator=(const CavityChecker&) = delete;
+
+  /// Throws DbError(entity_creation_error) naming `call`, the cavity's number and the reason.
+  /// old_cells: live cell slots; new_cells: live vertex slots (dim + 1 used each).
+  void check(const MeshDb& db, std::span<const std::uint32_t> old_cells,
+             std::span<const std::array<std::uint32_t, 4>> new_cells, ModelIndex new_boundary, const char* call,
+             std::size_t cavity);
+
+  struct Named;  // a facet of the cavity as one of its cells names it
+
+ private:
+  std::vector<Named> olds_, news_;
+  std::vector<const Named*> unsure_;
+};
 
 }  // namespace meshswap::db

@@ -12,11 +12,6 @@
 namespace meshswap::db {
 namespace {
 
-// Facet i of a positive tet (0 1 2 3), opposite vertex i, ordered so that vertex i is behind it.
-constexpr int kTetFacet[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
-// Facet i of a counter-clockwise triangle (0 1 2), opposite vertex i, with the triangle on its left.
-constexpr int kTriFacet[3][2] = {{1, 2}, {2, 0}, {0, 1}};
-
 std::string handle_text(Handle h) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "handle 0x%016llx", static_cast<unsigned long long>(h.value));
@@ -28,11 +23,6 @@ std::string handle_text(Handle h) {
 MeshDb::MeshDb(int dim)
     : dim_(dim), fslots_(type_of_dimension(dim - 1)), cslots_(type_of_dimension(dim)) {
   if (dim != 2 && dim != 3) throw DbError(ErrorCode::invalid_argument, "MeshDb", "dimension must be 2 or 3");
-}
-
-std::array<std::uint32_t, 3> MeshDb::facet_of_cell(int dim, const std::array<std::uint32_t, 4>& cell, int i) {
-  if (dim == 3) return {cell[kTetFacet[i][0]], cell[kTetFacet[i][1]], cell[kTetFacet[i][2]]};
-  return {cell[kTriFacet[i][0]], cell[kTriFacet[i][1]], kNone};
 }
 
 const SlotAllocator& MeshDb::slots_of(EntityType type) const {

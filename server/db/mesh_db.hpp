@@ -127,8 +127,15 @@ class MeshDb {
   /// Live facets on no cell (made alone by createEnt, or left by deleteEnt of their cells).
   std::uint32_t facets_on_no_cell() const { return cell_less_facets_; }
   /// The vertex slots of facet i of a cell with these vertices, in the outward orientation
-  /// (3D: the remaining vertex is behind; 2D: the cell is on the left).
-  static std::array<std::uint32_t, 3> facet_of_cell(int dim, const std::array<std::uint32_t, 4>& cell, int i);
+  /// (3D: the remaining vertex is behind; 2D: the cell is on the left). Inline: the
+  /// replacements and the cavity checks ask for it for every facet of every cell they make.
+  static std::array<std::uint32_t, 3> facet_of_cell(int dim, const std::array<std::uint32_t, 4>& cell, int i) {
+    // Facet i of a positive tet (0 1 2 3) or of a counter-clockwise triangle (0 1 2).
+    constexpr int kTetFacet[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+    constexpr int kTriFacet[3][2] = {{1, 2}, {2, 0}, {0, 1}};
+    if (dim == 3) return {cell[kTetFacet[i][0]], cell[kTetFacet[i][1]], cell[kTetFacet[i][2]]};
+    return {cell[kTriFacet[i][0]], cell[kTriFacet[i][1]], kNone};
+  }
 
   std::uint32_t create_vertex_slot(const double* xyz, ModelIndex cls);
   /// The facet on these vertex slots: found (already_existed), or created with this vertex
