@@ -48,26 +48,32 @@ std::vector<Local> BlockSwapView::facets_in_scope() {
 
 std::vector<Local> BlockSwapView::replace_cells(std::span<const Local> old_cells, std::span<const Local> new_cells,
                                                 Local new_boundary) {
-  if (!uncollected_) first_made_ = static_cast<Local>(mesh_.cell_count());
-  uncollected_ = replaced_ = true;
+  replaced_ = true;
+  queue_old(old_cells);
   LocalReplacement r = mesh_.replace(old_cells, new_cells, new_boundary);
-  queue(old_cells, r, new_boundary);
+  queue_new(r, new_boundary);
   if (new_vertices_.size() >= kBatchVertices) send_batch();
   return std::move(r.made);
 }
 
 // An old cell the database has named goes by its handle; one made since the last collect, by
 // its place among the cells made since (oldMade, 1-based).
-void BlockSwapView::queue(std::span<const Local> old_cells, const LocalReplacement& r, Local new_boundary) {
-  const auto per = static_cast<std::size_t>(mesh_.dim() + 1);
+void BlockSwapView::queue_old(std::span<const Local> old_cells) {
   for (Local c : old_cells) {
     const Id h = mesh_.cell_handle(c);
     old_cells_.push_back(h);
-    old_made_.push_back(h != 0 ? 0 : c - first_made_ + 1);
+    old_made_.push_back(h != 0 ? 0 : made_place_[c]);
   }
   old_offsets_.push_back(static_cast<std::int32_t>(old_cells_.size()));
+}
+
+void BlockSwapView::queue_new(const LocalReplacement& r, Local new_boundary) {
+  const auto per = static_cast<std::size_t>(mesh_.dim() + 1);
+  if (made_place_.size() < mesh_.cell_count()) made_place_.resize(mesh_.cell_count(), 0);
   for (Local c : r.made) {
     for (std::size_t i = 0; i < per; ++i) new_vertices_.push_back(mesh_.vertex_handle(mesh_.cell(c).vertices[i]));
+    made_since_collect_.push_back(c);
+    made_place_[c] = static_cast<std::uint32_t>(made_since_collect_.size());
   }
   new_offsets_.push_back(static_cast<std::int32_t>(new_vertices_.size() / per));
   new_boundaries_.push_back(r.new_boundary ? mesh_.model_handle(new_boundary) : 0);
@@ -86,22 +92,25 @@ void BlockSwapView::send_batch() {
   new_offsets_.assign(1, 0);
 }
 
+// A cell id the copy reused is named by its latest cell only: the earlier one is gone.
 void BlockSwapView::collect() {
-  if (!uncollected_) return;
+  if (made_since_collect_.empty()) return;
   send_batch();
   api_.mesh.collectCavities(stream_, made_, made_facets_);
   const auto per = static_cast<std::size_t>(mesh_.dim() + 1);
-  const std::size_t expected = mesh_.cell_count() - first_made_;
+  const std::size_t expected = made_since_collect_.size();
   if (made_.size() != expected || made_facets_.size() != per * expected) {
     throw std::runtime_error("Mesh.collectCavities: answered for " + std::to_string(made_.size()) + " cells, " +
                              std::to_string(expected) + " were made");
   }
   for (std::size_t j = 0; j < expected; ++j) {
-    const auto c = static_cast<Local>(first_made_ + j);
+    const Local c = made_since_collect_[j];
+    if (made_place_[c] != j + 1) continue;
+    made_place_[c] = 0;
     mesh_.set_cell_handle(c, made_[j]);
     for (std::size_t i = 0; i < per; ++i) mesh_.name_facet(mesh_.cell(c).facets[i], made_facets_[per * j + i]);
   }
-  uncollected_ = false;
+  made_since_collect_.clear();
 }
 
 void BlockSwapView::finish() {

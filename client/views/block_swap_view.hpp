@@ -36,7 +36,10 @@ class BlockSwapView {
   void finish();
 
  private:
-  void queue(std::span<const Local> old_cells, const LocalReplacement& r, Local new_boundary);
+  /// Queues a cavity's old cells (before the copy's replacement reuses their ids) ...
+  void queue_old(std::span<const Local> old_cells);
+  /// ... and then its new cells.
+  void queue_new(const LocalReplacement& r, Local new_boundary);
   /// Sends the queue as one batch of the stream (opened first, if need be).
   void send_batch();
   /// Sends the queue, and names the cells made since the last collect with their handles.
@@ -49,12 +52,14 @@ class BlockSwapView {
   bool replaced_ = false;  // any replacement yet (before one, the load's order is the database's)
   Id stream_ = 0;          // the cavity stream, once opened
   // The queue: Mesh.streamCavities' parameters. Cells made since the last collect have no
-  // handle yet; they are named by their place among those (oldMade), from first_made_ on.
+  // handle yet; they are named by their place among those (oldMade).
   std::vector<Id> old_cells_, new_vertices_, new_boundaries_;
   std::vector<std::uint32_t> old_made_;
   std::vector<std::int32_t> old_offsets_{0}, new_offsets_{0};
-  bool uncollected_ = false;  // cells made since the last collect
-  Local first_made_ = 0;      // the first of them
+  // The cells made since the last collect, in order (an id twice when the copy reused it),
+  // and each cell id's place among them (1-based, its latest; 0: made before).
+  std::vector<Local> made_since_collect_;
+  std::vector<std::uint32_t> made_place_;
   std::vector<Id> made_, made_facets_;  // work arrays for the answer
 };
 

@@ -192,6 +192,18 @@ Local LocalMesh::add_facet(Local model) {
   return f;
 }
 
+Local LocalMesh::new_cell_id() {
+  if (free_cells_.empty()) {
+    cells_.emplace_back();
+    cell_handles_.push_back(0);
+    return static_cast<Local>(cells_.size() - 1);
+  }
+  const Local c = free_cells_.back();
+  free_cells_.pop_back();
+  cell_handles_[c] = 0;
+  return c;
+}
+
 void LocalMesh::kill_facet(Local f) {
   facet_live_[f] = 0;
   facet_handles_[f] = 0;
@@ -226,6 +238,7 @@ LocalReplacement LocalMesh::replace(std::span<const Local> old_cells, std::span<
       side[1] = kNoLocal;
     }
   }
+  free_cells_.insert(free_cells_.end(), old_cells.rbegin(), old_cells.rend());
   for (Local f : inner_) kill_facet(f);
   LocalReplacement out;
   created_.clear();
@@ -234,7 +247,7 @@ LocalReplacement LocalMesh::replace(std::span<const Local> old_cells, std::span<
   nearby_.clear();
   for (Local f : kept_) nearby_.emplace_back(facet_keys_[f], f);
   for (std::size_t k = 0; k < new_cells.size() / per; ++k) {
-    const auto c = static_cast<Local>(cells_.size());
+    const Local c = new_cell_id();
     LocalCell cell;
     std::copy_n(new_cells.begin() + static_cast<std::ptrdiff_t>(k * per), per, cell.vertices.begin());
     cell.region = region;
@@ -251,8 +264,7 @@ LocalReplacement LocalMesh::replace(std::span<const Local> old_cells, std::span<
       (side[0] == kNoLocal ? side[0] : side[1]) = c;
       cell.facets[i] = f;
     }
-    cells_.push_back(cell);
-    cell_handles_.push_back(0);
+    cells_[c] = cell;
     out.made.push_back(c);
   }
   for (Local f : created_) {

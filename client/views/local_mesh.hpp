@@ -12,7 +12,10 @@
 //             once the database has told it
 //   model m:  dimension, server handle
 //
-// Ids are never reused: a dead facet stays dead (the kernel may still hold it in a queue).
+// Facet ids are never reused: a dead facet stays dead (the kernel may still hold it in a
+// queue). Cell ids are: a replacement's new cells take the ids of the cells it (or one before
+// it) removed, so that they land where the memory is warm, as the database's slots do. Nothing
+// holds a cell id across a replacement but the caller of replace(), which gets the new ones.
 #include <array>
 #include <cstdint>
 #include <span>
@@ -45,7 +48,7 @@ class LocalMesh {
   LocalMesh(ApiMesh api, Scope scope);
 
   int dim() const { return dim_; }
-  /// Every id ever given (the dead included).
+  /// One more than the largest cell id given (the dead included).
   std::size_t cell_count() const { return cells_.size(); }
   Local facet_count() const { return static_cast<Local>(facet_models_.size()); }
   const LocalCell& cell(Local c) const { return cells_[c]; }
@@ -81,6 +84,8 @@ class LocalMesh {
   void load_cells();
   Local local_model(Id m) const;
   Local add_facet(Local model);
+  /// A removed cell's id, or a new one.
+  Local new_cell_id();
   void kill_facet(Local f);
   /// The facet with these vertices among nearby_, or kNoLocal.
   Local find_nearby(const std::array<Local, 3>& key) const;
@@ -102,6 +107,7 @@ class LocalMesh {
   std::unordered_map<Id, Local> model_of_handle_;
   // work arrays
   std::vector<Local> kept_, inner_, created_;
+  std::vector<Local> free_cells_;  // ids of removed cells, the next new cells' (last first)
   std::vector<std::pair<std::array<Local, 3>, Local>> nearby_;  // a replacement's facets: key, facet
 };
 
