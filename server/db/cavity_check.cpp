@@ -169,7 +169,7 @@ class CavityCheck {
     double extent = 0;
     for (int k = 0; k < 3; ++k) extent = std::max(extent, hi_[k] - lo_[k]);
     const double cells = static_cast<double>(olds_.size() + news_.size());
-    const double tolerance = 1e-12 * cells * std::pow(extent, db_.dim());
+    const double tolerance = 1e-12 * cells * extent * extent * (db_.dim() == 3 ? extent : 1.0);  // extent^dim
     if (std::abs(new_volume_ - old_volume_) > tolerance) fail("the new cells do not fill the cavity's volume");
   }
 
