@@ -59,18 +59,27 @@ TEST(Remote, ServerSurvivesAClientKilledMidSwapAndServesTheNext) {
   EXPECT_TRUE(server.child().running());
 }
 
+// In the block pattern the client is then sending unanswered batches (a cavity stream): the
+// death comes out at its next call. Its mesh is larger, since that pattern is much faster.
 TEST(Remote, ClientExitsWithCode4WhenTheServerDies) {
-  TempDir dir;
-  const auto in = slow_mesh(dir);
-  ServerProcess server(dir);
-  ASSERT_TRUE(server.listening());
-  Child client(remote_swap(in, dir / "out.msh", server, "single"), dir / "c.out", dir / "c.err");
-  std::this_thread::sleep_for(1500ms);
-  ASSERT_TRUE(client.running());
-  server.child().signal(SIGKILL);
-  EXPECT_EQ(client.wait(), 4);
-  EXPECT_NE(slurp(dir / "c.err").find("server"), std::string::npos) << slurp(dir / "c.err");
-  EXPECT_FALSE(std::filesystem::exists(dir / "out.msh"));
+  for (const char* pattern : {"single", "block"}) {
+    SCOPED_TRACE(pattern);
+    TempDir dir;
+    std::filesystem::path in = slow_mesh(dir);
+    if (std::string(pattern) == "block") {
+      in = dir / "large.msh";
+      ASSERT_EQ(run_cli("generate random-cube '" + in.string() + "' --points 30000 --seed 3").exit_code, 0);
+    }
+    ServerProcess server(dir);
+    ASSERT_TRUE(server.listening());
+    Child client(remote_swap(in, dir / "out.msh", server, pattern), dir / "c.out", dir / "c.err");
+    std::this_thread::sleep_for(1500ms);
+    ASSERT_TRUE(client.running());
+    server.child().signal(SIGKILL);
+    EXPECT_EQ(client.wait(), 4);
+    EXPECT_NE(slurp(dir / "c.err").find("server"), std::string::npos) << slurp(dir / "c.err");
+    EXPECT_FALSE(std::filesystem::exists(dir / "out.msh"));
+  }
 }
 
 TEST(Remote, TwoClientsAtOnce) {
