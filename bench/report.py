@@ -230,7 +230,10 @@ Figure 6 (Rand1, Rand2: dihedral angles before and after): `figure6.png`.
 - **remote**: on top of the glue, a socket round trip per call (two context switches between
   processes; a bare Unix-socket ping-pong costs about 30 µs on this machine). The block
   pattern makes so few calls that its remote cost is the transfer of the mesh and of the
-  batches.
+  batches, and its batches go unanswered: the server checks and applies one while the client
+  swaps on, on the other core. So its time (the client's wall clock, like every figure here)
+  can be below the in-process glue's, though both processes together spend more CPU time;
+  `*-times.txt` gives the remote runs' whole wall and CPU time.
 """
     with open(os.path.join(out, "REPORT.md"), "w", encoding="utf-8") as f:
         f.write(text)
