@@ -3,6 +3,10 @@ meshswap_test(test_cli test_cli.cpp)
 target_compile_definitions(test_cli PRIVATE MESHSWAP_BINARY="$<TARGET_FILE:meshswap>")
 add_dependencies(test_cli meshswap)
 
+# The block pattern's view over the database's Apis: the copy's reused ids, named right.
+meshswap_test(test_block_swap_view test_block_swap_view.cpp)
+target_link_libraries(test_block_swap_view PRIVATE meshswap_cli)
+
 # Every linkage gives the same output file (remote: a real server process).
 meshswap_test(test_linkages test_linkages.cpp)
 target_compile_definitions(test_linkages PRIVATE MESHSWAP_BINARY="$<TARGET_FILE:meshswap>")
