@@ -1,6 +1,7 @@
 // DbMesh: Mesh.replaceCavities and the cavity streams — each cavity checked whole
 // (db/cavity_check.hpp), then replaced the way the native views replace it
 // (db::NativeScope::replace_cavity).
+#include <optional>
 #include <string>
 
 #include "api/db_mesh.hpp"
@@ -34,6 +35,15 @@ void check_offsets(std::span<const std::int32_t> offsets, std::size_t cavities, 
   }
 }
 
+/// The scope's tag (0: none), which must be an integer tag.
+std::optional<db::TagId> scope_tag_of(const db::MeshDb& db, std::uint64_t tag, const char* call) {
+  if (tag == 0) return std::nullopt;
+  if (tag > UINT32_MAX || db.tags().info(static_cast<db::TagId>(tag), call).type != db::TagType::integer) {
+    throw DbError(ErrorCode::invalid_tag_handle, call, "the scope's tag is not an integer tag");
+  }
+  return static_cast<db::TagId>(tag);
+}
+
 /// A failed stream's failure, as an error of this call.
 void raise_failure_of(const CavityStream& s, const char* call) {
   if (s.failure) throw DbError(static_cast<ErrorCode>(s.failure->first), call, s.failure->second);
@@ -64,14 +74,7 @@ void DbMesh::apply_cavities(std::uint64_t set, std::uint64_t tag, const Cavities
   }
   check_offsets(in.oldOffsets, cavities, in.oldCells.size(), "oldOffsets", call);
   check_offsets(in.newOffsets, cavities, in.newVertices.size() / per, "newOffsets", call);
-  std::optional<db::TagId> scope_tag;
-  if (tag != 0) {
-    scope_tag = static_cast<db::TagId>(tag);
-    if (tag > UINT32_MAX || db().tags().info(*scope_tag, call).type != db::TagType::integer) {
-      throw DbError(ErrorCode::invalid_tag_handle, call, "the scope's tag is not an integer tag");
-    }
-  }
-  db::NativeScope scope(db(), live_set(set, call), scope_tag);
+  db::NativeScope scope(db(), live_set(set, call), scope_tag_of(db(), tag, call));
   // The checks find facets on cells (MeshDb::find_facet) and the replacements among their
   // cavity's: keeping the index up to date for every facet made and dropped is wasted.
   db().let_facet_index_lapse();
@@ -119,9 +122,7 @@ void DbMesh::apply_cavities(std::uint64_t set, std::uint64_t tag, const Cavities
 std::uint64_t DbMesh::openCavityStream(std::uint64_t set, std::uint64_t tag) {
   const char* call = "openCavityStream";
   live_set(set, call);
-  if (tag != 0 && (tag > UINT32_MAX || db().tags().info(static_cast<db::TagId>(tag), call).type != db::TagType::integer)) {
-    throw DbError(ErrorCode::invalid_tag_handle, call, "the scope's tag is not an integer tag");
-  }
+  scope_tag_of(db(), tag, call);
   const std::uint64_t handle = instance_->next_cavity_stream++;
   instance_->cavity_streams[handle] = CavityStream{set, tag, 0, {}, {}, std::nullopt};
   return handle;

@@ -8,9 +8,13 @@
 
 namespace meshswap::db {
 
+namespace {
+using Facet = std::array<std::uint32_t, 3>;  // vertex slots, outward order (2D: the first 2)
+}  // namespace
+
 struct CavityChecker::Named {
   FacetIndex::Key key;
-  std::array<std::uint32_t, 3> outward;  // vertex slots, outward order (2D: the first 2)
+  Facet outward;
   int uses = 1;
   std::uint32_t slot = MeshDb::kNone;  // old cells' facets: the facet's slot
   bool matched = false;                // a kept facet some new cell names
@@ -18,8 +22,6 @@ struct CavityChecker::Named {
 };
 
 namespace {
-
-using Facet = std::array<std::uint32_t, 3>;  // vertex slots, outward order (2D: the first 2)
 
 using Named = CavityChecker::Named;
 
