@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <poll.h>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -352,15 +354,28 @@ class LocalWorsening final : public swap::QualMeasure {
 };
 
 /// Serves WorseningMeasure on `socket` in a child process until killed.
+// The measure's server in a child process. It returns once the child listens: the child
+// writes a byte to a pipe when its port is bound and listening (the socket file appears at
+// bind, before listen, so a client that only waited for the file could be refused).
 std::unique_ptr<Child> measure_process(const std::string& socket) {
+  int ready[2];
+  if (pipe(ready) != 0) ADD_FAILURE() << "pipe failed";
   const pid_t pid = fork();
   if (pid == 0) {
+    close(ready[0]);
     capnp::EzRpcServer server(kj::heap<idl::glue::QualMeasureSkeleton>(std::make_shared<WorseningMeasure>()),
                               "unix:" + socket);
+    server.getPort().wait(server.getWaitScope());
+    const char byte = 1;
+    if (write(ready[1], &byte, 1) != 1) _exit(1);
     kj::NEVER_DONE.wait(server.getWaitScope());
     _exit(0);
   }
-  for (int i = 0; i < 300 && !std::filesystem::exists(socket); ++i) std::this_thread::sleep_for(20ms);
+  close(ready[1]);
+  pollfd wait_for{ready[0], POLLIN, 0};
+  char byte = 0;
+  EXPECT_TRUE(poll(&wait_for, 1, 20000) == 1 && read(ready[0], &byte, 1) == 1) << "the measure's server did not listen";
+  close(ready[0]);
   return std::make_unique<Child>(pid);
 }
 
