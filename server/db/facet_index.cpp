@@ -24,8 +24,11 @@ std::uint32_t FacetIndex::find(const Key& key) const {
 
 void FacetIndex::insert(const Key& key, std::uint32_t facet) {
   assert(facet < kTombstone);
+  // Full (live + tombstones > 3/4): rebuilt at twice the live count, so at most half full
+  // again. A table full of tombstones is rebuilt at the same size: it grows only with its
+  // live facets.
   if (4 * (std::size_t{live_} + tombstones_ + 1) > 3 * table_.size()) {
-    rebuild(std::max<std::size_t>(64, 4 * (std::size_t{live_} + 1)));
+    rebuild(std::max<std::size_t>(64, 2 * (std::size_t{live_} + 1)));
   }
   const std::size_t mask = table_.size() - 1;
   for (std::size_t i = probe_start(key);; i = (i + 1) & mask) {
@@ -55,7 +58,7 @@ void FacetIndex::erase(const Key& key) {
 }
 
 void FacetIndex::clear() {
-  table_ = {};
+  table_ = decltype(table_)();  // frees it ("= {}" would assign an empty list and keep it)
   live_ = 0;
   tombstones_ = 0;
 }
@@ -67,7 +70,7 @@ void FacetIndex::reserve(std::size_t facets) {
 void FacetIndex::rebuild(std::size_t capacity) {
   std::size_t size = 64;
   while (size < capacity) size *= 2;
-  std::vector<Entry> old = std::move(table_);
+  swap::LargeVector<Entry> old = std::move(table_);
   table_.assign(size, Entry{{}, kNotFound});
   live_ = tombstones_ = 0;
   for (const Entry& e : old) {

@@ -5,12 +5,14 @@
 // Open addressing with linear probing over a power-of-two table. Keys are the sorted vertex
 // slots (a 2D edge leaves the third slot kNoVertex). Erased entries become tombstones, which
 // lookups probe past and inserts reuse; the table is rebuilt when live + tombstones exceed
-// 3/4 of its capacity.
+// 3/4 of its capacity, at twice its live count (so at most half full again).
 #include <algorithm>
 #include <utility>
 #include <array>
 #include <cstdint>
 #include <vector>
+
+#include "support/huge_pages.hpp"
 
 namespace meshswap::db {
 
@@ -42,6 +44,8 @@ class FacetIndex {
   /// Precondition: key is present.
   void erase(const Key& key);
   std::uint32_t size() const { return live_; }
+  /// The entries its memory holds (the table's size, a power of two; 0 once cleared).
+  std::size_t capacity() const { return table_.capacity(); }
   void reserve(std::size_t facets);
   /// Empties the index and frees its table.
   void clear();
@@ -57,7 +61,7 @@ class FacetIndex {
   std::size_t probe_start(const Key& k) const { return hash(k) & (table_.size() - 1); }
   void rebuild(std::size_t capacity);
 
-  std::vector<Entry> table_;
+  swap::LargeVector<Entry> table_;
   std::uint32_t live_ = 0;
   std::uint32_t tombstones_ = 0;
 };

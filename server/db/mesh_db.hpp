@@ -31,6 +31,7 @@
 #include "db/handle.hpp"
 #include "db/slots.hpp"
 #include "db/tag_store.hpp"
+#include "support/huge_pages.hpp"
 
 namespace meshswap::db {
 
@@ -183,15 +184,15 @@ class MeshDb {
   std::vector<io::LowerElements> lower_;
 
   SlotAllocator vslots_{EntityType::vertex};
-  std::vector<double> xyz_;
-  std::vector<ModelIndex> vcls_;
-  std::vector<std::vector<std::uint32_t>> vcells_;
-  std::vector<std::uint32_t> vfacet_uses_;  // facets (with or without cells) naming the vertex
+  swap::LargeVector<double> xyz_;
+  swap::LargeVector<ModelIndex> vcls_;
+  swap::LargeVector<std::vector<std::uint32_t>> vcells_;
+  swap::LargeVector<std::uint32_t> vfacet_uses_;  // facets (with or without cells) naming the vertex
 
   SlotAllocator fslots_;
-  std::vector<std::array<std::uint32_t, 3>> fverts_;
-  std::vector<std::array<std::uint32_t, 2>> fcells_;
-  std::vector<ModelIndex> fcls_;
+  swap::LargeVector<std::array<std::uint32_t, 3>> fverts_;
+  swap::LargeVector<std::array<std::uint32_t, 2>> fcells_;
+  swap::LargeVector<ModelIndex> fcls_;
   // Every live facet by its vertices, while facet_index_current_; empty while it has lapsed
   // (let_facet_index_lapse). Rebuilt by the const lookups, hence mutable.
   mutable FacetIndex facet_index_;
@@ -201,10 +202,10 @@ class MeshDb {
   std::uint32_t cell_less_facets_ = 0;
 
   SlotAllocator cslots_;
-  std::vector<std::array<std::uint32_t, 4>> cverts_;
-  std::vector<std::array<std::uint32_t, 4>> cfacets_;
-  std::vector<std::array<std::uint32_t, 4>> cvpos_;  // cvpos_[c][i]: where c is in vcells_[cverts_[c][i]]
-  std::vector<ModelIndex> ccls_;
+  swap::LargeVector<std::array<std::uint32_t, 4>> cverts_;
+  swap::LargeVector<std::array<std::uint32_t, 4>> cfacets_;
+  swap::LargeVector<std::array<std::uint32_t, 4>> cvpos_;  // cvpos_[c][i]: where c is in vcells_[cverts_[c][i]]
+  swap::LargeVector<ModelIndex> ccls_;
 };
 
 }  // namespace meshswap::db

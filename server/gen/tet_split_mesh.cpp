@@ -119,7 +119,7 @@ TetSplitMesh::Arrays TetSplitMesh::release() && {
   Arrays out{std::move(xyz_), {}};
   out.tets.reserve(4 * tets_.size());
   for (const Tet& tet : tets_) out.tets.insert(out.tets.end(), tet.vertex.begin(), tet.vertex.end());
-  tets_ = {};
+  tets_ = decltype(tets_)();  // frees it ("= {}" would assign an empty list and keep it)
   return out;
 }
 

@@ -14,6 +14,8 @@
 #include <utility>
 #include <vector>
 
+#include "support/huge_pages.hpp"
+
 namespace meshswap::swap {
 
 template <typename Vertex, typename Tick>
@@ -61,7 +63,7 @@ class EdgeMemo {
                             std::uint64_t{std::hash<Vertex>{}(b)} * 0xC2B2AE3D27D4EB4Full;
     return static_cast<std::size_t>(h ^ (h >> 31)) & (table_.size() - 1);
   }
-  std::vector<Entry> table_;
+  LargeVector<Entry> table_;
 };
 
 }  // namespace meshswap::swap

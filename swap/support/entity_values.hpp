@@ -12,6 +12,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "support/huge_pages.hpp"
+
 namespace meshswap::swap {
 
 /// No dense index: a hash map is used. Made from whatever a dense index would be made from.
@@ -64,7 +66,7 @@ class EntityValues {
   static constexpr bool kDense = !std::is_same_v<DenseIndex, NoDenseIndex>;
   T absent_;
   DenseIndex index_;
-  std::vector<T> dense_;
+  LargeVector<T> dense_;
   std::unordered_map<Entity, T> hashed_;
 };
 

@@ -24,8 +24,8 @@ inline std::uint64_t ordered_bits(double x) {
 }
 
 /// One extra array of items is the only memory it takes (the key bits are recomputed each pass).
-template <typename Payload>
-void sort_by_key(std::vector<std::pair<double, Payload>>& items) {
+template <typename Payload, typename Allocator>
+void sort_by_key(std::vector<std::pair<double, Payload>, Allocator>& items) {
   constexpr int kBytes = 8;
   const auto byte_of = [](const std::pair<double, Payload>& item, int b) {
     return static_cast<std::size_t>((ordered_bits(item.first) >> (8 * b)) & 0xff);
@@ -35,7 +35,7 @@ void sort_by_key(std::vector<std::pair<double, Payload>>& items) {
     const std::uint64_t bits = ordered_bits(item.first);
     for (int b = 0; b < kBytes; ++b) ++counts[static_cast<std::size_t>(b)][(bits >> (8 * b)) & 0xff];
   }
-  std::vector<std::pair<double, Payload>> other;
+  std::vector<std::pair<double, Payload>, Allocator> other;
   for (int b = 0; b < kBytes; ++b) {
     auto& count = counts[static_cast<std::size_t>(b)];
     if (items.empty() || count[byte_of(items[0], b)] == items.size()) continue;  // all in one bucket

@@ -24,6 +24,7 @@
 #include <utility>
 #include <vector>
 
+#include "support/huge_pages.hpp"
 #include "support/radix_sort.hpp"
 
 namespace meshswap::swap {
@@ -49,7 +50,7 @@ class WorstFirstQueue {
     sorted_.clear();
     sorted_.reserve(faces.size());
     for (Face f : faces) sorted_.push_back({key_of(f), f});
-    faces = {};
+    faces = std::vector<Face>();  // frees it ("= {}" would assign an empty list and keep it)
     sort_by_key(sorted_);  // stable: equal keys keep push order
     order_of_ = std::move(order_of);
     far_ = {};
@@ -102,7 +103,7 @@ class WorstFirstQueue {
     Face face;
     bool operator>(const Ranked& o) const { return key > o.key || (key == o.key && order > o.order); }
   };
-  using Heap = std::priority_queue<Ranked, std::vector<Ranked>, std::greater<Ranked>>;
+  using Heap = std::priority_queue<Ranked, LargeVector<Ranked>, std::greater<Ranked>>;
   // A place in pop order: (key, starting before pushed, order among the starting faces).
   struct Place {
     double key = -std::numeric_limits<double>::infinity();
@@ -128,7 +129,7 @@ class WorstFirstQueue {
     return {top.key, top.face};
   }
 
-  std::vector<std::pair<double, Face>> sorted_;  // the starting faces, sorted; popped from next_
+  LargeVector<std::pair<double, Face>> sorted_;  // the starting faces, sorted; popped from next_
   std::size_t next_ = 0;
   Heap revived_;  // starting faces held back and revived
   Heap heap_;     // pushed later

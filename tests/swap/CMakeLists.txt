@@ -1,4 +1,5 @@
 meshswap_test(test_swap
+  test_huge_pages.cpp
   test_predicates.cpp
 )
 target_link_libraries(test_swap PRIVATE meshswap_geometry)
