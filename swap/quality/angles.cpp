@@ -93,11 +93,25 @@ double triangle_max_angle(const double* a, const double* b, const double* c) {
   return triangle_extremes(a, b, c).max_angle;
 }
 
-// The same value as tet_extremes(...).min_sine, without the angles (no atan2).
+// tet_extremes(...).min_sine up to rounding, from areas: the sine of the dihedral at edge e
+// between faces i and j is |e| |6V| / (|n_i| |n_j|), n a face's cross product (twice its
+// area vector), since |(e x u) x (e x v)| = |e| |det(e, u, v)|. So
+//
+//   min sine = |6V| sqrt(min over edges of |e|^2 / (|n_i|^2 |n_j|^2)),
+//
+// four cross products, one square root and six divisions, against the angle formula's
+// twelve cross products and twelve square roots. Faces: abc, abd, acd, bcd (each opposite
+// the vertex it lacks); edge ab lies on abc and abd, and so on.
 double tet_min_sine(const double* a, const double* b, const double* c, const double* d) {
-  double min_sine = std::numeric_limits<double>::infinity();
-  for (const ScaledSinCos& x : tet_dihedral_sincos(a, b, c, d)) min_sine = std::min(min_sine, x.sine());
-  return min_sine;
+  const Vec ab = from_to(a, b), ac = from_to(a, c), ad = from_to(a, d), bc = from_to(b, c), bd = from_to(b, d);
+  const Vec cd = from_to(c, d);
+  const Vec n_abc = cross(ab, ac), n_abd = cross(ab, ad), n_acd = cross(ac, ad), n_bcd = cross(bc, bd);
+  const double six_volume = dot(n_abc, ad);
+  const double abc = dot(n_abc, n_abc), abd = dot(n_abd, n_abd), acd = dot(n_acd, n_acd), bcd = dot(n_bcd, n_bcd);
+  if (six_volume == 0 || abc == 0 || abd == 0 || acd == 0 || bcd == 0) return 0;  // flat or collapsed
+  const double least = std::min({dot(ab, ab) / (abc * abd), dot(ac, ac) / (abc * acd), dot(ad, ad) / (abd * acd),
+                                 dot(bc, bc) / (abc * bcd), dot(bd, bd) / (abd * bcd), dot(cd, cd) / (acd * bcd)});
+  return std::abs(six_volume) * std::sqrt(least);
 }
 
 double tet_max_dihedral(const double* a, const double* b, const double* c, const double* d) {

@@ -51,6 +51,7 @@ AngleExtremes tet_extremes(const double* a, const double* b, const double* c, co
 /// cells involved; min-max angle minimizes the largest max_angle.
 double triangle_min_sine(const double* a, const double* b, const double* c);
 double triangle_max_angle(const double* a, const double* b, const double* c);
+/// tet_extremes(...).min_sine up to rounding (from face areas and edge lengths: cheaper).
 double tet_min_sine(const double* a, const double* b, const double* c, const double* d);
 double tet_max_dihedral(const double* a, const double* b, const double* c, const double* d);
 

@@ -153,5 +153,28 @@ TEST(QualityAngles, DihedralsAgreeWithFaceNormalFormulaOnRandomTets) {
   }
 }
 
+// tet_min_sine (areas and edge lengths) against the angle formula's sines, on random tets
+// and on slivers (a fourth vertex ever closer to the plane of the other three), both
+// orientations: equal up to rounding. (The volume of a flat tet loses digits to
+// cancellation in either formula, by an amount that depends on the vertex order: hence the
+// absolute part of the tolerance.)
+TEST(QualityAngles, MinSineFromAreasAgreesWithTheDihedralSines) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> coord(-1.0, 1.0);
+  for (int trial = 0; trial < 3000; ++trial) {
+    double xyz[4][3];
+    for (auto& v : xyz) {
+      for (double& x : v) x = coord(rng);
+    }
+    if (trial >= 1000) xyz[3][2] = std::ldexp(xyz[3][2], -(trial % 40));  // a sliver, down to 1e-12
+    if (trial >= 1000) xyz[0][2] = xyz[1][2] = xyz[2][2] = 0;
+    const double* p[4] = {xyz[0], xyz[1], xyz[2], xyz[3]};
+    double want = 1;
+    for (const ScaledSinCos& x : tet_dihedral_sincos(p[0], p[1], p[2], p[3])) want = std::min(want, x.sine());
+    EXPECT_NEAR(tet_min_sine(p[0], p[1], p[2], p[3]), want, 1e-13 * want + 1e-15) << "trial " << trial;
+    EXPECT_NEAR(tet_min_sine(p[1], p[0], p[2], p[3]), want, 1e-13 * want + 1e-15) << "trial " << trial << ", inverted";
+  }
+}
+
 }  // namespace
 }  // namespace meshswap::quality
