@@ -1,6 +1,7 @@
 #include "io/cell_facets.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "io/key_order.hpp"
 
@@ -31,20 +32,40 @@ std::array<std::uint32_t, 3> cell_facet_vertices(const MeshData& mesh, std::size
   return out;
 }
 
+// A counting sort by the key's first (smallest) vertex, then a sort of each bucket by the
+// rest of the key and the cell: the order of one std::sort by (key, cell), at a fraction of
+// its cost on a large mesh (each bucket holds the few facets whose smallest vertex is v,
+// ~20 in a tet mesh, and is sorted in cache). The keys are made twice (to count, then to
+// place) rather than stored in a second array of the same size.
 std::vector<CellFacet> cell_facets_by_key(const MeshData& mesh) {
-  std::vector<CellFacet> out;
   const std::size_t n = mesh.cell_count();
-  out.reserve(n * static_cast<std::size_t>(mesh.dim + 1));
-  for (std::size_t c = 0; c < n; ++c) {
-    for (int f = 0; f <= mesh.dim; ++f) {
-      const auto v = cell_facet_vertices(mesh, c, f);
-      out.push_back({facet_key(std::span(v.data(), static_cast<std::size_t>(mesh.dim))),
-                     static_cast<std::uint32_t>(c), f});
+  const int facets = mesh.dim + 1;
+  const auto for_each_facet = [&](auto fn) {
+    for (std::size_t c = 0; c < n; ++c) {
+      for (int f = 0; f < facets; ++f) {
+        const auto v = cell_facet_vertices(mesh, c, f);
+        fn(facet_key(std::span(v.data(), static_cast<std::size_t>(mesh.dim))), c, f);
+      }
     }
-  }
-  std::sort(out.begin(), out.end(), [](const CellFacet& a, const CellFacet& b) {
-    return key_then_less(a.key, a.cell, b.key, b.cell);
+  };
+  std::vector<std::size_t> start(mesh.vertex_count() + 1, 0);  // first a count per vertex
+  for_each_facet([&](const FacetKey& key, std::size_t, int) {
+    if (key[0] >= mesh.vertex_count()) throw std::out_of_range("cell_facets_by_key: a cell names a vertex past the last");
+    ++start[key[0] + 1];
   });
+  for (std::size_t v = 1; v < start.size(); ++v) start[v] += start[v - 1];
+  std::vector<CellFacet> out(n * static_cast<std::size_t>(facets));
+  std::vector<std::size_t> next(start.begin(), start.end() - 1);
+  for_each_facet([&](const FacetKey& key, std::size_t c, int f) {
+    out[next[key[0]]++] = {key, static_cast<std::uint32_t>(c), f};
+  });
+  const auto by_key_then_cell = [](const CellFacet& a, const CellFacet& b) {
+    return key_then_less(a.key, a.cell, b.key, b.cell);
+  };
+  for (std::size_t v = 0; v + 1 < start.size(); ++v) {
+    std::sort(out.begin() + static_cast<std::ptrdiff_t>(start[v]), out.begin() + static_cast<std::ptrdiff_t>(start[v + 1]),
+              by_key_then_cell);
+  }
   return out;
 }
 

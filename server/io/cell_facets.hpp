@@ -40,7 +40,8 @@ struct CellFacet {
 };
 
 /// Every (cell, local facet), sorted by key then cell: the cells of one facet are adjacent.
-/// Requires valid vertex indices.
+/// Requires valid vertex indices (a key whose smallest vertex is past the last throws
+/// std::out_of_range: a caller's bug).
 std::vector<CellFacet> cell_facets_by_key(const MeshData& mesh);
 
 

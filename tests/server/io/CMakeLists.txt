@@ -3,6 +3,7 @@ meshswap_test(test_server_io
   test_validate.cpp
   test_roundtrip.cpp
   test_infer.cpp
+  test_cell_facets.cpp
   test_rand1.cpp
   test_gmsh_files.cpp
   test_bad_structure.cpp
