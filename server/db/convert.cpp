@@ -43,7 +43,9 @@ MeshDb from_mesh_data(const io::MeshData& data) {
   }
   const std::uint32_t listed_facets = db.facet_slots().live_count();
   const auto n = static_cast<std::size_t>(data.dim + 1);
+  constexpr std::size_t kAhead = 8;  // cells: the index's entries for cell c + kAhead are fetched
   for (std::size_t c = 0; c < cells; ++c) {
+    if (c + kAhead < cells) db.prefetch_facets_of_cell(&data.cells[n * (c + kAhead)]);
     const ModelIndex region = model.at(data.cell_class[c], "from_mesh_data");
     db.create_cell_slot(&data.cells[n * c], region, region);
   }

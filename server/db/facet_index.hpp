@@ -39,6 +39,11 @@ class FacetIndex {
   }
 
   std::uint32_t find(const Key& key) const;
+  /// Asks for the key's first probe to be fetched into the cache ahead of a find or insert
+  /// (a hint: a loop over many keys in no order of the table's waits on each otherwise).
+  void prefetch(const Key& key) const {
+    if (!table_.empty()) __builtin_prefetch(&table_[probe_start(key)]);
+  }
   /// Precondition: key is not present.
   void insert(const Key& key, std::uint32_t facet);
   /// Precondition: key is present.

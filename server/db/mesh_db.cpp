@@ -143,6 +143,18 @@ const FacetIndex& MeshDb::facet_index() const {
   return facet_index_;
 }
 
+void MeshDb::prefetch_facets_of_cell(const std::uint32_t* vertices) const {
+  if (!facet_index_current_) return;
+  std::uint32_t facet[3];
+  for (int skip = 0; skip <= dim_; ++skip) {  // the facet opposite vertex `skip`
+    int k = 0;
+    for (int i = 0; i <= dim_; ++i) {
+      if (i != skip) facet[k++] = vertices[i];
+    }
+    facet_index_.prefetch(FacetIndex::key_of(facet, dim_));
+  }
+}
+
 std::pair<std::uint32_t, CreationStatus> MeshDb::create_facet_slot(const std::uint32_t* vertices, ModelIndex cls) {
   const FacetIndex::Key key = FacetIndex::key_of(vertices, dim_);
   if (std::uint32_t f = facet_index().find(key); f != FacetIndex::kNotFound) {

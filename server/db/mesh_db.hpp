@@ -156,6 +156,9 @@ class MeshDb {
   void delete_cell_slot(std::uint32_t c);
   void delete_facet_slot(std::uint32_t f);
   void reserve(std::size_t vertices, std::size_t facets, std::size_t cells);
+  /// Prefetches the facet index's entries for the facets of a would-be cell on these vertex
+  /// slots (FacetIndex::prefetch), while the index is current: for create_cell_slot loops.
+  void prefetch_facets_of_cell(const std::uint32_t* vertices) const;
   /// Exact orientation (+1, 0, -1) of a would-be cell on these vertex slots.
   int orientation_of(const std::uint32_t* vertices) const;
 

@@ -79,7 +79,11 @@ void MeshDb::problems_of_cells(std::vector<std::string>& out) const {
 void MeshDb::problems_of_facets(std::vector<std::string>& out) const {
   std::vector<std::uint32_t> uses(vslots_.size(), 0);
   std::uint32_t cell_less = 0;
+  constexpr std::uint32_t kAhead = 8;  // facets: the index's entry for facet f + kAhead is fetched
   for (std::uint32_t f = 0; f < fslots_.size(); ++f) {
+    if (f + kAhead < fslots_.size() && facet_index_current_) {
+      facet_index_.prefetch(FacetIndex::key_of(fverts_[f + kAhead].data(), dim_));
+    }
     if (!fslots_.live(f)) continue;
     const auto& fv = fverts_[f];
     for (int i = 0; i < dim_; ++i) {
