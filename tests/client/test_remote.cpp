@@ -353,10 +353,10 @@ class LocalWorsening final : public swap::QualMeasure {
   bool should_minimize() const override { return true; }
 };
 
-/// Serves WorseningMeasure on `socket` in a child process until killed.
-// The measure's server in a child process. It returns once the child listens: the child
-// writes a byte to a pipe when its port is bound and listening (the socket file appears at
-// bind, before listen, so a client that only waited for the file could be refused).
+/// Serves WorseningMeasure on `socket` in a child process until killed. Returns once the
+/// child listens: the child writes a byte to a pipe when its port is bound and listening (the
+/// socket file appears at bind, before listen, so a client that only waited for the file
+/// could be refused).
 std::unique_ptr<Child> measure_process(const std::string& socket) {
   int ready[2];
   if (pipe(ready) != 0) ADD_FAILURE() << "pipe failed";
