@@ -25,6 +25,9 @@ std::string read_file_bytes(const std::filesystem::path& file) {
   const std::unique_ptr<std::FILE, int (*)(std::FILE*)> in(std::fopen(file.c_str(), "rb"), &std::fclose);
   if (!in) throw MeshFileError(file, std::string("cannot be opened for reading: ") + std::strerror(errno));
   std::string bytes;
+  // Sized once (a file of 10^7 tets is ~0.5 GB, which growing by doubling would copy again
+  // and hold twice for a moment); a file that changes meanwhile is still read to its end.
+  if (const auto size = std::filesystem::file_size(file, ec); !ec) bytes.reserve(size);
   char buffer[1 << 16];
   std::size_t got = 0;
   while ((got = std::fread(buffer, 1, sizeof buffer, in.get())) > 0) bytes.append(buffer, got);
