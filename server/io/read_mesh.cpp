@@ -48,16 +48,19 @@ MeshData detail::checked_mesh_data(MeshData mesh, const std::filesystem::path& f
   ReadReport r;
   r.reoriented_cells = reorient_cells(mesh);
   r.all_reoriented = r.reoriented_cells == mesh.cell_count();
-  check_cell_structure(mesh, file);
+  auto cell_facets = cell_facets_by_key(mesh);
+  check_cell_structure(mesh, cell_facets, file);
   if (mesh.facets.empty()) {
+    cell_facets = std::vector<CellFacet>();  // freed while inference makes its own, and made again after
     infer_boundary_classification(mesh);
+    cell_facets = cell_facets_by_key(mesh);
     r.classification_inferred = true;
     r.inferred_model_faces = count_dimension(mesh, mesh.dim - 1);
   }
   // The cell checks read only cells and vertices, which inference leaves alone; the arrays
   // are checked again for what it added (facets, classes, the model).
   check_arrays(mesh, file);
-  check_facets_and_classification(mesh, file);
+  check_facets_and_classification(mesh, cell_facets, file);
   if (report) *report = r;
   return mesh;
 }

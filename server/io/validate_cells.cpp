@@ -111,20 +111,18 @@ void check_cells(const MeshData& mesh, const std::filesystem::path& file) {
   check_duplicates(mesh, file);
 }
 
-void check_facet_sharing(const MeshData& mesh, const std::filesystem::path& file) {
-  const auto cf = cell_facets_by_key(mesh);
+void check_facet_sharing(const std::vector<CellFacet>& cf, int dim, const std::filesystem::path& file) {
   for_each_key_run(cf, [&](std::size_t first, std::size_t last) {
     if (last - first <= 2) return;
     std::string cells;
     for (std::size_t i = first; i < last; ++i) cells += (i > first ? ", " : "") + std::to_string(cf[i].cell);
-    throw MeshFileError(file, "facet " + describe_key(cf[first].key, mesh.dim) + " is on " +
+    throw MeshFileError(file, "facet " + describe_key(cf[first].key, dim) + " is on " +
                                   std::to_string(last - first) + " cells (" + cells +
                                   "); at most two cells may share a facet");
   });
 }
 
-void check_listed_facets(const MeshData& mesh, const std::filesystem::path& file) {
-  const auto cf = cell_facets_by_key(mesh);
+void check_listed_facets(const MeshData& mesh, const std::vector<CellFacet>& cf, const std::filesystem::path& file) {
   const auto listed = listed_facets(mesh);
   check_listed_are_faces(mesh, listed, cf, file);
   for_each_key_run(cf, [&](std::size_t first, std::size_t last) {

@@ -10,21 +10,24 @@ void detail::check_arrays(const MeshData& mesh, const std::filesystem::path& fil
   check_coordinates(mesh, file);
 }
 
-void detail::check_cell_structure(const MeshData& mesh, const std::filesystem::path& file) {
+void detail::check_cell_structure(const MeshData& mesh, const std::vector<CellFacet>& cell_facets,
+                                  const std::filesystem::path& file) {
   check_cells(mesh, file);
-  check_facet_sharing(mesh, file);
+  check_facet_sharing(cell_facets, mesh.dim, file);
 }
 
-void detail::check_facets_and_classification(const MeshData& mesh, const std::filesystem::path& file) {
-  check_listed_facets(mesh, file);
+void detail::check_facets_and_classification(const MeshData& mesh, const std::vector<CellFacet>& cell_facets,
+                                             const std::filesystem::path& file) {
+  check_listed_facets(mesh, cell_facets, file);
   check_classification(mesh, file);
 }
 
 void validate_mesh_data(const MeshData& mesh, const std::filesystem::path& file_for_messages) {
   const auto& file = file_for_messages;
   detail::check_arrays(mesh, file);
-  detail::check_cell_structure(mesh, file);
-  detail::check_facets_and_classification(mesh, file);
+  const auto cell_facets = detail::cell_facets_by_key(mesh);
+  detail::check_cell_structure(mesh, cell_facets, file);
+  detail::check_facets_and_classification(mesh, cell_facets, file);
 }
 
 }  // namespace meshswap::io
