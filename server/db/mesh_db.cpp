@@ -145,14 +145,8 @@ const FacetIndex& MeshDb::facet_index() const {
 
 void MeshDb::prefetch_facets_of_cell(const std::uint32_t* vertices) const {
   if (!facet_index_current_) return;
-  std::uint32_t facet[3];
-  for (int skip = 0; skip <= dim_; ++skip) {  // the facet opposite vertex `skip`
-    int k = 0;
-    for (int i = 0; i <= dim_; ++i) {
-      if (i != skip) facet[k++] = vertices[i];
-    }
-    facet_index_.prefetch(FacetIndex::key_of(facet, dim_));
-  }
+  const std::array<std::uint32_t, 4> cell{vertices[0], vertices[1], vertices[2], dim_ == 3 ? vertices[3] : kNone};
+  for (int i = 0; i <= dim_; ++i) facet_index_.prefetch(FacetIndex::key_of(facet_of_cell(dim_, cell, i).data(), dim_));
 }
 
 std::pair<std::uint32_t, CreationStatus> MeshDb::create_facet_slot(const std::uint32_t* vertices, ModelIndex cls) {

@@ -109,8 +109,12 @@ void keep_valid_physicals(MeshData& mesh) {
 }  // namespace
 
 void infer_boundary_classification(MeshData& mesh) {
+  detail::infer_boundary_classification(mesh, cell_facets_by_key(mesh));
+}
+
+void detail::infer_boundary_classification(MeshData& mesh, const std::vector<CellFacet>& cell_facets) {
   auto regions = normalize_regions(mesh);
-  auto facets = collect_boundary_facets(mesh);
+  auto facets = collect_boundary_facets(mesh, cell_facets);
   group_faces(mesh, facets);
   const auto ridges = find_feature_ridges(mesh, facets);
   const auto vertex_faces = faces_at_vertices(mesh, facets);

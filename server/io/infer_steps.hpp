@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "io/cell_facets.hpp"
 #include "io/key_runs.hpp"
 
 #include "io/mesh_data.hpp"
@@ -50,8 +51,13 @@ std::vector<RidgeEntry> facet_ridges(const MeshData& mesh, const InferredFacets&
 /// on (dim, 1). Returns the region entities (with empty boundaries).
 std::vector<ModelEntity> normalize_regions(MeshData& mesh);
 
-/// The facets on one cell, or on two cells of different regions, in order of (cell, local facet).
-InferredFacets collect_boundary_facets(const MeshData& mesh);
+/// infer_boundary_classification, given cell_facets_by_key(mesh) (the reader has it already:
+/// inference reads the cells and leaves them as they are).
+void infer_boundary_classification(MeshData& mesh, const std::vector<CellFacet>& cell_facets);
+
+/// The facets on one cell, or on two cells of different regions, in order of (cell, local
+/// facet); cell_facets is cell_facets_by_key(mesh).
+InferredFacets collect_boundary_facets(const MeshData& mesh, const std::vector<CellFacet>& cell_facets);
 
 /// Fills facets.face: components across ridges of facets with equal sides and normals within
 /// kFlatnessToleranceDegrees.

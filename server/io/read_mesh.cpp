@@ -8,6 +8,7 @@
 #include "io/file_structure.hpp"
 #include "io/gmsh_model.hpp"
 #include "io/gmsh_session.hpp"
+#include "io/infer_steps.hpp"
 #include "io/mesh_io.hpp"
 #include "io/validate_steps.hpp"
 
@@ -48,12 +49,10 @@ MeshData detail::checked_mesh_data(MeshData mesh, const std::filesystem::path& f
   ReadReport r;
   r.reoriented_cells = reorient_cells(mesh);
   r.all_reoriented = r.reoriented_cells == mesh.cell_count();
-  auto cell_facets = cell_facets_by_key(mesh);
+  const auto cell_facets = cell_facets_by_key(mesh);  // for every facet check and inference
   check_cell_structure(mesh, cell_facets, file);
   if (mesh.facets.empty()) {
-    cell_facets = std::vector<CellFacet>();  // freed while inference makes its own, and made again after
-    infer_boundary_classification(mesh);
-    cell_facets = cell_facets_by_key(mesh);
+    infer_boundary_classification(mesh, cell_facets);
     r.classification_inferred = true;
     r.inferred_model_faces = count_dimension(mesh, mesh.dim - 1);
   }

@@ -133,14 +133,19 @@ double dihedral_by_normals(const double* p[4], int i, int j) {
   return kPi - std::acos(nk[0] * nl[0] + nk[1] * nl[1] + nk[2] * nl[2]);
 }
 
+// Four corners, each coordinate uniform in [-1, 1).
+void random_corners(std::mt19937& rng, double (&xyz)[4][3]) {
+  std::uniform_real_distribution<double> coord(-1.0, 1.0);
+  for (auto& v : xyz) {
+    for (double& x : v) x = coord(rng);
+  }
+}
+
 TEST(QualityAngles, DihedralsAgreeWithFaceNormalFormulaOnRandomTets) {
   std::mt19937 rng(7);
-  std::uniform_real_distribution<double> coord(-1.0, 1.0);
   for (int trial = 0; trial < 1000; ++trial) {
     double xyz[4][3];
-    for (auto& v : xyz) {
-      for (double& x : v) x = coord(rng);
-    }
+    random_corners(rng, xyz);
     const double* p[4] = {xyz[0], xyz[1], xyz[2], xyz[3]};
     const auto angles = tet_dihedral_angles(p[0], p[1], p[2], p[3]);
     const auto sines = tet_dihedral_sincos(p[0], p[1], p[2], p[3]);
@@ -160,14 +165,13 @@ TEST(QualityAngles, DihedralsAgreeWithFaceNormalFormulaOnRandomTets) {
 // absolute part of the tolerance.)
 TEST(QualityAngles, MinSineFromAreasAgreesWithTheDihedralSines) {
   std::mt19937 rng(11);
-  std::uniform_real_distribution<double> coord(-1.0, 1.0);
   for (int trial = 0; trial < 3000; ++trial) {
     double xyz[4][3];
-    for (auto& v : xyz) {
-      for (double& x : v) x = coord(rng);
+    random_corners(rng, xyz);
+    if (trial >= 1000) {  // a sliver: the base on z = 0, the apex down to 1e-12 above it
+      xyz[3][2] = std::ldexp(xyz[3][2], -(trial % 40));
+      xyz[0][2] = xyz[1][2] = xyz[2][2] = 0;
     }
-    if (trial >= 1000) xyz[3][2] = std::ldexp(xyz[3][2], -(trial % 40));  // a sliver, down to 1e-12
-    if (trial >= 1000) xyz[0][2] = xyz[1][2] = xyz[2][2] = 0;
     const double* p[4] = {xyz[0], xyz[1], xyz[2], xyz[3]};
     double want = 1;
     for (const ScaledSinCos& x : tet_dihedral_sincos(p[0], p[1], p[2], p[3])) want = std::min(want, x.sine());
