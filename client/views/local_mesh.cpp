@@ -24,11 +24,10 @@ std::array<Local, 3> sorted_key(std::array<Local, 3> k, int count) {
   throw std::runtime_error("the mesh's answers do not fit together: " + what);
 }
 
-template <typename Map>
-Local local_of(const Map& map, Id h, const char* what) {
-  const auto it = map.find(h);
-  if (it == map.end()) inconsistent(std::string(what) + " " + std::to_string(h) + " is not one of the mesh's");
-  return it->second;
+Local local_of(const HandleIndex& index, Id h, const char* what) {
+  const Local l = index.find(h);
+  if (l == kNoLocal) inconsistent(std::string(what) + " " + std::to_string(h) + " is not one of the mesh's");
+  return l;
 }
 
 }  // namespace
@@ -41,15 +40,6 @@ LocalMesh::LocalMesh(ApiMesh api, Scope scope) : api_(api), dim_(api.mesh.getGeo
 }
 
 // ---- the first copy, by block calls ---------------------------------------------------------
-
-namespace {
-std::unordered_map<Id, Local> index_of(std::span<const Id> handles) {
-  std::unordered_map<Id, Local> out;
-  out.reserve(handles.size());
-  for (std::size_t i = 0; i < handles.size(); ++i) out.emplace(handles[i], static_cast<Local>(i));
-  return out;
-}
-}  // namespace
 
 void LocalMesh::load_vertices() {
   std::vector<double> xyz;
@@ -66,12 +56,10 @@ void LocalMesh::load_model() {
   for (int d = 0; d <= 3; ++d) {
     api_.model.getEntities(d, entities);
     api_.model.getEntArrType(entities, dims);
-    for (std::size_t i = 0; i < entities.size(); ++i) {
-      model_of_handle_.emplace(entities[i], static_cast<Local>(model_handles_.size()));
-      model_handles_.push_back(entities[i]);
-      model_dims_.push_back(dims[i]);
-    }
+    model_handles_.insert(model_handles_.end(), entities.begin(), entities.end());
+    model_dims_.insert(model_dims_.end(), dims.begin(), dims.end());
   }
+  model_of_handle_ = HandleIndex(model_handles_);
 }
 
 Local LocalMesh::local_model(Id m) const { return local_of(model_of_handle_, m, "model entity"); }
@@ -82,7 +70,7 @@ void LocalMesh::load_facets(Scope scope) {
   const EntityType type = type_of_dimension(dim_ - 1);
   api_.mesh.getEntities(root, type, EntityTopology::ALL_TOPOLOGIES, facets);
   api_.relations.getEntArrClassification(facets, models);
-  const auto facet_of_handle = index_of(facets);
+  const HandleIndex facet_of_handle(facets);
   facet_handles_ = facets;
   facet_models_.resize(facets.size());
   for (std::size_t i = 0; i < facets.size(); ++i) facet_models_[i] = local_model(models[i]);
@@ -107,7 +95,7 @@ void LocalMesh::load_facets(Scope scope) {
 void LocalMesh::load_cells() {
   std::vector<Id> adjacent, models;
   std::vector<std::int32_t> offsets;
-  const auto facet_of_handle = index_of(facet_handles_);
+  const HandleIndex facet_of_handle(facet_handles_);
   const auto per = static_cast<std::size_t>(dim_ + 1);
   const auto check_shape = [&](std::size_t n, const char* what) {
     if (offsets.size() != n + 1 || adjacent.size() != per * n) inconsistent(std::string("getEntArrAdj of ") + what);
@@ -118,7 +106,7 @@ void LocalMesh::load_cells() {
   api_.mesh.getEntities(api_.mesh.getRootSet(), type_of_dimension(dim_), EntityTopology::ALL_TOPOLOGIES, cell_handles_);
   const std::size_t n = cell_handles_.size();
   cells_.resize(n);
-  const auto vertex_of = index_of(vertex_handles_);
+  const HandleIndex vertex_of(vertex_handles_);
   api_.mesh.getEntArrAdj(cell_handles_, EntityType::VERTEX, adjacent, offsets);
   check_shape(n, "cells' vertices");
   for (std::size_t c = 0; c < n; ++c) {
@@ -136,7 +124,7 @@ void LocalMesh::load_cells() {
     cells_[c].region = local_model(models[c]);
   }
   // Each facet's cells by side, in the database's order.
-  const auto cell_of = index_of(cell_handles_);
+  const HandleIndex cell_of(cell_handles_);
   api_.mesh.getEntArrAdj(facet_handles_, type_of_dimension(dim_), adjacent, offsets);
   for (std::size_t f = 0; f < facet_handles_.size(); ++f) {
     const auto begin = static_cast<std::size_t>(offsets[f]), end = static_cast<std::size_t>(offsets[f + 1]);
@@ -148,17 +136,15 @@ void LocalMesh::load_cells() {
 // ---- the server's names -----------------------------------------------------------------------
 
 std::vector<Local> LocalMesh::facets_of(std::span<const Id> handles) const {
-  std::unordered_map<Id, Local> by_handle;
-  by_handle.reserve(facet_handles_.size());
+  // Sized by the live facets: the dead ones (never reused) outnumber them many times over.
+  HandleIndex by_handle;
+  by_handle.reserve(static_cast<std::size_t>(std::count(facet_live_.begin(), facet_live_.end(), 1)));
   for (Local f = 0; f < facet_count(); ++f) {
-    if (facet_live(f)) by_handle.emplace(facet_handles_[f], f);
+    if (facet_live(f)) by_handle.insert(facet_handles_[f], f);
   }
   std::vector<Local> out;
   out.reserve(handles.size());
-  for (Id h : handles) {
-    const auto it = by_handle.find(h);
-    out.push_back(it == by_handle.end() ? kNoLocal : it->second);
-  }
+  for (Id h : handles) out.push_back(by_handle.find(h));
   return out;
 }
 

@@ -19,16 +19,13 @@
 #include <array>
 #include <cstdint>
 #include <span>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include "views/api_mesh.hpp"
+#include "views/handle_index.hpp"
 
 namespace meshswap::views {
-
-using Local = std::uint32_t;
-inline constexpr Local kNoLocal = 0xffffffffu;
 
 struct LocalCell {
   std::array<Local, 4> vertices{kNoLocal, kNoLocal, kNoLocal, kNoLocal};
@@ -58,6 +55,14 @@ class LocalMesh {
   bool facet_in_scope(Local f) const { return facet_scoped_[f] != 0; }
   const std::array<double, 3>& coords(Local v) const { return coords_[v]; }
   int model_dim(Local m) const { return model_dims_[m]; }
+  /// Cache hints (swap_view_3d.hpp's PrefetchesAhead): what facet_live and facet_cells read;
+  /// what cell reads; what coords reads.
+  void prefetch_facet(Local f) const {
+    __builtin_prefetch(&facet_live_[f]);
+    __builtin_prefetch(&facet_cells_[f]);
+  }
+  void prefetch_cell(Local c) const { __builtin_prefetch(&cells_[c]); }
+  void prefetch_vertex(Local v) const { __builtin_prefetch(&coords_[v]); }
 
   /// db::NativeScope::replace_cavity on the local copy: old_cells and the facets inside the
   /// cavity go, new_cells (dim+1 local vertices each) come on the old cells' region, new
@@ -104,7 +109,7 @@ class LocalMesh {
   std::vector<Id> facet_handles_;                 // 0: not known (yet)
   std::vector<int> model_dims_;
   std::vector<Id> model_handles_;
-  std::unordered_map<Id, Local> model_of_handle_;
+  HandleIndex model_of_handle_;
   // work arrays
   std::vector<Local> kept_, inner_, created_;
   std::vector<Local> free_cells_;  // ids of removed cells, the next new cells' (last first)
