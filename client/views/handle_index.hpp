@@ -27,7 +27,7 @@ class HandleIndex {
     for (std::size_t i = 0; i < handles.size(); ++i) insert(handles[i], static_cast<Local>(i));
   }
 
-  /// Room for n entries; forgets what is there.
+  /// Room for n entries; forgets what is there (keeping its memory when that is enough).
   void reserve(std::size_t n) {
     slots_.assign(std::bit_ceil(2 * n + 2), Slot{0, kNoLocal});
     mask_ = slots_.size() - 1;

@@ -135,9 +135,9 @@ void LocalMesh::load_cells() {
 
 // ---- the server's names -----------------------------------------------------------------------
 
-std::vector<Local> LocalMesh::facets_of(std::span<const Id> handles) const {
+std::vector<Local> LocalMesh::facets_of(std::span<const Id> handles) {
   // Sized by the live facets: the dead ones (never reused) outnumber them many times over.
-  HandleIndex by_handle;
+  HandleIndex& by_handle = live_facet_of_handle_;
   by_handle.reserve(static_cast<std::size_t>(std::count(facet_live_.begin(), facet_live_.end(), 1)));
   for (Local f = 0; f < facet_count(); ++f) {
     if (facet_live(f)) by_handle.insert(facet_handles_[f], f);

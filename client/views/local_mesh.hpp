@@ -80,7 +80,7 @@ class LocalMesh {
     if (facet_live(f)) facet_handles_[f] = h;
   }
   /// The live local facet of each server handle (kNoLocal for one unknown), in their order.
-  std::vector<Local> facets_of(std::span<const Id> handles) const;
+  std::vector<Local> facets_of(std::span<const Id> handles);
 
  private:
   void load_vertices();
@@ -111,6 +111,7 @@ class LocalMesh {
   std::vector<Id> model_handles_;
   HandleIndex model_of_handle_;
   // work arrays
+  HandleIndex live_facet_of_handle_;  // facets_of's, its memory kept from one pass to the next
   std::vector<Local> kept_, inner_, created_;
   std::vector<Local> free_cells_;  // ids of removed cells, the next new cells' (last first)
   std::vector<std::pair<std::array<Local, 3>, Local>> nearby_;  // a replacement's facets: key, facet
