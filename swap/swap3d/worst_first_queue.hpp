@@ -20,10 +20,10 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
-#include <queue>
 #include <utility>
 #include <vector>
 
+#include "support/four_ary_heap.hpp"
 #include "support/huge_pages.hpp"
 #include "support/radix_sort.hpp"
 
@@ -101,9 +101,10 @@ class WorstFirstQueue {
     double key;
     std::size_t order;  // pushed: push order among the pushed faces; revived: place in push order
     Face face;
-    bool operator>(const Ranked& o) const { return key > o.key || (key == o.key && order > o.order); }
+    bool operator<(const Ranked& o) const { return key < o.key || (key == o.key && order < o.order); }
   };
-  using Heap = std::priority_queue<Ranked, LargeVector<Ranked>, std::greater<Ranked>>;
+  // (key, order) is a total order (orders differ), so any heap pops in the same sequence.
+  using Heap = FourAryHeap<Ranked>;
   // A place in pop order: (key, starting before pushed, order among the starting faces).
   struct Place {
     double key = -std::numeric_limits<double>::infinity();
