@@ -6,7 +6,7 @@ add_library(meshswap_views STATIC
   views/mesh_mirror.cpp
 )
 target_include_directories(meshswap_views PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(meshswap_views PUBLIC meshswap_idl PRIVATE meshswap_warnings)
+target_link_libraries(meshswap_views PUBLIC meshswap_idl meshswap_swap PRIVATE meshswap_warnings)
 
 add_library(meshswap_cli STATIC
   cli_args.cpp

@@ -85,7 +85,7 @@ std::vector<Id> ApiSwapView::replace_cells(std::span<const Id> old_cells, std::s
     if (!contains(facets, f)) gone.push_back(f);
   }
   mirror_.forget(old_cells, gone);
-  dead_.insert(gone.begin(), gone.end());
+  for (Id f : gone) dead_.try_emplace(f, true);
   mirror_.add_cells(cells, new_cells, facets, region);
   std::vector<Id> created, models;
   for (Id f : facets) {

@@ -9,10 +9,10 @@
 // database guarantees it with generations), and while a swap runs only this view changes the
 // mesh, so a facet is live unless this view deleted it.
 #include <span>
-#include <unordered_set>
 #include <vector>
 
 #include "views/api_mesh.hpp"
+#include "support/flat_map.hpp"
 #include "views/mesh_mirror.hpp"
 
 namespace meshswap::views {
@@ -47,7 +47,7 @@ class ApiSwapView {
   int dim_;
   idl::EntityType facet_type_;
   mutable MeshMirror mirror_;    // fills itself as it is asked (the single pattern)
-  std::unordered_set<Id> dead_;  // facets this view deleted
+  swap::FlatMap<Id, bool> dead_;  // facets this view deleted (all true)
 };
 
 }  // namespace meshswap::views

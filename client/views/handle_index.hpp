@@ -1,17 +1,12 @@
 #pragma once
 // HandleIndex: the place of each IDL handle in a list of them (handle -> Local), for the block
 // pattern's copy, which must turn the interfaces' answers (handles) into its own ids many
-// thousands of times per pass. An open-addressing table with linear probing, filled once and
-// then only read: two words a slot, no allocation per entry.
-//
-// Invariant: the table's size is a power of two and at least twice the entries, so every
-// probe sequence ends at an empty slot (value kNoLocal).
-#include <bit>
+// thousands of times per pass: a swap::FlatMap, filled once and then only read.
 #include <cstdint>
 #include <span>
-#include <vector>
 
 #include "views/api_mesh.hpp"
+#include "support/flat_map.hpp"
 
 namespace meshswap::views {
 
@@ -28,40 +23,17 @@ class HandleIndex {
   }
 
   /// Room for n entries; forgets what is there (keeping its memory when that is enough).
-  void reserve(std::size_t n) {
-    slots_.assign(std::bit_ceil(2 * n + 2), Slot{0, kNoLocal});
-    mask_ = slots_.size() - 1;
-    shift_ = 64 - std::countr_zero(slots_.size());
-  }
-  /// Adds h -> place unless h is there already (within the reserved count).
-  void insert(Id h, Local place) {
-    std::size_t s = home(h);
-    while (slots_[s].place != kNoLocal) {
-      if (slots_[s].handle == h) return;
-      s = (s + 1) & mask_;
-    }
-    slots_[s] = {h, place};
-  }
+  void reserve(std::size_t n) { places_.reserve(n); }
+  /// Adds h -> place unless h is there already.
+  void insert(Id h, Local place) { places_.try_emplace(h, place); }
   /// h's place, or kNoLocal.
   Local find(Id h) const {
-    if (slots_.empty()) return kNoLocal;
-    for (std::size_t s = home(h);; s = (s + 1) & mask_) {
-      if (slots_[s].place == kNoLocal || slots_[s].handle == h) return slots_[s].place;
-    }
+    const Local* place = places_.find(h);
+    return place ? *place : kNoLocal;
   }
 
  private:
-  struct Slot {
-    Id handle;
-    Local place;  // kNoLocal: empty
-  };
-  // Fibonacci hashing (the product's top bits): handles are opaque, and may differ only in
-  // their high or their low bits.
-  std::size_t home(Id h) const { return static_cast<std::size_t>(((h ^ (h >> 32)) * 0x9E3779B97F4A7C15ull) >> shift_); }
-
-  std::vector<Slot> slots_;
-  std::size_t mask_ = 0;
-  int shift_ = 63;
+  swap::FlatMap<Id, Local> places_;
 };
 
 }  // namespace meshswap::views

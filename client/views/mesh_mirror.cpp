@@ -27,16 +27,16 @@ MeshMirror::MeshMirror(ApiMesh api)
 
 // ---- the facts, remembered or asked for -----------------------------------------------------
 
-const CellRecord& MeshMirror::cell(Id c) {
-  const auto known = cells_.find(c);
-  if (known != cells_.end()) return known->second;
+CellRecord MeshMirror::cell(Id c) {
+  if (const CellRecord* known = cells_.find(c)) return *known;
   CellRecord r;
   api_.mesh.getEntAdj(c, EntityType::VERTEX, adjacent_);
   std::copy(adjacent_.begin(), adjacent_.end(), r.vertices.begin());
   api_.mesh.getEntAdj(c, facet_type_, adjacent_);
   std::copy(adjacent_.begin(), adjacent_.end(), r.facets.begin());
   r.region = api_.relations.getEntClassification(c);
-  return cells_.emplace(c, r).first->second;
+  cells_.try_emplace(c, r);
+  return r;
 }
 
 std::array<Id, 2> MeshMirror::facet_cells(Id f) {
@@ -45,23 +45,21 @@ std::array<Id, 2> MeshMirror::facet_cells(Id f) {
 }
 
 Id MeshMirror::facet_model(Id f) {
-  const auto known = facet_models_.find(f);
-  if (known != facet_models_.end()) return known->second;
-  return facet_models_.emplace(f, api_.relations.getEntClassification(f)).first->second;
+  if (const Id* known = facet_models_.find(f)) return *known;
+  return *facet_models_.try_emplace(f, api_.relations.getEntClassification(f)).first;
 }
 
-const std::array<double, 3>& MeshMirror::coords(Id v) {
-  const auto known = coords_.find(v);
-  if (known != coords_.end()) return known->second;
+std::array<double, 3> MeshMirror::coords(Id v) {
+  if (const auto* known = coords_.find(v)) return *known;
   std::array<double, 3> p;
   api_.mesh.getVtxCoord(v, p[0], p[1], p[2]);
-  return coords_.emplace(v, p).first->second;
+  coords_.try_emplace(v, p);
+  return p;
 }
 
 int MeshMirror::model_dim(Id m) {
-  const auto known = model_dims_.find(m);
-  if (known != model_dims_.end()) return known->second;
-  return model_dims_.emplace(m, api_.model.getEntType(m)).first->second;
+  if (const int* known = model_dims_.find(m)) return *known;
+  return *model_dims_.try_emplace(m, api_.model.getEntType(m)).first;
 }
 
 // ---- after a replacement ------------------------------------------------------------------

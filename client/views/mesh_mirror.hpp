@@ -10,10 +10,10 @@
 // answer now.
 #include <array>
 #include <span>
-#include <unordered_map>
 #include <vector>
 
 #include "views/api_mesh.hpp"
+#include "support/flat_map.hpp"
 
 namespace meshswap::views {
 
@@ -27,10 +27,10 @@ class MeshMirror {
  public:
   explicit MeshMirror(ApiMesh api);
 
-  const CellRecord& cell(Id c);
+  CellRecord cell(Id c);
   std::array<Id, 2> facet_cells(Id f);
   Id facet_model(Id f);
-  const std::array<double, 3>& coords(Id v);
+  std::array<double, 3> coords(Id v);
   int model_dim(Id m);
 
   /// What a replacement tells the mirror: cells and facets gone, cells made (their vertices
@@ -43,10 +43,10 @@ class MeshMirror {
   ApiMesh api_;
   int dim_;
   idl::EntityType cell_type_, facet_type_;
-  std::unordered_map<Id, CellRecord> cells_;
-  std::unordered_map<Id, Id> facet_models_;
-  std::unordered_map<Id, std::array<double, 3>> coords_;
-  std::unordered_map<Id, int> model_dims_;
+  swap::FlatMap<Id, CellRecord> cells_;
+  swap::FlatMap<Id, Id> facet_models_;
+  swap::FlatMap<Id, std::array<double, 3>> coords_;
+  swap::FlatMap<Id, int> model_dims_;
   // work arrays, reused across calls
   std::vector<Id> adjacent_;  // work array
 };

@@ -1,7 +1,8 @@
 #pragma once
 // EntityValues: one value per entity of a view (a vertex, a cell), `absent` until set. When
 // the view numbers that kind of entity densely (DenseIndex: entity -> 0, 1, 2 ... of the
-// order of the entity count) the values are an array; otherwise a hash map on the entity.
+// order of the entity count) the values are an array; otherwise a hash map on the entity
+// (FlatMap).
 //
 // A dense index may be reused by a new entity once the old one is gone (the native views'
 // slots): the owner clears an entity's value when the entity goes, so a new occupant starts
@@ -9,9 +10,9 @@
 #include <algorithm>
 #include <cstddef>
 #include <type_traits>
-#include <unordered_map>
 #include <vector>
 
+#include "support/flat_map.hpp"
 #include "support/huge_pages.hpp"
 
 namespace meshswap::swap {
@@ -33,8 +34,8 @@ class EntityValues {
       const std::size_t i = index_(e);
       return i < dense_.size() ? dense_[i] : absent_;
     } else {
-      const auto it = hashed_.find(e);
-      return it == hashed_.end() ? absent_ : it->second;
+      const T* value = hashed_.find(e);
+      return value ? *value : absent_;
     }
   }
 
@@ -67,7 +68,7 @@ class EntityValues {
   T absent_;
   DenseIndex index_;
   LargeVector<T> dense_;
-  std::unordered_map<Entity, T> hashed_;
+  FlatMap<Entity, T> hashed_;
 };
 
 }  // namespace meshswap::swap
