@@ -124,7 +124,9 @@ void DbMesh::getEntAdj(std::uint64_t entity, EntityType typeRequested, std::vect
   const char* call = "getEntAdj";
   const auto type = to_db(typeRequested, call);
   if (!type) throw DbError(ErrorCode::not_supported, call, "adjacency to all types is not supported");
-  const auto found = db().adjacent(Handle{entity}, *type);
+  std::vector<Handle>& found = adjacent_scratch_;
+  found.clear();
+  db().append_adjacent(Handle{entity}, *type, found);
   adjacent.resize(found.size());
   for (std::size_t i = 0; i < found.size(); ++i) adjacent[i] = found[i].value;
 }
@@ -137,8 +139,11 @@ void DbMesh::getEntArrAdj(std::span<const std::uint64_t> entities, EntityType ty
   adjacent.clear();
   offsets.resize(entities.size() + 1);
   offsets[0] = 0;
+  std::vector<Handle>& found = adjacent_scratch_;
   for (std::size_t i = 0; i < entities.size(); ++i) {
-    for (Handle h : db().adjacent(Handle{entities[i]}, *type)) adjacent.push_back(h.value);
+    found.clear();
+    db().append_adjacent(Handle{entities[i]}, *type, found);
+    for (Handle h : found) adjacent.push_back(h.value);
     offsets[i + 1] = static_cast<std::int32_t>(adjacent.size());
   }
 }

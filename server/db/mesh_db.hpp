@@ -83,6 +83,8 @@ class MeshDb {
   /// (a cell's vertices and facets in local order; a facet's cells by side; a vertex's cells
   /// as stored, its facets in order of first appearance among them).
   std::vector<Handle> adjacent(Handle h, EntityType target) const;
+  /// The same, appended to out (no allocation once out has grown: for block calls).
+  void append_adjacent(Handle h, EntityType target, std::vector<Handle>& out) const;
 
   ModelIndex classification(Handle h) const;
   void set_classification(Handle h, ModelIndex cls);

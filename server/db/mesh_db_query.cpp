@@ -7,11 +7,17 @@
 namespace meshswap::db {
 
 std::vector<Handle> MeshDb::adjacent(Handle h, EntityType target) const {
+  std::vector<Handle> out;
+  append_adjacent(h, target, out);
+  return out;
+}
+
+void MeshDb::append_adjacent(Handle h, EntityType target, std::vector<Handle>& out) const {
   const char* call = "getEntAdj";
   check(h, call);
   const std::uint32_t i = h.index();
   const EntityType from = h.kind();
-  std::vector<Handle> out;
+  const auto first = static_cast<std::ptrdiff_t>(out.size());  // h's own entries start here
   if (target == from || (target != EntityType::vertex && target != facet_type() && target != cell_type())) {
     throw DbError(ErrorCode::not_supported, call,
                   "adjacency of type " + std::to_string(type_dimension(from)) + " to type " +
@@ -36,11 +42,10 @@ std::vector<Handle> MeshDb::adjacent(Handle h, EntityType target) const {
         const auto& fv = fverts_[f];
         const bool has_vertex = std::find(fv.begin(), fv.begin() + dim_, i) != fv.begin() + dim_;
         const Handle fh = fslots_.handle(f);
-        if (has_vertex && std::find(out.begin(), out.end(), fh) == out.end()) out.push_back(fh);
+        if (has_vertex && std::find(out.begin() + first, out.end(), fh) == out.end()) out.push_back(fh);
       }
     }
   }
-  return out;
 }
 
 EntityIterator MeshDb::begin_iteration(Handle set, EntityType type, std::optional<Topology> topology) {
