@@ -19,7 +19,8 @@ P3 p3(const double* p) { return {p[0], p[1], p[2]}; }
 // Geometric Predicates", 1997: errboundA times the permanent, the determinant with every
 // term made positive); otherwise CGAL decides, exactly.
 //
-// Shewchuk's bound is relative: it assumes no operation under- or overflows.
+// Shewchuk's bound assumes rounding to nearest, the default, which CGAL's own filters restore
+// after each use. It is relative: it assumes no operation under- or overflows.
 //   - Underflow: a product whose result is subnormal is off by up to 2^-1075 more (sums and
 //     differences are exact there). That error is carried into the determinant times the
 //     other factors of its term, so the error is below the bound plus a slack: 2^-1070 (32
