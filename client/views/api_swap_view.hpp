@@ -11,8 +11,8 @@
 #include <span>
 #include <vector>
 
-#include "views/api_mesh.hpp"
 #include "support/flat_map.hpp"
+#include "views/api_mesh.hpp"
 #include "views/mesh_mirror.hpp"
 
 namespace meshswap::views {
@@ -46,7 +46,7 @@ class ApiSwapView {
   bool whole_mesh_;
   int dim_;
   idl::EntityType facet_type_;
-  mutable MeshMirror mirror_;    // fills itself as it is asked (the single pattern)
+  mutable MeshMirror mirror_;     // fills itself as it is asked (the single pattern)
   swap::FlatMap<Id, bool> dead_;  // facets this view deleted (all true)
 };
 

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <span>
 
-#include "views/api_mesh.hpp"
 #include "support/flat_map.hpp"
+#include "views/api_mesh.hpp"
 
 namespace meshswap::views {
 

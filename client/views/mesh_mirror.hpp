@@ -12,8 +12,8 @@
 #include <span>
 #include <vector>
 
-#include "views/api_mesh.hpp"
 #include "support/flat_map.hpp"
+#include "views/api_mesh.hpp"
 
 namespace meshswap::views {
 

@@ -31,13 +31,13 @@ class FlatMap {
   }
 
   V* find(const Key& key) {
-    if (slots_.empty()) return nullptr;
-    for (std::size_t s = home(key);; s = next(s)) {
-      if (!slots_[s].used) return nullptr;
-      if (slots_[s].key == key) return &slots_[s].value;
-    }
+    const std::size_t s = slot_of(key);
+    return s == kNotThere ? nullptr : &slots_[s].value;
   }
-  const V* find(const Key& key) const { return const_cast<FlatMap*>(this)->find(key); }
+  const V* find(const Key& key) const {
+    const std::size_t s = slot_of(key);
+    return s == kNotThere ? nullptr : &slots_[s].value;
+  }
   bool contains(const Key& key) const { return find(key) != nullptr; }
 
   /// key's value, inserted as V{} if it was not there.
@@ -55,12 +55,8 @@ class FlatMap {
   }
 
   void erase(const Key& key) {
-    if (slots_.empty()) return;
-    std::size_t hole = home(key);
-    for (;; hole = next(hole)) {
-      if (!slots_[hole].used) return;  // not there
-      if (slots_[hole].key == key) break;
-    }
+    std::size_t hole = slot_of(key);
+    if (hole == kNotThere) return;
     // Move back each later entry of the run whose home does not lie after the hole.
     for (std::size_t s = next(hole); slots_[s].used; s = next(s)) {
       const std::size_t want = home(slots_[s].key);
@@ -80,6 +76,15 @@ class FlatMap {
     V value{};
     bool used = false;
   };
+  static constexpr std::size_t kNotThere = ~std::size_t{0};
+  /// key's slot, or kNotThere.
+  std::size_t slot_of(const Key& key) const {
+    if (slots_.empty()) return kNotThere;
+    for (std::size_t s = home(key);; s = next(s)) {
+      if (!slots_[s].used) return kNotThere;
+      if (slots_[s].key == key) return s;
+    }
+  }
   std::size_t mask() const { return slots_.size() - 1; }
   std::size_t next(std::size_t s) const { return (s + 1) & mask(); }
   // Fibonacci hashing (the product's top bits) of std::hash (for integers, the identity):

@@ -7,9 +7,9 @@ add_dependencies(test_cli meshswap)
 meshswap_test(test_block_swap_view test_block_swap_view.cpp)
 target_link_libraries(test_block_swap_view PRIVATE meshswap_cli)
 
-# The handle maps (swap::FlatMap, the views' HandleIndex), against std::unordered_map.
-meshswap_test(test_id_maps test_id_maps.cpp)
-target_link_libraries(test_id_maps PRIVATE meshswap_views)
+# The block pattern's handle -> place table, against a std::unordered_map.
+meshswap_test(test_handle_index test_handle_index.cpp)
+target_link_libraries(test_handle_index PRIVATE meshswap_views)
 
 # Every linkage gives the same output file (remote: a real server process).
 meshswap_test(test_linkages test_linkages.cpp)
