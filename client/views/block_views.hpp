@@ -63,14 +63,6 @@ class BlockView3D {
   Model face_model(Face f) const { return mesh().facet_model(f); }
   int model_dim(Model m) const { return mesh().model_dim(m); }
   Model cell_region(Cell c) const { return mesh().cell(c).region; }
-  /// Prefetching (swap_view_3d.hpp's PrefetchesAhead), on the copy's arrays.
-  void prefetch_face(Face f) const { mesh().prefetch_facet(f); }
-  void prefetch_cells_of(Face f) const {
-    for (Cell c : mesh().facet_cells(f)) {
-      if (c != kNoLocal) mesh().prefetch_cell(c);
-    }
-  }
-  void prefetch_vertex(Vertex v) const { mesh().prefetch_vertex(v); }
   std::vector<Cell> replace_cells(std::span<const Cell> old_cells, std::span<const std::array<Vertex, 4>> new_cells,
                                   Model new_boundary) {
     return view_.replace_cells(old_cells, flat(new_cells), new_boundary);

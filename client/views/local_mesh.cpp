@@ -35,8 +35,10 @@ Local local_of(const HandleIndex& index, Id h, const char* what) {
 LocalMesh::LocalMesh(ApiMesh api, Scope scope) : api_(api), dim_(api.mesh.getGeometricDimension()) {
   load_vertices();
   load_model();
-  load_facets(scope);
-  load_cells();
+  load_facets();
+  const HandleIndex facet_of_handle(facet_handles_);  // for the scope and the cells' facets
+  load_scope(scope, facet_of_handle);
+  load_cells(facet_of_handle);
 }
 
 // ---- the first copy, by block calls ---------------------------------------------------------
@@ -64,25 +66,29 @@ void LocalMesh::load_model() {
 
 Local LocalMesh::local_model(Id m) const { return local_of(model_of_handle_, m, "model entity"); }
 
-void LocalMesh::load_facets(Scope scope) {
-  std::vector<Id> facets, models;
+void LocalMesh::load_facets() {
+  std::vector<Id> models;
+  api_.mesh.getEntities(api_.mesh.getRootSet(), type_of_dimension(dim_ - 1), EntityTopology::ALL_TOPOLOGIES,
+                        facet_handles_);
+  api_.relations.getEntArrClassification(facet_handles_, models);
+  const std::size_t n = facet_handles_.size();
+  facet_models_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) facet_models_[i] = local_model(models[i]);
+  facet_cells_.assign(n, {kNoLocal, kNoLocal});
+  facet_keys_.resize(n);
+  facet_live_.assign(n, 1);
+}
+
+void LocalMesh::load_scope(Scope scope, const HandleIndex& facet_of_handle) {
   const Id root = api_.mesh.getRootSet();
-  const EntityType type = type_of_dimension(dim_ - 1);
-  api_.mesh.getEntities(root, type, EntityTopology::ALL_TOPOLOGIES, facets);
-  api_.relations.getEntArrClassification(facets, models);
-  const HandleIndex facet_of_handle(facets);
-  facet_handles_ = facets;
-  facet_models_.resize(facets.size());
-  for (std::size_t i = 0; i < facets.size(); ++i) facet_models_[i] = local_model(models[i]);
-  facet_cells_.assign(facets.size(), {kNoLocal, kNoLocal});
-  facet_keys_.resize(facets.size());
-  facet_live_.assign(facets.size(), 1);
   const bool whole_mesh = scope.set == 0 || scope.set == root;
-  facet_scoped_.assign(facets.size(), whole_mesh && !scope.tag ? 1 : 0);
+  facet_scoped_.assign(facet_handles_.size(), whole_mesh && !scope.tag ? 1 : 0);
   if (whole_mesh && !scope.tag) return;
   std::vector<Id> members, tags;
-  if (!whole_mesh) api_.mesh.getEntities(scope.set, type, EntityTopology::ALL_TOPOLOGIES, members);
-  for (Id h : whole_mesh ? std::span<const Id>(facets) : std::span<const Id>(members)) {
+  if (!whole_mesh) {
+    api_.mesh.getEntities(scope.set, type_of_dimension(dim_ - 1), EntityTopology::ALL_TOPOLOGIES, members);
+  }
+  for (Id h : whole_mesh ? std::span<const Id>(facet_handles_) : std::span<const Id>(members)) {
     bool in = true;
     if (scope.tag) {
       api_.mesh.getAllTags(h, tags);
@@ -92,10 +98,9 @@ void LocalMesh::load_facets(Scope scope) {
   }
 }
 
-void LocalMesh::load_cells() {
+void LocalMesh::load_cells(const HandleIndex& facet_of_handle) {
   std::vector<Id> adjacent, models;
   std::vector<std::int32_t> offsets;
-  const HandleIndex facet_of_handle(facet_handles_);
   const auto per = static_cast<std::size_t>(dim_ + 1);
   const auto check_shape = [&](std::size_t n, const char* what) {
     if (offsets.size() != n + 1 || adjacent.size() != per * n) inconsistent(std::string("getEntArrAdj of ") + what);

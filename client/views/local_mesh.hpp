@@ -55,14 +55,6 @@ class LocalMesh {
   bool facet_in_scope(Local f) const { return facet_scoped_[f] != 0; }
   const std::array<double, 3>& coords(Local v) const { return coords_[v]; }
   int model_dim(Local m) const { return model_dims_[m]; }
-  /// Cache hints (swap_view_3d.hpp's PrefetchesAhead): what facet_live and facet_cells read;
-  /// what cell reads; what coords reads.
-  void prefetch_facet(Local f) const {
-    __builtin_prefetch(&facet_live_[f]);
-    __builtin_prefetch(&facet_cells_[f]);
-  }
-  void prefetch_cell(Local c) const { __builtin_prefetch(&cells_[c]); }
-  void prefetch_vertex(Local v) const { __builtin_prefetch(&coords_[v]); }
 
   /// db::NativeScope::replace_cavity on the local copy: old_cells and the facets inside the
   /// cavity go, new_cells (dim+1 local vertices each) come on the old cells' region, new
@@ -85,8 +77,10 @@ class LocalMesh {
  private:
   void load_vertices();
   void load_model();
-  void load_facets(Scope scope);
-  void load_cells();
+  void load_facets();
+  /// Which facets are in scope (load_facets first).
+  void load_scope(Scope scope, const HandleIndex& facet_of_handle);
+  void load_cells(const HandleIndex& facet_of_handle);
   Local local_model(Id m) const;
   Local add_facet(Local model);
   /// A removed cell's id, or a new one.

@@ -9,6 +9,7 @@
 // sequence ends at an empty slot; an entry lies between its home slot and the first empty
 // slot after it (cyclically). A pointer from find() is valid until the next insertion or
 // erasure.
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <functional>
@@ -93,9 +94,10 @@ class FlatMap {
     const std::uint64_t h = std::hash<Key>{}(key);
     return static_cast<std::size_t>(((h ^ (h >> 32)) * 0x9E3779B97F4A7C15ull) >> shift_);
   }
+  // Called when the table is half full: reserve(entries) doubles it (a quarter full again).
   void grow() {
     std::vector<Slot> old = std::move(slots_);
-    reserve(old.empty() ? 8 : old.size());
+    reserve(std::max<std::size_t>(size_, 8));
     for (Slot& slot : old) {
       if (slot.used) try_emplace(slot.key, slot.value);
     }

@@ -97,5 +97,21 @@ TEST(BlockSwapView, ACellMadeAndReplacedBeforeTheDatabaseNamedItIsNamedRight) {
   db::testing::expect_valid(b.instance->db);
 }
 
+TEST(BlockSwapView, ASetScopeHoldsExactlyTheSetsFacets) {
+  Bypass b;
+  std::vector<Id> facets;
+  b.mesh.getEntities(b.mesh.getRootSet(), idl::EntityType::FACE, idl::EntityTopology::ALL_TOPOLOGIES, facets);
+  ASSERT_GE(facets.size(), 3u);
+  const Id set = b.mesh.createEntSet(false);
+  const std::vector<Id> members{facets[0], facets[2]};
+  b.mesh.addEntArrToSet(members, set);
+  BlockSwapView view(b.api, Scope{set, std::nullopt});
+  std::set<Id> scoped;
+  for (Local f = 0; f < view.mesh().facet_count(); ++f) {
+    if (view.in_scope(f)) scoped.insert(facets[f]);  // the copy numbers facets in the database's order
+  }
+  EXPECT_EQ(scoped, (std::set<Id>{facets[0], facets[2]}));
+}
+
 }  // namespace
 }  // namespace meshswap::views
