@@ -25,6 +25,7 @@ namespace {
 
 constexpr const char* kHelp = R"(usage: meshswap swap IN OUT [--criterion C[,C...]] [--no-recursion] [--report FILE.json]
                             [--no-edge-swap] [--boundary-mutable] [--max-edge-ring N]
+                            [--block-faces N]
                             [--linkage native|bypass|glue|remote] [--call-pattern single|block]
                             [--connect ADDRESS | --spawn-server]
 
@@ -40,6 +41,11 @@ Prints the quality before and after (min/max angle, dihedral in 3D, 10-degree bi
   --no-edge-swap         3D: face swaps only
   --boundary-mutable     3D: allow 2-2 swaps of coplanar boundary faces on one model face
   --max-edge-ring N      3D: edge swaps of at most N tets around the edge (3..16, default 7)
+  --block-faces N        3D quality criteria (not delaunay): work next to the worst tet of one
+                         block of about N faces at a time, block after block, rather than of
+                         the whole mesh (0: the whole mesh); default: blocks of 8192 faces in
+                         meshes of 262,144 faces or more (~130,000 tets), which is faster
+                         where the mesh outgrows the cache
   --report FILE.json     also write a JSON report: dim, cells_before, cells_after, swaps,
                          steps (criterion, passes, swaps, by_kind, seconds), swap_seconds, linkage,
                          call_pattern, quality_before, quality_after
@@ -92,6 +98,7 @@ int run_swap(int argc, char** argv) {
                                          {"no-edge-swap", false},
                                          {"boundary-mutable", false},
                                          {"max-edge-ring", true},
+                                         {"block-faces", true},
                                          {"report", true},
                                          {"linkage", true},
                                          {"call-pattern", true},
@@ -111,6 +118,7 @@ int run_swap(int argc, char** argv) {
   plan.edge_swapping = !args.has("no-edge-swap");
   plan.boundary_mutable = args.has("boundary-mutable");
   plan.max_edge_ring = static_cast<int>(args.number("max-edge-ring", 7, 3, 16));
+  if (args.has("block-faces")) plan.faces_per_block = args.number("block-faces", 0, 0, std::uint64_t{1} << 40);
 
   const auto linkage = parse_linkage(args.value("linkage").value_or("native"));
   if (!linkage) throw UsageError("unknown linkage '" + *args.value("linkage") + "' (native, bypass, glue, remote)");

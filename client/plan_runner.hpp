@@ -27,6 +27,10 @@ SwapStep swap_step_3d(View& view, const SwapPlan& plan, swap::Criterion c, const
   settings.edge_swapping = plan.edge_swapping;
   settings.boundary_mutable = plan.boundary_mutable;
   settings.max_edge_ring = plan.max_edge_ring;
+  if (plan.faces_per_block) {
+    settings.faces_per_block = *plan.faces_per_block;
+    settings.blocked_from_faces = 0;
+  }
   swap::Swapper3D<View> swapper(view, settings);
   const swap::Swap3DResult r = swapper.swap_all([&](const swap::Swap3DResult& so_far) {
     if (progress) progress(c, so_far.passes, so_far.swaps);

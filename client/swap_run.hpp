@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,9 @@ struct SwapPlan {
   bool edge_swapping = true;                // 3D
   bool boundary_mutable = false;            // 3D
   int max_edge_ring = 7;                    // 3D
+  /// 3D worst-first passes: blocks of about this many faces, in meshes of any size (0: one
+  /// block); unset: Swap3DSettings' default (blocks only in large meshes).
+  std::optional<std::size_t> faces_per_block;
 };
 
 struct SwapStep {

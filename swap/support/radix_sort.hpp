@@ -4,12 +4,14 @@
 // skipped). Stable, so equal keys keep their input order: for pairs whose payloads rise in
 // input order, the result is std::sort's by (key, payload). O(n) against std::sort's
 // O(n log n) comparisons, for the worst-first queue's start of every pass.
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cassert>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -23,9 +25,10 @@ inline std::uint64_t ordered_bits(double x) {
   return (bits & kSign) ? ~bits : (bits | kSign);
 }
 
-/// One extra array of items is the only memory it takes (the key bits are recomputed each pass).
+/// Sorts items in place; `scratch` is resized to items.size() and serves as the second
+/// array the passes move the items between (the key bits are recomputed each pass).
 template <typename Payload, typename Allocator>
-void sort_by_key(std::vector<std::pair<double, Payload>, Allocator>& items) {
+void sort_by_key(std::span<std::pair<double, Payload>> items, std::vector<std::pair<double, Payload>, Allocator>& scratch) {
   constexpr int kBytes = 8;
   const auto byte_of = [](const std::pair<double, Payload>& item, int b) {
     return static_cast<std::size_t>((ordered_bits(item.first) >> (8 * b)) & 0xff);
@@ -35,16 +38,26 @@ void sort_by_key(std::vector<std::pair<double, Payload>, Allocator>& items) {
     const std::uint64_t bits = ordered_bits(item.first);
     for (int b = 0; b < kBytes; ++b) ++counts[static_cast<std::size_t>(b)][(bits >> (8 * b)) & 0xff];
   }
-  std::vector<std::pair<double, Payload>, Allocator> other;
+  std::span<std::pair<double, Payload>> from = items;
   for (int b = 0; b < kBytes; ++b) {
     auto& count = counts[static_cast<std::size_t>(b)];
-    if (items.empty() || count[byte_of(items[0], b)] == items.size()) continue;  // all in one bucket
+    if (items.empty() || count[byte_of(from[0], b)] == items.size()) continue;  // all in one bucket
     std::size_t start = 0;
     for (auto& c : count) start += std::exchange(c, start);  // now: each bucket's first place
-    other.resize(items.size());
-    for (const auto& item : items) other[count[byte_of(item, b)]++] = item;
-    items.swap(other);
+    scratch.resize(items.size());
+    const std::span<std::pair<double, Payload>> to =
+        from.data() == items.data() ? std::span<std::pair<double, Payload>>(scratch) : items;
+    for (const auto& item : from) to[count[byte_of(item, b)]++] = item;
+    from = to;
   }
+  if (from.data() != items.data()) std::copy(from.begin(), from.end(), items.begin());
+}
+
+/// One extra array of items is the only memory it takes.
+template <typename Payload, typename Allocator>
+void sort_by_key(std::vector<std::pair<double, Payload>, Allocator>& items) {
+  std::vector<std::pair<double, Payload>, Allocator> scratch;
+  sort_by_key(std::span<std::pair<double, Payload>>(items), scratch);
 }
 
 }  // namespace meshswap::swap

@@ -36,6 +36,8 @@
 #include <vector>
 
 #include "geometry/predicates.hpp"
+#include "swap3d/block_grid.hpp"
+#include "swap3d/blocked_worst_first_queue.hpp"
 #include "swap3d/edge_ring.hpp"
 #include "support/edge_memo.hpp"
 #include "support/entity_values.hpp"
@@ -46,7 +48,6 @@
 #include "swap3d/edge_walk.hpp"
 #include "swap3d/swap_view_3d.hpp"
 #include "swap3d/tet_measure.hpp"
-#include "swap3d/worst_first_queue.hpp"
 
 namespace meshswap::swap {
 
@@ -60,6 +61,12 @@ struct Swap3DSettings {
   /// Pass over what cannot have changed since it was last tried (TouchClock, EdgeMemo): the
   /// same swaps in the same order, sooner. Off only to check that claim.
   bool skip_unchanged = true;
+  /// Worst-first passes over meshes of at least blocked_from_faces faces in scope work block
+  /// by block (BlockedWorstFirstQueue), the mesh's box cut into blocks of about
+  /// faces_per_block faces (0: the whole mesh as one block). Smaller meshes, whose data fit
+  /// in the cache, are one block: the worst tet of the whole mesh always next.
+  std::size_t faces_per_block = 8192;
+  std::size_t blocked_from_faces = std::size_t{1} << 18;
 };
 
 struct Swap3DResult {
@@ -211,12 +218,13 @@ class Swapper3D {
 
   // Every face in scope, worst first, until the queue is empty (see the file comment).
   void run_worst_first(const Progress& progress) {
-    WorstFirstQueue<Face> queue;
+    std::vector<Face> faces = view_.faces_in_scope();
+    if (!grid_) grid_ = block_grid_of(faces);
+    BlockedWorstFirstQueue<Face> queue(grid_->blocks());
     const struct Unhold {
       Swapper3D* s;
       ~Unhold() { s->held_queue_ = nullptr; }  // however the pass ends
     } unhold{this};
-    std::vector<Face> faces = view_.faces_in_scope();
     make_memo_room(faces.size());
     start_pass(queue, std::move(faces));
     std::size_t visited = 0;
@@ -227,7 +235,7 @@ class Swapper3D {
       if (!worth_trying(f) || worst_next_to(f) != key) continue;  // or stale
       pending_.clear();
       if (attempt(f)) {
-        for (Face g : pending_) queue.push(worst_next_to(g), g);
+        for (Face g : pending_) queue.push(block_of(g), worst_next_to(g), g);
       }
       if (progress && ++visited % kProgressFaces == 0) progress(result_);
     }
@@ -247,9 +255,10 @@ class Swapper3D {
   // revived (a face goes only with a cavity, whose vertices revive it first).
   static constexpr bool kCanHold = DenselyNumbersFaces<View> && EnumeratesCellsAround<View>;
 
-  void start_pass(WorstFirstQueue<Face>& queue, std::vector<Face> faces) {
+  void start_pass(BlockedWorstFirstQueue<Face>& queue, std::vector<Face> faces) {
     const auto key_of = [&](Face f) { return worst_next_to(f); };
-    if (!kCanHold || !settings_.skip_unchanged) return queue.start(std::move(faces), key_of);
+    const auto block_of_face = [&](Face f) { return block_of(f); };
+    if (!kCanHold || !settings_.skip_unchanged) return queue.start(std::move(faces), block_of_face, key_of);
     pass_start_ = clock_.now();
     std::size_t kept = 0;
     for (std::size_t i = 0; i < faces.size(); ++i) {
@@ -260,7 +269,7 @@ class Swapper3D {
       if (!hold) faces[kept++] = f;
     }
     faces.resize(kept);
-    queue.start(std::move(faces), key_of, [this](Face f) { return start_order_.get(f); });
+    queue.start(std::move(faces), block_of_face, key_of, [this](Face f) { return start_order_.get(f); });
     held_queue_ = &queue;
   }
 
@@ -274,7 +283,8 @@ class Swapper3D {
           held_.set(g, 0);
           const double key = worst_next_to(g);
           const std::uint32_t order = start_order_.get(g);
-          if (held_queue_->still_to_come(key, order)) held_queue_->revive(key, order, g);
+          const std::uint32_t block = block_of(g);
+          if (held_queue_->still_to_come(block, key, order)) held_queue_->revive(block, key, order, g);
         }
       });
     }
@@ -286,7 +296,7 @@ class Swapper3D {
   // failure), then its cells (handles, vertices, faces), then their qualities and vertices
   // (stamps, coordinates). A hint only: nothing it reads decides anything.
   static constexpr std::size_t kPrefetchStep = 8;
-  void prefetch_ahead(const WorstFirstQueue<Face>& queue) const {
+  void prefetch_ahead(const BlockedWorstFirstQueue<Face>& queue) const {
     if constexpr (PrefetchesAhead<View>) {
       if (const Face* f = queue.upcoming(3 * kPrefetchStep)) {
         view_.prefetch_face(*f);
@@ -304,6 +314,45 @@ class Swapper3D {
         }
       }
     }
+  }
+
+  // ---- blocks (block_grid.hpp) ---------------------------------------------------------------
+  // The box of the vertices of the tets next to the faces, cut into blocks (Swap3DSettings).
+  // Vertices never move, so it serves every pass.
+  BlockGrid block_grid_of(const std::vector<Face>& faces) const {
+    const std::uint32_t n =
+        BlockGrid::blocks_per_axis(faces.size(), settings_.faces_per_block, settings_.blocked_from_faces);
+    if (n == 1) return BlockGrid();
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    Point lo{kInf, kInf, kInf}, hi{-kInf, -kInf, -kInf};
+    for (Face f : faces) {
+      for (Vertex x : view_.cell_vertices(a_cell_of(f))) {
+        const Point p = at(x);
+        for (std::size_t a = 0; a < 3; ++a) {
+          lo[a] = std::min(lo[a], p[a]);
+          hi[a] = std::max(hi[a], p[a]);
+        }
+      }
+    }
+    return BlockGrid(lo, hi, n);
+  }
+
+  Cell a_cell_of(Face f) const {
+    const auto cells = view_.face_cells(f);
+    return view_.is_cell(cells[0]) ? cells[0] : cells[1];
+  }
+
+  // The face's block: that of its three vertices (a face's vertices never change).
+  std::uint32_t block_of(Face f) const {
+    if (grid_->blocks() == 1) return 0;
+    const Cell c = a_cell_of(f);
+    const auto v = view_.cell_vertices(c);
+    const int opposite = index_in(view_.cell_faces(c), f);
+    std::array<Point, 3> p;
+    for (int j = 0, k = 0; j < 4; ++j) {
+      if (j != opposite) p[static_cast<std::size_t>(k++)] = at(v[static_cast<std::size_t>(j)]);
+    }
+    return grid_->block_of(p[0], p[1], p[2]);
   }
 
   // The worst quality of the face's tets (one or two).
@@ -717,8 +766,9 @@ class Swapper3D {
   // are held back, the pass's queue while it holds some, and the tick the pass started at.
   EntityValues<Face, std::uint32_t, FaceIndexOf> start_order_;
   EntityValues<Face, std::uint8_t, FaceIndexOf> held_;
-  WorstFirstQueue<Face>* held_queue_ = nullptr;
+  BlockedWorstFirstQueue<Face>* held_queue_ = nullptr;
   Tick pass_start_ = 0;
+  std::optional<BlockGrid> grid_;  // the worst-first passes' blocks, made by the first of them
 };
 
 }  // namespace meshswap::swap

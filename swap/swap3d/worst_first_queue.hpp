@@ -8,7 +8,8 @@
 // in push order, so the order of work depends only on the mesh.
 //
 // A pass starts with every face at once (start()): those are sorted once and popped from the
-// front of the array; faces pushed later wait in a heap. Each pop takes the smaller of the two
+// front of the array (or start_sorted() is given them sorted, in an array the caller keeps);
+// faces pushed later wait in a heap. Each pop takes the smaller of the two
 // fronts by (key, push order), a total order, so this pops exactly what one heap would.
 // (Every starting face was pushed before every face in the heap.)
 //
@@ -20,6 +21,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -46,12 +48,19 @@ class WorstFirstQueue {
   /// held back included.
   template <typename KeyOf>
   void start(std::vector<Face> faces, KeyOf key_of, OrderOf order_of = {}) {
-    next_ = 0;
-    sorted_.clear();
-    sorted_.reserve(faces.size());
-    for (Face f : faces) sorted_.push_back({key_of(f), f});
+    owned_.clear();
+    owned_.reserve(faces.size());
+    for (Face f : faces) owned_.push_back({key_of(f), f});
     faces = std::vector<Face>();  // frees it ("= {}" would assign an empty list and keep it)
-    sort_by_key(sorted_);  // stable: equal keys keep push order
+    sort_by_key(owned_);  // stable: equal keys keep push order
+    start_sorted(owned_, std::move(order_of));
+  }
+
+  /// As start(), with the starting faces and their keys already sorted by (key, push order),
+  /// in an array that outlives the pass. Precondition: the queue is empty.
+  void start_sorted(std::span<const std::pair<double, Face>> sorted, OrderOf order_of = {}) {
+    sorted_ = sorted;
+    next_ = 0;
     order_of_ = std::move(order_of);
     far_ = {};
   }
@@ -130,7 +139,8 @@ class WorstFirstQueue {
     return {top.key, top.face};
   }
 
-  LargeVector<std::pair<double, Face>> sorted_;  // the starting faces, sorted; popped from next_
+  LargeVector<std::pair<double, Face>> owned_;   // start()'s sorted starting faces
+  std::span<const std::pair<double, Face>> sorted_;  // the starting faces, sorted; popped from next_
   std::size_t next_ = 0;
   Heap revived_;  // starting faces held back and revived
   Heap heap_;     // pushed later

@@ -65,6 +65,16 @@ TEST(Linkages, Rand1IsTheSameEveryWay) {
   expect_same_output_every_way(in, {"rand1", "delaunay,max-min-sine", "--boundary-mutable"}, dir);
 }
 
+// Worst first block by block (--block-faces): a face's block comes from its coordinates, so
+// every linkage works through the same blocks in the same order. ~4,300 faces in blocks of
+// 128: 3 blocks along each axis.
+TEST(Linkages, BlockByBlockIsTheSameEveryWay) {
+  TempDir dir;
+  const auto in = dir / "grid.msh";
+  ASSERT_EQ(run_cli("generate random-cube '" + in.string() + "' --points 512 --layout grid").exit_code, 0);
+  expect_same_output_every_way(in, {"grid-blocks", "delaunay,max-min-sine", "--block-faces 128"}, dir);
+}
+
 TEST(Linkages, RemoteNeedsAServerToTalkTo) {
   TempDir dir;
   const auto in = dir / "cube.msh";

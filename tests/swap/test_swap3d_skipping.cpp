@@ -1,6 +1,11 @@
 // Skipping what cannot have changed (Swap3DSettings::skip_unchanged: TouchClock, EdgeMemo,
-// and the worst-first passes' holding back of unchanged faces) must give the very swaps that trying everything again gives: the same cells, in the same
-// slots, for every criterion, on meshes of one and two regions.
+// and the worst-first passes' holding back of unchanged faces) must give the very swaps that
+// trying everything again gives: the same cells, in the same slots, for every criterion, on
+// meshes of one and two regions, with the worst-first passes over the mesh as one block and
+// in blocks (Swap3DSettings::faces_per_block).
+#include <cstddef>
+#include <utility>
+
 #include <gtest/gtest.h>
 
 #include "db/convert.hpp"
@@ -22,13 +27,16 @@ struct Outcome {
   swap::Swap3DResult result;
 };
 
-Outcome swapped(const io::MeshData& start, Criterion c, bool skip, bool boundary_mutable) {
+Outcome swapped(const io::MeshData& start, Criterion c, bool skip, bool boundary_mutable,
+                std::size_t faces_per_block) {
   db::MeshDb db = db::from_mesh_data(start);
   db::NativeView3D view(db, db.sets().root(), std::nullopt);
   swap::Swap3DSettings settings;
   settings.choice = {c, nullptr};
   settings.boundary_mutable = boundary_mutable;
   settings.skip_unchanged = skip;
+  settings.faces_per_block = faces_per_block;
+  settings.blocked_from_faces = 0;
   swap::Swapper3D<db::NativeView3D> swapper(view, settings);
   swap::Swap3DResult r = swapper.swap_all();
   return {db::to_mesh_data(db), r};
@@ -42,14 +50,17 @@ TEST_P(SkippingChangesNothing, SameCellsSameCounts) {
     const auto points = std::size_t{400};
     const auto s = static_cast<std::uint64_t>(seed);
     const io::MeshData start = two ? two_region_cube(points, s) : gen::random_cube(points, s);
-    for (bool boundary_mutable : {false, true}) {
-      const Outcome all = swapped(start, criterion, false, boundary_mutable);
-      const Outcome skipping = swapped(start, criterion, true, boundary_mutable);
+    // ~2,500 faces: 64 a block makes 27 blocks.
+    for (const auto& [boundary_mutable, faces_per_block] : {std::pair{false, 0}, {true, 0}, {false, 64}, {true, 64}}) {
+      const auto per_block = static_cast<std::size_t>(faces_per_block);
+      const Outcome all = swapped(start, criterion, false, boundary_mutable, per_block);
+      const Outcome skipping = swapped(start, criterion, true, boundary_mutable, per_block);
       ASSERT_GT(all.result.swaps, 0u);
       EXPECT_EQ(skipping.result.swaps, all.result.swaps);
       EXPECT_EQ(skipping.result.passes, all.result.passes);
       EXPECT_EQ(skipping.result.by_kind, all.result.by_kind);
-      EXPECT_EQ(skipping.mesh.cells, all.mesh.cells) << "two regions " << two << ", mutable " << boundary_mutable;
+      EXPECT_EQ(skipping.mesh.cells, all.mesh.cells)
+          << "two regions " << two << ", mutable " << boundary_mutable << ", faces per block " << per_block;
       EXPECT_EQ(skipping.mesh.facets, all.mesh.facets);
     }
   }
