@@ -37,7 +37,6 @@
 
 #include "geometry/predicates.hpp"
 #include "swap3d/block_grid.hpp"
-#include "swap3d/blocked_worst_first_queue.hpp"
 #include "swap3d/edge_ring.hpp"
 #include "support/edge_memo.hpp"
 #include "support/entity_values.hpp"
@@ -48,6 +47,7 @@
 #include "swap3d/edge_walk.hpp"
 #include "swap3d/swap_view_3d.hpp"
 #include "swap3d/tet_measure.hpp"
+#include "swap3d/worst_first_queue.hpp"
 
 namespace meshswap::swap {
 
@@ -62,7 +62,7 @@ struct Swap3DSettings {
   /// same swaps in the same order, sooner. Off only to check that claim.
   bool skip_unchanged = true;
   /// Worst-first passes over meshes of at least blocked_from_faces faces in scope work block
-  /// by block (BlockedWorstFirstQueue), the mesh's box cut into blocks of about
+  /// by block (worst_first_queue.hpp), the mesh's box cut into blocks of about
   /// faces_per_block faces (0: the whole mesh as one block). Smaller meshes, whose data fit
   /// in the cache, are one block: the worst tet of the whole mesh always next.
   std::size_t faces_per_block = 8192;
@@ -220,7 +220,7 @@ class Swapper3D {
   void run_worst_first(const Progress& progress) {
     std::vector<Face> faces = view_.faces_in_scope();
     if (!grid_) grid_ = block_grid_of(faces);
-    BlockedWorstFirstQueue<Face> queue(grid_->blocks());
+    WorstFirstQueue<Face> queue;
     const struct Unhold {
       Swapper3D* s;
       ~Unhold() { s->held_queue_ = nullptr; }  // however the pass ends
@@ -255,10 +255,10 @@ class Swapper3D {
   // revived (a face goes only with a cavity, whose vertices revive it first).
   static constexpr bool kCanHold = DenselyNumbersFaces<View> && EnumeratesCellsAround<View>;
 
-  void start_pass(BlockedWorstFirstQueue<Face>& queue, std::vector<Face> faces) {
+  void start_pass(WorstFirstQueue<Face>& queue, std::vector<Face> faces) {
     const auto key_of = [&](Face f) { return worst_next_to(f); };
     const auto block_of_face = [&](Face f) { return block_of(f); };
-    if (!kCanHold || !settings_.skip_unchanged) return queue.start(std::move(faces), block_of_face, key_of);
+    if (!kCanHold || !settings_.skip_unchanged) return queue.start(std::move(faces), grid_->blocks(), block_of_face, key_of);
     pass_start_ = clock_.now();
     std::size_t kept = 0;
     for (std::size_t i = 0; i < faces.size(); ++i) {
@@ -269,7 +269,8 @@ class Swapper3D {
       if (!hold) faces[kept++] = f;
     }
     faces.resize(kept);
-    queue.start(std::move(faces), block_of_face, key_of, [this](Face f) { return start_order_.get(f); });
+    queue.start(std::move(faces), grid_->blocks(), block_of_face, key_of,
+                [this](Face f) { return start_order_.get(f); });
     held_queue_ = &queue;
   }
 
@@ -296,7 +297,7 @@ class Swapper3D {
   // failure), then its cells (handles, vertices, faces), then their qualities and vertices
   // (stamps, coordinates). A hint only: nothing it reads decides anything.
   static constexpr std::size_t kPrefetchStep = 8;
-  void prefetch_ahead(const BlockedWorstFirstQueue<Face>& queue) const {
+  void prefetch_ahead(const WorstFirstQueue<Face>& queue) const {
     if constexpr (PrefetchesAhead<View>) {
       if (const Face* f = queue.upcoming(3 * kPrefetchStep)) {
         view_.prefetch_face(*f);
@@ -766,7 +767,7 @@ class Swapper3D {
   // are held back, the pass's queue while it holds some, and the tick the pass started at.
   EntityValues<Face, std::uint32_t, FaceIndexOf> start_order_;
   EntityValues<Face, std::uint8_t, FaceIndexOf> held_;
-  BlockedWorstFirstQueue<Face>* held_queue_ = nullptr;
+  WorstFirstQueue<Face>* held_queue_ = nullptr;
   Tick pass_start_ = 0;
   std::optional<BlockGrid> grid_;  // the worst-first passes' blocks, made by the first of them
 };

@@ -25,5 +25,5 @@ meshswap_test(test_ring test_ring.cpp)
 target_link_libraries(test_ring PRIVATE meshswap_swap)
 
 meshswap_test(test_swap3d test_swap3d.cpp test_swap3d_kinds.cpp test_swap3d_skipping.cpp test_worst_first_queue.cpp
-  test_blocked_worst_first_queue.cpp)
+  test_worst_first_blocks.cpp)
 target_link_libraries(test_swap3d PRIVATE meshswap_swap meshswap_db meshswap_gen meshswap_io)

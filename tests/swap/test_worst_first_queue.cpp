@@ -101,10 +101,10 @@ TEST(WorstFirstQueue, RevivedFacesPopWhereTheyWouldHavePopped) {
       for (int tries = 0; tries < 3; ++tries) {
         const auto h = static_cast<std::size_t>(random() % 300);
         if (held[h] != 1) continue;
-        const bool to_come = partial.still_to_come(start_key[h], static_cast<std::uint32_t>(h));
+        const bool to_come = partial.still_to_come(0, start_key[h], static_cast<std::uint32_t>(h));
         ASSERT_EQ(to_come, !popped[h]) << "face " << h;
         held[h] = 2;  // revived, or (already passed by the whole queue) passed over for good
-        if (to_come) partial.revive(start_key[h], static_cast<std::uint32_t>(h), static_cast<int>(h));
+        if (to_come) partial.revive(0, start_key[h], static_cast<std::uint32_t>(h), static_cast<int>(h));
       }
       if (next_face < 600 && random() % 2 == 0) {
         const double pushed = static_cast<double>(key(random));

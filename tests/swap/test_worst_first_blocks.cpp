@@ -1,5 +1,5 @@
-// BlockedWorstFirstQueue pops what one WorstFirstQueue keyed by (block, key) pops: checked
-// against a WorstFirstQueue whose key is block * 100 + key (exact in doubles for these small
+// WorstFirstQueue with blocks pops by (block, key, push order): checked against the queue
+// with every face in block 0 and the key block * 100 + key (exact in doubles for these small
 // integers), with pushes into blocks below, at and above the one popping, and with faces held
 // back and revived (still_to_come). BlockGrid: which block a face's vertices put it in.
 #include <cstdint>
@@ -9,12 +9,12 @@
 #include <gtest/gtest.h>
 
 #include "swap3d/block_grid.hpp"
-#include "swap3d/blocked_worst_first_queue.hpp"
+#include "swap3d/worst_first_queue.hpp"
 
 namespace meshswap::testing {
 namespace {
 
-constexpr int kBlocks = 5;
+constexpr std::uint32_t kBlocks = 5;
 constexpr int kKeys = 13;  // keys 0..12: many ties
 
 double composite(int block, double key) { return block * 100.0 + key; }
@@ -24,7 +24,7 @@ double composite(int block, double key) { return block * 100.0 + key; }
 // pops, less the held faces not revived before their turn.
 void check_against_composite_keys(unsigned seed, bool hold) {
   std::mt19937 random(seed);
-  std::uniform_int_distribution<int> key(0, kKeys - 1), block(0, kBlocks - 1);
+  std::uniform_int_distribution<int> key(0, kKeys - 1), block(0, static_cast<int>(kBlocks) - 1);
   std::vector<double> start_key;
   std::vector<std::uint32_t> start_block;
   std::vector<int> all, kept;
@@ -39,9 +39,9 @@ void check_against_composite_keys(unsigned seed, bool hold) {
   const auto at = [](auto& v, int f) { return v[static_cast<std::size_t>(f)]; };
   swap::WorstFirstQueue<int> whole;
   whole.start(all, [&](int f) { return composite(static_cast<int>(at(start_block, f)), at(start_key, f)); });
-  swap::BlockedWorstFirstQueue<int> blocked(kBlocks);
+  swap::WorstFirstQueue<int> blocked;
   blocked.start(
-      kept, [&](int f) { return at(start_block, f); }, [&](int f) { return at(start_key, f); },
+      kept, kBlocks, [&](int f) { return at(start_block, f); }, [&](int f) { return at(start_key, f); },
       [](int f) { return static_cast<std::uint32_t>(f); });
   std::vector<char> popped(300, 0);  // by the whole queue
   std::vector<std::uint32_t> pushed_block;
@@ -78,22 +78,12 @@ void check_against_composite_keys(unsigned seed, bool hold) {
   EXPECT_GT(pops, 300u);
 }
 
-TEST(BlockedWorstFirstQueue, PopsByBlockThenKeyThenPushOrder) {
+TEST(WorstFirstQueueBlocks, PopBlockThenKeyThenPushOrder) {
   for (unsigned seed = 1; seed <= 10; ++seed) check_against_composite_keys(seed, false);
 }
 
-TEST(BlockedWorstFirstQueue, RevivedFacesPopWhereTheyWouldHavePopped) {
+TEST(WorstFirstQueueBlocks, RevivedFacesPopWhereTheyWouldHavePopped) {
   for (unsigned seed = 21; seed <= 40; ++seed) check_against_composite_keys(seed, true);
-}
-
-TEST(BlockedWorstFirstQueue, OneBlockIsTheWorstFirstQueue) {
-  swap::BlockedWorstFirstQueue<int> blocked(1);
-  const std::vector<double> keys{3, 1, 2, 1, 0};
-  blocked.start({0, 1, 2, 3, 4}, [](int) { return 0u; }, [&](int f) { return keys[static_cast<std::size_t>(f)]; });
-  blocked.push(0, 0.5, 9);
-  std::vector<int> popped;
-  while (!blocked.empty()) popped.push_back(blocked.pop().face);
-  EXPECT_EQ(popped, (std::vector<int>{4, 9, 1, 3, 2, 0}));
 }
 
 TEST(BlockGrid, AFaceGoesByTheLowestCornerOfItsVerticesWhateverTheirOrder) {
