@@ -44,7 +44,7 @@ Prints the quality before and after (min/max angle, dihedral in 3D, 10-degree bi
   --block-faces N        3D quality criteria (not delaunay): work next to the worst tet of one
                          block of about N faces at a time, block after block, rather than of
                          the whole mesh (0: the whole mesh); default: blocks of 8192 faces in
-                         meshes of 262,144 faces or more (~130,000 tets), which is faster
+                         meshes of 131,072 faces or more (~65,000 tets), which is faster
                          where the mesh outgrows the cache
   --report FILE.json     also write a JSON report: dim, cells_before, cells_after, swaps,
                          steps (criterion, passes, swaps, by_kind, seconds), swap_seconds, linkage,

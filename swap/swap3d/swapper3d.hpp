@@ -66,7 +66,7 @@ struct Swap3DSettings {
   /// faces_per_block faces (0: the whole mesh as one block). Smaller meshes, whose data fit
   /// in the cache, are one block: the worst tet of the whole mesh always next.
   std::size_t faces_per_block = 8192;
-  std::size_t blocked_from_faces = std::size_t{1} << 18;
+  std::size_t blocked_from_faces = std::size_t{1} << 17;
 };
 
 struct Swap3DResult {
