@@ -28,7 +28,8 @@ inline std::uint64_t ordered_bits(double x) {
 /// Sorts items in place; `scratch` is resized to items.size() and serves as the second
 /// array the passes move the items between (the key bits are recomputed each pass).
 template <typename Payload, typename Allocator>
-void sort_by_key(std::span<std::pair<double, Payload>> items, std::vector<std::pair<double, Payload>, Allocator>& scratch) {
+void sort_by_key(std::span<std::pair<double, Payload>> items,
+                 std::vector<std::pair<double, Payload>, Allocator>& scratch) {
   constexpr int kBytes = 8;
   const auto byte_of = [](const std::pair<double, Payload>& item, int b) {
     return static_cast<std::size_t>((ordered_bits(item.first) >> (8 * b)) & 0xff);

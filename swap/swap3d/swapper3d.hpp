@@ -258,7 +258,9 @@ class Swapper3D {
   void start_pass(WorstFirstQueue<Face>& queue, std::vector<Face> faces) {
     const auto key_of = [&](Face f) { return worst_next_to(f); };
     const auto block_of_face = [&](Face f) { return block_of(f); };
-    if (!kCanHold || !settings_.skip_unchanged) return queue.start(std::move(faces), grid_->blocks(), block_of_face, key_of);
+    if (!kCanHold || !settings_.skip_unchanged) {
+      return queue.start(std::move(faces), grid_->blocks(), block_of_face, key_of);
+    }
     pass_start_ = clock_.now();
     std::size_t kept = 0;
     for (std::size_t i = 0; i < faces.size(); ++i) {

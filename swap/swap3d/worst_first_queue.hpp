@@ -28,6 +28,7 @@
 #include <functional>
 #include <limits>
 #include <span>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -75,13 +76,18 @@ class WorstFirstQueue {
 
   bool empty() const { return next_ == sorted_.size() && revived_.empty() && heap_.empty(); }
 
-  void push(std::uint32_t block, double key, Face face) { heap_.push({block, key, pushes_++, face}); }
+  /// At most 2^32 - 1 pushes a pass (a face's order is 32 bits, which keeps an entry of the
+  /// heap at 24 bytes): far more than a pass over the largest mesh that fits in memory makes.
+  void push(std::uint32_t block, double key, Face face) {
+    if (pushes_ == std::numeric_limits<std::uint32_t>::max()) throw std::length_error("WorstFirstQueue: too many pushes");
+    heap_.push({key, block, pushes_++, face});
+  }
   void push(double key, Face face) { push(0, key, face); }
 
   /// A starting face held back from start(), with the block, key and order it would have had
   /// there. Precondition: still_to_come(block, key, order).
   void revive(std::uint32_t block, double key, std::uint32_t order, Face face) {
-    revived_.push({block, key, order, face});
+    revived_.push({key, block, order, face});
   }
 
   /// Whether a starting face of this block, key and order would not have been popped yet: it
@@ -119,9 +125,9 @@ class WorstFirstQueue {
 
  private:
   struct Ranked {
-    std::uint32_t block;
     double key;
-    std::size_t order;  // pushed: push order among the pushed faces; revived: place in push order
+    std::uint32_t block;
+    std::uint32_t order;  // pushed: push order among the pushed faces; revived: place in push order
     Face face;
     bool operator<(const Ranked& o) const {
       if (block != o.block) return block < o.block;
@@ -201,7 +207,7 @@ class WorstFirstQueue {
   std::uint32_t next_block_ = 0;  // the block of sorted_[next_], once asked (sorted_block)
   Heap revived_;  // starting faces held back and revived
   Heap heap_;     // pushed later
-  std::size_t pushes_ = 0;
+  std::uint32_t pushes_ = 0;
   OrderOf order_of_;
   Place far_;  // the farthest place popped
 };

@@ -54,8 +54,9 @@ void check_against_composite_keys(unsigned seed, bool hold) {
     ASSERT_FALSE(blocked.empty());
     const auto b = blocked.pop();
     ASSERT_EQ(b.face, e.face) << "seed " << seed << ", pop " << pops;
-    const int face_block = b.face < 300 ? static_cast<int>(at(start_block, b.face)) : static_cast<int>(pushed_block[static_cast<std::size_t>(b.face - 300)]);
-    ASSERT_EQ(composite(face_block, b.key), e.key);
+    const std::uint32_t face_block =
+        b.face < 300 ? at(start_block, b.face) : pushed_block[static_cast<std::size_t>(b.face - 300)];
+    ASSERT_EQ(composite(static_cast<int>(face_block), b.key), e.key);
     ++pops;
     for (int tries = 0; tries < 3; ++tries) {
       const auto h = static_cast<int>(random() % 300);
