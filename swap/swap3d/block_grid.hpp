@@ -1,10 +1,10 @@
 #pragma once
 // BlockGrid: the box of a mesh cut into n x n x n equal blocks, for the worst-first queue
-// (worst_first_queue.hpp). A face's block is the one holding the corner of its vertices' bounding box that is lowest
-// on every axis. That corner is a per-axis minimum, so it does not depend on the order the
-// vertices come in, nor does the block on how a linkage numbers anything: every linkage
-// puts every face in the same block. Points outside the box (none, when the box holds every
-// vertex) go to the nearest block.
+// (worst_first_queue.hpp). A face's block is the one holding the corner of its vertices'
+// bounding box that is lowest on every axis. That corner is a per-axis minimum, so it does
+// not depend on the order the vertices come in, nor does the block on how a linkage numbers
+// anything: every linkage puts every face in the same block. Points outside the box (none,
+// when the box holds every vertex) go to the nearest block.
 //
 //   blocks are numbered x fastest, then y, then z:   block = x + n (y + n z)
 #include <algorithm>

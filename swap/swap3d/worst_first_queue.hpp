@@ -79,7 +79,9 @@ class WorstFirstQueue {
   /// At most 2^32 - 1 pushes a pass (a face's order is 32 bits, which keeps an entry of the
   /// heap at 24 bytes): far more than a pass over the largest mesh that fits in memory makes.
   void push(std::uint32_t block, double key, Face face) {
-    if (pushes_ == std::numeric_limits<std::uint32_t>::max()) throw std::length_error("WorstFirstQueue: too many pushes");
+    if (pushes_ == std::numeric_limits<std::uint32_t>::max()) {
+      throw std::length_error("WorstFirstQueue: too many pushes in one pass");
+    }
     heap_.push({key, block, pushes_++, face});
   }
   void push(double key, Face face) { push(0, key, face); }
