@@ -25,6 +25,12 @@ inline std::uint64_t ordered_bits(double x) {
   return (bits & kSign) ? ~bits : (bits | kSign);
 }
 
+/// ordered_bits' inverse (-0.0 comes back as 0.0).
+inline double from_ordered_bits(std::uint64_t bits) {
+  constexpr std::uint64_t kSign = std::uint64_t{1} << 63;
+  return std::bit_cast<double>((bits & kSign) ? (bits & ~kSign) : ~bits);
+}
+
 /// Sorts items in place; `scratch` is resized to items.size() and serves as the second
 /// array the passes move the items between (the key bits are recomputed each pass).
 template <typename Payload, typename Allocator>

@@ -82,14 +82,14 @@ class WorstFirstQueue {
     if (pushes_ == std::numeric_limits<std::uint32_t>::max()) {
       throw std::length_error("WorstFirstQueue: too many pushes in one pass");
     }
-    heap_.push({key, block, pushes_++, face});
+    heap_.push(Ranked::of(block, key, pushes_++, face));
   }
   void push(double key, Face face) { push(0, key, face); }
 
   /// A starting face held back from start(), with the block, key and order it would have had
   /// there. Precondition: still_to_come(block, key, order).
   void revive(std::uint32_t block, double key, std::uint32_t order, Face face) {
-    revived_.push({key, block, order, face});
+    revived_.push(Ranked::of(block, key, order, face));
   }
 
   /// Whether a starting face of this block, key and order would not have been popped yet: it
@@ -126,15 +126,25 @@ class WorstFirstQueue {
   }
 
  private:
+  // (block, key, order) packed into one 128-bit number whose order is the triple's, so that
+  // the heap compares without a branch:
+  //   hi = block (32 bits) | ordered_bits(key) >> 32      lo = ordered_bits(key) << 32 | order
+  // order: pushed, push order among the pushed faces; revived, its place in push order.
   struct Ranked {
-    double key;
-    std::uint32_t block;
-    std::uint32_t order;  // pushed: push order among the pushed faces; revived: place in push order
+    std::uint64_t hi, lo;
     Face face;
-    bool operator<(const Ranked& o) const {
-      if (block != o.block) return block < o.block;
-      return key < o.key || (key == o.key && order < o.order);
+    static Ranked of(std::uint32_t block, double key, std::uint32_t order, Face face) {
+      const std::uint64_t k = ordered_bits(key);
+      return {std::uint64_t{block} << 32 | k >> 32, k << 32 | order, face};
     }
+    std::uint32_t block() const { return static_cast<std::uint32_t>(hi >> 32); }
+    double key() const { return from_ordered_bits(hi << 32 | lo >> 32); }
+    std::uint32_t order() const { return static_cast<std::uint32_t>(lo); }
+    bool operator<(const Ranked& o) const { return rank() < o.rank(); }
+
+   private:
+    __extension__ using Rank = unsigned __int128;
+    Rank rank() const { return Rank{hi} << 64 | lo; }
   };
   // (block, key, order) is a total order (orders differ), so any heap pops in the same sequence.
   using Heap = FourAryHeap<Ranked>;
@@ -185,22 +195,23 @@ class WorstFirstQueue {
   bool revived_first() {
     const Ranked& r = revived_.top();
     const std::uint32_t b = sorted_block();
-    if (r.block != b) return r.block < b;
+    if (r.block() != b) return r.block() < b;
     const double k = sorted_[next_].first;
-    return r.key < k || (r.key == k && r.order < order_of_(sorted_[next_].second));
+    return r.key() < k || (r.key() == k && r.order() < order_of_(sorted_[next_].second));
   }
   // Whether the heap's top comes before the starting front (revived or sorted).
   bool heap_before_start(bool from_revived) {
     const Ranked& h = heap_.top();
-    const std::uint32_t b = from_revived ? revived_.top().block : sorted_block();
-    if (h.block != b) return h.block < b;
-    return h.key < (from_revived ? revived_.top().key : sorted_[next_].first);
+    const std::uint32_t b = from_revived ? revived_.top().block() : sorted_block();
+    if (h.block() != b) return h.block() < b;
+    return h.key() < (from_revived ? revived_.top().key() : sorted_[next_].first);
   }
   Entry take(Heap& heap, bool starting) {
     const Ranked top = heap.top();
     heap.pop();
-    reach({top.block, top.key, !starting, false, top.order, top.face});
-    return {top.key, top.face};
+    const double key = top.key();
+    reach({top.block(), key, !starting, false, top.order(), top.face});
+    return {key, top.face};
   }
 
   LargeVector<std::pair<double, Face>> sorted_;  // the starting faces, by block then key; popped from next_

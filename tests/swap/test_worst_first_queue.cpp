@@ -2,6 +2,8 @@
 // checked against a plain sort of everything pushed, with pushes between pops. sort_by_key,
 // which sorts the starting faces, against std::sort. What upcoming() names ahead.
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <limits>
 #include <random>
 #include <utility>
@@ -139,6 +141,53 @@ TEST(SortByKey, SameAsStdSortByKeyThenPayload) {
       EXPECT_EQ(items[i].second, expected[i].second) << "n = " << n << ", place " << i;
     }
   }
+}
+
+// The pool of keys of SortByKey: both zeros, infinities, negatives, tiny and huge magnitudes.
+std::vector<double> awkward_keys() {
+  const double inf = std::numeric_limits<double>::infinity();
+  return {0.0,  -0.0,   1.0, -1.0, 0.5, 1e-300, -1e-300, 3e300, -3e300, inf, -inf, std::numeric_limits<double>::denorm_min(),
+          0.25, 0.2500000000000001};
+}
+
+TEST(OrderedBits, OrderAsTheDoublesAndComeBackAsThemselves) {
+  const std::vector<double> keys = awkward_keys();
+  for (double x : keys) {
+    const double back = swap::from_ordered_bits(swap::ordered_bits(x));
+    EXPECT_EQ(back, x);
+    EXPECT_FALSE(std::signbit(back) && x == 0) << "-0.0 comes back as 0.0";
+    for (double y : keys) {
+      EXPECT_EQ(swap::ordered_bits(x) < swap::ordered_bits(y), x < y) << x << " " << y;
+      EXPECT_EQ(swap::ordered_bits(x) == swap::ordered_bits(y), x == y) << x << " " << y;
+    }
+  }
+}
+
+// The heap keeps its keys packed (worst_first_queue.hpp's Ranked): each pops in its place and
+// comes back as it was pushed.
+TEST(WorstFirstQueue, KeysOfAnySignAndMagnitudePopInOrderAndComeBackAsPushed) {
+  std::mt19937_64 rng(5);
+  const std::vector<double> pool = awkward_keys();
+  swap::WorstFirstQueue<int> queue;
+  queue.start(std::vector<int>{}, [](int) { return 0.0; });
+  std::vector<std::pair<double, int>> pushed;
+  for (int face = 0; face < 3000; ++face) {
+    const bool from_pool = rng() % 2 == 0;
+    const double key = from_pool ? pool[rng() % pool.size()] : std::uniform_real_distribution<double>(-2, 2)(rng);
+    queue.push(std::uint32_t(face % 3), key, face);
+    pushed.emplace_back(key, face);
+  }
+  // By (block, key, push order); -0.0 == 0.0, so ties across the two zeros go by push order.
+  std::stable_sort(pushed.begin(), pushed.end(), [](const auto& a, const auto& b) {
+    return a.second % 3 != b.second % 3 ? a.second % 3 < b.second % 3 : a.first < b.first;
+  });
+  for (const auto& [key, face] : pushed) {
+    ASSERT_FALSE(queue.empty());
+    const auto e = queue.pop();
+    EXPECT_EQ(e.face, face);
+    EXPECT_EQ(e.key, key);
+  }
+  EXPECT_TRUE(queue.empty());
 }
 
 }  // namespace
