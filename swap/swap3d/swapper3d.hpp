@@ -21,7 +21,8 @@
 // touches a face on a model face but by a 2-2 within one model face, and never inverts a tet.
 // Attempts whose outcome is known are not made (a face or an edge none of whose vertices a
 // swap has touched since it last failed: TouchClock, EdgeMemo; a worst-first pass holds such
-// faces back from its queue until a swap touches them); which swaps happen, and in which
+// faces back from its queue until a swap touches them; a Delaunay sweep is not made once no
+// face is left wanting a swap); which swaps happen, and in which
 // order, never depends on that (test_swap3d_skipping.cpp).
 #include <algorithm>
 #include <cmath>
@@ -139,7 +140,8 @@ class Swapper3D {
         clock_(VertexIndexOf{&view}),
         last_failure_(0, FaceIndexOf{&view}),
         start_order_(0, FaceIndexOf{&view}),
-        held_(0, FaceIndexOf{&view}) {}
+        held_(0, FaceIndexOf{&view}),
+        wants_(0, FaceIndexOf{&view}) {}
 
   /// Swaps face f if it should be (and, with recursion, what that makes swappable).
   std::size_t swap(Face f) {
@@ -173,6 +175,11 @@ class Swapper3D {
     return out;
   }
 
+  /// Delaunay, with recursion and skipping: how many faces a swap could fix (interior, in
+  /// one region, off the model faces) are not locally Delaunay, though none of them found a
+  /// swap on its last try. After swap_all, the faces no swap fixes. Otherwise 0.
+  std::size_t faces_left_wanting() const { return wanting_; }
+
  private:
   using Star = EdgeStar<Vertex, Cell, Face>;
 
@@ -205,8 +212,10 @@ class Swapper3D {
 
   Point at(Vertex x) const { return view_.coords(x); }
 
-  // Every face in scope in the view's order, each with its recursion.
+  // Every face in scope in the view's order, each with its recursion; nothing when no face
+  // can be left wanting a swap (see below).
   void sweep(const Progress& progress) {
+    if (tracks_wanting() && result_.passes > 0 && wanting_ == 0) return;
     std::size_t visited = 0;
     const std::vector<Face> faces = view_.faces_in_scope();
     make_memo_room(faces.size());
@@ -240,6 +249,29 @@ class Swapper3D {
       if (progress && ++visited % kProgressFaces == 0) progress(result_);
     }
     pending_.clear();
+  }
+
+  // ---- Delaunay: the faces left wanting a swap -----------------------------------------------
+  // A face whose last try found it locally Delaunay (e not strictly inside the circumsphere
+  // of a, b, c, d) stays so while its two tets stay: only its five points decide. With
+  // recursion, every face of a new tet is tried again before the sweep goes on (record: all
+  // but the inner faces of a 2-3 or 3-2 flip, locally Delaunay by construction). So once no
+  // face is left wanting a swap, none is until a swap, and another sweep would swap nothing.
+  //
+  // Invariant: wants_[f] is 1 exactly for the live faces whose last try found them not
+  // locally Delaunay (whether or not a swap followed: a face may outlive a swap it tried),
+  // and wanting_ counts them. A face goes only with a tet, when touch_cavity clears it.
+  bool tracks_wanting() const { return is_delaunay_criterion() && settings_.recursion && settings_.skip_unchanged; }
+
+  void note_wanting(Face f, bool wants) {
+    const bool wanted = wants_.get(f) != 0;
+    if (wants == wanted) return;
+    wants_.set(f, wants ? 1 : 0);
+    if (wants) {
+      ++wanting_;
+    } else {
+      --wanting_;
+    }
   }
 
   // ---- holding back the faces that cannot be tried ------------------------------------------
@@ -429,9 +461,10 @@ class Swapper3D {
     const auto local = local_of(f);
     if (!local) return 0;
     const Local& l = *local;
-    if (is_delaunay_criterion() &&
-        geom::insphere(l.p[0].data(), l.p[1].data(), l.p[2].data(), l.p[3].data(), l.p[4].data()) <= 0) {
-      return 0;  // locally Delaunay (ties included): nothing to do
+    if (is_delaunay_criterion()) {
+      const bool wants = geom::insphere(l.p[0].data(), l.p[1].data(), l.p[2].data(), l.p[3].data(), l.p[4].data()) > 0;
+      if (tracks_wanting()) note_wanting(f, wants);  // before a swap: its cavity clears f if f goes
+      if (!wants) return 0;  // locally Delaunay (ties included): nothing to do
     }
     const FaceGeometry g = classify_face(l.p[0], l.p[1], l.p[2], l.p[3], l.p[4]);
     std::size_t swapped = 0;
@@ -462,10 +495,13 @@ class Swapper3D {
   }
 
   // A new tick, and every vertex of the cavity stamped with it (before its tets go), after
-  // reviving the faces held back around it.
+  // reviving the faces held back around it; the faces of its tets no longer wanting a swap.
   void touch_cavity(std::span<const Cell> old) {
     clock_.tick();
     for (Cell c : old) {
+      if (tracks_wanting()) {
+        for (Face g : view_.cell_faces(c)) note_wanting(g, false);
+      }
       for (Vertex x : view_.cell_vertices(c)) {
         revive_around(x);
         clock_.touch(x);
@@ -769,6 +805,8 @@ class Swapper3D {
   // are held back, the pass's queue while it holds some, and the tick the pass started at.
   EntityValues<Face, std::uint32_t, FaceIndexOf> start_order_;
   EntityValues<Face, std::uint8_t, FaceIndexOf> held_;
+  EntityValues<Face, std::uint8_t, FaceIndexOf> wants_;  // the Delaunay sweeps' faces wanting a swap
+  std::size_t wanting_ = 0;
   WorstFirstQueue<Face>* held_queue_ = nullptr;
   Tick pass_start_ = 0;
   std::optional<BlockGrid> grid_;  // the worst-first passes' blocks, made by the first of them

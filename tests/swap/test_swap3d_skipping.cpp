@@ -2,7 +2,8 @@
 // and the worst-first passes' holding back of unchanged faces) must give the very swaps that
 // trying everything again gives: the same cells, in the same slots, for every criterion, on
 // meshes of one and two regions, with the worst-first passes over the mesh as one block and
-// in blocks (Swap3DSettings::faces_per_block).
+// in blocks (Swap3DSettings::faces_per_block). And the count of faces left wanting a swap,
+// which ends the Delaunay sweeps, against a count from scratch.
 #include <cstddef>
 #include <utility>
 
@@ -11,6 +12,7 @@
 #include "db/convert.hpp"
 #include "db/native_view_3d.hpp"
 #include "gen/random_cube.hpp"
+#include "quality/delaunay.hpp"
 #include "support/edge_memo.hpp"
 #include "support/entity_values.hpp"
 #include "support/touch_clock.hpp"
@@ -70,6 +72,30 @@ INSTANTIATE_TEST_SUITE_P(EveryCriterion, SkippingChangesNothing,
                          ::testing::Combine(::testing::Values(Criterion::delaunay, Criterion::max_min_sine,
                                                               Criterion::min_max_angle),
                                             ::testing::Values(1, 2, 3)));
+
+// A Delaunay sweep is not made once no face is left wanting a swap (swapper3d.hpp): the count
+// it keeps must be that of the faces a count from scratch finds not locally Delaunay.
+TEST(FacesLeftWanting, AreTheFacesLeftNotLocallyDelaunay) {
+  std::size_t some_left = 0, none_left = 0;
+  for (std::uint64_t seed : {1u, 2u, 3u, 4u}) {
+    const io::MeshData start = gen::random_cube(400, seed);
+    for (bool boundary_mutable : {false, true}) {
+      db::MeshDb db = db::from_mesh_data(start);
+      db::NativeView3D view(db, db.sets().root(), std::nullopt);
+      swap::Swap3DSettings settings;
+      settings.choice = {Criterion::delaunay, nullptr};
+      settings.boundary_mutable = boundary_mutable;
+      swap::Swapper3D<db::NativeView3D> swapper(view, settings);
+      ASSERT_GT(swapper.swap_all().swaps, 0u);
+      const io::MeshData end = db::to_mesh_data(db);
+      const std::size_t left = quality::count_non_delaunay_facets(3, end.xyz, end.cells);
+      EXPECT_EQ(swapper.faces_left_wanting(), left) << "seed " << seed << ", mutable " << boundary_mutable;
+      ++(left > 0 ? some_left : none_left);
+    }
+  }
+  EXPECT_GT(some_left, 0u);  // both cases are met
+  EXPECT_GT(none_left, 0u);
+}
 
 TEST(EntityValues, DenseAndHashedAgree) {
   const auto identity = [](std::uint32_t i) { return std::size_t{i}; };
