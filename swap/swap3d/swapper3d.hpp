@@ -21,19 +21,21 @@
 // touches a face on a model face but by a 2-2 within one model face, and never inverts a tet.
 // Attempts whose outcome is known are not made (a face or an edge none of whose vertices a
 // swap has touched since it last failed: TouchClock, EdgeMemo; a worst-first pass holds such
-// faces back from its queue until a swap touches them; a Delaunay sweep is not made once no
-// face is left wanting a swap); which swaps happen, and in which
+// faces back from its queue until a swap touches them; a Delaunay sweep after the first
+// tries only the faces left wanting a swap); which swaps happen, and in which
 // order, never depends on that (test_swap3d_skipping.cpp).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <optional>
 #include <span>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "geometry/predicates.hpp"
@@ -153,6 +155,7 @@ class Swapper3D {
   }
 
   Swap3DResult swap_all(const Progress& progress = {}) {
+    touched_complete_ = false;  // swap() may have touched vertices since the last pass
     for (;;) {
       const std::size_t before = result_.swaps;
       if (is_delaunay_criterion() || !settings_.recursion) {
@@ -212,15 +215,17 @@ class Swapper3D {
 
   Point at(Vertex x) const { return view_.coords(x); }
 
-  // Every face in scope in the view's order, each with its recursion; nothing when no face
-  // can be left wanting a swap (see below).
+  // Every face in scope in the view's order, each with its recursion. After the first
+  // Delaunay sweep, only the faces wanting a swap when their turn comes (see below): the
+  // others would find nothing.
   void sweep(const Progress& progress) {
-    if (tracks_wanting() && result_.passes > 0 && wanting_ == 0) return;
+    const bool only_wanting = tracks_wanting() && result_.passes > 0;
+    if (only_wanting && wanting_ == 0) return;
     std::size_t visited = 0;
     const std::vector<Face> faces = view_.faces_in_scope();
     make_memo_room(faces.size());
     for (Face f : faces) {
-      swap(f);
+      if (!only_wanting || wants_.get(f)) swap(f);
       if (progress && ++visited % kProgressFaces == 0) progress(result_);
     }
   }
@@ -249,14 +254,16 @@ class Swapper3D {
       if (progress && ++visited % kProgressFaces == 0) progress(result_);
     }
     pending_.clear();
+    touched_complete_ = held_queue_ != nullptr;  // the whole pass, holding faces back
   }
 
   // ---- Delaunay: the faces left wanting a swap -----------------------------------------------
   // A face whose last try found it locally Delaunay (e not strictly inside the circumsphere
   // of a, b, c, d) stays so while its two tets stay: only its five points decide. With
   // recursion, every face of a new tet is tried again before the sweep goes on (record: all
-  // but the inner faces of a 2-3 or 3-2 flip, locally Delaunay by construction). So once no
-  // face is left wanting a swap, none is until a swap, and another sweep would swap nothing.
+  // but the inner faces of a 2-3 or 3-2 flip, locally Delaunay by construction). So after a
+  // sweep, trying a face not wanting a swap finds nothing (nor changes anything but the
+  // face's last failure); once no face is left wanting, another sweep would swap nothing.
   //
   // Invariant: wants_[f] is 1 exactly for the live faces whose last try found them not
   // locally Delaunay (whether or not a swap followed: a face may outlive a swap it tried),
@@ -294,23 +301,60 @@ class Swapper3D {
       return queue.start(std::move(faces), grid_->blocks(), block_of_face, key_of);
     }
     pass_start_ = clock_.now();
+    const std::vector<Vertex> touched = std::exchange(touched_, {});
+    const bool by_touched = touched_complete_ && touched.size() * kFacesPerTouchedVertex < faces.size();
+    touched_complete_ = false;
     std::size_t kept = 0;
     for (std::size_t i = 0; i < faces.size(); ++i) {
       const Face f = faces[i];
       start_order_.set(f, static_cast<std::uint32_t>(i));
-      const bool hold = unchanged_since_last_try(f);
+      const bool hold = by_touched ? failed_before(f) : unchanged_since_last_try(f);
       held_.set(f, hold ? 1 : 0);
       if (!hold) faces[kept++] = f;
     }
     faces.resize(kept);
+    if constexpr (kCanHold) {
+      if (by_touched) release_touched(faces, touched);
+    }
     queue.start(std::move(faces), grid_->blocks(), block_of_face, key_of,
                 [this](Face f) { return start_order_.get(f); });
     held_queue_ = &queue;
   }
 
-  // Called for each vertex of a cavity before the cavity's tets go.
+  // A pass after a whole pass that held faces back knows every vertex touched since that pass
+  // began (touched_). When they are few, it holds a face that failed before unless a vertex of
+  // it is among them, which spares looking at every face's vertices. The same faces are held
+  // as by unchanged_since_last_try: a vertex touched after a face's last failure was touched
+  // in the last pass, since a face touched before that pass began was tried in it (or its
+  // tets were replaced, or it swapped: a cavity holding its vertices).
+  static constexpr std::size_t kFacesPerTouchedVertex = 32;  // about the faces of the tets around a vertex
+
+  // by_touched's second step: of the faces held for having failed before, those with a
+  // vertex touched since are not unchanged; they join `kept` (in start order) in theirs.
+  void release_touched(std::vector<Face>& kept, const std::vector<Vertex>& touched) {
+    std::vector<Face> late;
+    for (Vertex x : touched) {
+      view_.for_each_cell_around(x, [&](Cell c) {
+        for (Face g : view_.cell_faces(c)) {
+          if (!held_.get(g) || unchanged_since_last_try(g)) continue;
+          held_.set(g, 0);
+          late.push_back(g);
+        }
+      });
+    }
+    const auto by_start_order = [this](Face a, Face b) { return start_order_.get(a) < start_order_.get(b); };
+    std::sort(late.begin(), late.end(), by_start_order);
+    std::vector<Face> merged;
+    merged.reserve(kept.size() + late.size());
+    std::merge(kept.begin(), kept.end(), late.begin(), late.end(), std::back_inserter(merged), by_start_order);
+    kept = std::move(merged);
+  }
+
+  // Called for each vertex of a cavity before the cavity's tets go; the first time in a pass,
+  // it notes the vertex touched.
   void revive_around(Vertex x) {
     if (!held_queue_ || clock_.touched_after(x, pass_start_)) return;  // none held here since then
+    touched_.push_back(x);
     if constexpr (kCanHold) {
       view_.for_each_cell_around(x, [&](Cell c) {
         for (Face g : view_.cell_faces(c)) {
@@ -482,16 +526,21 @@ class Swapper3D {
   // is a tet holding a vertex of f or a face of one; a swap changing any of them has that
   // vertex in its cavity, so it is stamped (TouchClock). A face made since is stamped too.
   bool unchanged_since_last_try(Face f) const {
-    const Tick failed = settings_.skip_unchanged ? last_failure_.get(f) : 0;
-    if (failed == 0) return false;
+    if (!failed_before(f)) return false;
+    const Tick failed = last_failure_.get(f);
     const Cell c = view_.face_cells(f)[0];
-    if (!view_.is_cell(c)) return false;  // on the boundary: local_of refuses it
     const auto v = view_.cell_vertices(c);
     const int opposite = index_in(view_.cell_faces(c), f);
     for (int j = 0; j < 4; ++j) {
       if (j != opposite && clock_.touched_after(v[static_cast<std::size_t>(j)], failed)) return false;
     }
     return true;
+  }
+
+  // unchanged_since_last_try, but for its vertices: f failed before and has a tet to look at.
+  bool failed_before(Face f) const {
+    if (!settings_.skip_unchanged || last_failure_.get(f) == 0) return false;
+    return view_.is_cell(view_.face_cells(f)[0]);  // else on the boundary: local_of refuses it
   }
 
   // A new tick, and every vertex of the cavity stamped with it (before its tets go), after
@@ -808,6 +857,8 @@ class Swapper3D {
   EntityValues<Face, std::uint8_t, FaceIndexOf> wants_;  // the Delaunay sweeps' faces wanting a swap
   std::size_t wanting_ = 0;
   WorstFirstQueue<Face>* held_queue_ = nullptr;
+  std::vector<Vertex> touched_;    // the vertices touched in this pass (or the last), each once
+  bool touched_complete_ = false;  // whether touched_ holds every vertex touched since the last pass began
   Tick pass_start_ = 0;
   std::optional<BlockGrid> grid_;  // the worst-first passes' blocks, made by the first of them
 };
