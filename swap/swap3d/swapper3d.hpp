@@ -265,9 +265,10 @@ class Swapper3D {
   // sweep, trying a face not wanting a swap finds nothing (nor changes anything but the
   // face's last failure); once no face is left wanting, another sweep would swap nothing.
   //
-  // Invariant: wants_[f] is 1 exactly for the live faces whose last try found them not
-  // locally Delaunay (whether or not a swap followed: a face may outlive a swap it tried),
-  // and wanting_ counts them. A face goes only with a tet, when touch_cavity clears it.
+  // Invariant: wants_[f] is 1 exactly for the live faces tried since their tets last
+  // changed whose last try found them not locally Delaunay (whether or not a swap followed: a
+  // face may outlive a swap it tried), and wanting_ counts them. touch_cavity clears the
+  // faces of a cavity's tets: those that go, and those whose tets change (tried again).
   bool tracks_wanting() const { return is_delaunay_criterion() && settings_.recursion && settings_.skip_unchanged; }
 
   void note_wanting(Face f, bool wants) {
