@@ -129,7 +129,8 @@ class WorstFirstQueue {
   // (block, key, order) packed into one 128-bit number whose order is the triple's, so that
   // the heap compares without a branch:
   //   hi = block (32 bits) | ordered_bits(key) >> 32      lo = ordered_bits(key) << 32 | order
-  // order: pushed, push order among the pushed faces; revived, its place in push order.
+  // order: pushed, push order among the pushed faces; revived, its place in push order. (A
+  // key is a quality, never NaN: ordered_bits.)
   struct Ranked {
     std::uint64_t hi, lo;
     Face face;
