@@ -50,9 +50,11 @@ class BlockGrid {
   }
 
  private:
+  // floor(t) is the integer part of t for t > 0, so the conversion alone takes it (std::floor
+  // is a call on baseline x86-64).
   std::uint32_t slab(std::size_t axis, double x) const {
-    const double t = std::floor((x - lo_[axis]) * scale_[axis]);
-    if (!(t > 0)) return 0;  // below the box, or NaN
+    const double t = (x - lo_[axis]) * scale_[axis];
+    if (!(t >= 1)) return 0;  // in the first slab, below the box, or NaN
     return t >= n_ ? n_ - 1 : static_cast<std::uint32_t>(t);
   }
 
