@@ -2,8 +2,11 @@
 // with every face in block 0 and the key block * 100 + key (exact in doubles for these small
 // integers), with pushes into blocks below, at and above the one popping, and with faces held
 // back and revived (still_to_come). BlockGrid: which block a face's vertices put it in.
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -98,6 +101,18 @@ TEST(BlockGrid, AFaceGoesByTheLowestCornerOfItsVerticesWhateverTheirOrder) {
   EXPECT_EQ(grid.block_of({0, 0, 0}, {0, 0, 0}, {0, 0, 0}), 0u);
   EXPECT_EQ(grid.block_of({4, 4, 4}, {4, 4, 4}, {4, 4, 4}), 63u);  // the far faces belong to the last blocks
   EXPECT_EQ(grid.block_of({-9, 9, 2}, {-9, 9, 2}, {-9, 9, 2}), 0 + 4 * (3 + 4 * 2));  // outside: nearest
+}
+
+TEST(BlockGrid, EachSlabHoldsItsLowSideButNotItsHighOne) {
+  const swap::BlockGrid grid({0, 0, 0}, {4, 4, 4}, 4);  // slabs [0, 1), [1, 2), [2, 3), [3, 4]
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<std::pair<double, std::uint32_t>> x_and_slab = {
+      {0.0, 0},           {std::nextafter(1.0, 0.0), 0}, {1.0, 1}, {std::nextafter(1.0, 2.0), 1}, {2.0, 2}, {3.0, 3},
+      {std::nextafter(4.0, 0.0), 3}, {4.0, 3}, {5.0, 3}, {-1.0, 0}, {nan, 0}};
+  for (const auto& [x, slab] : x_and_slab) {
+    const swap::BlockGrid::Point p{x, 0.5, 0.5};
+    EXPECT_EQ(grid.block_of(p, p, p), slab) << "x = " << x;
+  }
 }
 
 TEST(BlockGrid, BlocksOfAboutTheAskedSizeInMeshesOfAtLeastTheAskedSize) {
