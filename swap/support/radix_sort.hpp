@@ -17,18 +17,18 @@
 
 namespace meshswap::swap {
 
+inline constexpr std::uint64_t kSignBit = std::uint64_t{1} << 63;
+
 /// An unsigned integer ordered as the double is (no NaN); -0.0 and 0.0 give the same one.
 inline std::uint64_t ordered_bits(double x) {
   assert(!std::isnan(x));
   const auto bits = std::bit_cast<std::uint64_t>(x + 0.0);  // -0.0 + 0.0 is +0.0
-  constexpr std::uint64_t kSign = std::uint64_t{1} << 63;
-  return (bits & kSign) ? ~bits : (bits | kSign);
+  return (bits & kSignBit) ? ~bits : (bits | kSignBit);
 }
 
 /// ordered_bits' inverse (-0.0 comes back as 0.0).
 inline double from_ordered_bits(std::uint64_t bits) {
-  constexpr std::uint64_t kSign = std::uint64_t{1} << 63;
-  return std::bit_cast<double>((bits & kSign) ? (bits & ~kSign) : ~bits);
+  return std::bit_cast<double>((bits & kSignBit) ? (bits & ~kSignBit) : ~bits);
 }
 
 /// Sorts items in place; `scratch` is resized to items.size() and serves as the second

@@ -50,8 +50,8 @@ class BlockGrid {
   }
 
  private:
-  // floor(t) is the integer part of t for t > 0, so the conversion alone takes it (std::floor
-  // is a call on baseline x86-64).
+  // floor(t) is the integer part of t for t >= 1, so the conversion alone takes it, in fewer
+  // instructions than std::floor.
   std::uint32_t slab(std::size_t axis, double x) const {
     const double t = (x - lo_[axis]) * scale_[axis];
     if (!(t >= 1)) return 0;  // in the first slab, below the box, or NaN

@@ -527,21 +527,31 @@ class Swapper3D {
   // is a tet holding a vertex of f or a face of one; a swap changing any of them has that
   // vertex in its cavity, so it is stamped (TouchClock). A face made since is stamped too.
   bool unchanged_since_last_try(Face f) const {
-    if (!failed_before(f)) return false;
-    const Tick failed = last_failure_.get(f);
-    const Cell c = view_.face_cells(f)[0];
-    const auto v = view_.cell_vertices(c);
-    const int opposite = index_in(view_.cell_faces(c), f);
+    const auto last = last_try(f);
+    if (!last) return false;
+    const auto v = view_.cell_vertices(last->cell);
+    const int opposite = index_in(view_.cell_faces(last->cell), f);
     for (int j = 0; j < 4; ++j) {
-      if (j != opposite && clock_.touched_after(v[static_cast<std::size_t>(j)], failed)) return false;
+      if (j != opposite && clock_.touched_after(v[static_cast<std::size_t>(j)], last->failed)) return false;
     }
     return true;
   }
 
   // unchanged_since_last_try, but for its vertices: f failed before and has a tet to look at.
-  bool failed_before(Face f) const {
-    if (!settings_.skip_unchanged || last_failure_.get(f) == 0) return false;
-    return view_.is_cell(view_.face_cells(f)[0]);  // else on the boundary: local_of refuses it
+  bool failed_before(Face f) const { return last_try(f).has_value(); }
+
+  // When f last failed and a tet of it to find its vertices by; none if it never failed (or
+  // skipping is off) or its first side has no tet (on the boundary: local_of refuses it).
+  struct LastTry {
+    Tick failed;
+    Cell cell;
+  };
+  std::optional<LastTry> last_try(Face f) const {
+    const Tick failed = settings_.skip_unchanged ? last_failure_.get(f) : 0;
+    if (failed == 0) return std::nullopt;
+    const Cell c = view_.face_cells(f)[0];
+    if (!view_.is_cell(c)) return std::nullopt;
+    return LastTry{failed, c};
   }
 
   // A new tick, and every vertex of the cavity stamped with it (before its tets go), after

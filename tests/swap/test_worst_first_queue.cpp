@@ -119,12 +119,17 @@ TEST(WorstFirstQueue, RevivedFacesPopWhereTheyWouldHavePopped) {
   }
 }
 
+// Keys of every kind: both zeros, infinities, negatives, tiny and huge magnitudes.
+std::vector<double> awkward_keys() {
+  const double inf = std::numeric_limits<double>::infinity();
+  return {0.0,  -0.0,   1.0, -1.0, 0.5, 1e-300, -1e-300, 3e300, -3e300, inf, -inf, std::numeric_limits<double>::denorm_min(),
+          0.25, 0.2500000000000001};
+}
+
 TEST(SortByKey, SameAsStdSortByKeyThenPayload) {
   // Many ties, both zeros, infinities, negatives, tiny and huge magnitudes.
   std::mt19937_64 rng(42);
-  const std::vector<double> pool = {0.0, -0.0, 1.0, -1.0, 0.5, 1e-300, -1e-300, 3e300, -3e300,
-                                    std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
-                                    std::numeric_limits<double>::denorm_min(), 0.25, 0.2500000000000001};
+  const std::vector<double> pool = awkward_keys();
   for (std::size_t n : {0u, 1u, 2u, 17u, 1000u, 20000u}) {
     std::vector<std::pair<double, std::size_t>> items;
     for (std::size_t i = 0; i < n; ++i) {
@@ -141,13 +146,6 @@ TEST(SortByKey, SameAsStdSortByKeyThenPayload) {
       EXPECT_EQ(items[i].second, expected[i].second) << "n = " << n << ", place " << i;
     }
   }
-}
-
-// The pool of keys of SortByKey: both zeros, infinities, negatives, tiny and huge magnitudes.
-std::vector<double> awkward_keys() {
-  const double inf = std::numeric_limits<double>::infinity();
-  return {0.0,  -0.0,   1.0, -1.0, 0.5, 1e-300, -1e-300, 3e300, -3e300, inf, -inf, std::numeric_limits<double>::denorm_min(),
-          0.25, 0.2500000000000001};
 }
 
 TEST(OrderedBits, OrderAsTheDoublesAndComeBackAsThemselves) {
