@@ -7,7 +7,8 @@
 // meshswap-server spawned for the whole measurement. The paper's call pattern over the remote
 // linkage is slow (a socket round trip per entity), so it runs only with --single-remote.
 // --json FILE also writes every round's figures: mesh, cells, swaps, passes per step, and per
-// way its seconds in every round, median and ratio to native.
+// way its seconds in every round, median and ratio to native (in process also the CPU time's:
+// cpu_median, cpu_ratio).
 #include <time.h>
 
 #include <algorithm>
@@ -63,6 +64,9 @@ std::vector<Way> ways(bool remote, bool single_remote, bool block_only) {
 struct Timings {
   std::vector<Way> ways;
   std::map<std::string, std::vector<double>> seconds;  // by way name, one per round
+  // In-process ways only, per round: the process's CPU seconds over the run, the database's
+  // thread (which applies the block pattern's batches while the swap goes on) included.
+  std::map<std::string, std::vector<double>> cpu;
   SwapRun last;                                        // native's, for swaps and passes
   // Remote ways only, per round: the whole run (the server's load and save too), its wall
   // seconds and the CPU seconds of client and server together.
@@ -90,12 +94,17 @@ void write_json(const std::string& file, const std::string& mesh, std::size_t ce
   }
   j.end_array();
   const double native = median(t.seconds.at("native"));
+  const double native_cpu = median(t.cpu.at("native"));
   j.key("ways").begin_array();
   for (const Way& w : t.ways) {
     const auto& all = t.seconds.at(w.name());
     j.begin_object().key("way").value(w.name()).key("seconds").begin_array();
     for (double x : all) j.value(x);
-    j.end_array().key("median").value(median(all)).key("ratio").value(median(all) / native).end_object();
+    j.end_array().key("median").value(median(all)).key("ratio").value(median(all) / native);
+    if (const auto c = t.cpu.find(w.name()); c != t.cpu.end()) {
+      j.key("cpu_median").value(median(c->second)).key("cpu_ratio").value(median(c->second) / native_cpu);
+    }
+    j.end_object();
   }
   j.end_array().end_object();
   io::write_text_file(file, j.str() + "\n");
@@ -117,7 +126,7 @@ int run(int argc, char** argv) {
   if (!args.has("no-remote")) server = std::make_unique<SpawnedServer>(server_beside_this_program());
   const auto out = std::filesystem::temp_directory_path() / "meshswap-linkage-times.msh";
 
-  Timings t{all, {}, {}, {}, {}};
+  Timings t{all, {}, {}, {}, {}, {}};
   auto& seconds = t.seconds;
   for (int round = 0; round < runs; ++round) {
     for (const Way& w : all) {
@@ -129,7 +138,9 @@ int run(int argc, char** argv) {
         t.whole_cpu[w.name()].push_back(process_cpu_seconds() + server->cpu_seconds() - cpu);
       } else {
         auto instance = std::make_shared<api::MeshInstance>(db::from_mesh_data(data));
+        const double cpu = process_cpu_seconds();
         r = run_in_process(instance, w.linkage, ApiCalls{w.pattern, false}, plan);
+        t.cpu[w.name()].push_back(process_cpu_seconds() - cpu);
       }
       seconds[w.name()].push_back(r.seconds);
       if (w.linkage == Linkage::native) t.last = r;
@@ -138,13 +149,19 @@ int run(int argc, char** argv) {
   }
   std::filesystem::remove(out);
   if (auto json = args.value("json")) write_json(*json, mesh, data.cell_count(), t);
-  const double native = median(seconds["native"]);
+  const double native = median(seconds["native"]), native_cpu = median(t.cpu["native"]);
   std::printf("%s, %d rounds, medians of the swap time (transfers included)\n", mesh.c_str(), runs);
-  std::printf("%-16s %12s %10s\n", "way", "seconds", "/ native");
+  std::printf("%-16s %12s %10s %12s %10s\n", "way", "seconds", "/ native", "CPU seconds", "/ native");
   for (const Way& w : all) {
     const double m = median(seconds[w.name()]);
-    std::printf("%-16s %12.4f %10.2f\n", w.name().c_str(), m, m / native);
+    std::printf("%-16s %12.4f %10.2f", w.name().c_str(), m, m / native);
+    if (const auto c = t.cpu.find(w.name()); c != t.cpu.end()) {
+      std::printf(" %12.4f %10.2f", median(c->second), median(c->second) / native_cpu);
+    }
+    std::printf("\n");
   }
+  // In process, the database applies the block pattern's batches on a thread of its own while
+  // the swap goes on, so their CPU time (both threads) is more than their swap time.
   // The server applies the block pattern's batches while the client swaps on, so the remote
   // block's swap time is shorter than the CPU time both spend: both are shown.
   for (const auto& [name, walls] : t.whole_wall) {

@@ -58,6 +58,24 @@ def table_vi(out):
     return "\n".join(rows), rounds
 
 
+def table_vi_cpu(out):
+    """The in-process ways' CPU time (every thread of the process), native's = 1."""
+    in_process = [w for w in WAYS if not w.startswith("remote")]
+    head = "| mesh | native CPU (s) | " + " | ".join(in_process) + " |"
+    rows = [head, "|" + "---|" * (head.count("|") - 1)]
+    for key, title in CASES:
+        path = os.path.join(out, f"{key}-times.json")
+        if not os.path.exists(path):
+            continue
+        ways = {w["way"]: w for w in load(path)["ways"]}
+        if "cpu_ratio" not in ways["native"]:
+            continue
+        cells = [title, f"{ways['native']['cpu_median']:.4f}"]
+        cells += [f"{ways[w]['cpu_ratio']:.2f}" if w in ways else "not run" for w in in_process]
+        rows.append("| " + " | ".join(cells) + " |")
+    return "\n".join(rows)
+
+
 # One function of `callgrind_annotate --inclusive=yes`: "1,234 (5.6%)  FILE:FUNCTION [OBJECT]".
 ANNOTATE_LINE = re.compile(r"^\s*([\d,]+) \([^)]*\)\s+[^:\s]*:(.+?)(?: \[[^\]]*\])?$")
 ANNOTATE_TOTAL = re.compile(r"^\s*([\d,]+) \([^)]*\)\s+PROGRAM TOTALS$")
@@ -195,6 +213,12 @@ with its pattern. The paper's call pattern over the remote linkage is not run on
 socket round trip per entity: tens of minutes).
 
 {vi}
+
+In process, the database applies each batch of the block pattern on a thread of its own while
+the swap goes on (as the server does over a socket), so the block pattern's time above is the
+swap's thread's; the CPU time of both threads together, native = 1:
+
+{table_vi_cpu(out)}
 
 Raw figures: `*-times.json`, `*-times.txt`.
 

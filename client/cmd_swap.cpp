@@ -148,8 +148,8 @@ int run_swap(int argc, char** argv) {
     auto mesh = std::make_shared<api::MeshInstance>(std::move(loaded.db));
     run = run_in_process(mesh, *linkage, how, plan, terminal_progress());
     clear_progress();
-    const io::MeshData swapped = db::to_mesh_data(mesh->db);
-    after = compute_stats(mesh->db, swapped);
+    const io::MeshData swapped = db::to_mesh_data(mesh->db());
+    after = compute_stats(mesh->db(), swapped);
     io::write_mesh(swapped, out);
   }
   if (auto report = args.value("report")) {

@@ -60,7 +60,7 @@ SwapRun run_glue(const std::shared_ptr<api::MeshInstance>& mesh, const ApiCalls&
 SwapRun run_in_process(const std::shared_ptr<api::MeshInstance>& mesh, Linkage linkage, const ApiCalls& how,
                        const SwapPlan& plan, const ProgressReport& progress) {
   switch (linkage) {
-    case Linkage::native: return run_swaps(mesh->db, plan, progress);
+    case Linkage::native: return run_swaps(mesh->db(), plan, progress);
     case Linkage::bypass: {
       api::DbMesh m(mesh);
       api::DbModel g(mesh);

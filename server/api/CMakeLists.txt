@@ -1,5 +1,6 @@
 # meshswap_server_api: the IDL's Mesh, Model and Relations implemented on the database.
 add_library(meshswap_server_api STATIC
+  background_job.cpp
   db_mesh.cpp
   db_mesh_cavities.cpp
   db_mesh_edit.cpp
@@ -10,4 +11,5 @@ add_library(meshswap_server_api STATIC
   mesh_file.cpp
 )
 target_include_directories(meshswap_server_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(meshswap_server_api PUBLIC meshswap_db meshswap_io meshswap_idl PRIVATE meshswap_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(meshswap_server_api PUBLIC meshswap_db meshswap_io meshswap_idl Threads::Threads PRIVATE meshswap_warnings)

@@ -90,13 +90,14 @@ std::uint64_t DbMesh::initEntIter(std::uint64_t set, EntityType type, EntityTopo
   const auto db_type = to_db(type, call);
   if (!db_type) throw DbError(ErrorCode::not_supported, call, "an iterator is over one entity type");
   const std::uint64_t handle = instance_->next_iterator++;
-  instance_->iterators.emplace(handle, db().begin_iteration(s, *db_type, to_db(topo, call)));
+  instance_->iterators().emplace(handle, db().begin_iteration(s, *db_type, to_db(topo, call)));
   return handle;
 }
 
 db::EntityIterator& DbMesh::iterator(std::uint64_t handle, const char* call) {
-  const auto found = instance_->iterators.find(handle);
-  if (found == instance_->iterators.end()) {
+  auto& iterators = instance_->iterators();
+  const auto found = iterators.find(handle);
+  if (found == iterators.end()) {
     throw DbError(ErrorCode::invalid_iterator_handle, call, "no such iterator (never made, or ended)");
   }
   return found->second;
@@ -115,7 +116,7 @@ void DbMesh::resetEntIter(std::uint64_t it) {
 
 void DbMesh::endEntIter(std::uint64_t it) {
   iterator(it, "endEntIter");
-  instance_->iterators.erase(it);
+  instance_->iterators().erase(it);
 }
 
 // ---- adjacency and coordinates ------------------------------------------------------------

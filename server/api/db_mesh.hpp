@@ -18,6 +18,10 @@ using idl::TagValueType;
 class DbMesh final : public idl::glue::MeshApi {
  public:
   explicit DbMesh(std::shared_ptr<MeshInstance> instance) : instance_(std::move(instance)) {}
+  /// Waits for a batch of its streams being applied (it runs on this object).
+  ~DbMesh() override { instance_->db(); }
+  DbMesh(const DbMesh&) = delete;
+  DbMesh& operator=(const DbMesh&) = delete;
   MeshInstance& instance() { return *instance_; }
 
   // the instance
@@ -116,9 +120,21 @@ class DbMesh final : public idl::glue::MeshApi {
   /// facets, are appended to cells and cellFacets; oldMade j > 0 names cells[j - 1].
   void apply_cavities(std::uint64_t set, std::uint64_t tag, const Cavities& cavities, std::vector<std::uint64_t>& cells,
                       std::vector<std::uint64_t>& cellFacets, const char* call);
+  /// A streamed batch, the caller's copy.
+  struct CavityBatch {
+    std::vector<std::uint64_t> oldCells;
+    std::vector<std::uint32_t> oldMade;
+    std::vector<std::int32_t> oldOffsets;
+    std::vector<std::uint64_t> newVertices;
+    std::vector<std::int32_t> newOffsets;
+    std::vector<std::uint64_t> newBoundaries;
+  };
+  /// Applies batch `number` of the stream, on the instance's thread; a failure is kept in s.
+  void apply_batch(CavityStream& s, std::uint64_t stream, std::size_t number, const CavityBatch& batch) noexcept;
+  /// The open stream (after the batch being applied, if any, is done).
   CavityStream& cavity_stream(std::uint64_t stream, const char* call);
 
-  db::MeshDb& db() { return instance_->db; }
+  db::MeshDb& db() { return instance_->db(); }
   db::Handle live_set(std::uint64_t set, const char* call);
   db::Handle live_entity(std::uint64_t entity, const char* call);
   /// An entity or a set (tags may be on either).

@@ -1,6 +1,8 @@
 // DbMesh: Mesh.replaceCavities and the cavity streams — each cavity checked whole
 // (db/cavity_check.hpp), then replaced the way the native views replace it
 // (db::NativeScope::replace_cavity).
+#include <memory>
+#include <new>
 #include <optional>
 #include <string>
 
@@ -124,20 +126,23 @@ std::uint64_t DbMesh::openCavityStream(std::uint64_t set, std::uint64_t tag) {
   live_set(set, call);
   scope_tag_of(db(), tag, call);
   const std::uint64_t handle = instance_->next_cavity_stream++;
-  instance_->cavity_streams[handle] = CavityStream{set, tag, 0, {}, {}, std::nullopt};
+  instance_->cavity_streams()[handle] = CavityStream{set, tag, 0, {}, {}, std::nullopt};
   return handle;
 }
 
 CavityStream& DbMesh::cavity_stream(std::uint64_t stream, const char* call) {
-  const auto found = instance_->cavity_streams.find(stream);
-  if (found == instance_->cavity_streams.end()) {
+  auto& streams = instance_->cavity_streams();
+  const auto found = streams.find(stream);
+  if (found == streams.end()) {
     throw DbError(ErrorCode::invalid_argument, call, "no such cavity stream (never opened, or closed)");
   }
   return found->second;
 }
 
 // A failed stream stays failed: the batches after the failure were sent on the assumption
-// that it had not failed, so none of them may be applied.
+// that it had not failed, so none of them may be applied. The batch is copied and applied on
+// the instance's thread while the caller goes on; its failure is raised by the stream's next
+// call (cavity_stream waits for the batch first).
 void DbMesh::streamCavities(std::uint64_t stream, std::span<const std::uint64_t> oldCells,
                             std::span<const std::uint32_t> oldMade, std::span<const std::int32_t> oldOffsets,
                             std::span<const std::uint64_t> newVertices, std::span<const std::int32_t> newOffsets,
@@ -145,14 +150,32 @@ void DbMesh::streamCavities(std::uint64_t stream, std::span<const std::uint64_t>
   const char* call = "streamCavities";
   CavityStream& s = cavity_stream(stream, call);
   raise_failure_of(s, call);
-  const std::size_t batch = s.batches++;
+  auto batch = std::make_shared<const CavityBatch>(
+      CavityBatch{{oldCells.begin(), oldCells.end()},
+                  {oldMade.begin(), oldMade.end()},
+                  {oldOffsets.begin(), oldOffsets.end()},
+                  {newVertices.begin(), newVertices.end()},
+                  {newOffsets.begin(), newOffsets.end()},
+                  {newBoundaries.begin(), newBoundaries.end()}});
+  const std::size_t number = s.batches++;
+  instance_->in_background([this, &s, stream, number, batch] { apply_batch(s, stream, number, *batch); });
+}
+
+void DbMesh::apply_batch(CavityStream& s, std::uint64_t stream, std::size_t number, const CavityBatch& b) noexcept {
+  const char* call = "streamCavities";
+  const auto fail = [&](int code, const char* what) {
+    s.failure.emplace(code, "cavity stream " + std::to_string(stream) + " failed in batch " + std::to_string(number) +
+                                ": " + what);
+  };
   try {
-    apply_cavities(s.set, s.tag, {oldCells, oldMade, oldOffsets, newVertices, newOffsets, newBoundaries}, s.cells,
-                   s.cell_facets, call);
+    apply_cavities(s.set, s.tag, {b.oldCells, b.oldMade, b.oldOffsets, b.newVertices, b.newOffsets, b.newBoundaries},
+                   s.cells, s.cell_facets, call);
   } catch (const glue::ApiError& e) {
-    s.failure.emplace(e.code(), "cavity stream " + std::to_string(stream) + " failed in batch " +
-                                    std::to_string(batch) + ": " + e.what());
-    raise_failure_of(s, call);
+    fail(e.code(), e.what());
+  } catch (const std::bad_alloc& e) {
+    fail(static_cast<int>(ErrorCode::memory_allocation_failed), e.what());
+  } catch (const std::exception& e) {
+    fail(static_cast<int>(ErrorCode::failure), e.what());
   }
 }
 
@@ -169,7 +192,7 @@ void DbMesh::collectCavities(std::uint64_t stream, std::vector<std::uint64_t>& c
 
 void DbMesh::closeCavityStream(std::uint64_t stream) {
   cavity_stream(stream, "closeCavityStream");
-  instance_->cavity_streams.erase(stream);
+  instance_->cavity_streams().erase(stream);
 }
 
 }  // namespace meshswap::api

@@ -32,8 +32,8 @@ void DbMesh::load(std::uint64_t set, std::string_view name, std::string_view opt
   const std::string file(name);
   try {
     db() = read_database(file);
-    instance_->iterators.clear();
-    instance_->cavity_streams.clear();
+    instance_->iterators().clear();
+    instance_->cavity_streams().clear();
   } catch (const io::MeshFileError& e) {
     const bool missing = !std::filesystem::exists(file);
     throw DbError(missing ? ErrorCode::file_not_found : ErrorCode::failure, call, e.what());

@@ -27,7 +27,7 @@ class DbModel final : public idl::glue::ModelApi {
   void getEntAdj(std::uint64_t entity, std::int32_t dimRequested, std::vector<std::uint64_t>& adjacent) override;
 
  private:
-  const db::GeomModel& model() const { return instance_->db.model(); }
+  const db::GeomModel& model() const { return instance_->db().model(); }
   db::ModelIndex index_of(std::uint64_t entity, const char* call) const;
 
   std::shared_ptr<MeshInstance> instance_;
@@ -45,7 +45,7 @@ class DbRelations final : public idl::glue::RelationsApi {
   void rmvEntClassification(std::uint64_t entity) override;
 
  private:
-  db::MeshDb& db() { return instance_->db; }
+  db::MeshDb& db() { return instance_->db(); }
 
   std::shared_ptr<MeshInstance> instance_;
 };

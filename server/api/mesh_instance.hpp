@@ -2,13 +2,20 @@
 // MeshInstance: one mesh as the interfaces see it — the database, and the iterators its
 // clients hold. DbMesh, DbModel and DbRelations share one instance (shared_ptr), so the
 // mesh lives as long as any of its interfaces.
+//
+// A cavity stream's batch is applied on a thread of the instance's own while its caller goes
+// on (in_background). Invariant: the database, and the stream being applied, are touched by that
+// thread alone until the batch is done; every other access goes through db() or
+// cavity_streams(), which wait for it.
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "api/background_job.hpp"
 #include "db/mesh_db.hpp"
 
 namespace meshswap::api {
@@ -24,15 +31,39 @@ struct CavityStream {
   std::optional<std::pair<int, std::string>> failure;  // error code, message
 };
 
-struct MeshInstance {
-  explicit MeshInstance(int dim) : db(dim) {}
-  explicit MeshInstance(db::MeshDb mesh) : db(std::move(mesh)) {}
+class MeshInstance {
+ public:
+  explicit MeshInstance(int dim) : db_(dim) {}
+  explicit MeshInstance(db::MeshDb mesh) : db_(std::move(mesh)) {}
 
-  db::MeshDb db;
-  std::map<std::uint64_t, db::EntityIterator> iterators;  // by iterator handle
-  std::uint64_t next_iterator = 1;                         // 0 is never an iterator
-  std::map<std::uint64_t, CavityStream> cavity_streams;    // by stream handle
-  std::uint64_t next_cavity_stream = 1;                    // 0 is never a stream
+  /// The database, once no batch is being applied to it.
+  db::MeshDb& db() {
+    batches_.wait_idle();
+    return db_;
+  }
+  /// The cavity streams by handle, once no batch is being applied to one of them.
+  std::map<std::uint64_t, CavityStream>& cavity_streams() {
+    batches_.wait_idle();
+    return cavity_streams_;
+  }
+  /// Runs the job on the instance's thread, after the one before; the job may use db() and
+  /// cavity_streams(), and must not throw.
+  void in_background(std::function<void()> job) { batches_.start(std::move(job)); }
+
+  /// The iterators by handle, once no batch is being applied.
+  std::map<std::uint64_t, db::EntityIterator>& iterators() {
+    batches_.wait_idle();
+    return iterators_;
+  }
+
+  std::uint64_t next_iterator = 1;       // 0 is never an iterator
+  std::uint64_t next_cavity_stream = 1;  // 0 is never a stream
+
+ private:
+  db::MeshDb db_;
+  std::map<std::uint64_t, CavityStream> cavity_streams_;
+  std::map<std::uint64_t, db::EntityIterator> iterators_;
+  BackgroundJob batches_;  // last: stopped before what its jobs touch goes
 };
 
 }  // namespace meshswap::api

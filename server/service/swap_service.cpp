@@ -74,7 +74,7 @@ void SwapSettings<Interface>::setMeshData(std::shared_ptr<idl::glue::MeshApi> me
 template <typename Interface>
 db::MeshDb& SwapSettings<Interface>::mesh(const char* call, int dim) {
   if (!mesh_) throw DbError(ErrorCode::invalid_argument, call, "no mesh: call setMeshData first");
-  db::MeshDb& db = static_cast<api::DbMesh&>(*mesh_).instance().db;
+  db::MeshDb& db = static_cast<api::DbMesh&>(*mesh_).instance().db();
   if (db.dim() != dim) {
     throw DbError(ErrorCode::invalid_argument, call, "the mesh is " + std::to_string(db.dim()) + "D, the service " +
                                                          std::to_string(dim) + "D");

@@ -73,7 +73,7 @@ TEST(BlockSwapView, NewCellsTakeTheIdsOfTheCellsTheyReplace) {
   EXPECT_EQ(view.mesh().cell_count(), 3u);
   view.finish();
   expect_named_as_the_database_names_them(view, b.mesh, three);
-  db::testing::expect_valid(b.instance->db);
+  db::testing::expect_valid(b.instance->db());
 }
 
 TEST(BlockSwapView, ACellMadeAndReplacedBeforeTheDatabaseNamedItIsNamedRight) {
@@ -93,8 +93,8 @@ TEST(BlockSwapView, ACellMadeAndReplacedBeforeTheDatabaseNamedItIsNamedRight) {
   EXPECT_EQ(view.mesh().cell_count(), 3u);
   view.finish();
   expect_named_as_the_database_names_them(view, b.mesh, live);
-  EXPECT_EQ(b.instance->db.count(b.instance->db.cell_type()), 3u);
-  db::testing::expect_valid(b.instance->db);
+  EXPECT_EQ(b.instance->db().count(b.instance->db().cell_type()), 3u);
+  db::testing::expect_valid(b.instance->db());
 }
 
 TEST(BlockSwapView, ASetScopeHoldsExactlyTheSetsFacets) {

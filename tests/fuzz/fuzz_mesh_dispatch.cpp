@@ -86,7 +86,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       check_error(e, method);
     }
   }
-  const auto problems = fuzz::structural_problems(served.impl->instance().db);
+  const auto problems = fuzz::structural_problems(served.impl->instance().db());
   if (!problems.empty()) finding("the database is invalid after the calls: " + problems.front());
   return 0;
 }

@@ -37,8 +37,8 @@ const std::shared_ptr<api::MeshInstance>& instance(int dim) {
 /// The instance of this dimension, as a fresh from_mesh_data(fixture) would make it.
 std::shared_ptr<api::MeshInstance> reset_instance(int dim) {
   const auto& mesh = instance(dim);
-  mesh->db = pristine(dim);  // copy-assignment: reuses the storage of the last input's mesh
-  mesh->iterators.clear();
+  mesh->db() = pristine(dim);  // copy-assignment: reuses the storage of the last input's mesh
+  mesh->iterators().clear();
   mesh->next_iterator = 1;
   return mesh;
 }

@@ -86,7 +86,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     wait.poll();
   }
   wait.poll();
-  const auto problems = fuzz::structural_problems(served.impl->instance().db);
+  const auto problems = fuzz::structural_problems(served.impl->instance().db());
   if (!problems.empty()) {
     std::fprintf(stderr, "fuzz_rpc_wire: the database is invalid after the calls: %s\n", problems.front().c_str());
     std::abort();

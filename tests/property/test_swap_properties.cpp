@@ -104,8 +104,8 @@ TEST_P(SwapProperties, EveryCriterionEveryWayKeepsTheMeshWhole) {
       auto mesh = std::make_shared<api::MeshInstance>(db::from_mesh_data(start));
       const cli::SwapRun run = cli::run_in_process(mesh, way.linkage, {way.pattern, false}, plan);
       ASSERT_EQ(run.steps.size(), criteria.size());
-      ASSERT_TRUE(mesh->db.is_valid()) << mesh->db.problems().front();
-      const io::MeshData end = db::to_mesh_data(mesh->db);
+      ASSERT_TRUE(mesh->db().is_valid()) << mesh->db().problems().front();
+      const io::MeshData end = db::to_mesh_data(mesh->db());
       for (const std::string& broken : swap_broke(before, invariants_of(end), fixed_boundary)) ADD_FAILURE() << broken;
       if (way.linkage == Linkage::native) {
         native = end;
@@ -114,7 +114,7 @@ TEST_P(SwapProperties, EveryCriterionEveryWayKeepsTheMeshWhole) {
         // criterion on the result swaps nothing.
         cli::SwapPlan again = plan;
         again.criteria = {criteria.back()};
-        EXPECT_EQ(cli::run_swaps(mesh->db, again).swaps(), 0u) << "a second run still swaps";
+        EXPECT_EQ(cli::run_swaps(mesh->db(), again).swaps(), 0u) << "a second run still swaps";
       } else {
         EXPECT_EQ(end.cells, native.cells) << "not the mesh native made";
         EXPECT_EQ(end.cell_class, native.cell_class);

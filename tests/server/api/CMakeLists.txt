@@ -1,2 +1,2 @@
-meshswap_test(test_server_api test_db_mesh.cpp test_replace_cavities.cpp)
+meshswap_test(test_server_api test_background_job.cpp test_db_mesh.cpp test_replace_cavities.cpp)
 target_link_libraries(test_server_api PRIVATE meshswap_server_api)

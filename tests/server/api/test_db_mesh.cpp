@@ -153,7 +153,7 @@ TEST(DbMesh, CreateEntFindsOrMakesAndRefusesInvertedCells) {
   EXPECT_EQ(status, idl::CreationStatus::NEW);
   EXPECT_NE(made, cells[0]);  // a new handle, never the stale one
   t.relations.setEntClassification(made, t.relations.getEntClassification(cells[1]));
-  EXPECT_TRUE(t.instance->db.is_valid()) << t.instance->db.problems().front();
+  EXPECT_TRUE(t.instance->db().is_valid()) << t.instance->db().problems().front();
 }
 
 TEST(DbMesh, CreateEntArrIsWholeOrNothing) {

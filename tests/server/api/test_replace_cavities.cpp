@@ -34,7 +34,7 @@ struct Mesh {
   std::vector<Ids> cells_snapshot() {
     Ids adjacent;
     std::vector<std::int32_t> offsets;
-    mesh.getEntArrAdj(all(instance->db.dim() == 3 ? EntityType::REGION : EntityType::FACE), EntityType::VERTEX,
+    mesh.getEntArrAdj(all(instance->db().dim() == 3 ? EntityType::REGION : EntityType::FACE), EntityType::VERTEX,
                       adjacent, offsets);
     std::vector<Ids> out;
     for (std::size_t i = 0; i + 1 < offsets.size(); ++i) out.emplace_back(adjacent.begin() + offsets[i], adjacent.begin() + offsets[i + 1]);
@@ -108,8 +108,8 @@ TEST(ReplaceCavities, TwoTetsBecomeThreeAroundTheEdge) {
   std::vector<std::int32_t> offsets;
   s.m.mesh.getEntArrAdj(cells, EntityType::FACE, adjacent, offsets);
   EXPECT_EQ(facets, adjacent);
-  for (std::uint64_t c : s.old) EXPECT_FALSE(s.m.instance->db.is_live(db::Handle{c}));
-  db::testing::expect_valid(s.m.instance->db);
+  for (std::uint64_t c : s.old) EXPECT_FALSE(s.m.instance->db().is_live(db::Handle{c}));
+  db::testing::expect_valid(s.m.instance->db());
 }
 
 TEST(ReplaceCavities, ALaterCavityMayReplaceCellsAnEarlierOneMade) {
@@ -126,12 +126,12 @@ TEST(ReplaceCavities, ALaterCavityMayReplaceCellsAnEarlierOneMade) {
                            cells, facets);
   ASSERT_EQ(cells.size(), 5u);
   EXPECT_EQ(s.m.all(EntityType::REGION).size(), 2u);
-  for (std::uint64_t c : {cells[3], cells[4]}) EXPECT_TRUE(s.m.instance->db.is_live(db::Handle{c}));
+  for (std::uint64_t c : {cells[3], cells[4]}) EXPECT_TRUE(s.m.instance->db().is_live(db::Handle{c}));
   EXPECT_EQ(s.m.all(EntityType::FACE).size(), 7u);
   std::vector<Ids> expected{Ids(back.begin(), back.begin() + 4), Ids(back.begin() + 4, back.end())};
   std::sort(expected.begin(), expected.end());
   EXPECT_EQ(s.m.cells_snapshot(), expected);
-  db::testing::expect_valid(s.m.instance->db);
+  db::testing::expect_valid(s.m.instance->db());
 }
 
 TEST(ReplaceCavities, BadCavitiesAreRefusedAndChangeNothing) {
@@ -180,7 +180,7 @@ TEST(ReplaceCavities, BadCavitiesAreRefusedAndChangeNothing) {
     EXPECT_NE(message.find(c.reason), std::string::npos) << message;
     EXPECT_EQ(s.m.cells_snapshot(), before);
     EXPECT_EQ(s.m.all(EntityType::FACE).size(), 7u);
-    db::testing::expect_valid(s.m.instance->db);
+    db::testing::expect_valid(s.m.instance->db());
   }
 }
 
@@ -190,7 +190,7 @@ TEST(ReplaceCavities, BadCavitiesAreRefusedAndChangeNothing) {
 TEST(ReplaceCavities, ANewFacetAlreadyThereOnNoCellIsRefused) {
   TwoThree s;
   // a facet on vertices 0, 3, 4 (on the model face): one the first and third new cells share
-  auto& db = s.m.instance->db;
+  auto& db = s.m.instance->db();
   const std::vector<db::Handle> lone{db::Handle{s.vertices[0]}, db::Handle{s.vertices[3]}, db::Handle{s.vertices[4]}};
   db.create_facet(lone, 0);
   ASSERT_EQ(db.facets_on_no_cell(), 1u);
@@ -233,7 +233,7 @@ TEST(ReplaceCavities, AFailingCavityLeavesTheOnesBeforeItApplied) {
       7);
   EXPECT_NE(message.find("cavity 1"), std::string::npos) << message;
   EXPECT_EQ(s.m.all(EntityType::REGION).size(), 3u);
-  db::testing::expect_valid(s.m.instance->db);
+  db::testing::expect_valid(s.m.instance->db());
 }
 
 TEST(ReplaceCavities, NewCellsAndFacetsJoinTheScopeSetAndTag) {
@@ -263,7 +263,7 @@ TEST(ReplaceCavities, TheDiagonalOfASquareFlips) {
   std::sort(expected.begin(), expected.end());
   EXPECT_EQ(m.cells_snapshot(), expected);
   EXPECT_EQ(facets.size(), 6u);
-  db::testing::expect_valid(m.instance->db);
+  db::testing::expect_valid(m.instance->db());
 }
 
 
@@ -292,7 +292,7 @@ TEST(CavityStreams, ABatchNamesTheCellsOfTheBatchesBeforeIt) {
   Ids last_two{cells[3], cells[4]};
   std::sort(last_two.begin(), last_two.end());
   EXPECT_EQ(live, last_two);
-  db::testing::expect_valid(s.m.instance->db);
+  db::testing::expect_valid(s.m.instance->db());
 }
 
 TEST(CavityStreams, CollectingAnswersTheCellsMadeSinceAndStartsTheCountAgain) {
@@ -302,40 +302,49 @@ TEST(CavityStreams, CollectingAnswersTheCellsMadeSinceAndStartsTheCountAgain) {
   Ids three, facets;
   s.m.mesh.collectCavities(stream, three, facets);
   ASSERT_EQ(three.size(), 3u);
-  // oldMade 1 would now stand for a cell made after the collect: there is none yet
-  const std::string message = refusal(
-      [&] {
-        s.m.mesh.streamCavities(stream, Ids{0, three[1], three[2]}, Made{1, 0, 0}, Offsets{0, 3}, start_tets(s),
-                                Offsets{0, 2}, Ids{0});
-      },
-      19);
+  // oldMade 1 would now stand for a cell made after the collect: there is none yet. The batch
+  // is unanswered, so the stream's next call says so.
+  s.m.mesh.streamCavities(stream, Ids{0, three[1], three[2]}, Made{1, 0, 0}, Offsets{0, 3}, start_tets(s),
+                          Offsets{0, 2}, Ids{0});
+  const std::string message = refusal([&] { s.m.mesh.collectCavities(stream, three, facets); }, 19);
   EXPECT_NE(message.find("has not made"), std::string::npos) << message;
   EXPECT_EQ(s.m.all(EntityType::REGION).size(), 3u);
-  db::testing::expect_valid(s.m.instance->db);
+  db::testing::expect_valid(s.m.instance->db());
 }
 
 TEST(CavityStreams, AFailedBatchEndsTheStreamAndEveryLaterCallSaysWhy) {
   TwoThree s;
   const std::uint64_t stream = s.m.mesh.openCavityStream(s.m.root, 0);
   s.m.mesh.streamCavities(stream, s.old, Made{0, 0}, Offsets{0, 2}, s.made_vertices, Offsets{0, 3}, Ids{0});
-  // batch 1 names the cells batch 0 replaced
-  const auto bad_batch = [&] {
-    s.m.mesh.streamCavities(stream, s.old, Made{0, 0}, Offsets{0, 2}, s.made_vertices, Offsets{0, 3}, Ids{0});
-  };
-  const std::string message = refusal(bad_batch, 7);
-  EXPECT_NE(message.find("batch 1"), std::string::npos) << message;
-  EXPECT_NE(message.find("cavity 0: an old cell is not a live cell"), std::string::npos) << message;
-  // a good batch after it is refused too, with the same error, and so is collecting
+  // batch 1 names the cells batch 0 replaced; it is unanswered, so it returns
+  s.m.mesh.streamCavities(stream, s.old, Made{0, 0}, Offsets{0, 2}, s.made_vertices, Offsets{0, 3}, Ids{0});
+  // a good batch after it is refused, naming the batch and cavity that failed, and so is
+  // every later call on the stream, with the same error
   const auto good_batch = [&] {
     s.m.mesh.streamCavities(stream, Ids{0, 0, 0}, Made{1, 2, 3}, Offsets{0, 3}, start_tets(s), Offsets{0, 2}, Ids{0});
   };
+  const std::string message = refusal(good_batch, 7);
+  EXPECT_NE(message.find("batch 1"), std::string::npos) << message;
+  EXPECT_NE(message.find("cavity 0: an old cell is not a live cell"), std::string::npos) << message;
   const std::string failure = message.substr(message.find("cavity stream"));
   EXPECT_EQ(refusal(good_batch, 7), "streamCavities: " + failure);
   Ids cells, facets;
   EXPECT_EQ(refusal([&] { s.m.mesh.collectCavities(stream, cells, facets); }, 7), "collectCavities: " + failure);
   EXPECT_EQ(s.m.all(EntityType::REGION).size(), 3u);  // batch 0 stays applied
-  db::testing::expect_valid(s.m.instance->db);
+  db::testing::expect_valid(s.m.instance->db());
   s.m.mesh.closeCavityStream(stream);
+}
+
+TEST(CavityStreams, ABatchSentJustBeforeItsMeshIsLetGoOfIsAppliedWhole) {
+  TwoThree s;
+  {
+    DbMesh second(s.m.instance);  // another client of the same mesh, gone after one batch
+    const std::uint64_t stream = second.openCavityStream(s.m.root, 0);
+    second.streamCavities(stream, s.old, Made{0, 0}, Offsets{0, 2}, s.made_vertices, Offsets{0, 3}, Ids{0});
+  }
+  EXPECT_EQ(s.m.all(EntityType::REGION).size(), 3u);
+  for (std::uint64_t c : s.old) EXPECT_FALSE(s.m.instance->db().is_live(db::Handle{c}));
+  db::testing::expect_valid(s.m.instance->db());
 }
 
 TEST(CavityStreams, BadHandlesAreRefused) {
