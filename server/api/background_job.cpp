@@ -22,12 +22,12 @@ BackgroundJob::~BackgroundJob() {
 
 void BackgroundJob::start(std::function<void()> job) {
   wait_idle();
+  if (!thread_.joinable()) thread_ = std::thread([this] { serve(); });  // may throw: nothing is set yet
   {
     std::lock_guard lock(mutex_);
     job_ = std::move(job);
     busy_.store(true, std::memory_order_relaxed);
   }
-  if (!thread_.joinable()) thread_ = std::thread([this] { serve(); });
   changed_.notify_all();
 }
 
