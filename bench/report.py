@@ -207,8 +207,8 @@ only (transfers to and from the client included; reading and writing files not).
 
 "single" is the paper's call pattern (one entity per call); "block" copies the mesh by block
 calls into dense local arrays, swaps on the copy and sends the swaps in batches of ~1,300 on
-a cavity stream (`streamCavities`, unanswered: over a socket the server applies one batch while
-the client computes the next; the handles made are collected once per pass). The paper's TSTT column is our glue with its pattern; its -Babel column our bypass
+a cavity stream (`streamCavities`, unanswered: the database applies one batch, on a thread of
+its own, while the client computes the next; the handles made are collected once per pass). The paper's TSTT column is our glue with its pattern; its -Babel column our bypass
 with its pattern. The paper's call pattern over the remote linkage is not run on Rand2 (a
 socket round trip per entity: tens of minutes).
 
@@ -247,6 +247,9 @@ Figure 6 (Rand1, Rand2: dihedral angles before and after): `figure6.png`.
   liveness, types), plus the view's memory of what cannot change. In the block pattern, the
   copy (a few block calls), the copy's own replacement of each cavity, and the database's
   check of each cavity before it makes it: the database does the replacement work native does.
+  The database's check and replacement run on its own thread, beside the swap, so they cost
+  time only where the swap waits for them (the last batch of each pass, and in 2D, where a
+  swap is cheap, whenever the database falls behind); they cost CPU time all the same.
 - **glue**: on top of that, per call, a Cap'n Proto request built, a local capability
   dispatched through the event loop, parameters and results copied into and out of messages.
   The block pattern makes a few dozen large calls, so its cost is the copies; the paper's
@@ -255,9 +258,8 @@ Figure 6 (Rand1, Rand2: dihedral angles before and after): `figure6.png`.
   processes; a bare Unix-socket ping-pong costs about 30 µs on this machine). The block
   pattern makes so few calls that its remote cost is the transfer of the mesh and of the
   batches, and its batches go unanswered: the server checks and applies one while the client
-  swaps on, on the other core. So its time (the client's wall clock, like every figure here)
-  can be below the in-process glue's, though both processes together spend more CPU time;
-  `*-times.txt` gives the remote runs' whole wall and CPU time.
+  swaps on, on the other core, as in process. Its time is the client's wall clock, like every
+  figure here; `*-times.txt` gives the remote runs' whole wall and CPU time.
 """
     with open(os.path.join(out, "REPORT.md"), "w", encoding="utf-8") as f:
         f.write(text)
