@@ -160,10 +160,9 @@ int run(int argc, char** argv) {
     }
     std::printf("\n");
   }
-  // In process, the database applies the block pattern's batches on a thread of its own while
-  // the swap goes on, so their CPU time (both threads) is more than their swap time.
-  // The server applies the block pattern's batches while the client swaps on, so the remote
-  // block's swap time is shorter than the CPU time both spend: both are shown.
+  // The database applies the block pattern's batches on a thread of its own while the swap goes
+  // on (in process; over a socket, in the server), so their swap time is shorter than the CPU
+  // time spent: in process the table shows both, and for the remote ways this does.
   for (const auto& [name, walls] : t.whole_wall) {
     std::printf("%s, the whole run (the server's load and save too): %.4f s wall, %.4f s CPU of client and server\n",
                 name.c_str(), median(walls), median(t.whole_cpu.at(name)));

@@ -47,6 +47,7 @@ void BackgroundJob::serve() {
     job_ = nullptr;
     lock.unlock();
     job();
+    job = nullptr;  // what it holds goes before it is done
     lock.lock();
     busy_.store(false, std::memory_order_release);
     changed_.notify_all();

@@ -43,7 +43,7 @@ class BackgroundJob {
   std::condition_variable changed_;
   std::function<void()> job_;  // the job to run next; empty when none waits
   bool stopping_ = false;
-  std::atomic<bool> busy_{false};        // a job waits or runs
+  std::atomic<bool> busy_{false};  // a job waits or runs
   std::thread thread_;
 };
 

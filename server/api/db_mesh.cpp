@@ -43,7 +43,7 @@ std::vector<db::Handle> DbMesh::entities_of(db::Handle set, EntityType type, Ent
     const auto t = db::type_of_dimension(d);
     if (db_type && *db_type != t) continue;
     db::EntityIterator it = db().begin_iteration(set, t, db_topo);
-    for (Handle h; db().next(it, h);) out.push_back(h);
+    db().drain(it, out);
   }
   return out;
 }

@@ -4,9 +4,9 @@
 // mesh lives as long as any of its interfaces.
 //
 // A cavity stream's batch is applied on a thread of the instance's own while its caller goes
-// on (in_background). Invariant: the database, and the stream being applied, are touched by that
-// thread alone until the batch is done; every other access goes through db() or
-// cavity_streams(), which wait for it.
+// on (in_background). Invariant: the database, and the stream being applied, are touched by
+// that thread alone until the batch is done; every other access goes through db(),
+// cavity_streams() or iterators() (an iterator reads the database), which wait for it.
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -46,15 +46,14 @@ class MeshInstance {
     batches_.wait_idle();
     return cavity_streams_;
   }
-  /// Runs the job on the instance's thread, after the one before; the job may use db() and
-  /// cavity_streams(), and must not throw.
-  void in_background(std::function<void()> job) { batches_.start(std::move(job)); }
-
   /// The iterators by handle, once no batch is being applied.
   std::map<std::uint64_t, db::EntityIterator>& iterators() {
     batches_.wait_idle();
     return iterators_;
   }
+  /// Runs the job on the instance's thread, after the one before; the job may use the
+  /// accessors above, and must not throw.
+  void in_background(std::function<void()> job) { batches_.start(std::move(job)); }
 
   std::uint64_t next_iterator = 1;       // 0 is never an iterator
   std::uint64_t next_cavity_stream = 1;  // 0 is never a stream

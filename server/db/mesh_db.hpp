@@ -92,6 +92,8 @@ class MeshDb {
   EntityIterator begin_iteration(Handle set, EntityType type, std::optional<Topology> topology);
   /// The next live entity, or false at the end (the TSTT rule).
   bool next(EntityIterator& it, Handle& out) const;
+  /// Every entity next() would still give, in its order, appended to out; the iteration ends.
+  void drain(EntityIterator& it, std::vector<Handle>& out) const;
 
   Handle create_set() { return sets_.create(); }
   void destroy_set(Handle set);
@@ -177,6 +179,8 @@ class MeshDb {
   std::vector<std::uint32_t> vertex_slots_of(std::span<const Handle> vertices, std::size_t expected,
                                              const char* call) const;
   const SlotAllocator& slots_of(EntityType type) const;
+  /// Whether the iteration's type is stored and its topology that type's (else it is empty).
+  bool iterates_anything(const EntityIterator& it) const;
   void check_classification(ModelIndex cls, const char* call) const;
   void problems_of_cells(std::vector<std::string>& out) const;
   void problems_of_facets(std::vector<std::string>& out) const;

@@ -63,11 +63,27 @@ EntityIterator MeshDb::begin_iteration(Handle set, EntityType type, std::optiona
   return it;
 }
 
-bool MeshDb::next(EntityIterator& it, Handle& out) const {
+bool MeshDb::iterates_anything(const EntityIterator& it) const {
   const bool type_stored = it.type == EntityType::vertex || it.type == facet_type() || it.type == cell_type();
-  const bool topology_matches =
-      !it.topology || (type_stored && *it.topology == simplex_topology(type_dimension(it.type)));
-  if (!type_stored || !topology_matches) return false;
+  return type_stored && (!it.topology || *it.topology == simplex_topology(type_dimension(it.type)));
+}
+
+void MeshDb::drain(EntityIterator& it, std::vector<Handle>& out) const {
+  if (!iterates_anything(it)) return;
+  if (it.over_set) {
+    for (; it.cursor < it.members.size(); ++it.cursor) {
+      if (is_live(it.members[it.cursor])) out.push_back(it.members[it.cursor]);
+    }
+    return;
+  }
+  const SlotAllocator& slots = slots_of(it.type);
+  for (; it.cursor < slots.size(); ++it.cursor) {
+    if (slots.live(it.cursor)) out.push_back(slots.handle(it.cursor));
+  }
+}
+
+bool MeshDb::next(EntityIterator& it, Handle& out) const {
+  if (!iterates_anything(it)) return false;
   if (it.over_set) {
     while (it.cursor < it.members.size()) {
       const Handle h = it.members[it.cursor++];

@@ -1,4 +1,6 @@
 #include <cstring>
+#include <optional>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -50,6 +52,49 @@ TEST(Iterator, OverASetSkipsDeletedMembers) {
   EXPECT_EQ(h, db.cell_slots().handle(0));
   db.delete_entity(db.cell_slots().handle(1));
   EXPECT_FALSE(db.next(it, h));
+}
+
+// MeshDb::drain, the block calls' way through an iteration, against next() one at a time.
+TEST(Iterator, DrainGivesWhatNextWouldGiveInItsOrderAndEndsTheIteration) {
+  MeshDb db = from_mesh_data(testing::two_tets_data());
+  const Handle set = db.create_set();
+  for (Handle h : {db.cell_slots().handle(1), db.vertex_slots().handle(3), db.cell_slots().handle(0)}) db.add_to_set(set, h);
+  db.delete_entity(db.cell_slots().handle(1));  // a dead slot in the root's cells, a dead member of the set
+  struct Case {
+    Handle set;
+    EntityType type;
+    std::optional<Topology> topology;
+    int advanced;  // next() calls before the drain
+  };
+  const Handle root = db.sets().root();
+  for (const Case& c : {Case{root, EntityType::vertex, std::nullopt, 0}, Case{root, EntityType::vertex, std::nullopt, 2},
+                        Case{root, EntityType::face, Topology::triangle, 1}, Case{root, EntityType::region, std::nullopt, 0},
+                        Case{root, EntityType::face, Topology::tetrahedron, 0}, Case{root, EntityType::edge, std::nullopt, 0},
+                        Case{set, EntityType::region, std::nullopt, 0}, Case{set, EntityType::vertex, std::nullopt, 0}}) {
+    auto one_by_one = db.begin_iteration(c.set, c.type, c.topology);
+    auto drained = db.begin_iteration(c.set, c.type, c.topology);
+    Handle h;
+    for (int i = 0; i < c.advanced; ++i) {
+      ASSERT_TRUE(db.next(one_by_one, h));
+      ASSERT_TRUE(db.next(drained, h));
+    }
+    std::vector<Handle> out{Handle{}};  // appended to, not replaced
+    db.drain(drained, out);
+    std::vector<Handle> expected{Handle{}};
+    for (Handle x : drain(db, one_by_one)) expected.push_back(x);
+    EXPECT_EQ(out, expected) << static_cast<int>(c.type) << " advanced " << c.advanced;
+    EXPECT_FALSE(db.next(drained, h));
+  }
+  auto cells = db.begin_iteration(root, EntityType::region, std::nullopt);
+  std::vector<Handle> live;
+  db.drain(cells, live);
+  EXPECT_EQ(live, (std::vector<Handle>{db.cell_slots().handle(0)}));
+  // a member deleted after the iteration began is skipped, as next() skips it
+  auto members = db.begin_iteration(set, EntityType::region, std::nullopt);
+  db.delete_entity(db.cell_slots().handle(0));
+  live.clear();
+  db.drain(members, live);
+  EXPECT_TRUE(live.empty());
 }
 
 TEST(EntitySets, AddRemoveContainsList) {
