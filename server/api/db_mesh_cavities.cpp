@@ -66,7 +66,8 @@ void DbMesh::replaceCavities(std::uint64_t set, std::uint64_t tag, std::span<con
 
 void DbMesh::apply_cavities(std::uint64_t set, std::uint64_t tag, const Cavities& in, std::vector<std::uint64_t>& cells,
                             std::vector<std::uint64_t>& cellFacets, const char* call) {
-  const std::size_t per = static_cast<std::size_t>(db().cell_size());
+  db::MeshDb& mesh = db();  // once: on the instance's thread each db() asks whether to wait
+  const std::size_t per = static_cast<std::size_t>(mesh.cell_size());
   const std::size_t cavities = in.newBoundaries.size();
   if (in.oldMade.size() != in.oldCells.size()) {
     throw DbError(ErrorCode::bad_array_size, call, "oldMade and oldCells differ in length");
@@ -76,10 +77,10 @@ void DbMesh::apply_cavities(std::uint64_t set, std::uint64_t tag, const Cavities
   }
   check_offsets(in.oldOffsets, cavities, in.oldCells.size(), "oldOffsets", call);
   check_offsets(in.newOffsets, cavities, in.newVertices.size() / per, "newOffsets", call);
-  db::NativeScope scope(db(), live_set(set, call), scope_tag_of(db(), tag, call));
+  db::NativeScope scope(mesh, live_set(set, call), scope_tag_of(mesh, tag, call));
   // The checks find facets on cells (MeshDb::find_facet) and the replacements among their
   // cavity's: keeping the index up to date for every facet made and dropped is wasted.
-  db().let_facet_index_lapse();
+  mesh.let_facet_index_lapse();
   std::vector<Handle> old;
   std::vector<std::uint32_t> old_slots;
   std::vector<std::array<std::uint32_t, 4>> made;
@@ -93,7 +94,7 @@ void DbMesh::apply_cavities(std::uint64_t set, std::uint64_t tag, const Cavities
         throw DbError(ErrorCode::invalid_argument, call, what() + ": oldMade names a cell it has not made");
       }
       const Handle h{in.oldMade[i] > 0 ? cells[in.oldMade[i] - 1] : in.oldCells[i]};
-      if (h.kind() != db().cell_type() || !db().cell_slots().live(h)) {
+      if (h.kind() != mesh.cell_type() || !mesh.cell_slots().live(h)) {
         throw DbError(ErrorCode::invalid_entity_handle, call, what() + ": an old cell is not a live cell of this mesh");
       }
       old.push_back(h);
@@ -104,17 +105,17 @@ void DbMesh::apply_cavities(std::uint64_t set, std::uint64_t tag, const Cavities
     for (std::size_t c = 0; c < made.size(); ++c) {
       for (std::size_t i = 0; i < per; ++i) {
         const Handle v{in.newVertices[(static_cast<std::size_t>(in.newOffsets[k]) + c) * per + i]};
-        if (v.kind() != db::EntityType::vertex || !db().vertex_slots().live(v)) {
+        if (v.kind() != db::EntityType::vertex || !mesh.vertex_slots().live(v)) {
           throw DbError(ErrorCode::invalid_entity_handle, call, what() + ": a new cell's vertex is not a live vertex");
         }
         made[c][i] = v.index();
       }
     }
-    const db::ModelIndex boundary = model_index(db().model(), in.newBoundaries[k], call);
-    checker.check(db(), old_slots, made, boundary, call, k);
+    const db::ModelIndex boundary = model_index(mesh.model(), in.newBoundaries[k], call);
+    checker.check(mesh, old_slots, made, boundary, call, k);
     for (Handle c : scope.replace_cavity(old, made, boundary)) {
       cells.push_back(c.value);
-      for (std::size_t i = 0; i < per; ++i) cellFacets.push_back(db().facet_slots().handle(db().cell_facets(c.index())[i]).value);
+      for (std::size_t i = 0; i < per; ++i) cellFacets.push_back(mesh.facet_slots().handle(mesh.cell_facets(c.index())[i]).value);
     }
   }
 }
