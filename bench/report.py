@@ -207,8 +207,9 @@ only (transfers to and from the client included; reading and writing files not).
 
 "single" is the paper's call pattern (one entity per call); "block" copies the mesh by block
 calls into dense local arrays, swaps on the copy and sends the swaps in batches of ~1,300 on
-a cavity stream (`streamCavities`, unanswered: the database applies one batch, on a thread of
-its own, while the client computes the next; the handles made are collected once per pass). The paper's TSTT column is our glue with its pattern; its -Babel column our bypass
+a cavity stream (`streamCavities`, unanswered: the database applies one batch while the client
+computes the next, in process on a thread of its own, over a socket in the server; the handles
+made are collected once per pass). The paper's TSTT column is our glue with its pattern; its -Babel column our bypass
 with its pattern. The paper's call pattern over the remote linkage is not run on Rand2 (a
 socket round trip per entity: tens of minutes).
 

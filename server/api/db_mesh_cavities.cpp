@@ -159,7 +159,7 @@ void DbMesh::streamCavities(std::uint64_t stream, std::span<const std::uint64_t>
                   {newOffsets.begin(), newOffsets.end()},
                   {newBoundaries.begin(), newBoundaries.end()}});
   const std::size_t number = s.batches++;
-  instance_->in_background([this, &s, stream, number, batch] { apply_batch(s, stream, number, *batch); });
+  instance_->run_batch([this, &s, stream, number, batch] { apply_batch(s, stream, number, *batch); });
 }
 
 void DbMesh::apply_batch(CavityStream& s, std::uint64_t stream, std::size_t number, const CavityBatch& b) noexcept {

@@ -4,7 +4,7 @@
 // mesh lives as long as any of its interfaces.
 //
 // A cavity stream's batch is applied on a thread of the instance's own while its caller goes
-// on (in_background). Invariant: the database, and the stream being applied, are touched by
+// on (run_batch). Invariant: the database, and the stream being applied, are touched by
 // that thread alone until the batch is done; every other access goes through db(),
 // cavity_streams() or iterators() (an iterator reads the database), which wait for it.
 #include <cstdint>
@@ -51,9 +51,19 @@ class MeshInstance {
     batches_.wait_idle();
     return iterators_;
   }
-  /// Runs the job on the instance's thread, after the one before; the job may use the
-  /// accessors above, and must not throw.
-  void in_background(std::function<void()> job) { batches_.start(std::move(job)); }
+  /// Runs a stream's batch (the job: it may use the accessors above, and must not throw): on
+  /// the instance's thread after the batch before, or, once batches_on_callers_thread(), at
+  /// once on the caller's.
+  void run_batch(std::function<void()> job) {
+    if (on_callers_thread_) {
+      job();
+    } else {
+      batches_.start(std::move(job));
+    }
+  }
+  /// For a server: its event loop already runs beside its clients, in a process of its own,
+  /// and a thread more would only compete with them for the cores.
+  void batches_on_callers_thread() { on_callers_thread_ = true; }
 
   std::uint64_t next_iterator = 1;       // 0 is never an iterator
   std::uint64_t next_cavity_stream = 1;  // 0 is never a stream
@@ -62,6 +72,7 @@ class MeshInstance {
   db::MeshDb db_;
   std::map<std::uint64_t, CavityStream> cavity_streams_;
   std::map<std::uint64_t, db::EntityIterator> iterators_;
+  bool on_callers_thread_ = false;
   BackgroundJob batches_;  // last: stopped before what its jobs touch goes
 };
 

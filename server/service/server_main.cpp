@@ -66,7 +66,9 @@ std::optional<Options> parse(int argc, char** argv) {
 
 std::shared_ptr<meshswap::api::MeshInstance> load_shared(const std::optional<std::string>& file) {
   if (!file) return nullptr;
-  return std::make_shared<meshswap::api::MeshInstance>(meshswap::api::read_database(*file));
+  auto instance = std::make_shared<meshswap::api::MeshInstance>(meshswap::api::read_database(*file));
+  instance->batches_on_callers_thread();  // the server's loop runs beside its clients already
+  return instance;
 }
 
 int serve(const Options& options) {

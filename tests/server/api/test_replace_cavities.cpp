@@ -312,27 +312,33 @@ TEST(CavityStreams, CollectingAnswersTheCellsMadeSinceAndStartsTheCountAgain) {
   db::testing::expect_valid(s.m.instance->db());
 }
 
+// Both ways a mesh applies its batches: on its own thread (in process), or at once on the
+// caller's (a server's).
 TEST(CavityStreams, AFailedBatchEndsTheStreamAndEveryLaterCallSaysWhy) {
-  TwoThree s;
-  const std::uint64_t stream = s.m.mesh.openCavityStream(s.m.root, 0);
-  s.m.mesh.streamCavities(stream, s.old, Made{0, 0}, Offsets{0, 2}, s.made_vertices, Offsets{0, 3}, Ids{0});
-  // batch 1 names the cells batch 0 replaced; it is unanswered, so it returns
-  s.m.mesh.streamCavities(stream, s.old, Made{0, 0}, Offsets{0, 2}, s.made_vertices, Offsets{0, 3}, Ids{0});
-  // a good batch after it is refused, naming the batch and cavity that failed, and so is
-  // every later call on the stream, with the same error
-  const auto good_batch = [&] {
-    s.m.mesh.streamCavities(stream, Ids{0, 0, 0}, Made{1, 2, 3}, Offsets{0, 3}, start_tets(s), Offsets{0, 2}, Ids{0});
-  };
-  const std::string message = refusal(good_batch, 7);
-  EXPECT_NE(message.find("batch 1"), std::string::npos) << message;
-  EXPECT_NE(message.find("cavity 0: an old cell is not a live cell"), std::string::npos) << message;
-  const std::string failure = message.substr(message.find("cavity stream"));
-  EXPECT_EQ(refusal(good_batch, 7), "streamCavities: " + failure);
-  Ids cells, facets;
-  EXPECT_EQ(refusal([&] { s.m.mesh.collectCavities(stream, cells, facets); }, 7), "collectCavities: " + failure);
-  EXPECT_EQ(s.m.all(EntityType::REGION).size(), 3u);  // batch 0 stays applied
-  db::testing::expect_valid(s.m.instance->db());
-  s.m.mesh.closeCavityStream(stream);
+  for (const bool on_callers_thread : {false, true}) {
+    SCOPED_TRACE(on_callers_thread ? "on the caller's thread" : "on the instance's thread");
+    TwoThree s;
+    if (on_callers_thread) s.m.instance->batches_on_callers_thread();
+    const std::uint64_t stream = s.m.mesh.openCavityStream(s.m.root, 0);
+    s.m.mesh.streamCavities(stream, s.old, Made{0, 0}, Offsets{0, 2}, s.made_vertices, Offsets{0, 3}, Ids{0});
+    // batch 1 names the cells batch 0 replaced; it is unanswered, so it returns
+    s.m.mesh.streamCavities(stream, s.old, Made{0, 0}, Offsets{0, 2}, s.made_vertices, Offsets{0, 3}, Ids{0});
+    // a good batch after it is refused, naming the batch and cavity that failed, and so is
+    // every later call on the stream, with the same error
+    const auto good_batch = [&] {
+      s.m.mesh.streamCavities(stream, Ids{0, 0, 0}, Made{1, 2, 3}, Offsets{0, 3}, start_tets(s), Offsets{0, 2}, Ids{0});
+    };
+    const std::string message = refusal(good_batch, 7);
+    EXPECT_NE(message.find("batch 1"), std::string::npos) << message;
+    EXPECT_NE(message.find("cavity 0: an old cell is not a live cell"), std::string::npos) << message;
+    const std::string failure = message.substr(message.find("cavity stream"));
+    EXPECT_EQ(refusal(good_batch, 7), "streamCavities: " + failure);
+    Ids cells, facets;
+    EXPECT_EQ(refusal([&] { s.m.mesh.collectCavities(stream, cells, facets); }, 7), "collectCavities: " + failure);
+    EXPECT_EQ(s.m.all(EntityType::REGION).size(), 3u);  // batch 0 stays applied
+    db::testing::expect_valid(s.m.instance->db());
+    s.m.mesh.closeCavityStream(stream);
+  }
 }
 
 TEST(CavityStreams, ABatchSentJustBeforeItsMeshIsLetGoOfIsAppliedWhole) {
