@@ -206,7 +206,7 @@ only (transfers to and from the client included; reading and writing files not).
 ## Table VI — relative time, native = 1
 
 "single" is the paper's call pattern (one entity per call); "block" copies the mesh by block
-calls into dense local arrays, swaps on the copy and sends the swaps in batches of ~1,300 on
+calls into dense local arrays, swaps on the copy and sends the swaps in batches of ~650 on
 a cavity stream (`streamCavities`, unanswered: the database applies one batch while the client
 computes the next, in process on a thread of its own, over a socket in the server; the handles
 made are collected once per pass). The paper's TSTT column is our glue with its pattern; its -Babel column our bypass

@@ -7,11 +7,12 @@ namespace meshswap::views {
 
 namespace {
 
-// A queue this long (vertex handles of new cells, 128 KiB; ~1,300 cavities of a 3D swap) is
-// sent as one batch: small enough for a socket's buffer, so that it leaves at once and the
-// database starts on it while the swap makes the next; large enough that the calls cost
-// nothing beside the cavities.
-constexpr std::size_t kBatchVertices = std::size_t{1} << 14;
+// A queue this long (vertex handles of new cells, 64 KiB; ~650 cavities of a 3D swap) is sent
+// as one batch: small enough for a socket's buffer, so that it leaves at once and the database
+// starts on it while the swap makes the next, and so that the last batch of a pass, which the
+// swap waits for, is short (twice as long made the remote block pattern of Circle and Rand1
+// 10-30% slower); large enough that the calls cost nothing beside the cavities.
+constexpr std::size_t kBatchVertices = std::size_t{1} << 13;
 
 }  // namespace
 
