@@ -142,8 +142,8 @@ CavityStream& DbMesh::cavity_stream(std::uint64_t stream, const char* call) {
 
 // A failed stream stays failed: the batches after the failure were sent on the assumption
 // that it had not failed, so none of them may be applied. The batch is copied and applied on
-// the instance's thread while the caller goes on; its failure is raised by the stream's next
-// call (cavity_stream waits for the batch first).
+// the instance's thread while the caller goes on (a server's: at once); its failure is raised
+// by the stream's next call (cavity_stream waits for the batch first).
 void DbMesh::streamCavities(std::uint64_t stream, std::span<const std::uint64_t> oldCells,
                             std::span<const std::uint32_t> oldMade, std::span<const std::int32_t> oldOffsets,
                             std::span<const std::uint64_t> newVertices, std::span<const std::int32_t> newOffsets,

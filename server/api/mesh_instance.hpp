@@ -4,9 +4,10 @@
 // mesh lives as long as any of its interfaces.
 //
 // A cavity stream's batch is applied on a thread of the instance's own while its caller goes
-// on (run_batch). Invariant: the database, and the stream being applied, are touched by
-// that thread alone until the batch is done; every other access goes through db(),
-// cavity_streams() or iterators() (an iterator reads the database), which wait for it.
+// on (run_batch; a server's instances apply it at once instead). Invariant: the database, and
+// the stream being applied, are touched by that thread alone until the batch is done; every
+// other access goes through db(), cavity_streams() or iterators() (an iterator reads the
+// database), which wait for it.
 #include <cstdint>
 #include <functional>
 #include <map>
