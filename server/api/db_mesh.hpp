@@ -120,7 +120,7 @@ class DbMesh final : public idl::glue::MeshApi {
   /// facets, are appended to cells and cellFacets; oldMade j > 0 names cells[j - 1].
   void apply_cavities(std::uint64_t set, std::uint64_t tag, const Cavities& cavities, std::vector<std::uint64_t>& cells,
                       std::vector<std::uint64_t>& cellFacets, const char* call);
-  /// A streamed batch, the caller's copy.
+  /// A streamed batch, the caller's Cavities copied.
   struct CavityBatch {
     std::vector<std::uint64_t> oldCells;
     std::vector<std::uint32_t> oldMade;
@@ -128,6 +128,7 @@ class DbMesh final : public idl::glue::MeshApi {
     std::vector<std::uint64_t> newVertices;
     std::vector<std::int32_t> newOffsets;
     std::vector<std::uint64_t> newBoundaries;
+    Cavities spans() const { return {oldCells, oldMade, oldOffsets, newVertices, newOffsets, newBoundaries}; }
   };
   /// Applies batch `number` of the stream, on the instance's thread; a failure is kept in s.
   void apply_batch(CavityStream& s, std::uint64_t stream, std::size_t number, const CavityBatch& batch) noexcept;

@@ -169,8 +169,7 @@ void DbMesh::apply_batch(CavityStream& s, std::uint64_t stream, std::size_t numb
                                 ": " + what);
   };
   try {
-    apply_cavities(s.set, s.tag, {b.oldCells, b.oldMade, b.oldOffsets, b.newVertices, b.newOffsets, b.newBoundaries},
-                   s.cells, s.cell_facets, call);
+    apply_cavities(s.set, s.tag, b.spans(), s.cells, s.cell_facets, call);
   } catch (const glue::ApiError& e) {
     fail(e.code(), e.what());
   } catch (const std::bad_alloc& e) {
