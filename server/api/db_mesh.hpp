@@ -19,7 +19,7 @@ class DbMesh final : public idl::glue::MeshApi {
  public:
   explicit DbMesh(std::shared_ptr<MeshInstance> instance) : instance_(std::move(instance)) {}
   /// Waits for a batch of its streams being applied (it runs on this object).
-  ~DbMesh() override { instance_->db(); }
+  ~DbMesh() override { instance_->finish_batch(); }
   DbMesh(const DbMesh&) = delete;
   DbMesh& operator=(const DbMesh&) = delete;
   MeshInstance& instance() { return *instance_; }
@@ -128,10 +128,12 @@ class DbMesh final : public idl::glue::MeshApi {
     std::vector<std::uint64_t> newVertices;
     std::vector<std::int32_t> newOffsets;
     std::vector<std::uint64_t> newBoundaries;
+    explicit CavityBatch(const Cavities& in);
     Cavities spans() const { return {oldCells, oldMade, oldOffsets, newVertices, newOffsets, newBoundaries}; }
   };
-  /// Applies batch `number` of the stream, on the instance's thread; a failure is kept in s.
-  void apply_batch(CavityStream& s, std::uint64_t stream, std::size_t number, const CavityBatch& batch) noexcept;
+  /// Applies batch `number` of the stream (on the instance's thread, or at once on a server's);
+  /// a failure is kept in s.
+  void apply_batch(CavityStream& s, std::uint64_t stream, std::size_t number, const Cavities& batch) noexcept;
   /// The open stream (after the batch being applied, if any, is done).
   CavityStream& cavity_stream(std::uint64_t stream, const char* call);
 

@@ -140,10 +140,18 @@ CavityStream& DbMesh::cavity_stream(std::uint64_t stream, const char* call) {
   return found->second;
 }
 
+DbMesh::CavityBatch::CavityBatch(const Cavities& in)
+    : oldCells(in.oldCells.begin(), in.oldCells.end()),
+      oldMade(in.oldMade.begin(), in.oldMade.end()),
+      oldOffsets(in.oldOffsets.begin(), in.oldOffsets.end()),
+      newVertices(in.newVertices.begin(), in.newVertices.end()),
+      newOffsets(in.newOffsets.begin(), in.newOffsets.end()),
+      newBoundaries(in.newBoundaries.begin(), in.newBoundaries.end()) {}
+
 // A failed stream stays failed: the batches after the failure were sent on the assumption
 // that it had not failed, so none of them may be applied. The batch is copied and applied on
-// the instance's thread while the caller goes on (a server's: at once); its failure is raised
-// by the stream's next call (cavity_stream waits for the batch first).
+// the instance's thread while the caller goes on (a server's: at once, uncopied); its failure
+// is raised by the stream's next call (cavity_stream waits for the batch first).
 void DbMesh::streamCavities(std::uint64_t stream, std::span<const std::uint64_t> oldCells,
                             std::span<const std::uint32_t> oldMade, std::span<const std::int32_t> oldOffsets,
                             std::span<const std::uint64_t> newVertices, std::span<const std::int32_t> newOffsets,
@@ -151,25 +159,24 @@ void DbMesh::streamCavities(std::uint64_t stream, std::span<const std::uint64_t>
   const char* call = "streamCavities";
   CavityStream& s = cavity_stream(stream, call);
   raise_failure_of(s, call);
-  auto batch = std::make_shared<const CavityBatch>(
-      CavityBatch{{oldCells.begin(), oldCells.end()},
-                  {oldMade.begin(), oldMade.end()},
-                  {oldOffsets.begin(), oldOffsets.end()},
-                  {newVertices.begin(), newVertices.end()},
-                  {newOffsets.begin(), newOffsets.end()},
-                  {newBoundaries.begin(), newBoundaries.end()}});
+  const Cavities in{oldCells, oldMade, oldOffsets, newVertices, newOffsets, newBoundaries};
   const std::size_t number = s.batches++;
-  instance_->run_batch([this, &s, stream, number, batch] { apply_batch(s, stream, number, *batch); });
+  if (instance_->batches_at_once()) {
+    apply_batch(s, stream, number, in);
+    return;
+  }
+  auto batch = std::make_shared<const CavityBatch>(in);
+  instance_->in_background([this, &s, stream, number, batch] { apply_batch(s, stream, number, batch->spans()); });
 }
 
-void DbMesh::apply_batch(CavityStream& s, std::uint64_t stream, std::size_t number, const CavityBatch& b) noexcept {
+void DbMesh::apply_batch(CavityStream& s, std::uint64_t stream, std::size_t number, const Cavities& batch) noexcept {
   const char* call = "streamCavities";
   const auto fail = [&](int code, const char* what) {
     s.failure.emplace(code, "cavity stream " + std::to_string(stream) + " failed in batch " + std::to_string(number) +
                                 ": " + what);
   };
   try {
-    apply_cavities(s.set, s.tag, b.spans(), s.cells, s.cell_facets, call);
+    apply_cavities(s.set, s.tag, batch, s.cells, s.cell_facets, call);
   } catch (const glue::ApiError& e) {
     fail(e.code(), e.what());
   } catch (const std::bad_alloc& e) {

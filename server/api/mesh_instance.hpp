@@ -4,7 +4,7 @@
 // mesh lives as long as any of its interfaces.
 //
 // A cavity stream's batch is applied on a thread of the instance's own while its caller goes
-// on (run_batch; a server's instances apply it at once instead). Invariant: the database, and
+// on (in_background; a server's instances apply it at once instead). Invariant: the database, and
 // the stream being applied, are touched by that thread alone until the batch is done; every
 // other access goes through db(), cavity_streams() or iterators() (an iterator reads the
 // database), which wait for it.
@@ -52,19 +52,17 @@ class MeshInstance {
     batches_.wait_idle();
     return iterators_;
   }
-  /// Runs a stream's batch (the job: it may use the accessors above, and must not throw): on
-  /// the instance's thread after the batch before, or, once batches_on_callers_thread(), at
-  /// once on the caller's.
-  void run_batch(std::function<void()> job) {
-    if (on_callers_thread_) {
-      job();
-    } else {
-      batches_.start(std::move(job));
-    }
-  }
+  /// Whether a stream's batch is applied at once, on the caller's thread (a server's
+  /// instances: batches_on_callers_thread()), rather than by in_background.
+  bool batches_at_once() const { return on_callers_thread_; }
   /// For a server: its event loop already runs beside its clients, in a process of its own,
   /// and a thread more would only compete with them for the cores.
   void batches_on_callers_thread() { on_callers_thread_ = true; }
+  /// Runs a stream's batch (the job: it may use the accessors above, and must not throw) on the
+  /// instance's thread, after the batch before.
+  void in_background(std::function<void()> job) { batches_.start(std::move(job)); }
+  /// Returns once the batch in hand, if any, is applied.
+  void finish_batch() { batches_.wait_idle(); }
 
   std::uint64_t next_iterator = 1;       // 0 is never an iterator
   std::uint64_t next_cavity_stream = 1;  // 0 is never a stream

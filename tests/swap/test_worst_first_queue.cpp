@@ -127,7 +127,7 @@ std::vector<double> awkward_keys() {
 }
 
 TEST(SortByKey, SameAsStdSortByKeyThenPayload) {
-  // Many ties, both zeros, infinities, negatives, tiny and huge magnitudes.
+  // Many ties among awkward keys.
   std::mt19937_64 rng(42);
   const std::vector<double> pool = awkward_keys();
   for (std::size_t n : {0u, 1u, 2u, 17u, 1000u, 20000u}) {
