@@ -13,7 +13,7 @@
 namespace meshswap::cli {
 namespace {
 
-constexpr const char* kHelp = R"(usage: meshswap generate KIND OUT [--seed N] [--points N] [--layout L] [--good]
+constexpr const char* kGenerateHelp = R"(usage: meshswap generate KIND OUT [--seed N] [--points N] [--layout L] [--good]
 
 Generates one of the paper's test meshes and writes it to OUT (.msh, .vtk or .mesh).
 
@@ -47,7 +47,7 @@ int run_generate(int argc, char** argv) {
   ParsedArgs args(argc, argv, 2,
                   {{"seed", true}, {"points", true}, {"layout", true}, {"good", false}, {"help", false}});
   if (args.has("help")) {
-    std::cout << kHelp;
+    std::cout << kGenerateHelp;
     return kOk;
   }
   args.expect_positional(2, "KIND and OUT (see meshswap generate --help)");

@@ -9,7 +9,7 @@
 namespace meshswap::cli {
 namespace {
 
-constexpr const char* kHelp = R"(usage: meshswap stats FILE [--json]
+constexpr const char* kStatsHelp = R"(usage: meshswap stats FILE [--json]
 
 Prints a mesh's counts (per dimension and per region) and its quality: 2D triangle angles or
 3D dihedral angles (min, max, counts in 10-degree bins), the mean per-cell minimum sine, and
@@ -29,7 +29,7 @@ exit codes: 0 ok, 2 usage, 3 bad input file
 int run_stats(int argc, char** argv) {
   ParsedArgs args(argc, argv, 2, {{"json", false}, {"help", false}});
   if (args.has("help")) {
-    std::cout << kHelp;
+    std::cout << kStatsHelp;
     return kOk;
   }
   args.expect_positional(1, "FILE (see meshswap stats --help)");

@@ -23,7 +23,7 @@
 namespace meshswap::cli {
 namespace {
 
-constexpr const char* kHelp = R"(usage: meshswap swap IN OUT [--criterion C[,C...]] [--no-recursion] [--report FILE.json]
+constexpr const char* kSwapHelp = R"(usage: meshswap swap IN OUT [--criterion C[,C...]] [--no-recursion] [--report FILE.json]
                             [--no-edge-swap] [--boundary-mutable] [--max-edge-ring N]
                             [--block-faces N]
                             [--linkage native|bypass|glue|remote] [--call-pattern single|block]
@@ -107,7 +107,7 @@ int run_swap(int argc, char** argv) {
                                          {"count-calls", false},
                                          {"help", false}});
   if (args.has("help")) {
-    std::cout << kHelp;
+    std::cout << kSwapHelp;
     return kOk;
   }
   args.expect_positional(2, "IN and OUT (see meshswap swap --help)");

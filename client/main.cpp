@@ -12,7 +12,7 @@
 
 namespace {
 
-constexpr const char* kHelp = R"(usage: meshswap COMMAND [ARGS] [--help]
+constexpr const char* kCommandsHelp = R"(usage: meshswap COMMAND [ARGS] [--help]
 
 Improves triangle and tetrahedral meshes by swapping (vertices never move).
 
@@ -28,12 +28,12 @@ server died or could not be reached.
 int dispatch(int argc, char** argv) {
   using namespace meshswap::cli;
   if (argc < 2) {
-    std::cerr << kHelp;
+    std::cerr << kCommandsHelp;
     return kUsage;
   }
   const std::string command = argv[1];
   if (command == "--help" || command == "-h" || command == "help") {
-    std::cout << kHelp;
+    std::cout << kCommandsHelp;
     return kOk;
   }
   if (command == "stats") return run_stats(argc, argv);

@@ -1,8 +1,12 @@
 # One test executable per layer, mirroring the tree; ctest lists each GoogleTest case.
 include(GoogleTest)
 
+# A test executable's sources compile as one unit (UNITY_BUILD): the headers they share are
+# parsed once, which is most of the suite's build time. A source that must stay a unit of its
+# own says so with SKIP_UNITY_BUILD_INCLUSION.
 function(meshswap_test name)
   add_executable(${name} ${ARGN})
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON)
   target_link_libraries(${name} PRIVATE GTest::gtest_main GTest::gmock meshswap_warnings)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 900 ENVIRONMENT "MESHSWAP_SHARED_DATA=${MESHSWAP_SHARED_DATA}")

@@ -30,7 +30,7 @@ constexpr std::size_t max_cubes_per_axis() {
 constexpr std::size_t kMaxK = max_cubes_per_axis();
 static_assert(kMaxK == 563, "jittered_grid.hpp states the limit");
 // The most points whose k is at most kMaxK: round(cbrt(n)) <= kMaxK + 1 iff 8n < (2 kMaxK + 3)^3.
-constexpr std::size_t kMaxPoints = ((2 * kMaxK + 3) * (2 * kMaxK + 3) * (2 * kMaxK + 3) - 1) / 8;
+constexpr std::size_t kMaxGridPoints = ((2 * kMaxK + 3) * (2 * kMaxK + 3) * (2 * kMaxK + 3) - 1) / 8;
 
 // A displacement that would make a tet non-positive is halved at most this many times.
 constexpr int kMaxHalvings = 4;
@@ -40,7 +40,7 @@ constexpr double kJitter = 0.4;
 bool bit(std::uint32_t c, std::size_t axis) { return ((c >> axis) & 1u) != 0; }
 
 // round(cbrt(n)) in integers: the m with (2m - 1)^3 <= 8n < (2m + 1)^3 (never a tie: (2m + 1)^3
-// is odd). For n <= kMaxPoints: at most kMaxK + 2 steps, no overflow.
+// is odd). For n <= kMaxGridPoints: at most kMaxK + 2 steps, no overflow.
 std::size_t rounded_cube_root(std::size_t n) {
   std::size_t m = 0;
   while ((2 * m + 1) * (2 * m + 1) * (2 * m + 1) <= 8 * n) ++m;
@@ -269,9 +269,9 @@ void add_lower(const Grid& g, io::MeshData& out) {
 }  // namespace
 
 io::MeshData jittered_grid_cube(std::size_t points, std::uint64_t seed) {
-  if (points > kMaxPoints) {
+  if (points > kMaxGridPoints) {
     throw std::invalid_argument("jittered_grid_cube: " + std::to_string(points) +
-                                " points is more than the " + std::to_string(kMaxPoints) +
+                                " points is more than the " + std::to_string(kMaxGridPoints) +
                                 " that 32-bit indices allow");
   }
   const Grid g{cubes_per_axis(points)};

@@ -15,7 +15,7 @@
 namespace meshswap::gen {
 namespace {
 
-constexpr std::size_t kMaxPoints = ((std::size_t{TetSplitMesh::kNone} - 3) / 4 - 6) / 3;
+constexpr std::size_t kMaxCubePoints = ((std::size_t{TetSplitMesh::kNone} - 3) / 4 - 6) / 3;
 
 void insert_points(TetSplitMesh& mesh, RandomPoints& source, std::size_t count) {
   for (std::size_t missing = count; missing > 0;) {
@@ -79,9 +79,9 @@ io::MeshData to_mesh_data(TetSplitMesh mesh) {
 }  // namespace
 
 io::MeshData random_cube(std::size_t points, std::uint64_t seed) {
-  if (points > kMaxPoints) {
+  if (points > kMaxCubePoints) {
     throw std::invalid_argument("random_cube: " + std::to_string(points) +
-                                " points is more than the " + std::to_string(kMaxPoints) +
+                                " points is more than the " + std::to_string(kMaxCubePoints) +
                                 " that 32-bit indices allow");
   }
   TetSplitMesh mesh(cube::corner_xyz(), cube::kuhn_tets(), seed);

@@ -17,3 +17,6 @@ target_link_libraries(test_server_io PRIVATE meshswap_io meshswap_gmsh)
 # with operator new watched, which is why this is an executable of its own).
 meshswap_test(test_server_io_limits io_test_support.cpp watched_new.cpp test_huge_counts.cpp)
 target_link_libraries(test_server_io_limits PRIVATE meshswap_io meshswap_gmsh)
+# The replaced operator new and delete pair malloc with free; in one unit with the tests,
+# GCC would take them for the language's own and reject the pairing.
+set_source_files_properties(watched_new.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
