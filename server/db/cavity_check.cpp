@@ -8,13 +8,9 @@
 
 namespace meshswap::db {
 
-namespace {
-using Facet = std::array<std::uint32_t, 3>;  // vertex slots, outward order (2D: the first 2)
-}  // namespace
-
 struct CavityChecker::Named {
   FacetIndex::Key key;
-  Facet outward;
+  bool odd = false;  // the cell names it by an odd permutation of its key (the other side)
   int uses = 1;
   std::uint32_t slot = MeshDb::kNone;  // old cells' facets: the facet's slot
   bool matched = false;                // a kept facet some new cell names
@@ -25,36 +21,73 @@ namespace {
 
 using Named = CavityChecker::Named;
 
-/// Whether b is a as seen from the same side: the same cyclic order (2D: the same order).
-bool same_side(const Facet& a, const Facet& b, int dim) {
-  if (dim == 2) return a[0] == b[0] && a[1] == b[1];
-  for (int r = 0; r < 3; ++r) {
-    if (a[0] == b[r] && a[1] == b[(r + 1) % 3] && a[2] == b[(r + 2) % 3]) return true;
-  }
-  return false;
+/// The facet's key (its vertices sorted), and whether sorting took an odd permutation. Two
+/// cells name a facet from the same side exactly when they name it by permutations of the
+/// same parity (3D: the same cyclic order; 2D: the same order).
+FacetIndex::Key key_and_parity(const std::array<std::uint32_t, 3>& v, int dim, bool& odd) {
+  FacetIndex::Key k{v[0], v[1], dim == 3 ? v[2] : FacetIndex::kNoVertex};
+  odd = false;
+  // FacetIndex::key_of's sorting network, counting its transpositions.
+  if (k[0] > k[1]) std::swap(k[0], k[1]), odd = !odd;
+  if (k[1] > k[2]) std::swap(k[1], k[2]), odd = !odd;
+  if (k[0] > k[1]) std::swap(k[0], k[1]), odd = !odd;
+  return k;
 }
 
-Named* find_named(std::vector<Named>& list, const FacetIndex::Key& key) {
-  for (Named& n : list) {
-    if (FacetIndex::same_key(n.key, key)) return &n;
+/// A cavity's named facets, in the order first named, with an open-addressing index of their
+/// keys. Invariant: the table has at least twice as many slots as the list can hold (a power
+/// of two), each 0 or 1 + the place in the list of the facet whose probe sequence holds it.
+class NameList {
+ public:
+  /// Empties the list for a cavity whose cells name at most `most` facets.
+  NameList(std::vector<Named>& list, std::vector<std::uint32_t>& table, std::size_t most) : list_(list), table_(table) {
+    std::size_t slots = 8;
+    while (slots < 2 * most) slots *= 2;
+    table_.assign(slots, 0);
+    mask_ = slots - 1;
+    list_.clear();
   }
-  return nullptr;
-}
 
-/// Adds the cell's facets to list: a second use of a key counts on the first entry.
-void name_facets(const MeshDb& db, const std::array<std::uint32_t, 4>& cell, const std::uint32_t* slots,
-                 std::vector<Named>& list) {
-  for (int i = 0; i <= db.dim(); ++i) {
-    const Facet outward = MeshDb::facet_of_cell(db.dim(), cell, i);
-    const FacetIndex::Key key = FacetIndex::key_of(outward.data(), db.dim());
-    if (Named* seen = find_named(list, key)) {
-      ++seen->uses;
-      seen->one_sided = seen->one_sided || same_side(seen->outward, outward, db.dim());
-      continue;
+  Named* find(const FacetIndex::Key& key) {
+    std::size_t at = 0;
+    return probe(key, at);
+  }
+
+  /// Adds the cell's facets: a second use of a key counts on the first entry.
+  void name_facets(const MeshDb& db, const std::array<std::uint32_t, 4>& cell, const std::uint32_t* slots) {
+    for (int i = 0; i <= db.dim(); ++i) {
+      bool odd = false;
+      const FacetIndex::Key key = key_and_parity(MeshDb::facet_of_cell(db.dim(), cell, i), db.dim(), odd);
+      std::size_t at = 0;
+      if (Named* seen = probe(key, at)) {
+        ++seen->uses;
+        seen->one_sided = seen->one_sided || seen->odd == odd;
+        continue;
+      }
+      list_.push_back({key, odd, 1, slots ? slots[i] : MeshDb::kNone, false, false});
+      table_[at] = static_cast<std::uint32_t>(list_.size());
     }
-    list.push_back({key, outward, 1, slots ? slots[i] : MeshDb::kNone, false, false});
   }
-}
+
+ private:
+  /// The entry with this key; or nullptr, and `at` the empty slot where it would go.
+  Named* probe(const FacetIndex::Key& key, std::size_t& at) {
+    for (at = start(key); table_[at] != 0; at = (at + 1) & mask_) {
+      Named& n = list_[table_[at] - 1];
+      if (FacetIndex::same_key(n.key, key)) return &n;
+    }
+    return nullptr;
+  }
+
+  std::size_t start(const FacetIndex::Key& key) const {
+    const std::uint64_t packed = (std::uint64_t{key[0]} << 42) ^ (std::uint64_t{key[1]} << 21) ^ key[2];
+    return static_cast<std::size_t>((packed * 0x9E3779B97F4A7C15ull) >> 40) & mask_;
+  }
+
+  std::vector<Named>& list_;
+  std::vector<std::uint32_t>& table_;
+  std::size_t mask_ = 0;
+};
 
 double volume(const MeshDb& db, const std::array<std::uint32_t, 4>& v) {
   const double* a = db.vertex_xyz(v[0]);
@@ -72,11 +105,17 @@ double volume(const MeshDb& db, const std::array<std::uint32_t, 4>& v) {
 class CavityCheck {
  public:
   // The lists are the checker's work arrays: emptied here, filled by this cavity.
-  CavityCheck(const MeshDb& db, ModelIndex new_boundary, const char* call, std::size_t cavity, std::vector<Named>& olds,
-              std::vector<Named>& news, std::vector<const Named*>& unsure)
-      : db_(db), new_boundary_(new_boundary), call_(call), cavity_(cavity), olds_(olds), news_(news), unsure_(unsure) {
-    olds_.clear();
-    news_.clear();
+  CavityCheck(const MeshDb& db, ModelIndex new_boundary, const char* call, std::size_t cavity, std::size_t old_count,
+              std::size_t new_count, CavityChecker::WorkArrays& work)
+      : db_(db),
+        new_boundary_(new_boundary),
+        call_(call),
+        cavity_(cavity),
+        olds_(work.olds, work.old_table, facets_named(old_count)),
+        news_(work.news, work.new_table, facets_named(new_count)),
+        old_list_(work.olds),
+        new_list_(work.news),
+        unsure_(work.unsure) {
     unsure_.clear();
   }
 
@@ -89,11 +128,11 @@ class CavityCheck {
         fail("an old cell is named twice");
       }
       if (db_.cell_class(c) != region) fail("its old cells are in different regions");
-      name_facets(db_, db_.cell_vertices(c), db_.cell_facets(c).data(), olds_);
+      olds_.name_facets(db_, db_.cell_vertices(c), db_.cell_facets(c).data());
       old_volume_ += volume(db_, db_.cell_vertices(c));
       grow_box(db_.cell_vertices(c));
     }
-    for (const Named& n : olds_) {
+    for (const Named& n : old_list_) {
       if (n.uses > 2) fail("a facet is on three old cells");
     }
   }
@@ -111,15 +150,15 @@ class CavityCheck {
       if (db_.orientation_of(v.data()) <= 0) fail("new cell " + std::to_string(k) + " would be inverted or flat");
       // A new cell equal to one outside the cavity is caught by facets(): such a cell lies
       // beyond every kept facet it shares (the wrong side) and on facets outside the cavity.
-      name_facets(db_, v, nullptr, news_);
+      news_.name_facets(db_, v, nullptr);
       new_volume_ += volume(db_, v);
     }
   }
 
   void facets() {
-    for (const Named& n : news_) {
+    for (const Named& n : new_list_) {
       if (n.uses > 2) fail("a facet would be on three new cells");
-      Named* old = find_named(olds_, n.key);
+      Named* old = olds_.find(n.key);
       const bool inner = old && old->uses == 2;
       if (n.uses == 2) {
         if (n.one_sided) fail("two new cells overlap across a facet");
@@ -128,14 +167,14 @@ class CavityCheck {
         continue;
       }
       if (old && !inner) {
-        if (!same_side(old->outward, n.outward, db_.dim())) fail("a new cell covers a facet of the cavity from outside");
+        if (old->odd != n.odd) fail("a new cell covers a facet of the cavity from outside");
         old->matched = true;
         continue;
       }
       if (!old) unsure_.push_back(&n);
       ++new_boundary_facets_;
     }
-    for (const Named& o : olds_) {
+    for (const Named& o : old_list_) {
       if (o.uses != 1 || o.matched) continue;
       if (db_.facet_cells(o.slot)[1] != MeshDb::kNone) fail("the new cells leave a facet of the cavity uncovered");
       if (db_.facet_class(o.slot) != new_boundary_) fail("a boundary facet it replaces is not on the model face given");
@@ -170,7 +209,7 @@ class CavityCheck {
   void volumes() const {
     double extent = 0;
     for (int k = 0; k < 3; ++k) extent = std::max(extent, hi_[k] - lo_[k]);
-    const double cells = static_cast<double>(olds_.size() + news_.size());
+    const double cells = static_cast<double>(old_list_.size() + new_list_.size());
     const double tolerance = 1e-12 * cells * extent * extent * (db_.dim() == 3 ? extent : 1.0);  // extent^dim
     if (std::abs(new_volume_ - old_volume_) > tolerance) fail("the new cells do not fill the cavity's volume");
   }
@@ -190,12 +229,15 @@ class CavityCheck {
     throw DbError(ErrorCode::entity_creation_error, call_, "cavity " + std::to_string(cavity_) + ": " + reason);
   }
 
+  std::size_t facets_named(std::size_t cells) const { return cells * static_cast<std::size_t>(db_.dim() + 1); }
+
   const MeshDb& db_;
   ModelIndex new_boundary_;
   const char* call_;
   std::size_t cavity_;
-  std::vector<Named>& olds_;
-  std::vector<Named>& news_;
+  NameList olds_, news_;  // the facets named by the old cells, and by the new ones
+  const std::vector<Named>& old_list_;
+  const std::vector<Named>& new_list_;
   std::vector<const Named*>& unsure_;  // new facets not the cavity's (facets_elsewhere)
   double old_volume_ = 0, new_volume_ = 0;
   double lo_[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi_[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};  // old cells' box
@@ -210,7 +252,7 @@ CavityChecker::~CavityChecker() = default;
 void CavityChecker::check(const MeshDb& db, std::span<const std::uint32_t> old_cells,
                           std::span<const std::array<std::uint32_t, 4>> new_cells, ModelIndex new_boundary,
                           const char* call, std::size_t cavity) {
-  CavityCheck check(db, new_boundary, call, cavity, olds_, news_, unsure_);
+  CavityCheck check(db, new_boundary, call, cavity, old_cells.size(), new_cells.size(), work_);
   check.old_cells(old_cells);
   check.new_cells(new_cells);
   check.facets();

@@ -38,10 +38,16 @@ class CavityChecker {
              std::size_t cavity);
 
   struct Named;  // a facet of the cavity as one of its cells names it
+  /// Kept from one cavity to the next: the facets the old and the new cells name, each list
+  /// with its index's table, and the new facets that may need a look in the mesh.
+  struct WorkArrays {
+    std::vector<Named> olds, news;
+    std::vector<std::uint32_t> old_table, new_table;
+    std::vector<const Named*> unsure;
+  };
 
  private:
-  std::vector<Named> olds_, news_;
-  std::vector<const Named*> unsure_;
+  WorkArrays work_;
 };
 
 }  // namespace meshswap::db

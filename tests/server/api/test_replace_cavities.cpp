@@ -147,7 +147,17 @@ TEST(ReplaceCavities, BadCavitiesAreRefusedAndChangeNothing) {
       {"a new cell missing (a hole)", 12, "",
        [](TwoThree&, Ids&, std::vector<std::uint32_t>&, Ids& nv) { nv.resize(8); }},
       {"a new cell twice (overlap)", 12, "",
-       [](TwoThree&, Ids&, std::vector<std::uint32_t>&, Ids& nv) { nv.insert(nv.end(), nv.begin(), nv.begin() + 4); }},
+       [](TwoThree&, Ids&, std::vector<std::uint32_t>&, Ids& nv) {
+         const Ids first(nv.begin(), nv.begin() + 4);  // a copy: a vector may not insert from itself
+         nv.insert(nv.end(), first.begin(), first.end());
+       }},
+      // Each of its facets named twice from the same side: the first one named says so.
+      {"one new cell twice, and no other", 12, "two new cells overlap across a facet",
+       [](TwoThree&, Ids&, std::vector<std::uint32_t>&, Ids& nv) {
+         const Ids first(nv.begin(), nv.begin() + 4);
+         nv = first;
+         nv.insert(nv.end(), first.begin(), first.end());
+       }},
       {"one old cell only", 12, "",
        [](TwoThree&, Ids& old, std::vector<std::uint32_t>& made, Ids&) { old.resize(1); made.resize(1); }},
       {"an old cell that is a vertex", 7, "not a live cell",
