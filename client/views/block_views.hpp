@@ -59,6 +59,8 @@ class BlockView3D {
   std::size_t cell_index(Cell c) const { return c; }
   std::size_t face_index(Face f) const { return f; }
   std::array<Face, 4> cell_faces(Cell c) const { return mesh().cell(c).facets; }
+  /// ListsFaceVertices (swap_view_3d.hpp).
+  std::array<Vertex, 3> face_vertices(Face f) const { return mesh().facet_vertices(f); }
   std::array<double, 3> coords(Vertex v) const { return mesh().coords(v); }
   Model face_model(Face f) const { return mesh().facet_model(f); }
   int model_dim(Model m) const { return mesh().model_dim(m); }

@@ -51,6 +51,8 @@ class LocalMesh {
   const LocalCell& cell(Local c) const { return cells_[c]; }
   const std::array<Local, 2>& facet_cells(Local f) const { return facet_cells_[f]; }
   Local facet_model(Local f) const { return facet_models_[f]; }
+  /// A facet's vertices, sorted (2D: the first two, then kNoLocal).
+  const std::array<Local, 3>& facet_vertices(Local f) const { return facet_keys_[f]; }
   bool facet_live(Local f) const { return facet_live_[f] != 0; }
   bool facet_in_scope(Local f) const { return facet_scoped_[f] != 0; }
   const std::array<double, 3>& coords(Local v) const { return coords_[v]; }

@@ -13,6 +13,7 @@ std::vector<Handle> NativeScope::facets_in_scope() {
   std::vector<Handle> out;
   if (whole_mesh_) {
     const SlotAllocator& slots = db_.facet_slots();
+    out.reserve(slots.live_count());  // at most that many, grown once (10^7 tets: 170 MB)
     for (std::uint32_t f = 0; f < slots.size(); ++f) {
       if (slots.live(f) && in_scope(slots.handle(f))) out.push_back(slots.handle(f));
     }

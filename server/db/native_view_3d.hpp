@@ -37,16 +37,20 @@ class NativeView3D : public NativeScope {
     const double* p = db_.vertex_xyz(v);
     return {p[0], p[1], p[2]};
   }
+  /// ListsFaceVertices (swap_view_3d.hpp).
+  std::array<Vertex, 3> face_vertices(Face f) const { return db_.facet_vertices(f.index()); }
   /// The model entity the face is classified on, and its dimension (2: a model face).
   Model face_model(Face f) const { return db_.facet_class(f.index()); }
   int model_dim(Model m) const { return db_.model().dim_of(m); }
   Model cell_region(Cell c) const { return db_.cell_class(c.index()); }
-  /// Prefetching (swap_view_3d.hpp's PrefetchesAhead): what is_live and face_cells read;
+  /// Prefetching (swap_view_3d.hpp's PrefetchesAhead): what is_live, face_cells and
+  /// face_vertices read;
   /// then, reading only that, what the face's cells' handles, vertices and faces read; what
   /// coords reads.
   void prefetch_face(Face f) const {
     db_.facet_slots().prefetch(f.index());
     __builtin_prefetch(&db_.facet_cells(f.index()));
+    __builtin_prefetch(&db_.facet_vertices(f.index()));
   }
   void prefetch_cells_of(Face f) const {
     for (std::uint32_t c : db_.facet_cells(f.index())) {

@@ -56,13 +56,21 @@ concept DenselyNumbersFaces = requires(const V& cv, typename V::Face f) {
 /// Optional: a view that can ask for the memory later reads will touch to be fetched into the
 /// cache (__builtin_prefetch: a hint, which reads nothing and changes nothing), so that the
 /// kernel may fetch a few pops ahead: prefetch_face(f), what is_live(f) and face_cells(f)
-/// read; prefetch_cells_of(f), reading only that, what those cells' cell_vertices and
+/// read (and face_vertices(f), if the view has it); prefetch_cells_of(f), reading only that, what those cells' cell_vertices and
 /// cell_faces read; prefetch_vertex(x), what coords(x) reads.
 template <typename V>
 concept PrefetchesAhead = requires(const V& cv, typename V::Face f, typename V::Vertex x) {
   cv.prefetch_face(f);
   cv.prefetch_cells_of(f);
   cv.prefetch_vertex(x);
+};
+
+/// Optional: a view that gives a face's three vertices itself, face_vertices(f) (in any
+/// order), spares the kernel finding them through a cell of the face: one read of the face's
+/// own record instead of two of the cell's, where a pass walks every face.
+template <typename V>
+concept ListsFaceVertices = requires(const V& cv, typename V::Face f) {
+  { cv.face_vertices(f) } -> std::convertible_to<std::array<typename V::Vertex, 3>>;
 };
 
 /// Optional: a view that can list the cells around a vertex, for_each_cell_around(x, fn),

@@ -425,14 +425,24 @@ class Swapper3D {
   // The face's block: that of its three vertices (a face's vertices never change).
   std::uint32_t block_of(Face f) const {
     if (grid_->blocks() == 1) return 0;
-    const Cell c = a_cell_of(f);
-    const auto v = view_.cell_vertices(c);
-    const int opposite = index_in(view_.cell_faces(c), f);
-    std::array<Point, 3> p;
-    for (int j = 0, k = 0; j < 4; ++j) {
-      if (j != opposite) p[static_cast<std::size_t>(k++)] = at(v[static_cast<std::size_t>(j)]);
+    const auto v = vertices_of(f);
+    return grid_->block_of(at(v[0]), at(v[1]), at(v[2]));
+  }
+
+  // The face's vertices, in no particular order (f has a cell).
+  std::array<Vertex, 3> vertices_of(Face f) const {
+    if constexpr (ListsFaceVertices<View>) {
+      return view_.face_vertices(f);
+    } else {
+      const Cell c = a_cell_of(f);
+      const auto v = view_.cell_vertices(c);
+      const int opposite = index_in(view_.cell_faces(c), f);
+      std::array<Vertex, 3> out{};
+      for (int j = 0, k = 0; j < 4; ++j) {
+        if (j != opposite) out[static_cast<std::size_t>(k++)] = v[static_cast<std::size_t>(j)];
+      }
+      return out;
     }
-    return grid_->block_of(p[0], p[1], p[2]);
   }
 
   // The worst quality of the face's tets (one or two).
@@ -527,31 +537,23 @@ class Swapper3D {
   // is a tet holding a vertex of f or a face of one; a swap changing any of them has that
   // vertex in its cavity, so it is stamped (TouchClock). A face made since is stamped too.
   bool unchanged_since_last_try(Face f) const {
-    const auto last = last_try(f);
-    if (!last) return false;
-    const auto v = view_.cell_vertices(last->cell);
-    const int opposite = index_in(view_.cell_faces(last->cell), f);
-    for (int j = 0; j < 4; ++j) {
-      if (j != opposite && clock_.touched_after(v[static_cast<std::size_t>(j)], last->failed)) return false;
+    const auto failed = failed_at(f);
+    if (!failed) return false;
+    for (Vertex x : vertices_of(f)) {
+      if (clock_.touched_after(x, *failed)) return false;
     }
     return true;
   }
 
   // unchanged_since_last_try, but for its vertices: f failed before and has a tet to look at.
-  bool failed_before(Face f) const { return last_try(f).has_value(); }
+  bool failed_before(Face f) const { return failed_at(f).has_value(); }
 
-  // When f last failed and a tet of it to find its vertices by; none if it never failed (or
-  // skipping is off) or its first side has no tet (on the boundary: local_of refuses it).
-  struct LastTry {
-    Tick failed;
-    Cell cell;
-  };
-  std::optional<LastTry> last_try(Face f) const {
+  // When f last failed; none if it never failed (or skipping is off) or its first side has no
+  // tet (on the boundary: local_of refuses it).
+  std::optional<Tick> failed_at(Face f) const {
     const Tick failed = settings_.skip_unchanged ? last_failure_.get(f) : 0;
-    if (failed == 0) return std::nullopt;
-    const Cell c = view_.face_cells(f)[0];
-    if (!view_.is_cell(c)) return std::nullopt;
-    return LastTry{failed, c};
+    if (failed == 0 || !view_.is_cell(view_.face_cells(f)[0])) return std::nullopt;
+    return failed;
   }
 
   // A new tick, and every vertex of the cavity stamped with it (before its tets go), after
