@@ -52,6 +52,7 @@ class NameList {
     std::size_t at = 0;
     return probe(key, at);
   }
+  const std::vector<Named>& entries() const { return list_; }
 
   /// Adds the cell's facets: a second use of a key counts on the first entry.
   void name_facets(const MeshDb& db, const std::array<std::uint32_t, 4>& cell, const std::uint32_t* slots) {
@@ -113,8 +114,6 @@ class CavityCheck {
         cavity_(cavity),
         olds_(work.olds, work.old_table, facets_named(old_count)),
         news_(work.news, work.new_table, facets_named(new_count)),
-        old_list_(work.olds),
-        new_list_(work.news),
         unsure_(work.unsure) {
     unsure_.clear();
   }
@@ -132,7 +131,7 @@ class CavityCheck {
       old_volume_ += volume(db_, db_.cell_vertices(c));
       grow_box(db_.cell_vertices(c));
     }
-    for (const Named& n : old_list_) {
+    for (const Named& n : olds_.entries()) {
       if (n.uses > 2) fail("a facet is on three old cells");
     }
   }
@@ -156,7 +155,7 @@ class CavityCheck {
   }
 
   void facets() {
-    for (const Named& n : new_list_) {
+    for (const Named& n : news_.entries()) {
       if (n.uses > 2) fail("a facet would be on three new cells");
       Named* old = olds_.find(n.key);
       const bool inner = old && old->uses == 2;
@@ -174,7 +173,7 @@ class CavityCheck {
       if (!old) unsure_.push_back(&n);
       ++new_boundary_facets_;
     }
-    for (const Named& o : old_list_) {
+    for (const Named& o : olds_.entries()) {
       if (o.uses != 1 || o.matched) continue;
       if (db_.facet_cells(o.slot)[1] != MeshDb::kNone) fail("the new cells leave a facet of the cavity uncovered");
       if (db_.facet_class(o.slot) != new_boundary_) fail("a boundary facet it replaces is not on the model face given");
@@ -209,7 +208,7 @@ class CavityCheck {
   void volumes() const {
     double extent = 0;
     for (int k = 0; k < 3; ++k) extent = std::max(extent, hi_[k] - lo_[k]);
-    const double cells = static_cast<double>(old_list_.size() + new_list_.size());
+    const double cells = static_cast<double>(olds_.entries().size() + news_.entries().size());
     const double tolerance = 1e-12 * cells * extent * extent * (db_.dim() == 3 ? extent : 1.0);  // extent^dim
     if (std::abs(new_volume_ - old_volume_) > tolerance) fail("the new cells do not fill the cavity's volume");
   }
@@ -236,8 +235,6 @@ class CavityCheck {
   const char* call_;
   std::size_t cavity_;
   NameList olds_, news_;  // the facets named by the old cells, and by the new ones
-  const std::vector<Named>& old_list_;
-  const std::vector<Named>& new_list_;
   std::vector<const Named*>& unsure_;  // new facets not the cavity's (facets_elsewhere)
   double old_volume_ = 0, new_volume_ = 0;
   double lo_[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi_[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};  // old cells' box

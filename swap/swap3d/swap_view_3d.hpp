@@ -56,8 +56,9 @@ concept DenselyNumbersFaces = requires(const V& cv, typename V::Face f) {
 /// Optional: a view that can ask for the memory later reads will touch to be fetched into the
 /// cache (__builtin_prefetch: a hint, which reads nothing and changes nothing), so that the
 /// kernel may fetch a few pops ahead: prefetch_face(f), what is_live(f) and face_cells(f)
-/// read (and face_vertices(f), if the view has it); prefetch_cells_of(f), reading only that, what those cells' cell_vertices and
-/// cell_faces read; prefetch_vertex(x), what coords(x) reads.
+/// read (and face_vertices(f), if the view has it); prefetch_cells_of(f), reading only that,
+/// what those cells' cell_vertices and cell_faces read; prefetch_vertex(x), what coords(x)
+/// reads.
 template <typename V>
 concept PrefetchesAhead = requires(const V& cv, typename V::Face f, typename V::Vertex x) {
   cv.prefetch_face(f);
