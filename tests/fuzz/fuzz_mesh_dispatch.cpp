@@ -10,6 +10,7 @@
 // Each input starts from the pristine mesh (see fuzz_mesh_fixture.hpp), and its calls share
 // it (handles made by one call are valid in the next). Params that capnp cannot copy into a request are skipped: the client would
 // refuse them before sending. Mesh.load and Mesh.save are skipped (they name files).
+// A failed streamCavities ends the sequence: capnp fails every later call with its exception.
 // Oracles: every call either returns or fails with a FAILED kj::Exception (an ApiError, or
 // capnp's own schema-mismatch error), UNIMPLEMENTED for the methods that do not exist; an
 // ApiError of code failure (22) is a std::exception that escaped DbMesh; and after the
@@ -84,6 +85,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       request.send().wait(wait);
     } catch (const kj::Exception& e) {
       check_error(e, method);
+      if (fuzz::is_streaming_method(method)) break;  // every later call fails the same way
     }
   }
   const auto problems = fuzz::structural_problems(served.impl->instance().db());

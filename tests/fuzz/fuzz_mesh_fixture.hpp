@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <kj/async.h>
@@ -29,6 +30,11 @@ namespace meshswap::fuzz {
 inline constexpr auto kMeshMethods = static_cast<std::uint16_t>(idl::glue::kMeshMethodNames.size());
 /// load (@2) and save (@3).
 inline bool is_file_method(std::uint16_t method) { return method == 2 || method == 3; }
+/// streamCavities, declared `-> stream`: once a call of it fails, capnp fails every later call
+/// on the capability with the same exception (Capability::Server::DispatchCallResult::isStreaming).
+inline bool is_streaming_method(std::uint16_t method) {
+  return method < kMeshMethods && std::string_view(idl::glue::kMeshMethodNames[method]) == "streamCavities";
+}
 
 /// The event loop of the run (made on first use, never destroyed).
 kj::WaitScope& wait_scope();
