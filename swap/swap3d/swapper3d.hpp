@@ -425,16 +425,18 @@ class Swapper3D {
   // The face's block: that of its three vertices (a face's vertices never change).
   std::uint32_t block_of(Face f) const {
     if (grid_->blocks() == 1) return 0;
-    const auto v = vertices_of(f);
+    const auto v = vertices_of(f, [&] { return a_cell_of(f); });
     return grid_->block_of(at(v[0]), at(v[1]), at(v[2]));
   }
 
-  // The face's vertices, in no particular order (f has a cell).
-  std::array<Vertex, 3> vertices_of(Face f) const {
+  // The face's vertices, in no particular order. cell_of() gives a cell of f; it is called
+  // only for a view that does not list them (in the paper's call pattern, it is a call).
+  template <typename CellOf>
+  std::array<Vertex, 3> vertices_of(Face f, CellOf cell_of) const {
     if constexpr (ListsFaceVertices<View>) {
       return view_.face_vertices(f);
     } else {
-      const Cell c = a_cell_of(f);
+      const Cell c = cell_of();
       const auto v = view_.cell_vertices(c);
       const int opposite = index_in(view_.cell_faces(c), f);
       std::array<Vertex, 3> out{};
@@ -537,23 +539,29 @@ class Swapper3D {
   // is a tet holding a vertex of f or a face of one; a swap changing any of them has that
   // vertex in its cavity, so it is stamped (TouchClock). A face made since is stamped too.
   bool unchanged_since_last_try(Face f) const {
-    const auto failed = failed_at(f);
-    if (!failed) return false;
-    for (Vertex x : vertices_of(f)) {
-      if (clock_.touched_after(x, *failed)) return false;
+    const auto last = last_try(f);
+    if (!last) return false;
+    for (Vertex x : vertices_of(f, [&] { return last->cell; })) {
+      if (clock_.touched_after(x, last->failed)) return false;
     }
     return true;
   }
 
   // unchanged_since_last_try, but for its vertices: f failed before and has a tet to look at.
-  bool failed_before(Face f) const { return failed_at(f).has_value(); }
+  bool failed_before(Face f) const { return last_try(f).has_value(); }
 
-  // When f last failed; none if it never failed (or skipping is off) or its first side has no
-  // tet (on the boundary: local_of refuses it).
-  std::optional<Tick> failed_at(Face f) const {
+  // When f last failed and a tet of it to find its vertices by; none if it never failed (or
+  // skipping is off) or its first side has no tet (on the boundary: local_of refuses it).
+  struct LastTry {
+    Tick failed;
+    Cell cell;
+  };
+  std::optional<LastTry> last_try(Face f) const {
     const Tick failed = settings_.skip_unchanged ? last_failure_.get(f) : 0;
-    if (failed == 0 || !view_.is_cell(view_.face_cells(f)[0])) return std::nullopt;
-    return failed;
+    if (failed == 0) return std::nullopt;
+    const Cell c = view_.face_cells(f)[0];
+    if (!view_.is_cell(c)) return std::nullopt;
+    return LastTry{failed, c};
   }
 
   // A new tick, and every vertex of the cavity stamped with it (before its tets go), after
