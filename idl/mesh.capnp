@@ -257,11 +257,13 @@ interface Mesh {
       -> stream;
   # Applies the cavities as replaceCavities does, one after the other, except that an oldMade
   # j > 0 stands for the j-th cell the stream has made since its last collectCavities (over
-  # every batch). Unanswered: the first failure (the batch and cavity named; the cavities before
-  # it stay applied, none after it is) ends the stream, and every later call on it fails with
-  # that error. Through capnp a failing streamCavities call (one that raises the stream's
-  # failure, or names no open stream) fails every later call on this Mesh as well: capnp's rule
-  # for a call declared `-> stream`.
+  # every batch). Unanswered, and the mesh may queue a few batches before applying them: the
+  # first failure (the batch and cavity named; the cavities before it stay applied, none after
+  # it is) ends the stream; every call on it once the failure is known fails with that error
+  # (collectCavities always knows it), and a batch sent before that is dropped. Through capnp
+  # a failing streamCavities call (one that raises the stream's failure, or names no open
+  # stream) fails every later call on this Mesh as well: capnp's rule for a call declared
+  # `-> stream`.
   collectCavities @51 (stream :UInt64) -> (cells :List(UInt64), cellFacets :List(UInt64));
   # Every cell the stream has made since its last collectCavities, in order, and their facets
   # (as replaceCavities answers), once every batch sent before is applied; the count of

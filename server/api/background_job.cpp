@@ -21,11 +21,11 @@ BackgroundJob::~BackgroundJob() {
 }
 
 void BackgroundJob::start(std::function<void()> job) {
-  wait_idle();
   if (!thread_.joinable()) thread_ = std::thread([this] { serve(); });  // may throw: nothing is set yet
   {
-    std::lock_guard lock(mutex_);
-    job_ = std::move(job);
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [this] { return waiting_.size() < kQueued; });
+    waiting_.push_back(std::move(job));
     busy_.store(true, std::memory_order_relaxed);
   }
   changed_.notify_all();
@@ -41,16 +41,20 @@ void BackgroundJob::serve() {
   running_here = this;
   std::unique_lock lock(mutex_);
   for (;;) {
-    changed_.wait(lock, [this] { return stopping_ || job_; });
+    changed_.wait(lock, [this] { return stopping_ || !waiting_.empty(); });
     if (stopping_) return;
-    std::function<void()> job = std::move(job_);
-    job_ = nullptr;
+    std::function<void()> job = std::move(waiting_.front());
+    waiting_.pop_front();
+    const bool room_made = waiting_.size() + 1 == kQueued;
     lock.unlock();
+    if (room_made) changed_.notify_all();
     job();
     job = nullptr;  // what it holds goes before it is done
     lock.lock();
-    busy_.store(false, std::memory_order_release);
-    changed_.notify_all();
+    if (waiting_.empty()) {
+      busy_.store(false, std::memory_order_release);
+      changed_.notify_all();
+    }
   }
 }
 

@@ -127,7 +127,9 @@ std::uint64_t DbMesh::openCavityStream(std::uint64_t set, std::uint64_t tag) {
   live_set(set, call);
   scope_tag_of(db(), tag, call);
   const std::uint64_t handle = instance_->next_cavity_stream++;
-  instance_->cavity_streams()[handle] = CavityStream{set, tag, 0, {}, {}, std::nullopt};
+  CavityStream& s = instance_->cavity_streams()[handle];
+  s.set = set;
+  s.tag = tag;
   return handle;
 }
 
@@ -149,16 +151,20 @@ DbMesh::CavityBatch::CavityBatch(const Cavities& in)
       newBoundaries(in.newBoundaries.begin(), in.newBoundaries.end()) {}
 
 // A failed stream stays failed: the batches after the failure were sent on the assumption
-// that it had not failed, so none of them may be applied. The batch is copied and applied on
-// the instance's thread while the caller goes on (a server's: at once, uncopied); its failure
-// is raised by the stream's next call (cavity_stream waits for the batch first).
+// that it had not failed, so none of them may be applied. The batch is copied and queued for
+// the instance's thread while the caller goes on (a server's: applied at once, uncopied); a
+// failure is raised by the stream's first call after it is known (collectCavities and
+// closeCavityStream wait for the batches; streamCavities looks at `failed` only).
 void DbMesh::streamCavities(std::uint64_t stream, std::span<const std::uint64_t> oldCells,
                             std::span<const std::uint32_t> oldMade, std::span<const std::int32_t> oldOffsets,
                             std::span<const std::uint64_t> newVertices, std::span<const std::int32_t> newOffsets,
                             std::span<const std::uint64_t> newBoundaries) {
   const char* call = "streamCavities";
-  CavityStream& s = cavity_stream(stream, call);
-  raise_failure_of(s, call);
+  CavityStream* queued_on = instance_->stream_to_queue_on(stream);
+  if (queued_on == nullptr || queued_on->failed.load(std::memory_order_acquire)) {
+    raise_failure_of(cavity_stream(stream, call), call);  // waits for the batches in hand
+  }
+  CavityStream& s = *queued_on;
   const Cavities in{oldCells, oldMade, oldOffsets, newVertices, newOffsets, newBoundaries};
   const std::size_t number = s.batches++;
   if (instance_->batches_at_once()) {
@@ -171,9 +177,11 @@ void DbMesh::streamCavities(std::uint64_t stream, std::span<const std::uint64_t>
 
 void DbMesh::apply_batch(CavityStream& s, std::uint64_t stream, std::size_t number, const Cavities& batch) noexcept {
   const char* call = "streamCavities";
+  if (s.failure) return;  // sent before the failure was known: not applied
   const auto fail = [&](int code, const char* what) {
     s.failure.emplace(code, "cavity stream " + std::to_string(stream) + " failed in batch " + std::to_string(number) +
                                 ": " + what);
+    s.failed.store(true, std::memory_order_release);
   };
   try {
     apply_cavities(s.set, s.tag, batch, s.cells, s.cell_facets, call);

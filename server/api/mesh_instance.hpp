@@ -3,11 +3,13 @@
 // clients hold. DbMesh, DbModel and DbRelations share one instance (shared_ptr), so the
 // mesh lives as long as any of its interfaces.
 //
-// A cavity stream's batch is applied on a thread of the instance's own while its caller goes
-// on (in_background; a server's instances apply it at once instead). Invariant: the database, and
-// the stream being applied, are touched by that thread alone until the batch is done; every
-// other access goes through db(), cavity_streams() or iterators() (an iterator reads the
-// database), which wait for it.
+// A cavity stream's batches are applied on a thread of the instance's own while its caller
+// goes on (in_background; a server's instances apply them at once instead). Invariant: the
+// database, and the streams being applied, are touched by that thread alone until the batches
+// are done; every other access goes through db(), cavity_streams() or iterators() (an
+// iterator reads the database), which wait for them — except queueing a batch on a stream
+// (stream_to_queue_on), which reads only what the batches leave alone.
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -24,12 +26,14 @@ namespace meshswap::api {
 /// A cavity stream's state (Mesh.openCavityStream): where it puts new entities, the cells made
 /// since the last collect (their handles, and dim+1 facets each), and its failure, once it has
 /// failed (then nothing more is applied).
+/// `set`, `tag` and `batches` are the caller's thread's; the rest is the batches' while they run.
 struct CavityStream {
   std::uint64_t set = 0;
   std::uint64_t tag = 0;
   std::size_t batches = 0;  // streamCavities calls so far
   std::vector<std::uint64_t> cells, cell_facets;
   std::optional<std::pair<int, std::string>> failure;  // error code, message
+  std::atomic<bool> failed{false};  // set once `failure` is, for a caller that does not wait
 };
 
 class MeshInstance {
@@ -46,6 +50,13 @@ class MeshInstance {
   std::map<std::uint64_t, CavityStream>& cavity_streams() {
     batches_.wait_idle();
     return cavity_streams_;
+  }
+  /// The stream to queue a batch on (null: none), without waiting for the batches in hand:
+  /// streams are opened and closed through cavity_streams() only, and a batch only reads its
+  /// stream's set and tag and leaves its count alone.
+  CavityStream* stream_to_queue_on(std::uint64_t handle) {
+    const auto found = cavity_streams_.find(handle);
+    return found == cavity_streams_.end() ? nullptr : &found->second;
   }
   /// The iterators by handle, once no batch is being applied.
   std::map<std::uint64_t, db::EntityIterator>& iterators() {

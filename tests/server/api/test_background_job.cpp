@@ -1,5 +1,6 @@
 // BackgroundJob (server/api/background_job.hpp): jobs run one at a time, in order, off the
-// caller's thread; wait_idle returns once they are done, and a job may call it on itself.
+// caller's thread; start() waits only when kQueued jobs wait already; wait_idle returns once
+// they are done, and a job may call it on itself.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -55,9 +56,35 @@ TEST(BackgroundJob, AJobMayWaitForItselfAndTheNextWaitsForIt) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     order.push_back(1);
   });
-  jobs.start([&] { order.push_back(2); });  // waits for the first
+  jobs.start([&] { order.push_back(2); });  // queued behind the first
   jobs.wait_idle();
   EXPECT_EQ(order, (std::vector<int>{1, 2}));
+}
+
+TEST(BackgroundJob, StartWaitsForRoomOnlyOnceTheQueueIsFull) {
+  BackgroundJob jobs;
+  std::atomic<bool> release{false};
+  std::atomic<int> ran{0};
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  jobs.start([&] {  // runs, and holds the thread until released
+    while (!release.load() && std::chrono::steady_clock::now() < give_up) std::this_thread::yield();
+  });
+  // the one that runs may not have left the queue yet: one start more than kQueued may wait
+  for (std::size_t i = 0; i + 1 < BackgroundJob::kQueued; ++i) jobs.start([&] { ++ran; });
+  std::atomic<bool> returned{false};
+  std::thread late([&] {
+    jobs.start([&] { ++ran; });  // kQueued + 1 behind the one that runs: no room
+    jobs.start([&] { ++ran; });
+    returned = true;
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_FALSE(returned.load());
+  EXPECT_EQ(ran.load(), 0);
+  release = true;
+  late.join();
+  jobs.wait_idle();
+  EXPECT_TRUE(returned.load());
+  EXPECT_EQ(ran.load(), static_cast<int>(BackgroundJob::kQueued) + 1);
 }
 
 TEST(BackgroundJob, GoingAwayWaitsForTheJobInFlight) {

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <thread>
 
 #include "../db/db_fixtures.hpp"
 #include "api/db_mesh.hpp"
@@ -330,22 +333,38 @@ TEST(CavityStreams, AFailedBatchEndsTheStreamAndEveryLaterCallSaysWhy) {
     TwoThree s;
     if (on_callers_thread) s.m.instance->batches_on_callers_thread();
     const std::uint64_t stream = s.m.mesh.openCavityStream(s.m.root, 0);
+    // On the instance's thread, a job ahead of the batches holds them all in the queue.
+    std::atomic<bool> release{false};
+    if (!on_callers_thread) {
+      s.m.instance->in_background([&] {
+        const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+        while (!release.load() && std::chrono::steady_clock::now() < give_up) std::this_thread::yield();
+      });
+    }
     s.m.mesh.streamCavities(stream, s.old, Made{0, 0}, Offsets{0, 2}, s.made_vertices, Offsets{0, 3}, Ids{0});
     // batch 1 names the cells batch 0 replaced; it is unanswered, so it returns
     s.m.mesh.streamCavities(stream, s.old, Made{0, 0}, Offsets{0, 2}, s.made_vertices, Offsets{0, 3}, Ids{0});
-    // a good batch after it is refused, naming the batch and cavity that failed, and so is
-    // every later call on the stream, with the same error
+    // A good batch after it is never applied: refused where the failure is known by then
+    // (on the caller's thread), queued behind it and dropped where it is not.
     const auto good_batch = [&] {
       s.m.mesh.streamCavities(stream, Ids{0, 0, 0}, Made{1, 2, 3}, Offsets{0, 3}, start_tets(s), Offsets{0, 2}, Ids{0});
     };
-    const std::string message = refusal(good_batch, 7);
+    if (on_callers_thread) {
+      EXPECT_NE(refusal(good_batch, 7).find("batch 1"), std::string::npos);
+    } else {
+      good_batch();
+      release = true;
+    }
+    // collecting waits for every batch sent: it names the batch and cavity that failed, and
+    // so does every later call on the stream, with the same error
+    Ids cells, facets;
+    const std::string message = refusal([&] { s.m.mesh.collectCavities(stream, cells, facets); }, 7);
     EXPECT_NE(message.find("batch 1"), std::string::npos) << message;
     EXPECT_NE(message.find("cavity 0: an old cell is not a live cell"), std::string::npos) << message;
     const std::string failure = message.substr(message.find("cavity stream"));
     EXPECT_EQ(refusal(good_batch, 7), "streamCavities: " + failure);
-    Ids cells, facets;
     EXPECT_EQ(refusal([&] { s.m.mesh.collectCavities(stream, cells, facets); }, 7), "collectCavities: " + failure);
-    EXPECT_EQ(s.m.all(EntityType::REGION).size(), 3u);  // batch 0 stays applied
+    EXPECT_EQ(s.m.all(EntityType::REGION).size(), 3u);  // batch 0 stays applied, and only it
     db::testing::expect_valid(s.m.instance->db());
     s.m.mesh.closeCavityStream(stream);
   }
