@@ -28,6 +28,7 @@
 #include "linkage.hpp"
 #include "remote_run.hpp"
 #include "spawned_server.hpp"
+#include "support/huge_page_heap.hpp"
 #include "swap_run.hpp"
 
 namespace {
@@ -173,6 +174,7 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  meshswap::swap::use_huge_page_heap();  // as the meshswap command does
   try {
     return run(argc, argv);
   } catch (const meshswap::cli::UsageError& e) {

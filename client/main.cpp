@@ -9,6 +9,7 @@
 #include "io/mesh_io.hpp"
 #include "remote_run.hpp"
 #include "runtime/api_error.hpp"
+#include "support/huge_page_heap.hpp"
 
 namespace {
 
@@ -45,6 +46,7 @@ int dispatch(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  meshswap::swap::use_huge_page_heap();
   using namespace meshswap;
   try {
     return dispatch(argc, argv);

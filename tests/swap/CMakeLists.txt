@@ -27,3 +27,7 @@ target_link_libraries(test_ring PRIVATE meshswap_swap)
 meshswap_test(test_swap3d test_swap3d.cpp test_swap3d_kinds.cpp test_swap3d_skipping.cpp test_worst_first_queue.cpp
   test_worst_first_blocks.cpp)
 target_link_libraries(test_swap3d PRIVATE meshswap_swap meshswap_db meshswap_gen meshswap_io)
+
+# malloc's settings are the process's: a test executable of their own.
+meshswap_test(test_huge_page_heap test_huge_page_heap.cpp)
+target_link_libraries(test_huge_page_heap PRIVATE meshswap_geometry)  # for its include directory
