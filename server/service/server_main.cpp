@@ -21,6 +21,7 @@
 #include "api/mesh_file.hpp"
 #include "service/address.hpp"
 #include "service/mesh_service.hpp"
+#include "support/huge_page_heap.hpp"
 
 namespace {
 
@@ -100,6 +101,7 @@ int serve(const Options& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  meshswap::swap::use_huge_page_heap();  // a server builds and changes meshes too
   const auto options = parse(argc, argv);
   if (!options) return 2;
   try {
