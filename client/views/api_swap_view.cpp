@@ -20,7 +20,7 @@ ApiSwapView::ApiSwapView(ApiMesh api, Scope scope)
   facet_type_ = type_of_dimension(dim_ - 1);
 }
 
-std::vector<Id> ApiSwapView::facets_in_scope() {
+swap::LargeVector<Id> ApiSwapView::facets_in_scope() {
   std::vector<Id> all;
   const Id it = api_.mesh.initEntIter(scope_.set, facet_type_, EntityTopology::ALL_TOPOLOGIES);
   Id next = 0;
@@ -30,7 +30,7 @@ std::vector<Id> ApiSwapView::facets_in_scope() {
     all.push_back(next);
   }
   api_.mesh.endEntIter(it);
-  std::vector<Id> out;
+  swap::LargeVector<Id> out;
   for (Id f : all) {
     if (in_scope(f)) out.push_back(f);
   }

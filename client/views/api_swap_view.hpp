@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "support/flat_map.hpp"
+#include "support/huge_pages.hpp"
 #include "views/api_mesh.hpp"
 #include "views/mesh_mirror.hpp"
 
@@ -22,7 +23,7 @@ class ApiSwapView {
   ApiSwapView(ApiMesh api, Scope scope);
 
   /// The in-scope facets, in the database's order.
-  std::vector<Id> facets_in_scope();
+  swap::LargeVector<Id> facets_in_scope();
   bool in_scope(Id f) const;
   bool is_live(Id f) const { return !dead_.contains(f); }
   std::array<Id, 2> facet_cells(Id f) const { return mirror_.facet_cells(f); }

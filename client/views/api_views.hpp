@@ -18,7 +18,7 @@ class ApiView2D {
 
   explicit ApiView2D(ApiMesh api, Scope scope = {}) : view_(api, scope) {}
 
-  std::vector<Edge> edges_in_scope() { return view_.facets_in_scope(); }
+  swap::LargeVector<Edge> edges_in_scope() { return view_.facets_in_scope(); }
   bool in_scope(Edge e) const { return view_.in_scope(e); }
   bool is_live(Edge e) const { return view_.is_live(e); }
   std::array<Cell, 2> edge_cells(Edge e) const { return view_.facet_cells(e); }
@@ -46,7 +46,7 @@ class ApiView3D {
 
   explicit ApiView3D(ApiMesh api, Scope scope = {}) : view_(api, scope) {}
 
-  std::vector<Face> faces_in_scope() { return view_.facets_in_scope(); }
+  swap::LargeVector<Face> faces_in_scope() { return view_.facets_in_scope(); }
   bool in_scope(Face f) const { return view_.in_scope(f); }
   bool is_live(Face f) const { return view_.is_live(f); }
   std::array<Cell, 2> face_cells(Face f) const { return view_.facet_cells(f); }

@@ -24,8 +24,8 @@ BlockSwapView::BlockSwapView(ApiMesh api, Scope scope)
   if (scope_.set == 0) scope_.set = api_.mesh.getRootSet();
 }
 
-std::vector<Local> BlockSwapView::facets_in_scope() {
-  std::vector<Local> out;
+swap::LargeVector<Local> BlockSwapView::facets_in_scope() {
+  swap::LargeVector<Local> out;
   if (!replaced_ && whole_mesh_) {
     // The copy's facets are numbered in the database's order, and nothing has changed yet.
     for (Local f = 0; f < mesh_.facet_count(); ++f) {

@@ -16,6 +16,7 @@
 #include <span>
 #include <vector>
 
+#include "support/huge_pages.hpp"
 #include "views/local_mesh.hpp"
 
 namespace meshswap::views {
@@ -25,7 +26,7 @@ class BlockSwapView {
   BlockSwapView(ApiMesh api, Scope scope);
 
   /// The in-scope facets in the database's order (the queue is sent first).
-  std::vector<Local> facets_in_scope();
+  swap::LargeVector<Local> facets_in_scope();
   bool in_scope(Local f) const { return mesh_.facet_in_scope(f); }
   bool is_live(Local f) const { return mesh_.facet_live(f); }
   const LocalMesh& mesh() const { return mesh_; }

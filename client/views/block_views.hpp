@@ -18,7 +18,7 @@ class BlockView2D {
 
   BlockView2D(ApiMesh api, Scope scope = {}) : view_(api, scope) {}
 
-  std::vector<Edge> edges_in_scope() { return view_.facets_in_scope(); }
+  swap::LargeVector<Edge> edges_in_scope() { return view_.facets_in_scope(); }
   bool in_scope(Edge e) const { return view_.in_scope(e); }
   bool is_live(Edge e) const { return view_.is_live(e); }
   std::array<Cell, 2> edge_cells(Edge e) const { return mesh().facet_cells(e); }
@@ -48,7 +48,7 @@ class BlockView3D {
 
   BlockView3D(ApiMesh api, Scope scope = {}) : view_(api, scope) {}
 
-  std::vector<Face> faces_in_scope() { return view_.facets_in_scope(); }
+  swap::LargeVector<Face> faces_in_scope() { return view_.facets_in_scope(); }
   bool in_scope(Face f) const { return view_.in_scope(f); }
   bool is_live(Face f) const { return view_.is_live(f); }
   std::array<Cell, 2> face_cells(Face f) const { return mesh().facet_cells(f); }

@@ -9,8 +9,8 @@ namespace meshswap::db {
 NativeScope::NativeScope(MeshDb& db, Handle set, std::optional<TagId> tag)
     : db_(db), set_(set), whole_mesh_(db.sets().is_root(set)), tag_(tag) {}
 
-std::vector<Handle> NativeScope::facets_in_scope() {
-  std::vector<Handle> out;
+swap::LargeVector<Handle> NativeScope::facets_in_scope() {
+  swap::LargeVector<Handle> out;
   if (whole_mesh_) {
     const SlotAllocator& slots = db_.facet_slots();
     out.reserve(slots.live_count());  // at most that many, grown once (10^7 tets: 170 MB)

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "db/mesh_db.hpp"
+#include "support/huge_pages.hpp"
 
 namespace meshswap::db {
 
@@ -19,7 +20,7 @@ class NativeScope {
   NativeScope(MeshDb& db, Handle set, std::optional<TagId> tag);
 
   /// The in-scope facets: slot order for the whole mesh, member order for a user set.
-  std::vector<Handle> facets_in_scope();
+  swap::LargeVector<Handle> facets_in_scope();
   bool in_scope(Handle facet) const;
 
   /// Deletes old_cells and the facets inside the cavity (named by two old cells), creates

@@ -21,7 +21,7 @@ class NativeView2D : public NativeScope {
 
   using NativeScope::NativeScope;
 
-  std::vector<Edge> edges_in_scope() { return facets_in_scope(); }
+  swap::LargeVector<Edge> edges_in_scope() { return facets_in_scope(); }
   bool is_live(Edge e) const { return db_.facet_slots().live(e); }
   std::array<Cell, 2> edge_cells(Edge e) const {
     const auto& side = db_.facet_cells(e.index());

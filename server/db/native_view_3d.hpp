@@ -16,7 +16,7 @@ class NativeView3D : public NativeScope {
 
   using NativeScope::NativeScope;
 
-  std::vector<Face> faces_in_scope() { return facets_in_scope(); }
+  swap::LargeVector<Face> faces_in_scope() { return facets_in_scope(); }
   bool is_live(Face f) const { return db_.facet_slots().live(f); }
   std::array<Cell, 2> face_cells(Face f) const {
     const auto& side = db_.facet_cells(f.index());

@@ -11,14 +11,16 @@
 #include <span>
 #include <vector>
 
+#include "support/huge_pages.hpp"
+
 namespace meshswap::swap {
 
 template <typename V>
 concept EdgeSwapView2D = requires(V& v, const V& cv, typename V::Edge e, typename V::Cell c,
                                   typename V::Vertex x, std::span<const typename V::Cell> old_cells,
                                   std::span<const std::array<typename V::Vertex, 3>> new_cells) {
-  /// The in-scope edges, in a fixed order (the first pass visits them in it).
-  { v.edges_in_scope() } -> std::same_as<std::vector<typename V::Edge>>;
+  /// The in-scope edges, in a fixed order (the first pass visits them in it): a large array.
+  { v.edges_in_scope() } -> std::same_as<LargeVector<typename V::Edge>>;
   { cv.in_scope(e) } -> std::same_as<bool>;
   /// False once the edge is deleted (a stale handle is never a different, live edge).
   { cv.is_live(e) } -> std::same_as<bool>;

@@ -8,6 +8,8 @@
 #include <span>
 #include <vector>
 
+#include "support/huge_pages.hpp"
+
 namespace meshswap::swap {
 
 template <typename V>
@@ -15,7 +17,8 @@ concept SwapView3D = requires(V& v, const V& cv, typename V::Face f, typename V:
                               typename V::Model m, std::span<const typename V::Cell> old_cells,
                               std::span<const std::array<typename V::Vertex, 4>> new_cells) {
   { std::hash<typename V::Cell>{}(c) } -> std::convertible_to<std::size_t>;
-  { v.faces_in_scope() } -> std::same_as<std::vector<typename V::Face>>;
+  /// The in-scope faces, in a fixed order: a large array (a pass's list is as long as the mesh).
+  { v.faces_in_scope() } -> std::same_as<LargeVector<typename V::Face>>;
   { cv.in_scope(f) } -> std::same_as<bool>;
   { cv.is_live(f) } -> std::same_as<bool>;
   /// The cells on the face's two sides; is_cell() is false for the missing one on the boundary.

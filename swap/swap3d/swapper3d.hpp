@@ -222,7 +222,7 @@ class Swapper3D {
     const bool only_wanting = tracks_wanting() && result_.passes > 0;
     if (only_wanting && wanting_ == 0) return;
     std::size_t visited = 0;
-    const std::vector<Face> faces = view_.faces_in_scope();
+    const LargeVector<Face> faces = view_.faces_in_scope();
     make_memo_room(faces.size());
     for (Face f : faces) {
       if (!only_wanting || wants_.get(f)) swap(f);
@@ -232,7 +232,7 @@ class Swapper3D {
 
   // Every face in scope, worst first, until the queue is empty (see the file comment).
   void run_worst_first(const Progress& progress) {
-    std::vector<Face> faces = view_.faces_in_scope();
+    LargeVector<Face> faces = view_.faces_in_scope();
     if (!grid_) grid_ = block_grid_of(faces);
     WorstFirstQueue<Face> queue;
     const struct Unhold {
@@ -295,11 +295,11 @@ class Swapper3D {
   // revived (a face goes only with a cavity, whose vertices revive it first).
   static constexpr bool kCanHold = DenselyNumbersFaces<View> && EnumeratesCellsAround<View>;
 
-  void start_pass(WorstFirstQueue<Face>& queue, std::vector<Face> faces) {
+  void start_pass(WorstFirstQueue<Face>& queue, LargeVector<Face> faces) {
     const auto key_of = [&](Face f) { return worst_next_to(f); };
     const auto block_of_face = [&](Face f) { return block_of(f); };
     if (!kCanHold || !settings_.skip_unchanged) {
-      return queue.start(std::move(faces), grid_->blocks(), block_of_face, key_of);
+      return queue.start(faces, grid_->blocks(), block_of_face, key_of);
     }
     pass_start_ = clock_.now();
     const std::vector<Vertex> touched = std::exchange(touched_, {});
@@ -317,7 +317,7 @@ class Swapper3D {
     if constexpr (kCanHold) {
       if (by_touched) release_touched(faces, touched);
     }
-    queue.start(std::move(faces), grid_->blocks(), block_of_face, key_of,
+    queue.start(faces, grid_->blocks(), block_of_face, key_of,
                 [this](Face f) { return start_order_.get(f); });
     held_queue_ = &queue;
   }
@@ -332,7 +332,7 @@ class Swapper3D {
 
   // by_touched's second step: of the faces held for having failed before, those with a
   // vertex touched since are not unchanged; they join `kept` (in start order) in theirs.
-  void release_touched(std::vector<Face>& kept, const std::vector<Vertex>& touched) {
+  void release_touched(LargeVector<Face>& kept, const std::vector<Vertex>& touched) {
     std::vector<Face> late;
     for (Vertex x : touched) {
       view_.for_each_cell_around(x, [&](Cell c) {
@@ -345,7 +345,7 @@ class Swapper3D {
     }
     const auto by_start_order = [this](Face a, Face b) { return start_order_.get(a) < start_order_.get(b); };
     std::sort(late.begin(), late.end(), by_start_order);
-    std::vector<Face> merged;
+    LargeVector<Face> merged;
     merged.reserve(kept.size() + late.size());
     std::merge(kept.begin(), kept.end(), late.begin(), late.end(), std::back_inserter(merged), by_start_order);
     kept = std::move(merged);
@@ -399,7 +399,7 @@ class Swapper3D {
   // ---- blocks (block_grid.hpp) ---------------------------------------------------------------
   // The box of the vertices of the tets next to the faces, cut into blocks (Swap3DSettings).
   // Vertices never move, so it serves every pass.
-  BlockGrid block_grid_of(const std::vector<Face>& faces) const {
+  BlockGrid block_grid_of(std::span<const Face> faces) const {
     const std::uint32_t n =
         BlockGrid::blocks_per_axis(faces.size(), settings_.faces_per_block, settings_.blocked_from_faces);
     if (n == 1) return BlockGrid();

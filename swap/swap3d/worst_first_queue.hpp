@@ -50,12 +50,12 @@ class WorstFirstQueue {
   using OrderOf = std::function<std::uint32_t(Face)>;
 
   /// The faces a pass starts with, in push order, each in block_of(face) (< blocks) and keyed
-  /// by key_of(face). Precondition: the queue is empty. The list is taken, and freed once its
-  /// faces are placed. A caller that holds faces back to revive() later numbers every
+  /// by key_of(face). Precondition: the queue is empty. The list is copied: the caller may free
+  /// it once this returns. A caller that holds faces back to revive() later numbers every
   /// starting face (order_of), those held back included.
   template <typename BlockOf, typename KeyOf>
-  void start(std::vector<Face> faces, std::uint32_t blocks, BlockOf block_of, KeyOf key_of, OrderOf order_of = {}) {
-    place_by_block(std::move(faces), blocks, block_of);
+  void start(std::span<const Face> faces, std::uint32_t blocks, BlockOf block_of, KeyOf key_of, OrderOf order_of = {}) {
+    place_by_block(faces, blocks, block_of);
     LargeVector<std::pair<double, Face>> scratch;
     for (std::size_t b = 0; b < blocks; ++b) {
       const std::span<std::pair<double, Face>> block(sorted_.data() + first_[b], first_[b + 1] - first_[b]);
@@ -70,8 +70,8 @@ class WorstFirstQueue {
 
   /// start() with every face in block 0.
   template <typename KeyOf>
-  void start(std::vector<Face> faces, KeyOf key_of, OrderOf order_of = {}) {
-    start(std::move(faces), 1, [](Face) { return 0u; }, key_of, std::move(order_of));
+  void start(std::span<const Face> faces, KeyOf key_of, OrderOf order_of = {}) {
+    start(faces, 1, [](Face) { return 0u; }, key_of, std::move(order_of));
   }
 
   bool empty() const { return next_ == sorted_.size() && revived_.empty() && heap_.empty(); }
@@ -170,7 +170,7 @@ class WorstFirstQueue {
   // Counting sort: the faces into sorted_, block after block, each block's in push order
   // (keys still to come); first_[b] is where block b starts, first_[blocks] the end.
   template <typename BlockOf>
-  void place_by_block(std::vector<Face> faces, std::uint32_t blocks, BlockOf block_of) {
+  void place_by_block(std::span<const Face> faces, std::uint32_t blocks, BlockOf block_of) {
     if (blocks == 1) {
       first_ = {0, faces.size()};
       sorted_.clear();
@@ -179,7 +179,7 @@ class WorstFirstQueue {
       return;
     }
     first_.assign(std::size_t{blocks} + 1, 0);
-    std::vector<std::uint32_t> block(faces.size());
+    LargeVector<std::uint32_t> block(faces.size());
     for (std::size_t i = 0; i < faces.size(); ++i) ++first_[(block[i] = block_of(faces[i])) + 1];
     for (std::size_t b = 0; b < blocks; ++b) first_[b + 1] += first_[b];
     std::vector<std::size_t> next(first_.begin(), first_.end() - 1);

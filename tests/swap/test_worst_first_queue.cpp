@@ -54,7 +54,8 @@ TEST(WorstFirstQueue, PopsByKeyThenPushOrder) {
 TEST(WorstFirstQueue, UpcomingNamesTheStartingFacesInTheOrderTheyWillPop) {
   swap::WorstFirstQueue<int> queue;
   const std::vector<double> keys{3, 1, 2, 1, 0};
-  queue.start({0, 1, 2, 3, 4}, [&](int face) { return keys[static_cast<std::size_t>(face)]; });
+  const std::vector<int> faces{0, 1, 2, 3, 4};
+  queue.start(faces, [&](int face) { return keys[static_cast<std::size_t>(face)]; });
   ASSERT_NE(queue.upcoming(4), nullptr);
   EXPECT_EQ(*queue.upcoming(4), 0);
   EXPECT_EQ(queue.upcoming(5), nullptr);
