@@ -207,9 +207,9 @@ only (transfers to and from the client included; reading and writing files not).
 
 "single" is the paper's call pattern (one entity per call); "block" copies the mesh by block
 calls into dense local arrays, swaps on the copy and sends the swaps in batches of ~650 on
-a cavity stream (`streamCavities`, unanswered: the database applies one batch while the client
-computes the next, in process on a thread of its own, over a socket in the server; the handles
-made are collected once per pass). The paper's TSTT column is our glue with its pattern; its -Babel column our bypass
+a cavity stream (`streamCavities`, unanswered: the database applies the batches while the
+client computes the next ones, in process on a thread of its own with up to 8 queued, over a
+socket in the server; the handles made are collected once per pass). The paper's TSTT column is our glue with its pattern; its -Babel column our bypass
 with its pattern. The paper's call pattern over the remote linkage is not run on Rand2 (a
 socket round trip per entity: tens of minutes).
 
@@ -220,6 +220,13 @@ the swap goes on (as the server does over a socket), so the block pattern's time
 swap's thread's; the CPU time of both threads together, native = 1:
 
 {table_vi_cpu(out)}
+
+Every way runs in one process here, round after round, and that process keeps the memory it
+frees (`use_huge_page_heap`, as `meshswap` and `meshswap-server` do): so from the second round
+on each way finds its memory already mapped. On a virtual machine a fresh 4 KiB page can cost
+~9 us to fault; a single `meshswap swap` still pays that for the block pattern's copy of the
+mesh, which native does not make. `MESHSWAP_MALLOC_DEFAULTS=1 bench/reproduce.sh ...` measures
+with malloc's defaults instead.
 
 Raw figures: `*-times.json`, `*-times.txt`.
 
@@ -249,8 +256,10 @@ Figure 6 (Rand1, Rand2: dihedral angles before and after): `figure6.png`.
   copy (a few block calls), the copy's own replacement of each cavity, and the database's
   check of each cavity before it makes it: the database does the replacement work native does.
   The database's check and replacement run on its own thread, beside the swap, so they cost
-  time only where the swap waits for them (the last batch of each pass, and in 2D, where a
-  swap is cheap, whenever the database falls behind); they cost CPU time all the same.
+  time only where the swap waits for them (the batches still queued when a pass ends, and in
+  2D, where a swap is cheap, whenever the database falls 8 batches behind); they cost CPU
+  time all the same. The copy is memory native does not need: fresh pages, unless the
+  process has freed as much before.
 - **glue**: on top of that, per call, a Cap'n Proto request built, a local capability
   dispatched through the event loop, parameters and results copied into and out of messages.
   The block pattern makes a few dozen large calls, so its cost is the copies; the paper's
