@@ -84,6 +84,7 @@ void DbMesh::apply_cavities(std::uint64_t set, std::uint64_t tag, const Cavities
   std::vector<Handle> old;
   std::vector<std::uint32_t> old_slots;
   std::vector<std::array<std::uint32_t, 4>> made;
+  std::vector<Handle> made_cells;
   db::CavityChecker checker;
   for (std::size_t k = 0; k < cavities; ++k) {
     const auto what = [k] { return "cavity " + std::to_string(k); };
@@ -113,7 +114,9 @@ void DbMesh::apply_cavities(std::uint64_t set, std::uint64_t tag, const Cavities
     }
     const db::ModelIndex boundary = model_index(mesh.model(), in.newBoundaries[k], call);
     checker.check(mesh, old_slots, made, boundary, call, k);
-    for (Handle c : scope.replace_cavity(old, made, boundary)) {
+    made_cells.clear();
+    scope.replace_cavity(old, made, boundary, made_cells);
+    for (Handle c : made_cells) {
       cells.push_back(c.value);
       for (std::size_t i = 0; i < per; ++i) cellFacets.push_back(mesh.facet_slots().handle(mesh.cell_facets(c.index())[i]).value);
     }

@@ -44,6 +44,15 @@ void NativeScope::join_scope(Handle entity, bool is_facet) {
 std::vector<Handle> NativeScope::replace_cavity(std::span<const Handle> old_cells,
                                                 std::span<const std::array<std::uint32_t, 4>> new_cells,
                                                 ModelIndex new_boundary) {
+  std::vector<Handle> out;
+  out.reserve(new_cells.size());
+  replace_cavity(old_cells, new_cells, new_boundary, out);
+  return out;
+}
+
+void NativeScope::replace_cavity(std::span<const Handle> old_cells,
+                                 std::span<const std::array<std::uint32_t, 4>> new_cells, ModelIndex new_boundary,
+                                 std::vector<Handle>& out) {
   // A facet named by two old cells lies inside the cavity and goes; a facet named once
   // bounds the cavity and stays (even on the mesh boundary, where it has no cell for a moment).
   const ModelIndex region = db_.cell_class(old_cells[0].index());
@@ -69,8 +78,6 @@ std::vector<Handle> NativeScope::replace_cavity(std::span<const Handle> old_cell
   // The new cells are made on the kept facets and on facets they make themselves, nothing
   // else (the cavity touches no facet outside it), so facets are found among those.
   for (std::uint32_t f : kept) nearby.emplace_back(FacetIndex::key_of(db_.facet_vertices(f).data(), db_.dim()), f);
-  std::vector<Handle> out;
-  out.reserve(new_cells.size());
   for (const auto& cell : new_cells) {
     const std::uint32_t c = db_.create_cell_slot_among(cell.data(), region, region, nearby);
     out.push_back(db_.cell_slots().handle(c));
@@ -92,7 +99,6 @@ std::vector<Handle> NativeScope::replace_cavity(std::span<const Handle> old_cell
   for (std::uint32_t f : kept) {
     if (db_.facet_cells(f)[0] == MeshDb::kNone) db_.delete_facet_slot(f);
   }
-  return out;
 }
 
 }  // namespace meshswap::db

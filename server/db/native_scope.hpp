@@ -33,6 +33,9 @@ class NativeScope {
   std::vector<Handle> replace_cavity(std::span<const Handle> old_cells,
                                      std::span<const std::array<std::uint32_t, 4>> new_cells,
                                      ModelIndex new_boundary);
+  /// replace_cavity, the new cells appended to `made` (for a caller that keeps one list).
+  void replace_cavity(std::span<const Handle> old_cells, std::span<const std::array<std::uint32_t, 4>> new_cells,
+                      ModelIndex new_boundary, std::vector<Handle>& made);
 
  protected:
   MeshDb& db_;
@@ -41,7 +44,7 @@ class NativeScope {
   void join_scope(Handle entity, bool is_facet);
 
   // replace_cavity's working lists, kept between calls so that a swap allocates nothing but
-  // its answer; cleared at the start of each call.
+  // its answer (or nothing); cleared at the start of each call.
   struct CavityScratch {
     std::vector<std::uint32_t> kept, inner, created;
     MeshDb::NearbyFacets nearby;
