@@ -19,7 +19,8 @@
 // Larger blocks are mapped as before (HugePageAllocator advises those of the mesh and the
 // swapper). A heap that cannot grow so far (an address-space limit) is advised as far as it
 // grew, and refused advice leaves 4 KiB pages: only speed differs. The environment variable
-// MESHSWAP_MALLOC_DEFAULTS=1 leaves malloc as it is, to measure what this buys.
+// MESHSWAP_MALLOC_DEFAULTS=1 leaves malloc as it is, to measure what this buys; so does a
+// sanitizer's malloc, which takes no mallopt.
 #include <algorithm>
 #include <array>
 #include <cstddef>
@@ -31,7 +32,21 @@
 
 #include "support/huge_pages.hpp"
 
+#if defined(__SANITIZE_ADDRESS__)
+#define MESHSWAP_SANITIZER_MALLOC 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define MESHSWAP_SANITIZER_MALLOC 1
+#endif
+#endif
+
 namespace meshswap::swap {
+
+#ifdef MESHSWAP_SANITIZER_MALLOC
+inline constexpr bool kMallocIsGlibcs = false;
+#else
+inline constexpr bool kMallocIsGlibcs = true;
+#endif
 
 inline constexpr std::size_t kMmapThreshold = std::size_t{32} << 20;
 inline constexpr std::size_t kHugeHeap = std::size_t{256} << 20;
@@ -39,7 +54,7 @@ inline constexpr std::size_t kTrimThreshold = kHugeHeap + kMmapThreshold;  // th
 
 inline void use_huge_page_heap() {
   const char* defaults = std::getenv("MESHSWAP_MALLOC_DEFAULTS");
-  if (defaults != nullptr && defaults[0] == '1') return;
+  if (!kMallocIsGlibcs || (defaults != nullptr && defaults[0] == '1')) return;
   mallopt(M_MMAP_THRESHOLD, static_cast<int>(kMmapThreshold));
   mallopt(M_TRIM_THRESHOLD, static_cast<int>(kTrimThreshold));
   mallopt(M_ARENA_MAX, 1);

@@ -16,23 +16,8 @@
 
 #include "support/huge_page_heap.hpp"
 
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define MESHSWAP_UNDER_ASAN 1
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__)
-#define MESHSWAP_UNDER_ASAN 1
-#endif
-
 namespace meshswap::swap {
 namespace {
-
-#ifdef MESHSWAP_UNDER_ASAN
-constexpr bool kOwnMalloc = false;  // the sanitizer's malloc takes no mallopt
-#else
-constexpr bool kOwnMalloc = true;
-#endif
 
 /// Exits the child: 0 when `held`, else 1 after saying what failed.
 [[noreturn]] void exit_with(bool held, const char* what) {
@@ -83,7 +68,7 @@ bool transparent_huge_pages_can_be_advised() {
 }
 
 TEST(HugePageHeap, ABlockBelowTheThresholdComesFromTheHeap) {
-  if (!kOwnMalloc) GTEST_SKIP() << "the sanitizer's malloc is not glibc's";
+  if (!kMallocIsGlibcs) GTEST_SKIP() << "the sanitizer's malloc is not glibc's";
   EXPECT_EXIT(
       {
         use_huge_page_heap();
@@ -94,7 +79,7 @@ TEST(HugePageHeap, ABlockBelowTheThresholdComesFromTheHeap) {
 }
 
 TEST(HugePageHeap, FreedMemoryStaysInTheHeap) {
-  if (!kOwnMalloc) GTEST_SKIP() << "the sanitizer's malloc is not glibc's";
+  if (!kMallocIsGlibcs) GTEST_SKIP() << "the sanitizer's malloc is not glibc's";
   EXPECT_EXIT(
       {
         use_huge_page_heap();
@@ -106,7 +91,7 @@ TEST(HugePageHeap, FreedMemoryStaysInTheHeap) {
 }
 
 TEST(HugePageHeap, TheHeapIsAdvisedHugePages) {
-  if (!kOwnMalloc) GTEST_SKIP() << "the sanitizer's malloc is not glibc's";
+  if (!kMallocIsGlibcs) GTEST_SKIP() << "the sanitizer's malloc is not glibc's";
   if (!transparent_huge_pages_can_be_advised()) GTEST_SKIP() << "this kernel takes no huge-page advice";
   EXPECT_EXIT(
       {
@@ -118,7 +103,7 @@ TEST(HugePageHeap, TheHeapIsAdvisedHugePages) {
 }
 
 TEST(HugePageHeap, AnotherThreadAllocatesFromTheSameHeap) {
-  if (!kOwnMalloc) GTEST_SKIP() << "the sanitizer's malloc is not glibc's";
+  if (!kMallocIsGlibcs) GTEST_SKIP() << "the sanitizer's malloc is not glibc's";
   EXPECT_EXIT(
       {
         use_huge_page_heap();
@@ -130,7 +115,7 @@ TEST(HugePageHeap, AnotherThreadAllocatesFromTheSameHeap) {
 }
 
 TEST(HugePageHeap, TheEnvironmentCanKeepMallocsDefaults) {
-  if (!kOwnMalloc) GTEST_SKIP() << "the sanitizer's malloc is not glibc's";
+  if (!kMallocIsGlibcs) GTEST_SKIP() << "the sanitizer's malloc is not glibc's";
   EXPECT_EXIT(
       {
         setenv("MESHSWAP_MALLOC_DEFAULTS", "1", 1);
