@@ -69,12 +69,12 @@ TEST(BackgroundJob, StartWaitsForRoomOnlyOnceTheQueueIsFull) {
   jobs.start([&] {  // runs, and holds the thread until released
     while (!release.load() && std::chrono::steady_clock::now() < give_up) std::this_thread::yield();
   });
-  // the one that runs may not have left the queue yet: one start more than kQueued may wait
+  // kQueued - 1 wait behind the one that runs (kQueued, while it has not left the queue)
   for (std::size_t i = 0; i + 1 < BackgroundJob::kQueued; ++i) jobs.start([&] { ++ran; });
   std::atomic<bool> returned{false};
   std::thread late([&] {
-    jobs.start([&] { ++ran; });  // kQueued + 1 behind the one that runs: no room
-    jobs.start([&] { ++ran; });
+    jobs.start([&] { ++ran; });  // the kQueued-th waiting: room once the first left the queue
+    jobs.start([&] { ++ran; });  // one more than kQueued: no room either way
     returned = true;
   });
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
