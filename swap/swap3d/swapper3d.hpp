@@ -20,10 +20,12 @@
 // run), repeated until one swaps nothing. A swap never mixes regions, never
 // touches a face on a model face but by a 2-2 within one model face, and never inverts a tet.
 // Attempts whose outcome is known are not made (a face or an edge none of whose vertices a
-// swap has touched since it last failed: TouchClock, EdgeMemo; a worst-first pass holds such
-// faces back from its queue until a swap touches them; a Delaunay sweep after the first
-// tries only the faces left wanting a swap); which swaps happen, and in which
-// order, never depends on that (test_swap3d_skipping.cpp).
+// swap has touched since it last failed: TouchClock, EdgeMemo; for the quality criteria, also
+// a face whose failure its two tets decided while neither is newer, and an edge none of whose
+// tets is newer than its failure; a worst-first pass holds such faces back from its queue
+// until a swap touches them; a Delaunay sweep after the first tries only the faces left
+// wanting a swap); which swaps happen, and in which order, never depends on that
+// (test_swap3d_skipping.cpp).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -141,6 +143,7 @@ class Swapper3D {
         quality_(kUnknownQuality, CellIndexOf{&view}),
         clock_(VertexIndexOf{&view}),
         last_failure_(0, FaceIndexOf{&view}),
+        born_(0, CellIndexOf{&view}),
         start_order_(0, FaceIndexOf{&view}),
         held_(0, FaceIndexOf{&view}),
         wants_(0, FaceIndexOf{&view}) {}
@@ -387,6 +390,7 @@ class Swapper3D {
         for (Cell c : view_.face_cells(*f)) {
           if (!view_.is_cell(c)) continue;
           quality_.prefetch(c);
+          born_.prefetch(c);
           for (Vertex x : view_.cell_vertices(c)) {
             clock_.prefetch(x);
             view_.prefetch_vertex(x);
@@ -507,21 +511,26 @@ class Swapper3D {
   // Live, in scope, and not unchanged since it last failed.
   bool worth_trying(Face f) const { return view_.is_live(f) && view_.in_scope(f) && !unchanged_since_last_try(f); }
 
-  // Tries f (worth_trying) and remembers a failure.
+  // Tries f (worth_trying) and remembers a failure, and whether f's two tets alone decided it.
   std::size_t attempt(Face f) {
     const std::size_t swapped = try_face_now(f);
-    if (!swapped && settings_.skip_unchanged) last_failure_.set(f, clock_.now());
+    if (!swapped && settings_.skip_unchanged) {
+      last_failure_.set(f, failure_mark(clock_.now(), tracks_births() && decided_by_its_tets_));
+    }
     return swapped;
   }
 
+  // Swaps f if it should be; when it is not swapped, decided_by_its_tets_ says whether only
+  // f's two tets (and their vertices) were looked at, and no tets around an edge (a star).
   std::size_t try_face_now(Face f) {
+    decided_by_its_tets_ = false;
     const auto local = local_of(f);
-    if (!local) return 0;
+    if (!local) return refused_by_its_tets();
     const Local& l = *local;
     if (is_delaunay_criterion()) {
       const bool wants = geom::insphere(l.p[0].data(), l.p[1].data(), l.p[2].data(), l.p[3].data(), l.p[4].data()) > 0;
       if (tracks_wanting()) note_wanting(f, wants);  // before a swap: its cavity clears f if f goes
-      if (!wants) return 0;  // locally Delaunay (ties included): nothing to do
+      if (!wants) return refused_by_its_tets();  // locally Delaunay (ties included): nothing to do
     }
     const FaceGeometry g = classify_face(l.p[0], l.p[1], l.p[2], l.p[3], l.p[4]);
     std::size_t swapped = 0;
@@ -531,18 +540,45 @@ class Swapper3D {
       case FaceShape::coplanar_with_edge: swapped = try_coplanar_edge(l, g.edge); break;
       case FaceShape::unswappable: break;
     }
-    return swapped ? swapped : try_boundary_edges_of(l);
+    if (swapped) return swapped;
+    const BoundaryOpposites opposite = boundary_edge_swaps() ? boundary_opposites(l.cells) : BoundaryOpposites{};
+    if (opposite.count > 0) return try_boundary_edges_of(l, opposite);
+    const bool read_a_star = g.shape == FaceShape::beyond_edge || g.shape == FaceShape::coplanar_with_edge;
+    return read_a_star ? 0 : refused_by_its_tets();
+  }
+
+  std::size_t refused_by_its_tets() {
+    decided_by_its_tets_ = true;
+    return 0;
   }
 
   // Whether f is exactly as it was when it last failed (TouchClock; never tried: false).
   // Everything try_face reads (the face's two tets, the tets around its edges, their faces)
   // is a tet holding a vertex of f or a face of one; a swap changing any of them has that
   // vertex in its cavity, so it is stamped (TouchClock). A face made since is stamped too.
+  // A failure decided by f's two tets alone (decided_by_its_tets_: a 2-3 or no swap at all,
+  // decided by the five points) stands while those tets do: while neither side of f holds a
+  // tet born since (born_). A face made since has one.
   bool unchanged_since_last_try(Face f) const {
     const auto last = last_try(f);
     if (!last) return false;
+    if (last->on_its_tets && tets_born_by(f, last->failed)) return true;
     for (Vertex x : vertices_of(f, [&] { return last->cell; })) {
       if (clock_.touched_after(x, last->failed)) return false;
+    }
+    return true;
+  }
+
+  // Whether born_ holds when each tet was made. Not for Delaunay: its recursion tries the
+  // faces of each new tet at once, which have that tet beside them, and its later sweeps few
+  // faces; noting the births cost it more than they spared (~5% on a 944,784-tet grid).
+  bool tracks_births() const { return settings_.skip_unchanged && !is_delaunay_criterion(); }
+
+  // Whether every tet beside f was made at tick `tick` or before (the first tets: at 0).
+  bool tets_born_by(Face f, Tick tick) const {
+    if (!tracks_births()) return false;
+    for (Cell c : view_.face_cells(f)) {
+      if (view_.is_cell(c) && born_.get(c) > tick) return false;
     }
     return true;
   }
@@ -554,15 +590,20 @@ class Swapper3D {
   // skipping is off) or its first side has no tet (on the boundary: local_of refuses it).
   struct LastTry {
     Tick failed;
+    bool on_its_tets;  // the attempt read only f's two tets
     Cell cell;
   };
   std::optional<LastTry> last_try(Face f) const {
-    const Tick failed = settings_.skip_unchanged ? last_failure_.get(f) : 0;
-    if (failed == 0) return std::nullopt;
+    const Tick mark = settings_.skip_unchanged ? last_failure_.get(f) : 0;
+    if (mark == 0) return std::nullopt;
     const Cell c = view_.face_cells(f)[0];
     if (!view_.is_cell(c)) return std::nullopt;
-    return LastTry{failed, c};
+    return LastTry{mark >> 1, (mark & 1) != 0, c};
   }
+
+  // last_failure_'s value: the tick of the failure (at least 1) and, in its lowest bit,
+  // whether the attempt read only the face's two tets; 0 for none.
+  static Tick failure_mark(Tick failed, bool on_its_tets) { return failed << 1 | (on_its_tets ? 1 : 0); }
 
   // A new tick, and every vertex of the cavity stamped with it (before its tets go), after
   // reviving the faces held back around it; the faces of its tets no longer wanting a swap.
@@ -579,21 +620,6 @@ class Swapper3D {
     }
   }
 
-  // A flat boundary edge is never the edge a face's shape points at (its tets span a half
-  // space), so the face's edges that lie on a boundary face of its cells are tried on their own.
-  std::size_t try_boundary_edges_of(const Local& l) {
-    if (!settings_.boundary_mutable || is_delaunay_criterion() || !settings_.edge_swapping) return 0;
-    const BoundaryOpposites opposite = boundary_opposites(l.cells);
-    if (opposite.count == 0) return 0;  // no boundary face on either cell: the common case
-    for (int k = 0; k < 3; ++k) {
-      const auto [s, n] = edge_of(l, k);
-      if (!opposite.has_face_on(s, n)) continue;
-      const auto star = star_of(s, n, l.cells[0]);
-      if (star && !star->closed && star->cells.size() > 2 && try_boundary_edge_swap(*star)) return 1;
-    }
-    return 0;
-  }
-
   // The boundary faces of the two cells of a face, each named by its cell's vertex opposite
   // it. An edge (s, n) of the shared face is an edge of both cells, so it lies on the boundary
   // face opposite x exactly when x is neither s nor n.
@@ -607,6 +633,23 @@ class Swapper3D {
       return false;
     }
   };
+
+  // A flat boundary edge is never the edge a face's shape points at (its tets span a half
+  // space), so the face's edges that lie on a boundary face of its cells are tried on their
+  // own, when boundary_edge_swaps() and the caller found such a face (opposite).
+  bool boundary_edge_swaps() const {
+    return settings_.boundary_mutable && !is_delaunay_criterion() && settings_.edge_swapping;
+  }
+
+  std::size_t try_boundary_edges_of(const Local& l, const BoundaryOpposites& opposite) {
+    for (int k = 0; k < 3; ++k) {
+      const auto [s, n] = edge_of(l, k);
+      if (!opposite.has_face_on(s, n)) continue;
+      const auto star = star_of(s, n, l.cells[0]);
+      if (star && !star->closed && star->cells.size() > 2 && try_boundary_edge_swap(*star)) return 1;
+    }
+    return 0;
+  }
 
   BoundaryOpposites boundary_opposites(const std::array<Cell, 2>& cells) const {
     BoundaryOpposites out;
@@ -636,21 +679,37 @@ class Swapper3D {
   }
 
   // The swaps of the edge (s, n) a face points beyond. Their outcome depends on the tets
-  // around the edge alone, so a failure stands until an end of the edge is touched (EdgeMemo).
+  // around the edge alone (the star), so a failure stands until an end of the edge is
+  // touched (EdgeMemo), or while every tet of the star was made by then: a later tet around
+  // the edge would be one of them (star_born_by). Only the ends are looked at before the star.
   std::size_t try_beyond_edge(const Local& l, int k) {
-    const std::pair<Vertex, Vertex> edge = edge_of(l, k);  // not a structured binding: clang 14 cannot capture one
-    return remembering(beyond_edge_failures_, edge.first, edge.second,
-                       [&] { return try_beyond_edge_star(edge.first, edge.second, l.cells[0]); });
+    const auto [s, n] = edge_of(l, k);
+    const Tick failed = edge_failure(beyond_edge_failures_, s, n);
+    if (failed > 0 && ends_untouched_since(s, n, failed)) return 0;
+    const auto star = star_of(s, n, l.cells[0]);
+    if (star && failed > 0 && star_born_by(*star, failed)) return 0;
+    const std::size_t swapped = star ? try_beyond_edge_star(*star) : 0;
+    if (!swapped) beyond_edge_failures_.failed(s, n, clock_.now());
+    return swapped;
   }
 
-  // try_edge() on the edge (s, n), unless it failed there since neither end was touched; a
-  // failure is remembered in memo.
-  template <typename Try>
-  std::size_t remembering(EdgeMemo<Vertex, Tick>& memo, Vertex s, Vertex n, Try try_edge) {
-    if (failed_since_untouched(memo, s, n)) return 0;
-    const std::size_t swapped = try_edge();
-    if (!swapped) memo.failed(s, n, clock_.now());
-    return swapped;
+  // When the swaps of the edge (s, n) last failed, in memo (0: never, or skipping is off).
+  Tick edge_failure(const EdgeMemo<Vertex, Tick>& memo, Vertex s, Vertex n) const {
+    return settings_.skip_unchanged ? memo.last_failure(s, n) : 0;
+  }
+
+  bool ends_untouched_since(Vertex s, Vertex n, Tick tick) const {
+    return !clock_.touched_after(s, tick) && !clock_.touched_after(n, tick);
+  }
+
+  // Whether every tet around the edge was made at `tick` or before: those tets were then
+  // around it too, and as they fill the space around it, there were no others.
+  bool star_born_by(const Star& star, Tick tick) const {
+    if (!tracks_births()) return false;
+    for (Cell c : star.cells) {
+      if (born_.get(c) > tick) return false;
+    }
+    return true;
   }
 
   // About one edge for every two faces (a tet mesh has ~2 faces and ~1.2 edges per tet).
@@ -659,20 +718,12 @@ class Swapper3D {
     ring_failures_.reserve(faces / 2);
   }
 
-  bool failed_since_untouched(const EdgeMemo<Vertex, Tick>& memo, Vertex s, Vertex n) const {
-    if (!settings_.skip_unchanged) return false;
-    const Tick failed = memo.last_failure(s, n);
-    return failed > 0 && !clock_.touched_after(s, failed) && !clock_.touched_after(n, failed);
-  }
-
-  std::size_t try_beyond_edge_star(Vertex s, Vertex n, Cell start) {
-    const auto star = star_of(s, n, start);
-    if (!star) return 0;
-    if (!star->closed) return try_boundary_edge_swap(*star);
-    if (!uniform(*star)) return 0;
-    if (star->cells.size() == 3) return apply_ring(*star, kWholeTriangle, SwapKind::three_two, {});
+  std::size_t try_beyond_edge_star(const Star& star) {
+    if (!star.closed) return try_boundary_edge_swap(star);
+    if (!uniform(star)) return 0;
+    if (star.cells.size() == 3) return apply_ring(star, kWholeTriangle, SwapKind::three_two, {});
     if (is_delaunay_criterion() || !settings_.edge_swapping) return 0;
-    return try_edge_swap(*star);
+    return try_edge_swap(star);
   }
 
   std::size_t try_coplanar_edge(const Local& l, int k) {
@@ -740,9 +791,13 @@ class Swapper3D {
 
   // The best triangulation of the star's ring (edge_ring.hpp), applied if it improves. The
   // outcome depends on the star alone (its kind and boundary follow from it), so a failure
-  // stands until an end of the edge is touched.
+  // stands as try_beyond_edge's does.
   std::size_t try_ring_swap(const Star& star, SwapKind kind, Model boundary) {
-    return remembering(ring_failures_, star.s, star.n, [&] { return try_ring_swap_now(star, kind, boundary); });
+    const Tick failed = edge_failure(ring_failures_, star.s, star.n);
+    if (failed > 0 && (ends_untouched_since(star.s, star.n, failed) || star_born_by(star, failed))) return 0;
+    const std::size_t swapped = try_ring_swap_now(star, kind, boundary);
+    if (!swapped) ring_failures_.failed(star.s, star.n, clock_.now());
+    return swapped;
   }
 
   std::size_t try_ring_swap_now(const Star& star, SwapKind kind, Model boundary) {
@@ -803,7 +858,10 @@ class Swapper3D {
       if (!improves(worst_of_cells(old), *next_worst)) return 0;
     }
     touch_cavity(old);
-    for (Cell c : old) quality_.clear(c);
+    for (Cell c : old) {
+      quality_.clear(c);
+      born_.clear(c);
+    }
     const std::vector<Cell> made = view_.replace_cells(old, next, boundary);
     for (std::size_t i = 0; i < made.size(); ++i) {
       const auto& p = points[i];
@@ -813,8 +871,11 @@ class Swapper3D {
     return 1;
   }
 
-  // Counts a swap and queues the faces of its new tets.
+  // Counts a swap, notes its new tets born now, and queues their faces.
   void record(std::span<const Cell> old, const std::vector<Cell>& made, SwapKind kind) {
+    if (tracks_births()) {
+      for (Cell c : made) born_.set(c, clock_.now());
+    }
     const bool outer_only = settings_.skip_unchanged && is_delaunay_criterion() &&
                             (kind == SwapKind::two_three || kind == SwapKind::three_two);
     for (Cell c : made) {
@@ -870,7 +931,9 @@ class Swapper3D {
   Clock clock_;
   EdgeMemo<Vertex, Tick> beyond_edge_failures_;  // try_beyond_edge's failures
   EdgeMemo<Vertex, Tick> ring_failures_;         // try_ring_swap's failures
-  EntityValues<Face, Tick, FaceIndexOf> last_failure_;  // when each face last failed (0: never)
+  EntityValues<Face, Tick, FaceIndexOf> last_failure_;  // when each face last failed (failure_mark; 0: never)
+  EntityValues<Cell, Tick, CellIndexOf> born_;          // the tick each live tet was made at (0: before the first)
+  bool decided_by_its_tets_ = false;  // try_face_now's failure was decided by its face's two tets
   // Holding back (start_pass): each starting face's place in the pass's start list, which
   // are held back, the pass's queue while it holds some, and the tick the pass started at.
   EntityValues<Face, std::uint32_t, FaceIndexOf> start_order_;
