@@ -1,6 +1,7 @@
 #include "db/cavity_check.hpp"
 
 #include <algorithm>
+#include <utility>
 #include <cmath>
 #include <vector>
 
@@ -243,12 +244,61 @@ class CavityCheck {
 
 }  // namespace
 
+namespace {
+
+// Whether the first three vertices of cell are (a, b, c) in some rotation.
+bool is_rotation_of(const std::array<std::uint32_t, 4>& cell, std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (cell[k] == a && cell[(k + 1) % 3] == b && cell[(k + 2) % 3] == c) return true;
+  }
+  return false;
+}
+
+// Where c0 and c1 share a facet: its place in each cell (-1, -1 when they share none).
+std::pair<int, int> shared_facet(const MeshDb& db, std::uint32_t c0, std::uint32_t c1) {
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      if (db.cell_facets(c0)[static_cast<std::size_t>(i)] == db.cell_facets(c1)[static_cast<std::size_t>(j)]) return {i, j};
+    }
+  }
+  return {-1, -1};
+}
+
+}  // namespace
+
+bool is_plain_edge_flip(const MeshDb& db, std::span<const std::uint32_t> old_cells,
+                        std::span<const std::array<std::uint32_t, 4>> new_cells) {
+  if (db.dim() != 2 || old_cells.size() != 2 || new_cells.size() != 2 || db.facets_on_no_cell() != 0) return false;
+  const std::uint32_t c0 = old_cells[0], c1 = old_cells[1];
+  if (c0 == c1 || db.cell_class(c0) != db.cell_class(c1)) return false;
+  const auto [i, j] = shared_facet(db, c0, c1);
+  if (i < 0) return false;
+  // Facet i of a cell is its vertices i + 1, i + 2, with the cell on its left (facet_of_cell).
+  const auto& v0 = db.cell_vertices(c0);
+  const auto& v1 = db.cell_vertices(c1);
+  const auto at = [](const std::array<std::uint32_t, 4>& v, int k) { return v[static_cast<std::size_t>(k % 3)]; };
+  const std::uint32_t r = at(v0, i), p = at(v0, i + 1), q = at(v0, i + 2), s = at(v1, j);
+  if (at(v1, j + 1) != q || at(v1, j + 2) != p) return false;  // not as a valid mesh has it
+  const auto is_new_cell = [&](const std::array<std::uint32_t, 4>& a, const std::array<std::uint32_t, 4>& b) {
+    return is_rotation_of(a, r, p, s) && is_rotation_of(b, s, q, r);
+  };
+  if (!is_new_cell(new_cells[0], new_cells[1]) && !is_new_cell(new_cells[1], new_cells[0])) return false;
+  return db.orientation_of(new_cells[0].data()) > 0 && db.orientation_of(new_cells[1].data()) > 0;
+}
+
 CavityChecker::CavityChecker() = default;
 CavityChecker::~CavityChecker() = default;
 
 void CavityChecker::check(const MeshDb& db, std::span<const std::uint32_t> old_cells,
                           std::span<const std::array<std::uint32_t, 4>> new_cells, ModelIndex new_boundary,
                           const char* call, std::size_t cavity) {
+  if (is_plain_edge_flip(db, old_cells, new_cells)) return;
+  check_in_full(db, old_cells, new_cells, new_boundary, call, cavity);
+}
+
+void CavityChecker::check_in_full(const MeshDb& db, std::span<const std::uint32_t> old_cells,
+                                  std::span<const std::array<std::uint32_t, 4>> new_cells, ModelIndex new_boundary,
+                                  const char* call, std::size_t cavity) {
   CavityCheck check(db, new_boundary, call, cavity, old_cells.size(), new_cells.size(), work_);
   check.old_cells(old_cells);
   check.new_cells(new_cells);
