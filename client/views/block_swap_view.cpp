@@ -1,5 +1,6 @@
 #include "views/block_swap_view.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -13,6 +14,10 @@ namespace {
 // swap waits for, is short (twice as long made the remote block pattern of Circle and Rand1
 // 10-30% slower); large enough that the calls cost nothing beside the cavities.
 constexpr std::size_t kBatchVertices = std::size_t{1} << 13;
+// The first batch after the database has caught up (the stream's start, a collect) is
+// shorter, and each next one twice as long up to kBatchVertices, so that the database starts
+// early rather than after ~1,400 cavities of a 2D swap.
+constexpr std::size_t kFirstBatchVertices = std::size_t{1} << 9;
 
 }  // namespace
 
@@ -20,7 +25,8 @@ BlockSwapView::BlockSwapView(ApiMesh api, Scope scope)
     : api_(api),
       scope_(scope),
       whole_mesh_(scope.set == 0 || scope.set == api.mesh.getRootSet()),
-      mesh_(api, scope) {
+      mesh_(api, scope),
+      batch_vertices_(kFirstBatchVertices) {
   if (scope_.set == 0) scope_.set = api_.mesh.getRootSet();
 }
 
@@ -53,7 +59,7 @@ std::vector<Local> BlockSwapView::replace_cells(std::span<const Local> old_cells
   queue_old(old_cells);
   LocalReplacement r = mesh_.replace(old_cells, new_cells, new_boundary);
   queue_new(r, new_boundary);
-  if (new_vertices_.size() >= kBatchVertices) send_batch();
+  if (new_vertices_.size() >= batch_vertices_) send_batch();
   return std::move(r.made);
 }
 
@@ -91,6 +97,7 @@ void BlockSwapView::send_batch() {
   new_boundaries_.clear();
   old_offsets_.assign(1, 0);
   new_offsets_.assign(1, 0);
+  batch_vertices_ = std::min(2 * batch_vertices_, kBatchVertices);
 }
 
 // A cell id the copy reused is named by its latest cell only: the earlier one is gone.
@@ -98,6 +105,7 @@ void BlockSwapView::collect() {
   if (made_since_collect_.empty()) return;
   send_batch();
   api_.mesh.collectCavities(stream_, made_, made_facets_);
+  batch_vertices_ = kFirstBatchVertices;
   const auto per = static_cast<std::size_t>(mesh_.dim() + 1);
   const std::size_t expected = made_since_collect_.size();
   if (made_.size() != expected || made_facets_.size() != per * expected) {

@@ -52,6 +52,7 @@ class BlockSwapView {
   LocalMesh mesh_;
   bool replaced_ = false;  // any replacement yet (before one, the load's order is the database's)
   Id stream_ = 0;          // the cavity stream, once opened
+  std::size_t batch_vertices_;  // the queue is sent as a batch once it holds this many new cells' vertices
   // The queue: Mesh.streamCavities' parameters. Cells made since the last collect have no
   // handle yet; they are named by their place among those (oldMade).
   std::vector<Id> old_cells_, new_vertices_, new_boundaries_;
