@@ -24,9 +24,14 @@ std::array<Local, 3> sorted_key(std::array<Local, 3> k, int count) {
   throw std::runtime_error("the mesh's answers do not fit together: " + what);
 }
 
+[[noreturn, gnu::noinline]] void not_the_meshs(const char* what, Id h) {
+  inconsistent(std::string(what) + " " + std::to_string(h) + " is not one of the mesh's");
+}
+
+// Inline, its failure apart: the copy looks up every corner of every cell.
 Local local_of(const HandleIndex& index, Id h, const char* what) {
   const Local l = index.find(h);
-  if (l == kNoLocal) inconsistent(std::string(what) + " " + std::to_string(h) + " is not one of the mesh's");
+  if (l == kNoLocal) [[unlikely]] not_the_meshs(what, h);
   return l;
 }
 

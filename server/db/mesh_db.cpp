@@ -25,23 +25,9 @@ MeshDb::MeshDb(int dim)
   if (dim != 2 && dim != 3) throw DbError(ErrorCode::invalid_argument, "MeshDb", "dimension must be 2 or 3");
 }
 
-const SlotAllocator& MeshDb::slots_of(EntityType type) const {
-  if (type == EntityType::vertex) return vslots_;
-  if (type == facet_type()) return fslots_;
-  return cslots_;
-}
-
-bool MeshDb::is_live(Handle h) const {
-  const EntityType k = h.kind();
-  if (k != EntityType::vertex && k != facet_type() && k != cell_type()) return false;
-  return slots_of(k).live(h);
-}
-
-void MeshDb::check(Handle h, const char* call) const {
-  if (!is_live(h)) {
-    throw DbError(ErrorCode::invalid_entity_handle, call,
-                  handle_text(h) + " is not a live entity of this mesh (stale, deleted or foreign)");
-  }
+void MeshDb::throw_not_live(Handle h, const char* call) const {
+  throw DbError(ErrorCode::invalid_entity_handle, call,
+                handle_text(h) + " is not a live entity of this mesh (stale, deleted or foreign)");
 }
 
 std::uint32_t MeshDb::count(EntityType type) const {

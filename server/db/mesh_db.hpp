@@ -67,9 +67,15 @@ class MeshDb {
   int facet_size() const { return dim_; }
 
   // ---- checked calls on handles -----------------------------------------------------------
-  bool is_live(Handle h) const;
+  bool is_live(Handle h) const {  // inline, as check(): every call on handles asks
+    const EntityType k = h.kind();
+    if (k != EntityType::vertex && k != facet_type() && k != cell_type()) return false;
+    return slots_of(k).live(h);
+  }
   /// Throws invalid_entity_handle naming call when h is not a live entity.
-  void check(Handle h, const char* call) const;
+  void check(Handle h, const char* call) const {
+    if (!is_live(h)) [[unlikely]] throw_not_live(h, call);
+  }
   std::uint32_t count(EntityType type) const;
   Topology topology(Handle h) const;
 
@@ -178,7 +184,12 @@ class MeshDb {
   void detach_cell_from_vertex(std::uint32_t c, int corner);
   std::vector<std::uint32_t> vertex_slots_of(std::span<const Handle> vertices, std::size_t expected,
                                              const char* call) const;
-  const SlotAllocator& slots_of(EntityType type) const;
+  const SlotAllocator& slots_of(EntityType type) const {
+    if (type == EntityType::vertex) return vslots_;
+    if (type == facet_type()) return fslots_;
+    return cslots_;
+  }
+  [[noreturn]] void throw_not_live(Handle h, const char* call) const;
   /// Whether the iteration's type is stored and its topology that type's (else it is empty).
   bool iterates_anything(const EntityIterator& it) const;
   void check_classification(ModelIndex cls, const char* call) const;
