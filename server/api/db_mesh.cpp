@@ -125,11 +125,8 @@ void DbMesh::getEntAdj(std::uint64_t entity, EntityType typeRequested, std::vect
   const char* call = "getEntAdj";
   const auto type = to_db(typeRequested, call);
   if (!type) throw DbError(ErrorCode::not_supported, call, "adjacency to all types is not supported");
-  std::vector<Handle>& found = adjacent_scratch_;
-  found.clear();
-  db().append_adjacent(Handle{entity}, *type, found);
-  adjacent.resize(found.size());
-  for (std::size_t i = 0; i < found.size(); ++i) adjacent[i] = found[i].value;
+  adjacent.clear();
+  db().append_adjacent_values(Handle{entity}, *type, adjacent);
 }
 
 void DbMesh::getEntArrAdj(std::span<const std::uint64_t> entities, EntityType typeRequested,
@@ -138,13 +135,11 @@ void DbMesh::getEntArrAdj(std::span<const std::uint64_t> entities, EntityType ty
   const auto type = to_db(typeRequested, call);
   if (!type) throw DbError(ErrorCode::not_supported, call, "adjacency to all types is not supported");
   adjacent.clear();
+  adjacent.reserve(entities.size() * static_cast<std::size_t>(db().cell_size()));  // a cell's vertices or facets
   offsets.resize(entities.size() + 1);
   offsets[0] = 0;
-  std::vector<Handle>& found = adjacent_scratch_;
   for (std::size_t i = 0; i < entities.size(); ++i) {
-    found.clear();
-    db().append_adjacent(Handle{entities[i]}, *type, found);
-    for (Handle h : found) adjacent.push_back(h.value);
+    db().append_adjacent_values(Handle{entities[i]}, *type, adjacent);
     offsets[i + 1] = static_cast<std::int32_t>(adjacent.size());
   }
 }

@@ -150,7 +150,6 @@ class DbMesh final : public idl::glue::MeshApi {
   std::span<const std::byte> value_of(std::uint64_t entity, std::uint64_t tag, db::TagType type, const char* call);
 
   std::shared_ptr<MeshInstance> instance_;
-  std::vector<db::Handle> adjacent_scratch_;  // getEntAdj's and getEntArrAdj's, kept between calls
 };
 
 }  // namespace meshswap::api

@@ -91,6 +91,8 @@ class MeshDb {
   std::vector<Handle> adjacent(Handle h, EntityType target) const;
   /// The same, appended to out (no allocation once out has grown: for block calls).
   void append_adjacent(Handle h, EntityType target, std::vector<Handle>& out) const;
+  /// The same as handle values (the IDL's Ids), for the interfaces' answers.
+  void append_adjacent_values(Handle h, EntityType target, std::vector<std::uint64_t>& out) const;
 
   ModelIndex classification(Handle h) const;
   void set_classification(Handle h, ModelIndex cls);
@@ -190,6 +192,8 @@ class MeshDb {
     return cslots_;
   }
   [[noreturn]] void throw_not_live(Handle h, const char* call) const;
+  template <typename Out>  // std::vector of Handle or of std::uint64_t
+  void append_adjacent_to(Handle h, EntityType target, Out& out) const;
   /// Whether the iteration's type is stored and its topology that type's (else it is empty).
   bool iterates_anything(const EntityIterator& it) const;
   void check_classification(ModelIndex cls, const char* call) const;

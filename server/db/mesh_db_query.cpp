@@ -12,7 +12,18 @@ std::vector<Handle> MeshDb::adjacent(Handle h, EntityType target) const {
   return out;
 }
 
-void MeshDb::append_adjacent(Handle h, EntityType target, std::vector<Handle>& out) const {
+namespace {
+
+// An adjacent entity as the list wants it: the handle, or its value (the IDL's Id).
+void put(std::vector<Handle>& out, Handle h) { out.push_back(h); }
+void put(std::vector<std::uint64_t>& out, Handle h) { out.push_back(h.value); }
+bool is(Handle a, Handle b) { return a == b; }
+bool is(std::uint64_t a, Handle b) { return a == b.value; }
+
+}  // namespace
+
+template <typename Out>
+void MeshDb::append_adjacent_to(Handle h, EntityType target, Out& out) const {
   const char* call = "getEntAdj";
   check(h, call);
   const std::uint32_t i = h.index();
@@ -25,16 +36,16 @@ void MeshDb::append_adjacent(Handle h, EntityType target, std::vector<Handle>& o
                       "D mesh");
   }
   auto add_vertices = [&](const auto& verts, int n) {
-    for (int k = 0; k < n; ++k) out.push_back(vslots_.handle(verts[static_cast<std::size_t>(k)]));
+    for (int k = 0; k < n; ++k) put(out, vslots_.handle(verts[static_cast<std::size_t>(k)]));
   };
   if (from == cell_type()) {
     if (target == EntityType::vertex) add_vertices(cverts_[i], dim_ + 1);
-    else for (int k = 0; k <= dim_; ++k) out.push_back(fslots_.handle(cfacets_[i][static_cast<std::size_t>(k)]));
+    else for (int k = 0; k <= dim_; ++k) put(out, fslots_.handle(cfacets_[i][static_cast<std::size_t>(k)]));
   } else if (from == facet_type()) {
     if (target == EntityType::vertex) add_vertices(fverts_[i], dim_);
-    else for (std::uint32_t c : fcells_[i]) if (c != kNone) out.push_back(cslots_.handle(c));
+    else for (std::uint32_t c : fcells_[i]) if (c != kNone) put(out, cslots_.handle(c));
   } else if (target == cell_type()) {
-    for (std::uint32_t c : vcells_[i]) out.push_back(cslots_.handle(c));
+    for (std::uint32_t c : vcells_[i]) put(out, cslots_.handle(c));
   } else {
     for (std::uint32_t c : vcells_[i]) {
       for (int k = 0; k <= dim_; ++k) {
@@ -42,10 +53,19 @@ void MeshDb::append_adjacent(Handle h, EntityType target, std::vector<Handle>& o
         const auto& fv = fverts_[f];
         const bool has_vertex = std::find(fv.begin(), fv.begin() + dim_, i) != fv.begin() + dim_;
         const Handle fh = fslots_.handle(f);
-        if (has_vertex && std::find(out.begin() + first, out.end(), fh) == out.end()) out.push_back(fh);
+        const auto is_fh = [&](const auto& o) { return is(o, fh); };
+        if (has_vertex && std::none_of(out.begin() + first, out.end(), is_fh)) put(out, fh);
       }
     }
   }
+}
+
+void MeshDb::append_adjacent(Handle h, EntityType target, std::vector<Handle>& out) const {
+  append_adjacent_to(h, target, out);
+}
+
+void MeshDb::append_adjacent_values(Handle h, EntityType target, std::vector<std::uint64_t>& out) const {
+  append_adjacent_to(h, target, out);
 }
 
 EntityIterator MeshDb::begin_iteration(Handle set, EntityType type, std::optional<Topology> topology) {
