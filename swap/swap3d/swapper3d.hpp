@@ -562,8 +562,8 @@ class Swapper3D {
   bool unchanged_since_last_try(Face f) const {
     const auto last = last_try(f);
     if (!last) return false;
-    if (last->on_its_tets && tets_born_by(f, last->failed)) return true;
-    for (Vertex x : vertices_of(f, [&] { return last->cell; })) {
+    if (last->on_its_tets && tets_born_by(last->cells, last->failed)) return true;
+    for (Vertex x : vertices_of(f, [&] { return last->cells[0]; })) {
       if (clock_.touched_after(x, last->failed)) return false;
     }
     return true;
@@ -574,10 +574,10 @@ class Swapper3D {
   // faces; noting the births cost it more than they spared (~5% on a 944,784-tet grid).
   bool tracks_births() const { return settings_.skip_unchanged && !is_delaunay_criterion(); }
 
-  // Whether every tet beside f was made at tick `tick` or before (the first tets: at 0).
-  bool tets_born_by(Face f, Tick tick) const {
+  // Whether every tet of a face's (cells) was made at tick `tick` or before (the first: at 0).
+  bool tets_born_by(const std::array<Cell, 2>& cells, Tick tick) const {
     if (!tracks_births()) return false;
-    for (Cell c : view_.face_cells(f)) {
+    for (Cell c : cells) {
       if (view_.is_cell(c) && born_.get(c) > tick) return false;
     }
     return true;
@@ -586,19 +586,20 @@ class Swapper3D {
   // unchanged_since_last_try, but for its vertices: f failed before and has a tet to look at.
   bool failed_before(Face f) const { return last_try(f).has_value(); }
 
-  // When f last failed and a tet of it to find its vertices by; none if it never failed (or
-  // skipping is off) or its first side has no tet (on the boundary: local_of refuses it).
+  // When f last failed, and its cells (the first a tet, to find its vertices by); none if it
+  // never failed (or skipping is off) or its first side has no tet (on the boundary:
+  // local_of refuses it).
   struct LastTry {
     Tick failed;
     bool on_its_tets;  // the attempt read only f's two tets
-    Cell cell;
+    std::array<Cell, 2> cells;
   };
   std::optional<LastTry> last_try(Face f) const {
     const Tick mark = settings_.skip_unchanged ? last_failure_.get(f) : 0;
     if (mark == 0) return std::nullopt;
-    const Cell c = view_.face_cells(f)[0];
-    if (!view_.is_cell(c)) return std::nullopt;
-    return LastTry{mark >> 1, (mark & 1) != 0, c};
+    const auto cells = view_.face_cells(f);
+    if (!view_.is_cell(cells[0])) return std::nullopt;
+    return LastTry{mark >> 1, (mark & 1) != 0, cells};
   }
 
   // last_failure_'s value: the tick of the failure (at least 1) and, in its lowest bit,
