@@ -206,8 +206,8 @@ only (transfers to and from the client included; reading and writing files not).
 ## Table VI — relative time, native = 1
 
 "single" is the paper's call pattern (one entity per call); "block" copies the mesh by block
-calls into dense local arrays, swaps on the copy and sends the swaps in batches of ~650 on
-a cavity stream (`streamCavities`, unanswered: the database applies the batches while the
+calls into dense local arrays, swaps on the copy and sends the swaps in batches of up to ~650
+3D cavities (the first of each pass ~40, each next twice as long) on a cavity stream (`streamCavities`, unanswered: the database applies the batches while the
 client computes the next ones, in process on a thread of its own with up to 8 queued, over a
 socket in the server; the handles made are collected once per pass). The paper's TSTT column is our glue with its pattern; its -Babel column our bypass
 with its pattern. The paper's call pattern over the remote linkage is not run on Rand2 (a
@@ -253,8 +253,10 @@ Figure 6 (Rand1, Rand2: dihedral angles before and after): `figure6.png`.
 
 - **bypass**: in the paper's pattern, one virtual call per query and the Api's checks (handle
   liveness, types), plus the view's memory of what cannot change. In the block pattern, the
-  copy (a few block calls), the copy's own replacement of each cavity, and the database's
-  check of each cavity before it makes it: the database does the replacement work native does.
+  copy (a few block calls, their handles turned into the copy's numbers, by a table over the
+  handles' range while they fill one), the copy's own replacement of each cavity, and the
+  database's check of each cavity before it makes it (for a plain 2D edge flip, its shape and
+  two orientations): the database does the replacement work native does.
   The database's check and replacement run on its own thread, beside the swap, so they cost
   time only where the swap waits for them (the batches still queued when a pass ends, and in
   2D, where a swap is cheap, whenever the database falls 8 batches behind); they cost CPU

@@ -4,7 +4,8 @@
 // swap from that copy. Each replacement is made on the copy at once and queued; the queue
 // goes to the database as a batch of a cavity stream (Mesh.streamCavities, unanswered, so the
 // swap goes on while the database applies it: over a socket, at the same time) whenever it
-// holds kBatchVertices new cells' vertices. When a pass asks for the facets in scope (their
+// holds enough new cells' vertices (block_swap_view.cpp: a short first batch, then longer
+// ones). When a pass asks for the facets in scope (their
 // order is the database's) and at finish(), the last batch goes and the handles of the cells
 // made are collected (Mesh.collectCavities). The database checks each cavity whole and makes
 // it exactly as the copy made it, so both stay the same mesh and every linkage leaves the
