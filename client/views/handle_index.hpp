@@ -56,10 +56,10 @@ class HandleIndex {
   bool fill_range_table(std::span<const Id> handles) {
     if (handles.empty()) return false;
     const auto [least, greatest] = std::minmax_element(handles.begin(), handles.end());
-    const Id span = *greatest - *least;
-    if (span >= kMostRangePerHandle * handles.size()) return false;
+    const Id width = *greatest - *least;
+    if (width >= kMostRangePerHandle * handles.size()) return false;
     least_ = *least;
-    range_.assign(span + 1, kNoLocal);
+    range_.assign(width + 1, kNoLocal);
     for (std::size_t i = 0; i < handles.size(); ++i) {
       Local& place = range_[handles[i] - least_];
       if (place == kNoLocal) place = static_cast<Local>(i);

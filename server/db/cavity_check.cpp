@@ -1,8 +1,8 @@
 #include "db/cavity_check.hpp"
 
 #include <algorithm>
-#include <utility>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "db/error.hpp"
@@ -241,10 +241,6 @@ class CavityCheck {
   double lo_[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi_[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};  // old cells' box
   int new_boundary_facets_ = 0, dropped_boundary_facets_ = 0;
 };
-
-}  // namespace
-
-namespace {
 
 // Whether the first three vertices of cell are (a, b, c) in some rotation.
 bool is_rotation_of(const std::array<std::uint32_t, 4>& cell, std::uint32_t a, std::uint32_t b, std::uint32_t c) {
