@@ -269,12 +269,11 @@ bool is_plain_edge_flip(const MeshDb& db, std::span<const std::uint32_t> old_cel
   if (c0 == c1 || db.cell_class(c0) != db.cell_class(c1)) return false;
   const auto [i, j] = shared_facet(db, c0, c1);
   if (i < 0) return false;
-  // Facet i of a cell is its vertices i + 1, i + 2, with the cell on its left (facet_of_cell).
+  // Facet i of a cell is its vertices i + 1, i + 2, with the cell on its left (facet_of_cell);
+  // the cells on a facet's two sides name it in opposite directions, so c1 names it (q p).
   const auto& v0 = db.cell_vertices(c0);
-  const auto& v1 = db.cell_vertices(c1);
   const auto at = [](const std::array<std::uint32_t, 4>& v, int k) { return v[static_cast<std::size_t>(k % 3)]; };
-  const std::uint32_t r = at(v0, i), p = at(v0, i + 1), q = at(v0, i + 2), s = at(v1, j);
-  if (at(v1, j + 1) != q || at(v1, j + 2) != p) return false;  // not as a valid mesh has it
+  const std::uint32_t r = at(v0, i), p = at(v0, i + 1), q = at(v0, i + 2), s = at(db.cell_vertices(c1), j);
   const auto is_new_cell = [&](const std::array<std::uint32_t, 4>& a, const std::array<std::uint32_t, 4>& b) {
     return is_rotation_of(a, r, p, s) && is_rotation_of(b, s, q, r);
   };

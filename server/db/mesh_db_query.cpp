@@ -17,8 +17,8 @@ namespace {
 // An adjacent entity as the list wants it: the handle, or its value (the IDL's Id).
 void put(std::vector<Handle>& out, Handle h) { out.push_back(h); }
 void put(std::vector<std::uint64_t>& out, Handle h) { out.push_back(h.value); }
-bool is(Handle a, Handle b) { return a == b; }
-bool is(std::uint64_t a, Handle b) { return a == b.value; }
+bool names(Handle listed, Handle h) { return listed == h; }
+bool names(std::uint64_t listed, Handle h) { return listed == h.value; }
 
 }  // namespace
 
@@ -53,8 +53,8 @@ void MeshDb::append_adjacent_to(Handle h, EntityType target, Out& out) const {
         const auto& fv = fverts_[f];
         const bool has_vertex = std::find(fv.begin(), fv.begin() + dim_, i) != fv.begin() + dim_;
         const Handle fh = fslots_.handle(f);
-        const auto is_fh = [&](const auto& o) { return is(o, fh); };
-        if (has_vertex && std::none_of(out.begin() + first, out.end(), is_fh)) put(out, fh);
+        const auto names_fh = [&](const auto& listed) { return names(listed, fh); };
+        if (has_vertex && std::none_of(out.begin() + first, out.end(), names_fh)) put(out, fh);
       }
     }
   }

@@ -574,9 +574,9 @@ class Swapper3D {
   // faces; noting the births cost it more than they spared (~5% on a 944,784-tet grid).
   bool tracks_births() const { return settings_.skip_unchanged && !is_delaunay_criterion(); }
 
-  // Whether each tet among a face's cells was made at tick `tick` or before (the first tets: at 0).
+  // Whether each tet among a face's cells was made at tick `tick` or before (the first tets:
+  // at 0). Asked only of a failure marked on_its_tets, which only a run noting births marks.
   bool tets_born_by(const std::array<Cell, 2>& cells, Tick tick) const {
-    if (!tracks_births()) return false;
     for (Cell c : cells) {
       if (view_.is_cell(c) && born_.get(c) > tick) return false;
     }
