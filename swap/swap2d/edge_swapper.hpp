@@ -7,10 +7,18 @@
 // queues the four outer edges of its quadrilateral, most recent first; without it, plain
 // passes repeat until one swaps nothing. Either way swap_all ends with every in-scope edge
 // locally optimal, so a second call returns 0.
+//
+// The first pass visits the view's edges in the view's order; each later pass visits the
+// edges of the pass before that are still live, in that order, then the diagonals that pass
+// made that are still live, in the order made. So the swap asks the view for its edges once
+// (a view that queues its changes need not wait for them to land before the next pass), and
+// the order, like everything else the swap does, is the same on every view. A swap deletes
+// one edge and makes one, so each pass visits every live in-scope edge exactly once.
 #include <cstddef>
 #include <functional>
 #include <vector>
 
+#include "support/huge_pages.hpp"
 #include "support/index_in.hpp"
 #include "swap2d/decide.hpp"
 #include "swap2d/edge_swap_view.hpp"
@@ -48,16 +56,19 @@ class EdgeSwapper2D {
   /// Swaps until no in-scope edge should be swapped; returns the swaps and passes made.
   SwapResult swap_all(const Progress& progress = {}) {
     SwapResult result;
+    LargeVector<Edge> edges = view_.edges_in_scope();
     for (;;) {
       const std::size_t swaps_before = result.swaps;
       std::size_t visited = 0;
-      for (Edge e : view_.edges_in_scope()) {
+      made_.clear();
+      for (Edge e : edges) {
         result.swaps += swap(e);
         if (progress && ++visited % kProgressEdges == 0) progress(result);
       }
       ++result.passes;
       if (progress) progress(result);
       if (result.swaps == swaps_before) return result;
+      edges = next_pass(edges);
     }
   }
 
@@ -73,9 +84,25 @@ class EdgeSwapper2D {
     const Local local = local_configuration(e, cells);
     if (!is_strictly_convex(local.quad) || !swap_improves(choice_, local.quad)) return false;
     const std::array<std::array<Vertex, 3>, 2> next{{{local.a, local.d, local.c}, {local.d, local.b, local.c}}};
-    view_.replace_cells(std::span<const Cell>(local.cells), std::span<const std::array<Vertex, 3>>(next));
+    const std::vector<Cell> made = view_.replace_cells(std::span<const Cell>(local.cells),
+                                                       std::span<const std::array<Vertex, 3>>(next));
+    made_.push_back(view_.cell_edges(made[0])[0]);  // opposite a: the new diagonal (c d)
     for (Edge outer : local.outer) pending_.push_back(outer);
     return true;
+  }
+
+  // The edges of the pass just made that are still live, in its order, then the diagonals
+  // it made that are still live, in the order made (see the file comment).
+  LargeVector<Edge> next_pass(const LargeVector<Edge>& visited) const {
+    LargeVector<Edge> next;
+    next.reserve(visited.size());
+    for (Edge e : visited) {
+      if (view_.is_live(e)) next.push_back(e);
+    }
+    for (Edge e : made_) {
+      if (view_.is_live(e)) next.push_back(e);
+    }
+    return next;
   }
 
   // The quadrilateral of edge (a, b) as edge_quad.hpp draws it, with its cells and the
@@ -114,6 +141,7 @@ class EdgeSwapper2D {
   CriterionChoice choice_;
   bool recursion_;
   std::vector<Edge> pending_;
+  std::vector<Edge> made_;  // the diagonals this pass made, in order
 };
 
 }  // namespace meshswap::swap

@@ -79,6 +79,72 @@ TEST(Swap2D, WithoutRecursionPassesReachTheSameTriangulation) {
   EXPECT_EQ(cell_set(db::to_mesh_data(db)), rc.delaunay);
 }
 
+// Records what the swap asks of the view: how often it lists the edges, and every edge whose
+// scope it looks at, which it does once for each live edge it visits (after is_live).
+class PassWatching : public NativeView2D {
+ public:
+  using NativeView2D::NativeView2D;
+  swap::LargeVector<Edge> edges_in_scope() {
+    ++listed;
+    return NativeView2D::edges_in_scope();
+  }
+  bool in_scope(Edge e) const {
+    asked.push_back(e);
+    return NativeView2D::in_scope(e);
+  }
+  int listed = 0;
+  mutable std::vector<Edge> asked;
+};
+
+std::vector<db::Handle> sorted(std::vector<db::Handle> v) {
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+// Without recursion an edge goes only when it is swapped itself, as it is visited, and the
+// diagonal a swap makes waits for the next pass: so each pass visits exactly the edges live
+// when it starts. The later passes take them from the pass before, not from the view.
+TEST(Swap2D, EachLaterPassVisitsTheLiveEdgesOnceWithoutListingThemAgain) {
+  RandomCase rc = random_case(800, 5);
+  MeshDb db = db::from_mesh_data(rc.mesh);
+  PassWatching view(db, db.sets().root(), std::nullopt);
+  NativeView2D lister(db, db.sets().root(), std::nullopt);  // lists the live edges at pass ends
+  const auto live_now = [&] {
+    const auto all = lister.edges_in_scope();
+    return sorted(std::vector<db::Handle>(all.begin(), all.end()));
+  };
+  std::vector<std::vector<db::Handle>> live_at_start{live_now()};
+  std::vector<std::size_t> pass_ends{0};  // places in view.asked
+  EdgeSwapper2D<PassWatching> swapper(view, {Criterion::delaunay, nullptr}, /*recursion=*/false);
+  const auto result = swapper.swap_all([&](const swap::SwapResult& so_far) {
+    if (so_far.passes != live_at_start.size()) return;  // not a pass's end
+    pass_ends.push_back(view.asked.size());
+    live_at_start.push_back(live_now());
+  });
+  ASSERT_GT(result.passes, 2u);
+  ASSERT_EQ(pass_ends.size(), result.passes + 1);
+  EXPECT_EQ(view.listed, 1);
+  EXPECT_EQ(cell_set(db::to_mesh_data(db)), rc.delaunay);
+  const auto visited_in = [&](std::size_t pass) {
+    return std::vector<db::Handle>(view.asked.begin() + static_cast<std::ptrdiff_t>(pass_ends[pass]),
+                                   view.asked.begin() + static_cast<std::ptrdiff_t>(pass_ends[pass + 1]));
+  };
+  for (std::size_t pass = 0; pass < result.passes; ++pass) {
+    EXPECT_EQ(sorted(visited_in(pass)), live_at_start[pass]) << "pass " << pass + 1;
+  }
+  // The order: the edges the pass before visited that are still live, in its order, first.
+  for (std::size_t pass = 1; pass < result.passes; ++pass) {
+    const std::vector<db::Handle> before = visited_in(pass - 1), now = visited_in(pass);
+    std::vector<db::Handle> kept;
+    for (db::Handle e : before) {
+      if (std::binary_search(live_at_start[pass].begin(), live_at_start[pass].end(), e)) kept.push_back(e);
+    }
+    ASSERT_LE(kept.size(), now.size());
+    EXPECT_TRUE(std::equal(kept.begin(), kept.end(), now.begin())) << "pass " << pass + 1;
+    EXPECT_LT(kept.size(), now.size()) << "pass " << pass + 1 << " has the diagonals the one before made";
+  }
+}
+
 TEST(Swap2D, ValidAfterEverySwapAndSecondCallSwapsNothing) {
   RandomCase rc = random_case(150, 9);
   for (Criterion c : {Criterion::delaunay, Criterion::max_min_sine, Criterion::min_max_angle}) {
