@@ -210,7 +210,8 @@ calls into dense local arrays, swaps on the copy and sends the swaps in batches 
 3D cavities (the first of each pass ~40, each next twice as long) on a cavity stream
 (`streamCavities`, unanswered: the database applies the batches while the client computes the
 next ones, in process on a thread of its own with up to 8 queued, over a
-socket in the server; the handles made are collected once per pass). The paper's TSTT column is our glue with its pattern; its -Babel column our bypass
+socket in the server; the handles made are collected once per 3D pass, and once at the end of
+a 2D swap, whose later passes take their edges from the pass before). The paper's TSTT column is our glue with its pattern; its -Babel column our bypass
 with its pattern. The paper's call pattern over the remote linkage is not run on Rand2 (a
 socket round trip per entity: tens of minutes).
 
@@ -258,10 +259,11 @@ Figure 6 (Rand1, Rand2: dihedral angles before and after): `figure6.png`.
   handles' range while they fill one), the copy's own replacement of each cavity, and the
   database's check of each cavity before it makes it (for a plain 2D edge flip, its shape and
   two orientations): the database does the replacement work native does.
-  The database's check and replacement run on its own thread, beside the swap, so they cost
-  time only where the swap waits for them (the batches still queued when a pass ends, and in
-  2D, where a swap is cheap, whenever the database falls 8 batches behind); they cost CPU
-  time all the same. The copy is memory native does not need: fresh pages, unless the
+  The database's check and replacement run on its own thread, beside the swap (that thread
+  starts on another CPU than the swap's), so they cost time only where the swap waits for
+  them (the batches still queued when a 3D pass ends or the swap ends, and in 2D, where a
+  swap is cheap, whenever the database falls 8 batches behind; a 2D swap's second pass runs
+  while the database finishes the first); they cost CPU time all the same. The copy is memory native does not need: fresh pages, unless the
   process has freed as much before.
 - **glue**: on top of that, per call, a Cap'n Proto request built, a local capability
   dispatched through the event loop, parameters and results copied into and out of messages.

@@ -1,5 +1,8 @@
 #include "api/background_job.hpp"
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <utility>
 
 namespace meshswap::api {
@@ -7,6 +10,16 @@ namespace meshswap::api {
 namespace {
 // The job this thread runs, if it is a job's thread: its own accessors must not wait for it.
 thread_local const BackgroundJob* running_here = nullptr;
+
+// Keeps `thread` off the calling thread's CPU, if `allowed` (the caller's CPUs) holds another;
+// returns that CPU, or -1 if it is left alone. A hint only: if the kernel refuses it, nothing
+// else changes.
+int keep_off_this_cpu(std::thread& thread, cpu_set_t allowed) {
+  const int here = sched_getcpu();
+  if (here < 0 || !CPU_ISSET(here, &allowed) || CPU_COUNT(&allowed) < 2) return -1;
+  CPU_CLR(here, &allowed);
+  return pthread_setaffinity_np(thread.native_handle(), sizeof allowed, &allowed) == 0 ? here : -1;
+}
 }  // namespace
 
 BackgroundJob::~BackgroundJob() {
@@ -21,7 +34,7 @@ BackgroundJob::~BackgroundJob() {
 }
 
 void BackgroundJob::start(std::function<void()> job) {
-  if (!thread_.joinable()) thread_ = std::thread([this] { serve(); });  // may throw: nothing is set yet
+  if (!thread_.joinable()) start_thread();
   {
     std::unique_lock lock(mutex_);
     changed_.wait(lock, [this] { return waiting_.size() < kQueued; });
@@ -37,8 +50,24 @@ void BackgroundJob::wait_slowly() {
   changed_.wait(lock, [this] { return !busy_.load(std::memory_order_relaxed); });
 }
 
-void BackgroundJob::serve() {
+// The thread may use the caller's CPUs (its own, as it inherited them), but until its first
+// job is done not the caller's current one (see the header). The job is queued after this
+// returns, so the thread frees itself only once the restriction is in place.
+void BackgroundJob::start_thread() {
+  cpu_set_t callers;
+  CPU_ZERO(&callers);
+  const bool known = sched_getaffinity(0, sizeof callers, &callers) == 0;
+  thread_ = std::thread([this, callers] {  // may throw: nothing is set yet
+    serve([&] {
+      if (started_away_from_ >= 0) sched_setaffinity(0, sizeof callers, &callers);
+    });
+  });
+  if (known) started_away_from_ = keep_off_this_cpu(thread_, callers);
+}
+
+void BackgroundJob::serve(const std::function<void()>& after_first_job) {
   running_here = this;
+  bool first = true;
   std::unique_lock lock(mutex_);
   for (;;) {
     changed_.wait(lock, [this] { return stopping_ || !waiting_.empty(); });
@@ -50,6 +79,8 @@ void BackgroundJob::serve() {
     if (room_made) changed_.notify_all();
     job();
     job = nullptr;  // what it holds goes before it is done
+    if (first) after_first_job();
+    first = false;
     lock.lock();
     if (waiting_.empty()) {
       busy_.store(false, std::memory_order_release);

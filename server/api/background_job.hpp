@@ -12,6 +12,13 @@
 //     thread first calls wait_idle(), which returns once no job waits or runs (on the job's
 //     own thread it returns at once, so that a job may use the accessors that wait);
 //   - everything a job wrote is visible to the thread wait_idle() returned on.
+//
+// Where the thread runs: it exists to run beside its caller, so it starts on a CPU other than
+// the one its first start() was called on (when the caller may use another), and may go
+// anywhere once its first job is done. Left to itself, the kernel here sometimes placed a new
+// thread on its creator's CPU, and a woken thread stays on the CPU it last ran on: then the
+// two took turns for every job (Hole's bypass block pattern 1.25-1.30 times native, against
+// 1.01-1.03 with this, bench/linkage_times --single-remote).
 #include <atomic>
 #include <condition_variable>
 #include <cstddef>
@@ -41,16 +48,21 @@ class BackgroundJob {
   void wait_idle() {
     if (busy_.load(std::memory_order_acquire)) wait_slowly();
   }
+  /// The CPU the thread was kept off until its first job was done, or -1 (no thread yet, or
+  /// its caller could use one CPU only).
+  int started_away_from() const { return started_away_from_; }
 
  private:
   void wait_slowly();
-  void serve();
+  void start_thread();
+  void serve(const std::function<void()>& after_first_job);
 
   std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<std::function<void()>> waiting_;  // the jobs to run next, in order
   bool stopping_ = false;
   std::atomic<bool> busy_{false};  // a job waits or runs
+  int started_away_from_ = -1;       // set before the thread's first job, then constant
   std::thread thread_;
 };
 

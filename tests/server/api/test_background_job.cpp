@@ -1,7 +1,9 @@
 // BackgroundJob (server/api/background_job.hpp): jobs run one at a time, in order, off the
 // caller's thread; start() waits only when kQueued jobs wait already; wait_idle returns once
-// they are done, and a job may call it on itself.
+// they are done, and a job may call it on itself. The thread runs its first job off the CPU
+// of its first caller (where the caller may use another), then on any of the caller's CPUs.
 #include <gtest/gtest.h>
+#include <sched.h>
 
 #include <atomic>
 #include <chrono>
@@ -99,6 +101,44 @@ TEST(BackgroundJob, GoingAwayWaitsForTheJobInFlight) {
     EXPECT_TRUE(done);
   }
   BackgroundJob never_started;  // no job, no thread: goes away at once
+}
+
+cpu_set_t this_threads_cpus() {
+  cpu_set_t cpus;
+  CPU_ZERO(&cpus);
+  EXPECT_EQ(sched_getaffinity(0, sizeof cpus, &cpus), 0);
+  return cpus;
+}
+
+TEST(BackgroundJob, RunsItsFirstJobOffItsCallersCpu) {
+  const cpu_set_t callers = this_threads_cpus();
+  if (CPU_COUNT(&callers) < 2) GTEST_SKIP() << "this thread may use one CPU only";
+  BackgroundJob jobs;
+  EXPECT_EQ(jobs.started_away_from(), -1);  // no thread yet
+  int ran_on = -1;
+  cpu_set_t first_jobs{};
+  jobs.start([&] {
+    ran_on = sched_getcpu();
+    first_jobs = this_threads_cpus();
+  });
+  jobs.wait_idle();
+  const int away = jobs.started_away_from();
+  ASSERT_GE(away, 0);
+  EXPECT_TRUE(CPU_ISSET(away, &callers));
+  EXPECT_NE(ran_on, away);
+  cpu_set_t expected = callers;
+  CPU_CLR(away, &expected);
+  EXPECT_TRUE(CPU_EQUAL(&first_jobs, &expected));
+}
+
+TEST(BackgroundJob, RunsItsLaterJobsOnAnyOfItsCallersCpus) {
+  const cpu_set_t callers = this_threads_cpus();
+  BackgroundJob jobs;
+  cpu_set_t second_jobs{};
+  jobs.start([] {});
+  jobs.start([&] { second_jobs = this_threads_cpus(); });
+  jobs.wait_idle();
+  EXPECT_TRUE(CPU_EQUAL(&second_jobs, &callers));
 }
 
 }  // namespace
