@@ -262,8 +262,9 @@ Figure 6 (Rand1, Rand2: dihedral angles before and after): `figure6.png`.
   The database's check and replacement run on its own thread, beside the swap (that thread
   starts on another CPU than the swap's), so they cost time only where the swap waits for
   them (the batches still queued when a 3D pass ends or the swap ends, and in 2D, where a
-  swap is cheap, whenever the database falls 8 batches behind; a 2D swap's second pass runs
-  while the database finishes the first); they cost CPU time all the same. The copy is memory native does not need: fresh pages, unless the
+  swap is cheap, whenever the database falls 8 batches behind; a 2D swap sends its queue as a
+  pass ends, and its next pass runs while the database finishes); they cost CPU time all
+  the same. The copy is memory native does not need: fresh pages, unless the
   process has freed as much before.
 - **glue**: on top of that, per call, a Cap'n Proto request built, a local capability
   dispatched through the event loop, parameters and results copied into and out of messages.

@@ -34,6 +34,8 @@ class BlockSwapView {
   /// See db::NativeScope::replace_cavity; new_cells holds dim+1 local vertices per cell.
   std::vector<Local> replace_cells(std::span<const Local> old_cells, std::span<const Local> new_cells,
                                    Local new_boundary);
+  /// Sends what is queued as a batch (if anything is), and waits for nothing.
+  void send_queued() { send_batch(); }
   /// Sends what is queued and closes the stream; afterwards the database holds the copy's mesh.
   void finish();
 

@@ -31,6 +31,8 @@ class BlockView2D {
   std::vector<Cell> replace_cells(std::span<const Cell> old_cells, std::span<const std::array<Vertex, 3>> new_cells) {
     return view_.replace_cells(old_cells, flat(new_cells), kNoLocal);
   }
+  /// The 2D swap's pass ended: the database may apply what is queued while the next runs.
+  void pass_ended() { view_.send_queued(); }
   void finish() { view_.finish(); }
 
  private:

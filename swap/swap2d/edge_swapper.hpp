@@ -13,7 +13,9 @@
 // made that are still live, in the order made. So the swap asks the view for its edges once
 // (a view that queues its changes need not wait for them to land before the next pass), and
 // the order, like everything else the swap does, is the same on every view. A swap deletes
-// one edge and makes one, so each pass visits every live in-scope edge exactly once.
+// one edge and makes one, so each pass visits every live in-scope edge exactly once. A view
+// with pass_ended() hears of each pass's end (one that queues its changes sends them then,
+// to be applied while the next pass runs).
 #include <cstddef>
 #include <functional>
 #include <vector>
@@ -66,6 +68,7 @@ class EdgeSwapper2D {
         if (progress && ++visited % kProgressEdges == 0) progress(result);
       }
       ++result.passes;
+      if constexpr (requires { view_.pass_ended(); }) view_.pass_ended();
       if (progress) progress(result);
       if (result.swaps == swaps_before) return result;
       edges = next_pass(edges);

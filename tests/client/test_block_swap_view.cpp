@@ -97,6 +97,27 @@ TEST(BlockSwapView, ACellMadeAndReplacedBeforeTheDatabaseNamedItIsNamedRight) {
   db::testing::expect_valid(b.instance->db());
 }
 
+TEST(BlockSwapView, WhatIsQueuedGoesToTheDatabaseWhenSentWithoutAFinish) {
+  Bypass b;
+  BlockSwapView view(b.api, Scope{});
+  const std::set<std::vector<Id>> before = database_cells(b.mesh);
+  const std::vector<Local> three = view.replace_cells(std::vector<Local>{0, 1}, kTwoThree, kNoLocal);
+  EXPECT_EQ(database_cells(b.mesh), before);  // queued: far fewer than a batch
+  view.send_queued();
+  std::set<std::vector<Id>> copy;
+  for (Local c : three) {
+    std::vector<Id> cell;
+    for (Local v : view.mesh().cell(c).vertices) cell.push_back(view.mesh().vertex_handle(v));
+    std::sort(cell.begin(), cell.end());
+    copy.insert(cell);
+  }
+  EXPECT_EQ(database_cells(b.mesh), copy);
+  view.send_queued();  // nothing queued: nothing sent
+  view.finish();
+  expect_named_as_the_database_names_them(view, b.mesh, three);
+  db::testing::expect_valid(b.instance->db());
+}
+
 TEST(BlockSwapView, ASetScopeHoldsExactlyTheSetsFacets) {
   Bypass b;
   std::vector<Id> facets;

@@ -92,8 +92,10 @@ class PassWatching : public NativeView2D {
     asked.push_back(e);
     return NativeView2D::in_scope(e);
   }
+  void pass_ended() { pass_ends.push_back(asked.size()); }
   int listed = 0;
   mutable std::vector<Edge> asked;
+  std::vector<std::size_t> pass_ends;  // places in asked, as pass_ended() heard them
 };
 
 std::vector<db::Handle> sorted(std::vector<db::Handle> v) {
@@ -124,6 +126,7 @@ TEST(Swap2D, EachLaterPassVisitsTheLiveEdgesOnceWithoutListingThemAgain) {
   ASSERT_GT(result.passes, 2u);
   ASSERT_EQ(pass_ends.size(), result.passes + 1);
   EXPECT_EQ(view.listed, 1);
+  EXPECT_EQ(view.pass_ends, std::vector<std::size_t>(pass_ends.begin() + 1, pass_ends.end()));
   EXPECT_EQ(cell_set(db::to_mesh_data(db)), rc.delaunay);
   const auto visited_in = [&](std::size_t pass) {
     return std::vector<db::Handle>(view.asked.begin() + static_cast<std::ptrdiff_t>(pass_ends[pass]),
