@@ -209,11 +209,11 @@ only (transfers to and from the client included; reading and writing files not).
 calls into dense local arrays, swaps on the copy and sends the swaps in batches of up to ~650
 3D cavities (the first of each pass ~40, each next twice as long) on a cavity stream
 (`streamCavities`, unanswered: the database applies the batches while the client computes the
-next ones, in process on a thread of its own with up to 8 queued, over a
-socket in the server; the handles made are collected once per 3D pass, and once at the end of
-a 2D swap, whose later passes take their edges from the pass before). The paper's TSTT column is our glue with its pattern; its -Babel column our bypass
-with its pattern. The paper's call pattern over the remote linkage is not run on Rand2 (a
-socket round trip per entity: tens of minutes).
+next ones, in process on a thread of its own with up to 8 queued, over a socket in the server;
+the handles made are collected once per 3D pass, and once at the end of a 2D swap, whose later
+passes take their edges from the pass before). The paper's TSTT column is our glue with its
+pattern; its -Babel column our bypass with its pattern. The paper's call pattern over the
+remote linkage is not run on Rand2 (a socket round trip per entity: tens of minutes).
 
 {vi}
 
