@@ -46,15 +46,21 @@ std::set<std::vector<Id>> database_cells(api::DbMesh& mesh) {
   return out;
 }
 
+/// A cell of the copy as its sorted vertex handles.
+std::vector<Id> copy_cell(const BlockSwapView& view, Local c) {
+  std::vector<Id> out;
+  for (Local v : view.mesh().cell(c).vertices) out.push_back(view.mesh().vertex_handle(v));
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 /// The copy's live cells (those given), each as its sorted vertex handles; and the same
 /// through the database's handle the copy holds for it.
 void expect_named_as_the_database_names_them(const BlockSwapView& view, api::DbMesh& mesh,
                                             const std::vector<Local>& live) {
   std::set<std::vector<Id>> copy;
   for (Local c : live) {
-    std::vector<Id> by_copy;
-    for (Local v : view.mesh().cell(c).vertices) by_copy.push_back(view.mesh().vertex_handle(v));
-    std::sort(by_copy.begin(), by_copy.end());
+    const std::vector<Id> by_copy = copy_cell(view, c);
     copy.insert(by_copy);
     std::vector<Id> by_database;
     mesh.getEntAdj(view.mesh().cell_handle(c), idl::EntityType::VERTEX, by_database);
@@ -105,12 +111,7 @@ TEST(BlockSwapView, WhatIsQueuedGoesToTheDatabaseWhenSentWithoutAFinish) {
   EXPECT_EQ(database_cells(b.mesh), before);  // queued: far fewer than a batch
   view.send_queued();
   std::set<std::vector<Id>> copy;
-  for (Local c : three) {
-    std::vector<Id> cell;
-    for (Local v : view.mesh().cell(c).vertices) cell.push_back(view.mesh().vertex_handle(v));
-    std::sort(cell.begin(), cell.end());
-    copy.insert(cell);
-  }
+  for (Local c : three) copy.insert(copy_cell(view, c));
   EXPECT_EQ(database_cells(b.mesh), copy);
   view.send_queued();  // nothing queued: nothing sent
   view.finish();
