@@ -15,10 +15,10 @@
 //
 // Where the thread runs: it exists to run beside its caller, so it starts on a CPU other than
 // the one its first start() was called on (when the caller may use another), and may go
-// anywhere once its first job is done. Left to itself, the kernel here sometimes placed a new
-// thread on its creator's CPU, and a woken thread stays on the CPU it last ran on: then the
-// two took turns for every job (Hole's bypass block pattern 1.25-1.30 times native, against
-// 1.01-1.03 with this, bench/linkage_times --single-remote).
+// anywhere once its first job is done. Left to itself, the kernel on a 2-CPU virtual machine
+// at times placed the new thread on its creator's CPU, and woke it there for every job after,
+// so the two took turns (Hole's bypass block pattern in bench/linkage_times.cpp with
+// --single-remote: 1.25-1.30 times native so, 0.98-1.03 with this).
 #include <atomic>
 #include <condition_variable>
 #include <cstddef>

@@ -40,6 +40,7 @@ concept EdgeSwapView2D = requires(V& v, const V& cv, typename V::Edge e, typenam
   /// clockwise) on the old cells' region, their new edges classified on it too; new entities
   /// join the scope. Returns the new cells in order. Applied whole or not at all.
   { v.replace_cells(old_cells, new_cells) } -> std::same_as<std::vector<typename V::Cell>>;
+  // Optional: pass_ended(), called as each pass of the swap ends (edge_swapper.hpp).
 };
 
 }  // namespace meshswap::swap
