@@ -113,6 +113,7 @@ cpu_set_t this_threads_cpus() {
 TEST(BackgroundJob, RunsItsFirstJobOffItsCallersCpu) {
   const cpu_set_t callers = this_threads_cpus();
   if (CPU_COUNT(&callers) < 2) GTEST_SKIP() << "this thread may use one CPU only";
+  if (sched_setaffinity(0, sizeof callers, &callers) != 0) GTEST_SKIP() << "the kernel refuses CPU affinity here";
   BackgroundJob jobs;
   EXPECT_EQ(jobs.started_away_from(), -1);  // no thread yet
   int ran_on = -1;
