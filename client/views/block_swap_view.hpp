@@ -5,11 +5,11 @@
 // goes to the database as a batch of a cavity stream (Mesh.streamCavities, unanswered, so the
 // swap goes on while the database applies it: over a socket, at the same time) whenever it
 // holds enough new cells' vertices (block_swap_view.cpp: a short first batch, then longer
-// ones). When a pass asks for the facets in scope (their
-// order is the database's) and at finish(), the last batch goes and the handles of the cells
-// made are collected (Mesh.collectCavities). The database checks each cavity whole and makes
-// it exactly as the copy made it, so both stay the same mesh and every linkage leaves the
-// same mesh behind.
+// ones), and at send_queued() (a 2D pass's end). When a 3D pass asks for the facets in scope
+// (their order is the database's) and at finish(), the last batch goes and the handles of the
+// cells made are collected (Mesh.collectCavities). The database checks each cavity whole and
+// makes it exactly as the copy made it, so both stay the same mesh and every linkage leaves
+// the same mesh behind.
 //
 // Until finish() returns, the database may lag the copy by the replacements sent and queued;
 // a view destroyed without finish() leaves the queue unsent and its stream open (and the

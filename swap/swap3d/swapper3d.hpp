@@ -859,10 +859,7 @@ class Swapper3D {
       if (!improves(worst_of_cells(old), *next_worst)) return 0;
     }
     touch_cavity(old);
-    for (Cell c : old) {
-      quality_.clear(c);
-      born_.clear(c);
-    }
+    for (Cell c : old) quality_.clear(c);
     const std::vector<Cell> made = view_.replace_cells(old, next, boundary);
     for (std::size_t i = 0; i < made.size(); ++i) {
       const auto& p = points[i];
@@ -933,7 +930,9 @@ class Swapper3D {
   EdgeMemo<Vertex, Tick> beyond_edge_failures_;  // try_beyond_edge's failures
   EdgeMemo<Vertex, Tick> ring_failures_;         // try_ring_swap's failures
   EntityValues<Face, Tick, FaceIndexOf> last_failure_;  // when each face last failed (failure_mark; 0: never)
-  EntityValues<Cell, Tick, CellIndexOf> born_;          // the tick each live tet was made at (0: before the first)
+  // The tick each live tet was made at (0: before the first). A gone tet's stays until its
+  // id is reused, and record() sets it then: only live tets' are read.
+  EntityValues<Cell, Tick, CellIndexOf> born_;
   bool decided_by_its_tets_ = false;  // try_face_now's failure was decided by its face's two tets
   // Holding back (start_pass): each starting face's place in the pass's start list, which
   // are held back, the pass's queue while it holds some, and the tick the pass started at.
