@@ -8,7 +8,9 @@ add_library(meshswap_io STATIC
   msh_scanner.cpp
   msh_sections.cpp
   msh_model_sections.cpp
-  vtk_structure.cpp
+  vtk_input.cpp
+  vtk_reader.cpp
+  vtk_mesh.cpp
   medit_structure.cpp
   gmsh_load.cpp
   gmsh_convert.cpp

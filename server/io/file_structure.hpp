@@ -20,8 +20,6 @@ using NodesPerType = std::function<int(int)>;
 
 /// .msh 2.x or 4.1, ASCII or binary (either byte order).
 void check_msh_structure(std::string_view bytes, const std::filesystem::path& file, const NodesPerType& nodes_per_type);
-/// Legacy .vtk, ASCII UNSTRUCTURED_GRID (other variants are left to gmsh).
-void check_vtk_structure(std::string_view bytes, const std::filesystem::path& file);
 /// Medit .mesh (ASCII); rejects "Dimension 2", which gmsh 4.8 misreads.
 void check_medit_structure(std::string_view bytes, const std::filesystem::path& file);
 

@@ -1,5 +1,5 @@
 // read_mesh: extension -> bytes -> structure check -> gmsh -> MeshData -> checks, orientation,
-// classification -> validate. Every failure is a MeshFileError; nothing partial is returned.
+// classification -> validate (.vtk: bytes -> our own reader -> MeshData -> the same checks). Every failure is a MeshFileError; nothing partial is returned.
 #include <algorithm>
 #include <map>
 
@@ -11,6 +11,7 @@
 #include "io/infer_steps.hpp"
 #include "io/mesh_io.hpp"
 #include "io/validate_steps.hpp"
+#include "io/vtk_reader.hpp"
 
 namespace meshswap::io {
 namespace {
@@ -24,7 +25,7 @@ void check_structure(FileFormat format, std::string_view bytes, const std::files
   };
   switch (format) {
     case FileFormat::Msh: return check_msh_structure(bytes, file, nodes_per_type);
-    case FileFormat::Vtk: return check_vtk_structure(bytes, file);
+    case FileFormat::Vtk: return;  // read_vtk checks as it reads
     case FileFormat::Medit: return check_medit_structure(bytes, file);
   }
 }
@@ -40,6 +41,17 @@ std::size_t reorient_cells(MeshData& mesh) {
 std::size_t count_dimension(const MeshData& mesh, int dim) {
   return static_cast<std::size_t>(std::count_if(mesh.model.begin(), mesh.model.end(),
                                                 [&](const ModelEntity& e) { return e.ref.dim == dim; }));
+}
+
+/// A .vtk file, read by our own reader (gmsh reads no VTK 5.x and no CELL_DATA).
+MeshData read_vtk_mesh(std::string_view bytes, const std::filesystem::path& file, ReadReport* report) {
+  VtkMesh vtk = read_vtk(bytes, file);
+  ReadReport r;
+  MeshData mesh = checked_mesh_data(std::move(vtk.mesh), file, &r);
+  r.regions_from = std::move(vtk.regions_from);
+  r.regions_ignored = std::move(vtk.regions_ignored);
+  if (report) *report = std::move(r);
+  return mesh;
 }
 
 }  // namespace
@@ -67,6 +79,7 @@ MeshData detail::checked_mesh_data(MeshData mesh, const std::filesystem::path& f
 MeshData read_mesh(const std::filesystem::path& file, ReadReport* report) {
   const FileFormat format = format_of(file);
   const std::string bytes = read_file_bytes(file);
+  if (format == FileFormat::Vtk) return read_vtk_mesh(bytes, file, report);
   MeshData mesh;
   {
     const GmshSession session;

@@ -56,6 +56,14 @@ void TextScanner::skip_line() {
   pos_ = eol == std::string_view::npos ? data_.size() : eol + 1;
 }
 
+std::string_view TextScanner::rest_of_line() {
+  const std::size_t start = pos_;
+  skip_line();
+  auto line = data_.substr(start, pos_ - start);
+  while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.remove_suffix(1);
+  return line;
+}
+
 bool TextScanner::skip_bytes(std::size_t n) {
   if (data_.size() - pos_ < n) return false;
   pos_ += n;

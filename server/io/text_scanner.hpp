@@ -22,11 +22,15 @@ class TextScanner {
   std::optional<std::string_view> quoted();
   /// Moves past the rest of the current line (used before binary data).
   void skip_line();
+  /// The rest of the current line, without its line end; moves past it.
+  std::string_view rest_of_line();
   /// Reads n raw bytes; false (position unchanged) if fewer remain.
   bool skip_bytes(std::size_t n);
   bool read_raw(void* out, std::size_t n);
   /// Moves just past the first occurrence of `text`; false if there is none.
   bool skip_past(std::string_view text);
+  /// Bytes after the current position.
+  std::size_t remaining() const { return data_.size() - pos_; }
   /// 1-based line number of the current position.
   std::size_t line() const;
 

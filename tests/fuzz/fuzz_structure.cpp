@@ -1,6 +1,6 @@
 // The structure checks read_mesh runs on a file's bytes before gmsh sees them
-// (io/file_structure.hpp), on the input as the whole file. MESHSWAP_FUZZ_FORMAT picks the
-// check: 0 .msh, 1 .vtk, 2 .mesh. A MeshFileError is the expected answer to a bad file;
+// (io/file_structure.hpp), and our own VTK reader (io/vtk_reader.hpp), on the input as the
+// whole file. MESHSWAP_FUZZ_FORMAT picks the check: 0 .msh, 1 .vtk, 2 .mesh. A MeshFileError is the expected answer to a bad file;
 // anything else escaping (another exception, a crash, a sanitizer report) is a finding.
 #include <cstddef>
 #include <cstdint>
@@ -11,6 +11,7 @@
 #include "io/gmsh_model.hpp"
 #include "io/gmsh_session.hpp"
 #include "io/mesh_file_error.hpp"
+#include "io/vtk_reader.hpp"
 
 namespace {
 using namespace meshswap::io;
@@ -35,7 +36,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     static const detail::NodesPerType nodes(&nodes_per_type);
     detail::check_msh_structure(bytes, "fuzz.msh", nodes);
 #elif MESHSWAP_FUZZ_FORMAT == 1
-    detail::check_vtk_structure(bytes, "fuzz.vtk");
+    (void)detail::read_vtk(bytes, "fuzz.vtk");
 #else
     detail::check_medit_structure(bytes, "fuzz.mesh");
 #endif

@@ -375,7 +375,7 @@ TEST_F(IoHugeCounts, VtkBinary) {
   // Before the structure check read binary files, gmsh asked for 16 GB (2 x 10^9 points) and
   // 48 GB (2 x 10^9 cells) here, and read a lying CELLS size without a word.
   expect_read_cheaply(save("good.vtk", binary_vtk("4", "1", "5", "1")));
-  expect_refused_cheaply(save("points.vtk", binary_vtk(kTera, "1", "5", "1")), {"POINTS declares 1000000000000, more than gmsh reads"});
+  expect_refused_cheaply(save("points.vtk", binary_vtk(kTera, "1", "5", "1")), {"POINTS declares 1000000000000, more than meshswap reads"});
   expect_refused_cheaply(save("points2g.vtk", binary_vtk("2000000000", "1", "5", "1")),
                          {"truncated POINTS section: it declares 2000000000 points"});
   expect_refused_cheaply(save("points63.vtk", binary_vtk(k2To63Minus1, "1", "5", "1")), {"POINTS declares 9223372036854775807"});
