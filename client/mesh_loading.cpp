@@ -16,8 +16,20 @@ std::string describe_read_report(const std::filesystem::path& file, const io::Re
     out += file.string() + ": re-oriented " + std::to_string(report.reoriented_cells) +
            (report.all_reoriented ? " cells (all of them were inverted)" : " inverted cells") + "\n";
   }
+  if (report.merged_facet_copies > 0) {
+    out += file.string() + ": " + std::to_string(report.merged_facet_copies) +
+           " facets listed again (as CGAL writes each surface facet, once from each side) read as one";
+    if (report.interface_faces_from_pairs > 0)
+      out += "; " + std::to_string(report.interface_faces_from_pairs) +
+             " interfaces named by a pair of references, each its own model face";
+    out += "\n";
+  }
+  if (!report.regions_ignored.empty()) out += file.string() + ": " + report.regions_ignored + "\n";
   if (report.classification_inferred) {
-    out += file.string() + ": no classification in the file: one region, boundary grouped into " +
+    const std::string regions = report.regions_from.empty()
+                                    ? "one region"
+                                    : "regions from CELL_DATA " + report.regions_from;
+    out += file.string() + ": no facet classification in the file: " + regions + ", boundary grouped into " +
            std::to_string(report.inferred_model_faces) + " flat model faces\n";
   }
   return out;

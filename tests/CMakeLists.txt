@@ -29,3 +29,4 @@ if(MESHSWAP_BENCH)
   add_subdirectory(bench)   # runs the bench/ programs
 endif()
 add_subdirectory(property)
+add_subdirectory(corpus)

@@ -17,6 +17,7 @@ add_library(meshswap_io STATIC
   read_mesh.cpp
   # checks and classification
   cell_facets.cpp
+  facet_copies.cpp
   cell_geometry.cpp
   validate_shape.cpp
   validate_cells.cpp

@@ -32,6 +32,8 @@ struct ReadReport {
   std::size_t inferred_model_faces = 0;  ///< model entities of dimension dim-1 made by the inference
   std::string regions_from;              ///< .vtk: the CELL_DATA array the regions came from (empty: one region)
   std::string regions_ignored;           ///< .vtk: why a CELL_DATA array of a region name was not used
+  std::size_t merged_facet_copies = 0;   ///< .mesh: facets listed again (CGAL: once per side), dropped
+  std::size_t interface_faces_from_pairs = 0;  ///< .mesh: model faces made for interfaces named by a pair of refs
 };
 
 /// Reads a mesh file, chosen by extension (.msh, .vtk, .mesh); the file's structure is checked

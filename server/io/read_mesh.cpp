@@ -4,6 +4,7 @@
 #include <map>
 
 #include "io/cell_geometry.hpp"
+#include "io/facet_copies.hpp"
 #include "io/file_access.hpp"
 #include "io/file_structure.hpp"
 #include "io/gmsh_model.hpp"
@@ -56,13 +57,19 @@ MeshData read_vtk_mesh(std::string_view bytes, const std::filesystem::path& file
 
 }  // namespace
 
-MeshData detail::checked_mesh_data(MeshData mesh, const std::filesystem::path& file, ReadReport* report) {
+MeshData detail::checked_mesh_data(MeshData mesh, const std::filesystem::path& file, ReadReport* report,
+                                   bool merge_copies) {
   check_arrays(mesh, file);
   ReadReport r;
   r.reoriented_cells = reorient_cells(mesh);
   r.all_reoriented = r.reoriented_cells == mesh.cell_count();
   const auto cell_facets = cell_facets_by_key(mesh);  // for every facet check and inference
   check_cell_structure(mesh, cell_facets, file);
+  if (merge_copies) {
+    const FacetCopies copies = merge_facet_copies(mesh, cell_facets, file);
+    r.merged_facet_copies = copies.dropped;
+    r.interface_faces_from_pairs = copies.interface_faces;
+  }
   if (mesh.facets.empty()) {
     infer_boundary_classification(mesh, cell_facets);
     r.classification_inferred = true;
@@ -86,7 +93,7 @@ MeshData read_mesh(const std::filesystem::path& file, ReadReport* report) {
     check_structure(format, bytes, file);
     mesh = to_mesh_data(load_with_gmsh(file), format, file);
   }
-  return checked_mesh_data(std::move(mesh), file, report);
+  return checked_mesh_data(std::move(mesh), file, report, format == FileFormat::Medit);
 }
 
 MeshData mesh_from_gmsh_model(const std::string& label, ReadReport* report) {

@@ -15,11 +15,13 @@ struct ReadReport;
 namespace meshswap::io::detail {
 
 /// Every check and normalisation read_mesh gives what gmsh produced, in this order:
-/// check_arrays, re-orientation of inverted cells, check_cell_structure, the inferred
-/// classification when no facet is listed, check_arrays again, and
-/// check_facets_and_classification: all of validate_mesh_data, each cell check once.
+/// check_arrays, re-orientation of inverted cells, check_cell_structure, with `merge_copies`
+/// (Medit files) merge_facet_copies (facet_copies.hpp), the inferred classification when no
+/// facet is listed, check_arrays again, and check_facets_and_classification: all of
+/// validate_mesh_data, each cell check once.
 /// Returns a MeshData satisfying mesh_data.hpp or throws MeshFileError(file, reason).
-MeshData checked_mesh_data(MeshData mesh, const std::filesystem::path& file, ReadReport* report);
+MeshData checked_mesh_data(MeshData mesh, const std::filesystem::path& file, ReadReport* report,
+                           bool merge_copies = false);
 
 /// validate_mesh_data is these three, in this order.
 /// check_shape, check_vertex_indices, check_coordinates.
