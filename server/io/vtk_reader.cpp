@@ -81,7 +81,7 @@ class VtkParser {
       else if (unstructured_ && keyword == "CELL_TYPES") cell_types();
       else if (!unstructured_ && is_polydata_list(keyword)) cell_list(std::string(keyword), keyword);
       else if (keyword == "METADATA") metadata();
-      else if (keyword == "FIELD") field(nullptr);
+      else if (keyword == "FIELD") field(false);
       else if (keyword == "CELL_DATA" || keyword == "POINT_DATA") {
         if (!attributes(keyword == "CELL_DATA")) break;
       } else break;  // nothing a mesh is made of follows
@@ -229,7 +229,7 @@ class VtkParser {
         if (!scalars(n, cell_data)) return false;
       } else if (keyword == "FIELD") {
         in_.token();
-        if (!field(cell_data ? &n : nullptr)) return false;
+        if (!field(cell_data)) return false;
       } else if (keyword == "METADATA") {
         in_.token();
         metadata();
@@ -266,9 +266,10 @@ class VtkParser {
     return skip_array("SCALARS " + excerpt(name), "values", n, static_cast<int>(components), *type);
   }
 
-  /// FIELD name k / k x (array components tuples type / values). `cells` is the cell count
-  /// when the field is cell data (its arrays of one component per cell may be regions).
-  bool field(const std::int64_t* cells) {
+  /// FIELD name k / k x (array components tuples type / values). In cell data, an array of
+  /// one component and a region name is kept whatever its count (vtk_mesh says why one of
+  /// the wrong count is not used).
+  bool field(bool cell_data) {
     in_.token();  // the field's name
     const auto arrays = in_.count("FIELD");
     for (std::int64_t a = 0; a < arrays; ++a) {
@@ -280,7 +281,7 @@ class VtkParser {
       if (!type) return false;
       if (components < 1 || components > 64)
         in_.fail("FIELD array " + excerpt(name) + " has " + std::to_string(components) + " components (1 to 64)");
-      const bool regions = cells && components == 1 && tuples == *cells && is_region_name(name);
+      const bool regions = cell_data && components == 1 && is_region_name(name);
       if (regions ? !read_region_array(name, "FIELD array", tuples, *type)
                   : !skip_array("FIELD array " + excerpt(name), "tuples", tuples, static_cast<int>(components), *type))
         return false;
@@ -315,10 +316,11 @@ class VtkParser {
     return true;
   }
 
-  /// METADATA: lines up to an empty one (or the end of the file).
+  /// METADATA: lines up to an empty one (or the end of the file, where the rest of the line
+  /// is empty). Not at_end(): it skips whitespace, the empty line with it.
   void metadata() {
     in_.skip_line();
-    while (!in_.at_end()) {
+    for (;;) {
       const auto line = in_.rest_of_line();
       if (line.find_first_not_of(" \t\r") == std::string_view::npos) return;
     }
