@@ -2,7 +2,8 @@
 // (tests/fuzz/corpus/ holds its committed output). Not a fuzz target; deterministic.
 //   structure and read_mesh targets: small valid files (the fixtures' unit square and cube,
 //     a 2x1x1 box of cubes) as our writers write them (.msh 4.1, .vtk, .mesh) and as gmsh
-//     rewrites the .msh (4.1 binary, 2.2 ASCII and binary)
+//     rewrites the .msh (4.1 binary, 2.2 ASCII and binary); for fuzz_vtk_structure also in
+//     VTK's 5.1 layout, ASCII and BINARY (the tests' writer of it, vtk51_writer.hpp)
 //   fuzz_mesh_checks: those meshes in its byte encoding
 //   fuzz_mesh_dispatch, fuzz_rpc_wire: call sequences recorded against a fresh fixture mesh
 //     (so the handles in them are the ones a fresh mesh hands out)
@@ -26,6 +27,7 @@
 #include "io/gmsh_session.hpp"
 #include "io/mesh_io.hpp"
 #include "io/validate_steps.hpp"
+#include "../server/io/vtk51_writer.hpp"
 
 namespace {
 namespace fs = std::filesystem;
@@ -113,6 +115,16 @@ std::string checks_encoding(const io::MeshData& m, bool with_facets) {
   return out;
 }
 
+/// `mesh` in the 5.1 layout as VTK 9 writes it (OFFSETS and CONNECTIVITY of vtktypeint64,
+/// METADATA blocks, the regions in a FIELD array), ASCII and BINARY.
+void vtk51_seeds(const fs::path& out, const std::string& name, const io::MeshData& mesh) {
+  io::test::Vtk51Content v = io::test::vtk51_of(mesh);
+  v.cell_data.push_back(io::test::region_array("CellEntityIds", mesh));
+  for (const bool binary : {false, true})
+    write_bytes(out / "fuzz_vtk_structure" / (name + (binary ? "-51-binary.vtk" : "-51.vtk")),
+                io::test::vtk51_text(v, {binary, "vtktypeint64", true}));
+}
+
 void file_seeds(const fs::path& out) {
   const fs::path tmp = out / ".tmp";
   fs::create_directories(tmp);
@@ -138,6 +150,7 @@ void file_seeds(const fs::path& out) {
         if (name != "box2") write_bytes(out / "fuzz_read_mesh" / (name + variant + ".msh"), b);
       }
     }
+    vtk51_seeds(out, name, mesh);
     write_bytes(out / "fuzz_mesh_checks" / name, checks_encoding(mesh, false));
     write_bytes(out / "fuzz_mesh_checks" / (name + "-facets"), checks_encoding(mesh, true));
   }

@@ -10,6 +10,7 @@ meshswap_test(test_server_io
   test_bad_content.cpp
   test_write_errors.cpp
   test_truncation.cpp
+  test_vtk_reader.cpp
 )
 target_link_libraries(test_server_io PRIVATE meshswap_io meshswap_gmsh)
 

@@ -23,6 +23,7 @@
 #include "io/gmsh_session.hpp"
 #include "io/mesh_io.hpp"
 #include "io_test_support.hpp"
+#include "vtk51_writer.hpp"
 
 namespace meshswap::io::test {
 /// The largest request to operator new since the last reset (watched_new.cpp).
@@ -403,6 +404,61 @@ TEST_F(IoHugeCounts, VtkOtherDatasets) {
   expect_refused_cheaply(save("polygon200.vtk", poly + big + "\n"), {"cell 0 has 200 points"});
   expect_refused_cheaply(save("polybin.vtk", binary_vtk("2000000000", "1", "5", "1", "POLYDATA")), {"truncated POINTS section"});
   expect_refused_cheaply(save("grid.vtk", replaced(poly, "POLYDATA", "STRUCTURED_POINTS")), {"unsupported VTK dataset"});
+}
+
+/// The unit tet in the 5.1 layout (CELLS 2 4: 2 offsets, 4 point indices), with `offsets`;
+/// with `regions`, its tag in a CELL_DATA FIELD array "CellEntityIds 1 1 int".
+std::string vtk51_tet(const test::Vtk51Layout& layout, std::vector<std::int64_t> offsets = {0, 4}, bool regions = false) {
+  test::Vtk51Content v;
+  v.xyz = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1};
+  v.offsets = std::move(offsets);
+  v.connectivity = {0, 1, 2, 3};
+  v.types = {10};
+  if (regions) v.cell_data.push_back({"CellEntityIds", {1}});
+  return test::vtk51_text(v, layout);
+}
+
+TEST_F(IoHugeCounts, Vtk51CellArrays) {
+  // CELLS m size of the 5.1 layout: m offsets, then size point indices. A count beyond what
+  // follows must fail at the OFFSETS data (ASCII), at the header (binary: above 2^31 - 1) or
+  // before the data is read (binary: the bytes left); a size beyond the last offset, there.
+  const std::string t = kTera, max = k2To63Minus1, two_g = "2000000000";
+  const test::Vtk51Layout ascii{false, "vtktypeint64", false};
+  expect_read_cheaply(save("good.vtk", vtk51_tet(ascii)));
+  for (const auto& count : {t, max, two_g}) {
+    expect_refused_cheaply(save("offsets" + count + ".vtk", replaced(vtk51_tet(ascii), "CELLS 2 4", "CELLS " + count + " 4")),
+                           {"truncated OFFSETS section: it declares " + count + " offsets but holds only 2"});
+    expect_refused_cheaply(save("size" + count + ".vtk", replaced(vtk51_tet(ascii), "CELLS 2 4", "CELLS 2 " + count)),
+                           {"CELLS declares " + count + " point indices but its offsets end at 4"});
+  }
+  expect_refused_cheaply(save("cell.vtk", replaced(vtk51_tet(ascii, {0, 1000000000000}), "CELLS 2 4", "CELLS 2 " + t)),
+                         {"cell 0 has 1000000000000 points"});
+  // A region array of any count is read (to say why it is not used): its count is not believed either.
+  const std::string tagged = vtk51_tet(ascii, {0, 4}, true);
+  for (const auto& count : {t, max})
+    expect_refused_cheaply(save("field" + count + ".vtk", replaced(tagged, "CellEntityIds 1 1 int", "CellEntityIds 1 " + count + " int")),
+                           {"truncated", "FIELD array CellEntityIds", "after 1 of " + count + " values"});
+
+  for (const char* index_type : {"vtktypeint64", "vtktypeint32"}) {
+    const test::Vtk51Layout binary{true, index_type, false};
+    const std::string tag = std::string("-") + index_type;
+    expect_read_cheaply(save("good" + tag + ".vtk", vtk51_tet(binary)));
+    for (const auto& count : {t, max}) {
+      expect_refused_cheaply(save("offsets" + count + tag + ".vtk", replaced(vtk51_tet(binary), "CELLS 2 4", "CELLS " + count + " 4")),
+                             {"CELLS declares " + count + ", more than meshswap reads (2147483647)"});
+      expect_refused_cheaply(save("size" + count + tag + ".vtk", replaced(vtk51_tet(binary), "CELLS 2 4", "CELLS 2 " + count)),
+                             {"CELLS declares " + count + ", more than meshswap reads (2147483647)"});
+    }
+    expect_refused_cheaply(save("offsets2g" + tag + ".vtk", replaced(vtk51_tet(binary), "CELLS 2 4", "CELLS " + two_g + " 4")),
+                           {"truncated OFFSETS section: it declares 2000000000 offsets"});
+    expect_refused_cheaply(save("size2g" + tag + ".vtk", replaced(vtk51_tet(binary), "CELLS 2 4", "CELLS 2 " + two_g)),
+                           {"CELLS declares 2000000000 point indices but its offsets end at 4"});
+    expect_refused_cheaply(save("cell2g" + tag + ".vtk", replaced(vtk51_tet(binary, {0, 2000000000}), "CELLS 2 4", "CELLS 2 " + two_g)),
+                           {"cell 0 has 2000000000 points"});
+    expect_refused_cheaply(save("field2g" + tag + ".vtk", replaced(vtk51_tet(binary, {0, 4}, true), "CellEntityIds 1 1 int",
+                                                                   "CellEntityIds 1 " + two_g + " int")),
+                           {"truncated FIELD array CellEntityIds section: it declares 2000000000 values"});
+  }
 }
 
 std::string medit(const std::string& vertices, const std::string& tets) {

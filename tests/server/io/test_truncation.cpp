@@ -12,6 +12,7 @@
 #include "io/gmsh_session.hpp"
 #include "io/mesh_io.hpp"
 #include "io_test_support.hpp"
+#include "vtk51_writer.hpp"
 
 namespace meshswap::io {
 namespace {
@@ -133,6 +134,30 @@ TEST_F(IoTruncation, Msh22Binary) { cut_everywhere(binary_file(cube(), 2.2, "bin
 TEST_F(IoTruncation, Vtk) {
   write_mesh(cube(), dir / "cube.vtk");
   cut_everywhere(dir / "cube.vtk", false);
+}
+
+/// The cube in the 5.1 layout (vtk51_writer.hpp), with its regions as a FIELD array and
+/// VTK 9's METADATA blocks.
+std::string cube_51(const test::Vtk51Layout& layout) {
+  const MeshData cube = test::kuhn_cube();
+  test::Vtk51Content v = test::vtk51_of(cube);
+  v.cell_data.push_back(test::region_array("CellEntityIds", cube));
+  return test::vtk51_text(v, layout);
+}
+
+// A cut that leaves out CELL_DATA (or only a METADATA block's end) is a whole file of the
+// same mesh: more than whitespace may go.
+TEST_F(IoTruncation, Vtk51Ascii) {
+  test::write_text(dir / "cube51.vtk", cube_51({false, "vtktypeint64", true}));
+  cut_everywhere(dir / "cube51.vtk", false);
+}
+
+TEST_F(IoTruncation, Vtk51Binary) {
+  for (const char* index_type : {"vtktypeint64", "vtktypeint32"}) {
+    SCOPED_TRACE(index_type);
+    test::write_text(dir / "cube51-binary.vtk", cube_51({true, index_type, true}));
+    cut_everywhere(dir / "cube51-binary.vtk", false);
+  }
 }
 
 TEST_F(IoTruncation, Medit) {
