@@ -8,7 +8,7 @@ packages=(
   capnproto libcapnp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libgmsh-dev gmsh libcgal-dev
-  python3 python3-numpy python3-matplotlib
+  python3 python3-numpy python3-matplotlib python3-meshio   # meshio: the corpus test
   valgrind time
   clang libclang-rt-14-dev llvm   # the sanitized build (preset sanitize): clang, its sanitizer and
                                   # libFuzzer runtimes, llvm-symbolizer for readable reports

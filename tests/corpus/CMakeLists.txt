@@ -5,3 +5,15 @@
 # program reads Medit files back with CGAL. CGAL's headers are not held to our warnings.
 add_executable(make_cgal_medit make_cgal_medit.cpp)
 target_link_libraries(make_cgal_medit PRIVATE CGAL::CGAL)
+
+# Debian's python3, where Debian's python3-meshio is (another python3 may come first on PATH).
+find_program(MESHSWAP_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+meshswap_test(test_corpus test_corpus.cpp)
+target_include_directories(test_corpus PRIVATE ${PROJECT_SOURCE_DIR}/tests/client)
+target_link_libraries(test_corpus PRIVATE meshswap_property_support meshswap_io meshswap_gmsh)
+target_compile_definitions(test_corpus PRIVATE
+  MESHSWAP_BINARY="$<TARGET_FILE:meshswap>"
+  MAKE_CGAL_MEDIT="$<TARGET_FILE:make_cgal_medit>"
+  MESHIO_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/meshio_corpus.py"
+  MESHSWAP_PYTHON="${MESHSWAP_PYTHON}")
+add_dependencies(test_corpus meshswap make_cgal_medit)

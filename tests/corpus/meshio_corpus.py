@@ -5,6 +5,8 @@
       format and encoding meshio writes that meshswap reads, under the region names a meshio
       user would give each format (gmsh:physical and gmsh:geometrical for .msh, medit:ref for
       .mesh, the source's CellEntityIds for .vtk); prints the names written, one per line.
+      Not msh 4.1: from a mesh without gmsh:dim_tags (which only a .msh read gives) meshio 5
+      writes no $Entities, and gmsh itself refuses the file ("Unknown entity").
   meshio_corpus.py read FILE
       prints what meshio reads from FILE as JSON: the number of points, the number of cells
       of each type, and the region tag of each cell of the mesh's own dimension (from the
@@ -39,8 +41,6 @@ def write(source, outdir):
         "meshio-42-binary.vtk": lambda f: meshio.vtk.write(f, plain, fmt_version="4.2", binary=True),
         "meshio-22-ascii.msh": lambda f: meshio.write(f, gmsh, file_format="gmsh22", binary=False),
         "meshio-22-binary.msh": lambda f: meshio.write(f, gmsh, file_format="gmsh22", binary=True),
-        "meshio-41-ascii.msh": lambda f: meshio.write(f, gmsh, file_format="gmsh", binary=False),
-        "meshio-41-binary.msh": lambda f: meshio.write(f, gmsh, file_format="gmsh", binary=True),
         "meshio-ascii.mesh": lambda f: meshio.write(f, medit, file_format="medit"),
     }
     for name, writer in files.items():

@@ -1,0 +1,231 @@
+// The corpus: mesh files written by the field's own tools, made here by the tools themselves
+// (meshio through Debian's python3-meshio, gmsh through its API, CGAL's Mesh_3 through
+// make_cgal_medit). Each must read, swap through the command line keeping every invariant of
+// the property tests (tests/property/mesh_invariants.hpp), and the swapped file must read back
+// in the tool it came from with the same cells and regions.
+#include <gmsh.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <sstream>
+
+#include "io/gmsh_session.hpp"
+#include "io/mesh_io.hpp"
+#include "mesh_invariants.hpp"
+#include "random_meshes.hpp"
+#include "run_cli.hpp"
+
+namespace meshswap::testing {
+namespace {
+
+/// A shell command's exit code and standard output (standard error goes with it).
+CliResult run_command(const std::string& command) {
+  static TempDir scratch;
+  const auto out = scratch / "stdout";
+  const int status = std::system((command + " >'" + out.string() + "' 2>&1").c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), {}};
+}
+
+std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+
+/// The region tag of every cell, sorted: what another tool must read back.
+std::vector<int> region_tags(const io::MeshData& mesh) {
+  std::vector<int> tags;
+  for (const auto& r : mesh.cell_class) tags.push_back(r.tag);
+  std::sort(tags.begin(), tags.end());
+  return tags;
+}
+
+class Corpus : public ::testing::Test {
+ protected:
+  /// `in` swapped by the CLI into `out` (the format of out's extension), and returned. The
+  /// invariants are held on the same swap written as .msh, which keeps every classification
+  /// (.vtk keeps the regions only, .mesh no vertex classification); `out` must hold its cells.
+  io::MeshData swapped(const std::filesystem::path& in, const std::filesystem::path& out) {
+    const io::MeshData before = io::read_mesh(in);
+    const std::string criteria = before.dim == 3 ? "delaunay,max-min-sine" : "delaunay,min-max-angle";
+    const auto full = std::filesystem::path(out).replace_extension(".full.msh");
+    for (const auto& target : {full, out}) {
+      const CliResult r = run_cli("swap " + quoted(in) + " " + quoted(target) + " --criterion " + criteria);
+      EXPECT_EQ(r.exit_code, 0) << in << ": " << r.err;
+    }
+    const io::MeshData after = io::read_mesh(full);
+    const MeshInvariants kept = invariants_of(after);
+    for (const auto& problem : kept.problems) ADD_FAILURE() << full << ": " << problem;
+    for (const auto& broken : swap_broke(invariants_of(before), kept, true)) ADD_FAILURE() << in << " -> " << full << ": " << broken;
+    const io::MeshData written = io::read_mesh(out);
+    EXPECT_EQ(written.cells, after.cells) << out;
+    EXPECT_EQ(written.cell_class, after.cell_class) << out;
+    return written;
+  }
+
+  TempDir dir;
+};
+
+// ---- meshio
+
+/// meshio's reading of `file`: points, cells per type, region tags of the mesh's own cells.
+struct MeshioView {
+  std::size_t points = 0;
+  std::map<std::string, std::size_t> cells;
+  std::vector<int> regions;
+};
+
+MeshioView meshio_read(const std::filesystem::path& file) {
+  const CliResult r = run_command(std::string(MESHSWAP_PYTHON) + " " + MESHIO_CORPUS + " read " + quoted(file));
+  EXPECT_EQ(r.exit_code, 0) << "meshio could not read " << file << ": " << r.out;
+  // {"points": N, "cells": {"tetra": N, ...}, "regions": [t, ...]}: read without a JSON library.
+  MeshioView v;
+  std::string text = r.out.substr(std::min(r.out.find('{'), r.out.size()));
+  for (char& c : text)
+    if (c == '{' || c == '}' || c == '[' || c == ']' || c == ',' || c == ':' || c == '"') c = ' ';
+  std::istringstream in(text);
+  std::string word;
+  while (in >> word) {
+    if (word == "points") in >> v.points;
+    else if (word == "regions") for (int t; in >> t;) v.regions.push_back(t);
+    else if (word != "cells") in >> v.cells[word];
+  }
+  std::sort(v.regions.begin(), v.regions.end());
+  return v;
+}
+
+TEST_F(Corpus, MeshioFilesReadSwapAndReadBackInMeshio) {
+  // Two regions, coordinates that are doubles: written by our writer as .vtk, then by
+  // meshio in each format and encoding of its own that we read.
+  const io::MeshData source = random_cube_mesh(7, 2, 300);
+  io::write_mesh(source, dir / "source.vtk");
+  const io::MeshData read_source = io::read_mesh(dir / "source.vtk");
+  const CliResult made = run_command(std::string(MESHSWAP_PYTHON) + " " + MESHIO_CORPUS + " write " +
+                                     quoted(dir / "source.vtk") + " " + quoted(dir.path()));
+  ASSERT_EQ(made.exit_code, 0) << made.out;
+  std::istringstream names(made.out);
+  std::vector<std::string> files;
+  for (std::string name; names >> name;)
+    if (name.starts_with("meshio-")) files.push_back(name);
+  ASSERT_EQ(files.size(), 7u) << made.out;
+
+  const io::MeshData reference = swapped(dir / "source.vtk", dir / "reference.msh");
+  for (const auto& name : files) {
+    SCOPED_TRACE(name);
+    const auto file = dir / name;
+    io::ReadReport report;
+    const io::MeshData read = io::read_mesh(file, &report);
+    // meshio writes every point and cell as it read them, and the regions under its names.
+    EXPECT_EQ(read.xyz, read_source.xyz);
+    EXPECT_EQ(read.cells, read_source.cells);
+    EXPECT_EQ(read.cell_class, read_source.cell_class);
+    // So the swap gives the same cells as from our own file; and meshio reads its result.
+    const std::string ext = file.extension().string();
+    const io::MeshData after = swapped(file, dir / ("out-" + name));
+    EXPECT_EQ(after.cells, reference.cells);
+    EXPECT_EQ(after.cell_class, reference.cell_class);
+    if (ext == ".msh") continue;  // meshio 5 cannot read .msh files with groups on some entities only
+    MeshioView back = meshio_read(dir / ("out-" + name));
+    EXPECT_EQ(back.points, after.vertex_count());
+    EXPECT_EQ(back.cells["tetra"], after.cell_count());
+    EXPECT_EQ(back.regions, region_tags(after));
+  }
+}
+
+// ---- gmsh
+
+/// gmsh's reading of `file`: the tets of each volume entity.
+std::map<int, std::size_t> gmsh_tets_per_volume(const std::filesystem::path& file) {
+  const io::GmshSession session;
+  io::GmshSession::clear_models();
+  gmsh::open(file.string());
+  std::map<int, std::size_t> tets;
+  gmsh::vectorpair volumes;
+  gmsh::model::getEntities(volumes, 3);
+  for (const auto& [dim, tag] : volumes) {
+    std::vector<std::size_t> tags, nodes;
+    gmsh::model::mesh::getElementsByType(4, tags, nodes, tag);
+    if (!tags.empty()) tets[tag] = tags.size();
+  }
+  io::GmshSession::clear_models();
+  return tets;
+}
+
+std::map<int, std::size_t> cells_per_region(const io::MeshData& mesh) {
+  std::map<int, std::size_t> out;
+  for (const auto& r : mesh.cell_class) ++out[r.tag];
+  return out;
+}
+
+/// Two boxes side by side, fragmented so they share their interface, volumes in physical
+/// groups (the usual way: a group per material), meshed; saved in each version and encoding,
+/// with and without Mesh.SaveAll.
+std::vector<std::filesystem::path> make_gmsh_files(const TempDir& dir) {
+  const io::GmshSession session;
+  io::GmshSession::clear_models();
+  gmsh::model::occ::addBox(0, 0, 0, 1, 1, 1, 1);
+  gmsh::model::occ::addBox(1, 0, 0, 1, 1, 1, 2);
+  gmsh::vectorpair out;
+  std::vector<gmsh::vectorpair> map;
+  gmsh::model::occ::fragment({{3, 1}}, {{3, 2}}, out, map);
+  gmsh::model::occ::synchronize();
+  gmsh::model::addPhysicalGroup(3, {1}, 11);
+  gmsh::model::addPhysicalGroup(3, {2}, 12);
+  gmsh::option::setNumber("Mesh.MeshSizeMax", 0.3);
+  gmsh::model::mesh::generate(3);
+  std::vector<std::filesystem::path> files;
+  for (const double version : {2.2, 4.1})
+    for (const int binary : {0, 1})
+      for (const int save_all : {0, 1}) {
+        gmsh::option::setNumber("Mesh.MshFileVersion", version);
+        gmsh::option::setNumber("Mesh.Binary", binary);
+        gmsh::option::setNumber("Mesh.SaveAll", save_all);
+        files.push_back(dir / ("gmsh-" + std::string(version == 2.2 ? "22" : "41") + (binary ? "-binary" : "-ascii") +
+                               (save_all ? "-saveall" : "") + ".msh"));
+        gmsh::write(files.back().string());
+      }
+  io::GmshSession::clear_models();
+  return files;
+}
+
+TEST_F(Corpus, GmshFilesReadSwapAndReadBackInGmsh) {
+  for (const auto& file : make_gmsh_files(dir)) {
+    SCOPED_TRACE(file.filename().string());
+    const std::map<int, std::size_t> written = gmsh_tets_per_volume(file);
+    ASSERT_EQ(written.size(), 2u);
+    EXPECT_EQ(cells_per_region(io::read_mesh(file)), written);
+    const auto out = dir / ("out-" + file.filename().string());
+    const io::MeshData after = swapped(file, out);
+    EXPECT_EQ(gmsh_tets_per_volume(out), cells_per_region(after));
+  }
+}
+
+// ---- CGAL
+
+TEST_F(Corpus, CgalTwoMaterialMeditReadsSwapsAndReadsBackInCgal) {
+  const auto file = dir / "cgal.mesh";
+  const CliResult made = run_command(std::string(MAKE_CGAL_MEDIT) + " " + quoted(file) + " --size 0.15");
+  ASSERT_EQ(made.exit_code, 0) << made.out;
+  // "cells N facets F": the complex's cells and surface facets, as CGAL counts them.
+  std::istringstream counts(made.out.substr(made.out.find("cells ")));
+  std::string word;
+  std::size_t cells = 0, facets = 0;
+  counts >> word >> cells >> word >> facets;
+  ASSERT_GT(facets, 0u) << made.out;
+
+  io::ReadReport report;
+  const io::MeshData read = io::read_mesh(file, &report);
+  EXPECT_EQ(read.cell_count(), cells);
+  EXPECT_EQ(read.facet_count(), facets) << "each facet once";
+  EXPECT_EQ(report.merged_facet_copies, facets) << "CGAL writes each facet twice";
+  EXPECT_EQ(report.interface_faces_from_pairs, 1u) << "one interface, between subdomains 1 and 2";
+  const auto regions = cells_per_region(read);
+  ASSERT_EQ(regions.size(), 2u);
+
+  const auto out = dir / "cgal-swapped.mesh";
+  const io::MeshData after = swapped(file, out);
+  EXPECT_EQ(cells_per_region(after).size(), 2u);
+  const CliResult back = run_command(std::string(MAKE_CGAL_MEDIT) + " --check " + quoted(out));
+  ASSERT_EQ(back.exit_code, 0) << back.out;
+  EXPECT_NE(back.out.find("cells " + std::to_string(after.cell_count()) + " subdomains 1,2"), std::string::npos) << back.out;
+}
+
+}  // namespace
+}  // namespace meshswap::testing
