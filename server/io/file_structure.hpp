@@ -7,8 +7,8 @@
 // the faults on which gmsh 4.8 crashes (segmentation fault) instead of reporting them: an
 // element on an undefined node (msh 2.2: node N+1 of 1..N; msh 4.1: node -1), a msh 4.1 node
 // tag below 0 or above INT_MAX, out-of-range
-// dimensions and tags (e.g. a $PhysicalNames dimension beyond int), a VTK point index out of
-// range or a VTK cell with fewer points than its type. Beyond that gmsh parses the content.
+// dimensions and tags (e.g. a $PhysicalNames dimension beyond int). Beyond that gmsh parses
+// the content. (.vtk files are not read by gmsh: vtk_reader.hpp checks them as it reads.)
 #include <filesystem>
 #include <functional>
 #include <string_view>

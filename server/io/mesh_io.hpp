@@ -1,6 +1,6 @@
 #pragma once
-// Mesh files <-> MeshData. Reading goes through gmsh (.msh 2.2/4.1 ASCII or binary, legacy
-// .vtk, Medit .mesh); writing uses our own writers (.msh 4.1 ASCII, legacy ASCII .vtk, Medit
+// Mesh files <-> MeshData. Reading goes through gmsh (.msh 2.2/4.1 ASCII or binary, Medit
+// .mesh) or our own reader (legacy .vtk 2.0-5.1, vtk_reader.hpp); writing uses our own writers (.msh 4.1 ASCII, legacy ASCII .vtk, Medit
 // .mesh) because gmsh's writers print coordinates with too few digits (%.16g) for bit-exact
 // round trips; ours print the shortest text that reads back to the same double.
 //
@@ -11,8 +11,8 @@
 //   .mesh: the same element refs (cells, facets, 3D lines); vertex classification is
 //          re-derived by gmsh (lowest-dimensional element entity touching the vertex), points,
 //          model boundaries and physical groups are lost;
-//   .vtk : coordinates and cells only; the classification is inferred again on reading (gmsh
-//          ignores CellEntityIds), so several regions come back as one.
+//   .vtk : coordinates, cells and regions (CellEntityIds); the rest of the classification is
+//          inferred again on reading.
 #include <cstddef>
 #include <filesystem>
 #include <string>
@@ -45,7 +45,8 @@ struct ReadReport {
 /// satisfies every invariant of mesh_data.hpp, or throws MeshFileError naming the file and
 /// the reason; never returns a partial mesh. Inverted cells are re-oriented (two vertices
 /// swapped) and counted in *report. A file that lists no facets (every .vtk) is classified by
-/// infer_boundary_classification. A file that lists some boundary facets but not all is an
+/// infer_boundary_classification. A .mesh file's facet listed more than once is one facet
+/// (facet_copies.hpp: CGAL lists each twice); any other format's is an error. A file that lists some boundary facets but not all is an
 /// error. The result is in a canonical order: vertices, cells, facets and lower elements by
 /// the file's node/element tag (file order for .vtk/.mesh), lower elements points first then
 /// lines, model entities and physical groups by (dim, tag), a group's entity tags increasing.

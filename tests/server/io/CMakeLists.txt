@@ -11,6 +11,7 @@ meshswap_test(test_server_io
   test_write_errors.cpp
   test_truncation.cpp
   test_vtk_reader.cpp
+  test_facet_copies.cpp
 )
 target_link_libraries(test_server_io PRIVATE meshswap_io meshswap_gmsh)
 
