@@ -13,17 +13,17 @@
 namespace meshswap::io::detail {
 namespace {
 
-struct Listed {
+struct ListedFacet {
   FacetKey key;
   std::size_t facet;
 };
 
-std::vector<Listed> listed_by_key(const MeshData& mesh) {
+std::vector<ListedFacet> listed_by_key(const MeshData& mesh) {
   const auto per = static_cast<std::size_t>(mesh.dim);
-  std::vector<Listed> out(mesh.facet_count());
+  std::vector<ListedFacet> out(mesh.facet_count());
   for (std::size_t f = 0; f < out.size(); ++f) out[f] = {facet_key(std::span(mesh.facets).subspan(f * per, per)), f};
   std::sort(out.begin(), out.end(),
-            [](const Listed& a, const Listed& b) { return key_then_less(a.key, a.facet, b.key, b.facet); });
+            [](const ListedFacet& a, const ListedFacet& b) { return key_then_less(a.key, a.facet, b.key, b.facet); });
   return out;
 }
 

@@ -11,7 +11,7 @@
 namespace meshswap::io::detail {
 namespace {
 
-constexpr int kVertex = 1, kLine = 3, kTriangle = 5, kTetrahedron = 10;
+constexpr int kVtkVertex = 1, kVtkLine = 3, kVtkTriangle = 5, kVtkTetrahedron = 10;
 
 std::string type_name(int type) {
   switch (type) {
@@ -37,13 +37,13 @@ std::string type_name(int type) {
 int mesh_dimension(const VtkContent& content, const std::filesystem::path& file) {
   for (std::size_t c = 0; c < content.cell_count(); ++c) {
     const int t = content.types[c];
-    if (t == kVertex || t == kLine || t == kTriangle || t == kTetrahedron) continue;
+    if (t == kVtkVertex || t == kVtkLine || t == kVtkTriangle || t == kVtkTetrahedron) continue;
     throw MeshFileError(file, "unsupported element type: VTK type " + std::to_string(t) + " (" + type_name(t) + ") of cell " +
                                   std::to_string(c) + "; only linear triangles and tetrahedra, with lines and vertices, are supported");
   }
   const auto has = [&](int type) { return std::find(content.types.begin(), content.types.end(), type) != content.types.end(); };
-  if (has(kTetrahedron)) return 3;
-  if (has(kTriangle)) return 2;
+  if (has(kVtkTetrahedron)) return 3;
+  if (has(kVtkTriangle)) return 2;
   throw MeshFileError(file, "empty mesh: no cells (tetrahedra or triangles)");
 }
 
@@ -85,7 +85,7 @@ VtkMesh read_vtk(std::string_view bytes, const std::filesystem::path& file) {
   VtkMesh out;
   MeshData& mesh = out.mesh;
   mesh.dim = mesh_dimension(content, file);
-  const int type = mesh.dim == 3 ? kTetrahedron : kTriangle;
+  const int type = mesh.dim == 3 ? kVtkTetrahedron : kVtkTriangle;
   mesh.xyz = content.xyz;
   for (std::size_t c = 0; c < content.cell_count(); ++c)
     if (content.types[c] == type)

@@ -22,6 +22,10 @@ constexpr const char* kMsh22 =
 constexpr const char* kVtk =
     "# vtk DataFile Version 2.0\ntet\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS POINTS double\n0 0 0\n1 0 0\n0 1 0\n"
     "0 0 1\nCELLS CELLS 5\n4 0 1 2 3\nCELL_TYPES 1\n10\n";
+/// The unit tet in VTK 5.1's layout (OFFSETS and CONNECTIVITY arrays), as meshio writes it.
+constexpr const char* kVtk51 =
+    "# vtk DataFile Version 5.1\ntet\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 double\n0 0 0\n1 0 0\n0 1 0\n"
+    "0 0 1\nCELLS 2 4\nOFFSETS vtktypeint64\n0 4\nCONNECTIVITY vtktypeint64\n0 1 2 3\nCELL_TYPES 1\n10\n";
 constexpr const char* kMedit =
     "MeshVersionFormatted 2\nDimension 3\nVertices\nVERTICES\n0 0 0 1\n1 0 0 1\n0 1 0 1\n0 0 1 1\n"
     "Tetrahedra\nTETS\n1 2 3 4 1\nEnd\n";
@@ -196,6 +200,16 @@ const std::vector<BadInput>& bad_inputs() {
          "# vtk DataFile Version 2.0\nq\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 double\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n"
          "CELLS 1 5\n4 0 1 2 3\nCELL_TYPES 1\n9\n",
          {"unsupported element type", "Quadrilateral"}},
+        // ---- the layouts other tools write: VTK 5.1's cell arrays, CGAL's facets listed twice
+        {"Vtk51OffsetsNotFromZero", "offsets.vtk", replaced(kVtk51, {{"OFFSETS vtktypeint64\n0 4", "OFFSETS vtktypeint64\n1 4"}}),
+         {"OFFSETS of CELLS starts at 1, not 0"}},
+        {"Vtk51CutInConnectivity", "cut.vtk", std::string(kVtk51).substr(0, std::string(kVtk51).find("0 1 2 3") + 5),
+         {"truncated", "CONNECTIVITY"}},
+        {"Vtk51WithoutConnectivity", "noconn.vtk", replaced(kVtk51, {{"CONNECTIVITY", "CONNECTIONS"}}),
+         {"must be followed by CONNECTIVITY"}},
+        {"MeditCopiesWithDifferentReferencesOnTheBoundary", "copies.mesh",
+         replaced(medit(), {{"Tetrahedra", "Triangles\n2\n1 2 3 1\n3 2 1 2\nTetrahedra"}}),
+         {"facet (0 1 2) is listed 2 times with the references 1 and 2"}},
         {"EmptyMesh", "empty.msh", msh22("4", "0").replace(msh22("4", "0").find("1 4 2 0 1 1 2 3 4\n"), 18, ""),
          {"empty mesh", "no cells"}},
         {"OnlyLines", "lines.msh", replaced(tet22, {{"1 4 2 0 1 1 2 3 4", "1 1 2 0 1 1 2"}}), {"empty mesh"}},
@@ -274,6 +288,9 @@ TEST(BadInputCliFixtures, TheUnharmedFixturesAreGoodFiles) {
   TempDir dir;
   const std::vector<std::pair<std::string, std::string>> good{
       {"tet.msh", msh22()}, {"tet.vtk", vtk()}, {"tet.mesh", medit()}, {"binary.msh", binary_msh22()},
+      {"tet51.vtk", kVtk51},
+      {"copies.mesh", replaced(medit(), {{"Tetrahedra", "Triangles\n8\n1 2 3 1\n3 2 1 1\n1 2 4 1\n4 2 1 1\n2 3 4 1\n"
+                                                      "4 3 2 1\n1 3 4 1\n4 3 1 1\nTetrahedra"}})},
       {"two.msh", msh22_of({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}}, {{4, 1, {1, 2, 3, 4}}, {4, 1, {2, 3, 4, 5}}})},
       {"square.msh", msh22_of({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}, {{2, 1, {1, 2, 3}}, {2, 1, {3, 2, 4}}})}};
   for (const auto& [name, text] : good) {
