@@ -26,11 +26,10 @@ std::string describe_read_report(const std::filesystem::path& file, const io::Re
   }
   if (!report.regions_ignored.empty()) out += file.string() + ": " + report.regions_ignored + "\n";
   if (report.classification_inferred) {
-    const std::string regions = report.regions_from.empty()
-                                    ? "one region"
-                                    : "regions from CELL_DATA " + report.regions_from;
-    out += file.string() + ": no facet classification in the file: " + regions + ", boundary grouped into " +
-           std::to_string(report.inferred_model_faces) + " flat model faces\n";
+    const std::string regions = report.regions == 1 ? "one region" : std::to_string(report.regions) + " regions";
+    const std::string from = report.regions_from.empty() ? "" : " (from CELL_DATA " + report.regions_from + ")";
+    out += file.string() + ": no facet classification in the file: " + regions + from +
+           ", boundary and interfaces grouped into " + std::to_string(report.inferred_model_faces) + " flat model faces\n";
   }
   return out;
 }

@@ -30,6 +30,7 @@ struct ReadReport {
   bool all_reoriented = false;           ///< every cell was inverted (the whole file's convention)
   bool classification_inferred = false;  ///< file had no facet classification: see infer_boundary_classification
   std::size_t inferred_model_faces = 0;  ///< model entities of dimension dim-1 made by the inference
+  std::size_t regions = 0;               ///< model entities of dimension dim (regions) of the mesh read
   std::string regions_from;              ///< .vtk: the CELL_DATA array the regions came from (empty: one region)
   std::string regions_ignored;           ///< .vtk: why a CELL_DATA array of a region name was not used
   std::size_t merged_facet_copies = 0;   ///< .mesh: facets listed again (CGAL: once per side), dropped

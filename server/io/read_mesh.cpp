@@ -79,6 +79,7 @@ MeshData detail::checked_mesh_data(MeshData mesh, const std::filesystem::path& f
   // are checked again for what it added (facets, classes, the model).
   check_arrays(mesh, file);
   check_facets_and_classification(mesh, cell_facets, file);
+  r.regions = count_dimension(mesh, mesh.dim);
   if (report) *report = r;
   return mesh;
 }

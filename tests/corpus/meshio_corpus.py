@@ -6,7 +6,11 @@
       user would give each format (gmsh:physical and gmsh:geometrical for .msh, medit:ref for
       .mesh, the source's CellEntityIds for .vtk); prints the names written, one per line.
       Not msh 4.1: from a mesh without gmsh:dim_tags (which only a .msh read gives) meshio 5
-      writes no $Entities, and gmsh itself refuses the file ("Unknown entity").
+      writes no $Entities, and gmsh itself refuses the file ("Unknown entity"): see write-msh41.
+  meshio_corpus.py write-msh41 SOURCE.msh OUTDIR
+      reads SOURCE (a .msh file gmsh wrote) and writes it again as msh 4.1, ASCII and binary:
+      read from a .msh, meshio has the gmsh:dim_tags it needs to write $Entities; prints the
+      names written.
   meshio_corpus.py read FILE
       prints what meshio reads from FILE as JSON: the number of points, the number of cells
       of each type, and the region tag of each cell of the mesh's own dimension (from the
@@ -48,6 +52,13 @@ def write(source, outdir):
         print(name)
 
 
+def write_msh41(source, outdir):
+    mesh = meshio.read(source)
+    for name, binary in (("meshio-41-ascii.msh", False), ("meshio-41-binary.msh", True)):
+        meshio.write(f"{outdir}/{name}", mesh, file_format="gmsh", binary=binary)
+        print(name)
+
+
 def read(file):
     mesh = meshio.read(file)
     cells = {}
@@ -67,6 +78,8 @@ def read(file):
 if __name__ == "__main__":
     if len(sys.argv) == 4 and sys.argv[1] == "write":
         write(sys.argv[2], sys.argv[3])
+    elif len(sys.argv) == 4 and sys.argv[1] == "write-msh41":
+        write_msh41(sys.argv[2], sys.argv[3])
     elif len(sys.argv) == 3 and sys.argv[1] == "read":
         read(sys.argv[2])
     else:

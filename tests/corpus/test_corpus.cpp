@@ -2,7 +2,9 @@
 // (meshio through Debian's python3-meshio, gmsh through its API, CGAL's Mesh_3 through
 // make_cgal_medit). Each must read, swap through the command line keeping every invariant of
 // the property tests (tests/property/mesh_invariants.hpp), and the swapped file must read back
-// in the tool it came from with the same cells and regions.
+// in the tool it came from with the same cells and regions. meshio's msh 4.1 files are
+// rewritten from gmsh's and read back by gmsh: meshio 5 cannot read .msh files with physical
+// groups on some entities only, as ours are.
 #include <gmsh.h>
 #include <gtest/gtest.h>
 
@@ -185,12 +187,35 @@ std::vector<std::filesystem::path> make_gmsh_files(const TempDir& dir) {
   return files;
 }
 
+/// meshio's msh 4.1 files, ASCII and binary, rewritten from gmsh's `source` (meshio writes
+/// 4.1 with its $Entities only from a mesh it read from a .msh).
+std::vector<std::filesystem::path> meshio_msh41_from(const std::filesystem::path& source, const TempDir& dir) {
+  const CliResult made = run_command(std::string(MESHSWAP_PYTHON) + " " + MESHIO_CORPUS + " write-msh41 " + quoted(source) +
+                                     " " + quoted(dir.path()));
+  EXPECT_EQ(made.exit_code, 0) << made.out;
+  std::vector<std::filesystem::path> files;
+  std::istringstream names(made.out);
+  for (std::string name; names >> name;)
+    if (name.starts_with("meshio-")) files.push_back(dir / name);
+  EXPECT_EQ(files.size(), 2u) << made.out;
+  return files;
+}
+
 TEST_F(Corpus, GmshFilesReadSwapAndReadBackInGmsh) {
-  for (const auto& file : make_gmsh_files(dir)) {
+  auto files = make_gmsh_files(dir);
+  for (const auto& file : meshio_msh41_from(dir / "gmsh-41-ascii.msh", dir)) files.push_back(file);
+  const io::MeshData gmsh_41 = io::read_mesh(dir / "gmsh-41-ascii.msh");
+  for (const auto& file : files) {
     SCOPED_TRACE(file.filename().string());
     const std::map<int, std::size_t> written = gmsh_tets_per_volume(file);
     ASSERT_EQ(written.size(), 2u);
-    EXPECT_EQ(cells_per_region(io::read_mesh(file)), written);
+    const io::MeshData read = io::read_mesh(file);
+    EXPECT_EQ(cells_per_region(read), written);
+    if (file.filename().string().starts_with("meshio-")) {  // meshio rewrote gmsh's file: the same mesh
+      EXPECT_EQ(read.xyz, gmsh_41.xyz);
+      EXPECT_EQ(read.cells, gmsh_41.cells);
+      EXPECT_EQ(read.cell_class, gmsh_41.cell_class);
+    }
     const auto out = dir / ("out-" + file.filename().string());
     const io::MeshData after = swapped(file, out);
     EXPECT_EQ(gmsh_tets_per_volume(out), cells_per_region(after));
