@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <map>
 #include <sstream>
 
@@ -128,6 +129,29 @@ TEST_F(Corpus, MeshioFilesReadSwapAndReadBackInMeshio) {
     EXPECT_EQ(back.points, after.vertex_count());
     EXPECT_EQ(back.cells["tetra"], after.cell_count());
     EXPECT_EQ(back.regions, region_tags(after));
+  }
+}
+
+TEST_F(Corpus, Rand1ThroughMeshioVtk51SwapsToTheShippedFilesOutput) {
+  const char* data = std::getenv("MESHSWAP_SHARED_DATA");
+  const auto shipped = std::filesystem::path(data ? data : "") / "rand1.vtk";
+  if (!data || !std::filesystem::exists(shipped)) GTEST_SKIP() << "rand1.vtk not found in MESHSWAP_SHARED_DATA";
+  // The shipped file declares its points "float" but holds decimals no float can: meshio
+  // would round them to float32. Our writer gives meshio the same mesh as doubles.
+  io::write_mesh(io::read_mesh(shipped), dir / "rand1-double.vtk");
+  const CliResult made = run_command(std::string(MESHSWAP_PYTHON) + " " + MESHIO_CORPUS + " write " +
+                                     quoted(dir / "rand1-double.vtk") + " " + quoted(dir.path()));
+  ASSERT_EQ(made.exit_code, 0) << made.out;
+  const std::string options = " --criterion delaunay,max-min-sine --boundary-mutable";
+  ASSERT_EQ(run_cli("swap " + quoted(shipped) + " " + quoted(dir / "shipped-out.msh") + options).exit_code, 0);
+  const std::string expected = slurp(dir / "shipped-out.msh");
+  for (const char* name : {"meshio-51-ascii.vtk", "meshio-51-binary.vtk"}) {
+    const CliResult stats = run_cli("stats " + quoted(dir / name));
+    EXPECT_EQ(stats.exit_code, 0) << stats.err;
+    EXPECT_NE(stats.out.find("5104 tetrahedra"), std::string::npos) << stats.out;
+    const auto out = dir / ("out-" + std::string(name) + ".msh");
+    ASSERT_EQ(run_cli("swap " + quoted(dir / name) + " " + quoted(out) + options).exit_code, 0) << name;
+    EXPECT_TRUE(slurp(out) == expected) << name << ": not the shipped file's output, byte for byte";
   }
 }
 
