@@ -11,6 +11,15 @@ constexpr int kTetFacets[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
 constexpr int kTriFacets[3][2] = {{1, 2}, {2, 0}, {0, 1}};
 }  // namespace
 
+std::vector<ListedFacet> listed_facets_by_key(const MeshData& mesh) {
+  const auto per = static_cast<std::size_t>(mesh.dim);
+  std::vector<ListedFacet> out(mesh.facet_count());
+  for (std::size_t f = 0; f < out.size(); ++f) out[f] = {facet_key(std::span(mesh.facets).subspan(f * per, per)), f};
+  std::sort(out.begin(), out.end(),
+            [](const ListedFacet& a, const ListedFacet& b) { return key_then_less(a.key, a.facet, b.key, b.facet); });
+  return out;
+}
+
 FacetKey facet_key(std::span<const std::uint32_t> facet_vertices) {
   FacetKey key{kNoVertex, kNoVertex, kNoVertex};
   std::copy(facet_vertices.begin(), facet_vertices.end(), key.begin());

@@ -39,6 +39,15 @@ struct CellFacet {
   int local;
 };
 
+/// A facet the mesh lists (MeshData::facets), by its key.
+struct ListedFacet {
+  FacetKey key;
+  std::size_t facet;  ///< its position in MeshData::facets
+};
+
+/// Every listed facet, sorted by key then position: copies of one facet are adjacent.
+std::vector<ListedFacet> listed_facets_by_key(const MeshData& mesh);
+
 /// Every (cell, local facet), sorted by key then cell: the cells of one facet are adjacent.
 /// Requires valid vertex indices (a key whose smallest vertex is past the last throws
 /// std::out_of_range: a caller's bug).

@@ -13,20 +13,6 @@
 namespace meshswap::io::detail {
 namespace {
 
-struct ListedFacet {
-  FacetKey key;
-  std::size_t facet;
-};
-
-std::vector<ListedFacet> listed_by_key(const MeshData& mesh) {
-  const auto per = static_cast<std::size_t>(mesh.dim);
-  std::vector<ListedFacet> out(mesh.facet_count());
-  for (std::size_t f = 0; f < out.size(); ++f) out[f] = {facet_key(std::span(mesh.facets).subspan(f * per, per)), f};
-  std::sort(out.begin(), out.end(),
-            [](const ListedFacet& a, const ListedFacet& b) { return key_then_less(a.key, a.facet, b.key, b.facet); });
-  return out;
-}
-
 /// True if the facet `key` lies between two cells of different regions.
 bool is_interface(const MeshData& mesh, const std::vector<CellFacet>& cf, const FacetKey& key) {
   const auto it = std::lower_bound(cf.begin(), cf.end(), key,
@@ -82,7 +68,7 @@ void drop_facets(MeshData& mesh, const std::vector<char>& keep) {
 
 FacetCopies merge_facet_copies(MeshData& mesh, const std::vector<CellFacet>& cell_facets,
                                const std::filesystem::path& file) {
-  const auto listed = listed_by_key(mesh);
+  const auto listed = listed_facets_by_key(mesh);
   FacetCopies out;
   std::vector<char> keep(listed.size(), 1);
   std::map<std::pair<int, int>, std::vector<std::size_t>> interfaces;  // (p, q) -> facets named by it

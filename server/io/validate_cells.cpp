@@ -62,35 +62,19 @@ void check_duplicates(const MeshData& mesh, const std::filesystem::path& file) {
   }
 }
 
-struct Listed {
-  FacetKey key;
-  std::size_t facet;
-};
-
-std::vector<Listed> listed_facets(const MeshData& mesh) {
-  const auto per = static_cast<std::size_t>(mesh.dim);
-  std::vector<Listed> out(mesh.facet_count());
-  for (std::size_t f = 0; f < out.size(); ++f)
-    out[f] = {facet_key(std::span(mesh.facets).subspan(f * per, per)), f};
-  std::sort(out.begin(), out.end(), [](const Listed& a, const Listed& b) {
-    return key_then_less(a.key, a.facet, b.key, b.facet);
-  });
-  return out;
-}
-
 bool contains_key(const std::vector<CellFacet>& cf, const FacetKey& key) {
   auto it = std::lower_bound(cf.begin(), cf.end(), key,
                              [](const CellFacet& e, const FacetKey& k) { return compare_keys(e.key, k) < 0; });
   return it != cf.end() && same_key(it->key, key);
 }
 
-bool contains_key(const std::vector<Listed>& listed, const FacetKey& key) {
+bool contains_key(const std::vector<ListedFacet>& listed, const FacetKey& key) {
   auto it = std::lower_bound(listed.begin(), listed.end(), key,
-                             [](const Listed& e, const FacetKey& k) { return compare_keys(e.key, k) < 0; });
+                             [](const ListedFacet& e, const FacetKey& k) { return compare_keys(e.key, k) < 0; });
   return it != listed.end() && same_key(it->key, key);
 }
 
-void check_listed_are_faces(const MeshData& mesh, const std::vector<Listed>& listed,
+void check_listed_are_faces(const MeshData& mesh, const std::vector<ListedFacet>& listed,
                             const std::vector<CellFacet>& cf, const std::filesystem::path& file) {
   for (std::size_t i = 0; i < listed.size(); ++i) {
     const auto& l = listed[i];
@@ -123,7 +107,7 @@ void check_facet_sharing(const std::vector<CellFacet>& cf, int dim, const std::f
 }
 
 void check_listed_facets(const MeshData& mesh, const std::vector<CellFacet>& cf, const std::filesystem::path& file) {
-  const auto listed = listed_facets(mesh);
+  const auto listed = listed_facets_by_key(mesh);
   check_listed_are_faces(mesh, listed, cf, file);
   for_each_key_run(cf, [&](std::size_t first, std::size_t last) {
     const bool boundary = last - first == 1;
