@@ -8,6 +8,11 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+option(MESHSWAP_PYTHON_MODULE "Build the Python module (python/)" ON)
+# The module is a shared object that takes in our static libraries: they must be PIC.
+if(MESHSWAP_PYTHON_MODULE)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 # CTest before the dependencies: CGAL's config declares BUILD_TESTING OFF otherwise.
 include(CTest)
 include(Warnings)
@@ -20,6 +25,11 @@ add_subdirectory(swap)
 add_subdirectory(generated)
 add_subdirectory(server)
 add_subdirectory(client)
+# The Python module (python/); not in the sanitized build (an instrumented module would need
+# the sanitizer's runtime preloaded into the interpreter).
+if(MESHSWAP_PYTHON_MODULE)
+  add_subdirectory(python)
+endif()
 # Benchmarks and the paper reproduction; the sanitized build leaves them out.
 option(MESHSWAP_BENCH "Build the benchmarks (bench/)" ON)
 if(MESHSWAP_BENCH)

@@ -17,3 +17,7 @@ find_path(GMSH_INCLUDE_DIR NAMES gmsh.h REQUIRED)
 add_library(meshswap_gmsh INTERFACE IMPORTED)
 target_link_libraries(meshswap_gmsh INTERFACE ${GMSH_LIBRARY})
 target_include_directories(meshswap_gmsh SYSTEM INTERFACE ${GMSH_INCLUDE_DIR})
+
+# Debian's python3: where Debian's numpy, meshio, pytest and pybind11 are (another python3,
+# e.g. a user's own, may come first on PATH without them).
+find_program(MESHSWAP_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)

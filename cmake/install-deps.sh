@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libgmsh-dev gmsh libcgal-dev
   python3 python3-numpy python3-matplotlib python3-meshio   # meshio: the corpus test
+  python3-dev pybind11-dev python3-pytest                   # the Python module (python/) and its tests
   valgrind time
   clang libclang-rt-14-dev llvm   # the sanitized build (preset sanitize): clang, its sanitizer and
                                   # libFuzzer runtimes, llvm-symbolizer for readable reports

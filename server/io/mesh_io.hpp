@@ -61,6 +61,11 @@ MeshData read_mesh(const std::filesystem::path& file, ReadReport* report = nullp
 /// messages. Does not clear gmsh's models.
 MeshData mesh_from_gmsh_model(const std::string& label, ReadReport* report = nullptr);
 
+/// A mesh made in memory (e.g. from arrays of points and cells) as read_mesh would return it
+/// from a file: the same checks, re-orientation of inverted cells and, when no facet is
+/// listed, the inferred classification; `label` names it in messages (MeshFileError).
+MeshData checked_mesh(MeshData mesh, const std::string& label, ReadReport* report = nullptr);
+
 /// Writes `mesh` (which must satisfy validate_mesh_data) in the format of the file's extension.
 /// The data goes to a temporary file in the same directory, renamed into place only when
 /// complete; on failure no output file remains and MeshFileError(file, why) is thrown.

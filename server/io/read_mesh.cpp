@@ -97,6 +97,10 @@ MeshData read_mesh(const std::filesystem::path& file, ReadReport* report) {
   return checked_mesh_data(std::move(mesh), file, report, format == FileFormat::Medit);
 }
 
+MeshData checked_mesh(MeshData mesh, const std::string& label, ReadReport* report) {
+  return checked_mesh_data(std::move(mesh), label, report);
+}
+
 MeshData mesh_from_gmsh_model(const std::string& label, ReadReport* report) {
   const GmshSession session;
   return checked_mesh_data(to_mesh_data(copy_current_model(), FileFormat::Msh, label), label, report);

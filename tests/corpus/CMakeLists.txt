@@ -6,8 +6,7 @@
 add_executable(make_cgal_medit make_cgal_medit.cpp)
 target_link_libraries(make_cgal_medit PRIVATE CGAL::CGAL)
 
-# Debian's python3, where Debian's python3-meshio is (another python3 may come first on PATH).
-find_program(MESHSWAP_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+# MESHSWAP_PYTHON (cmake/Dependencies.cmake): Debian's python3, where python3-meshio is.
 meshswap_test(test_corpus test_corpus.cpp)
 target_include_directories(test_corpus PRIVATE ${PROJECT_SOURCE_DIR}/tests/client)
 target_link_libraries(test_corpus PRIVATE meshswap_property_support meshswap_io meshswap_gmsh)
