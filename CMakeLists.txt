@@ -15,6 +15,7 @@ if(MESHSWAP_PYTHON_MODULE)
 endif()
 # CTest before the dependencies: CGAL's config declares BUILD_TESTING OFF otherwise.
 include(CTest)
+include(GNUInstallDirs)
 include(Warnings)
 include(Sanitizers)
 include(Dependencies)
@@ -35,6 +36,8 @@ option(MESHSWAP_BENCH "Build the benchmarks (bench/)" ON)
 if(MESHSWAP_BENCH)
   add_subdirectory(bench)
 endif()
+
+include(Package)  # cmake --install: the programs, the kernels, the glue, a CMake package
 
 if(BUILD_TESTING)
   add_subdirectory(tests)

@@ -49,7 +49,9 @@ function(meshswap_add_glue target)
 
   add_library(${target} STATIC ${sources} ${headers})
   # SYSTEM: capnpc-c++'s headers are not held to our warnings where they are included.
-  target_include_directories(${target} SYSTEM PUBLIC ${out_dir})
+  target_include_directories(${target} SYSTEM PUBLIC $<BUILD_INTERFACE:${out_dir}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/meshswap/glue>)
+  set_target_properties(${target} PROPERTIES MESHSWAP_GLUE_HEADERS "${headers}")
   target_link_libraries(${target}
     PUBLIC CapnProto::capnp-rpc meshswap_glue_runtime
     PRIVATE meshswap_warnings)

@@ -22,3 +22,10 @@ if(BUILD_TESTING)
   set_tests_properties(Python.pytest PROPERTIES TIMEOUT 600 ENVIRONMENT
     "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MESHSWAP_BINARY=$<TARGET_FILE:meshswap>;MESHSWAP_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data")
 endif()
+
+# cmake --install: the package beside Debian's own (PREFIX/lib/python3.X/dist-packages, on
+# Debian's sys.path for the prefix /usr/local; elsewhere put it on PYTHONPATH).
+set(MESHSWAP_PYTHON_INSTALL_DIR lib/python${PYTHON_VERSION_MAJOR}.${PYTHON_VERSION_MINOR}/dist-packages/meshswap
+  CACHE STRING "Where cmake --install puts the Python package, under the prefix")
+install(TARGETS _meshswap LIBRARY DESTINATION ${MESHSWAP_PYTHON_INSTALL_DIR})
+install(FILES meshswap/__init__.py DESTINATION ${MESHSWAP_PYTHON_INSTALL_DIR})

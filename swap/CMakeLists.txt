@@ -2,7 +2,8 @@
 add_library(meshswap_geometry
   geometry/predicates.cpp
 )
-target_include_directories(meshswap_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(meshswap_geometry PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/meshswap/swap>)
 target_link_libraries(meshswap_geometry PUBLIC CGAL::CGAL PRIVATE meshswap_warnings)
 
 # Cell quality measures and the quality summary of a flat-array mesh.
@@ -14,7 +15,8 @@ add_library(meshswap_quality STATIC
   quality/summary.cpp
   quality/table.cpp
 )
-target_include_directories(meshswap_quality PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(meshswap_quality PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/meshswap/swap>)
 target_link_libraries(meshswap_quality PUBLIC meshswap_geometry PRIVATE meshswap_warnings)
 
 # The swap kernels: criteria, decisions, and the swappers (templates over a mesh view).
@@ -28,5 +30,13 @@ add_library(meshswap_swap STATIC
   swap3d/ring_tables.cpp
   swap3d/ring_triangle.cpp
 )
-target_include_directories(meshswap_swap PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(meshswap_swap PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/meshswap/swap>)
 target_link_libraries(meshswap_swap PUBLIC meshswap_quality PRIVATE meshswap_warnings)
+
+# Installed (cmake/Package.cmake): the kernels and their headers, for a database of one's own.
+set_target_properties(meshswap_geometry PROPERTIES EXPORT_NAME geometry)
+set_target_properties(meshswap_quality PROPERTIES EXPORT_NAME quality)
+set_target_properties(meshswap_swap PROPERTIES EXPORT_NAME swap)
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshswap/swap
+  FILES_MATCHING PATTERN "*.hpp")

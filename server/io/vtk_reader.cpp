@@ -127,10 +127,11 @@ class VtkParser {
   /// CELLS (or a POLYDATA list): `polydata` is the list's keyword, empty for CELLS.
   void cell_list(const std::string& keyword, std::string_view polydata) {
     if (polydata.empty() && cells_seen_) in_.fail("a second CELLS section (line " + std::to_string(in_.line()) + ")");
-    const auto first = in_.count(keyword);
+    // Its header's two counts: cells (version < 5) or offsets (5.x), then integers in all.
+    const auto items = in_.count(keyword);
     const auto size = in_.count(keyword);
-    if (version_ >= 5) offsets_layout(keyword, first, size);
-    else legacy_layout(keyword, first, size);
+    if (version_ >= 5) offsets_layout(keyword, items, size);
+    else legacy_layout(keyword, items, size);
     if (!polydata.empty())
       for (std::size_t c = out_.types.size(); c + 1 < out_.offsets.size(); ++c)
         out_.types.push_back(polydata_type(polydata, out_.offsets[c + 1] - out_.offsets[c]));
