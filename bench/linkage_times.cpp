@@ -134,7 +134,7 @@ int run(int argc, char** argv) {
       SwapRun r;
       if (w.linkage == Linkage::remote) {
         const double wall = wall_seconds(), cpu = process_cpu_seconds() + server->cpu_seconds();
-        r = run_remote(mesh, out.string(), RemoteTarget{server->address(), false}, ApiCalls{w.pattern, false}, plan);
+        r = run_remote(mesh, out.string(), RemoteTarget{server->address(), false, ""}, ApiCalls{w.pattern, false}, plan);
         t.whole_wall[w.name()].push_back(wall_seconds() - wall);
         t.whole_cpu[w.name()].push_back(process_cpu_seconds() + server->cpu_seconds() - cpu);
       } else {

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "cli_args.hpp"
 #include "commands.hpp"
@@ -27,7 +28,7 @@ constexpr const char* kSwapHelp = R"(usage: meshswap swap IN OUT [--criterion C[
                             [--no-edge-swap] [--boundary-mutable] [--max-edge-ring N]
                             [--block-faces N]
                             [--linkage native|bypass|glue|remote] [--call-pattern single|block]
-                            [--connect ADDRESS | --spawn-server]
+                            [--connect ADDRESS | --spawn-server] [--format F]
 
 Swaps the mesh IN until no swap improves it and writes the result to OUT. Vertices never
 move; the boundary and the interfaces between model regions never change (in 3D, with
@@ -46,6 +47,9 @@ Prints the quality before and after (min/max angle, dihedral in 3D, 10-degree bi
                          the whole mesh (0: the whole mesh); default: blocks of 8192 faces in
                          meshes of 131,072 faces or more (~65,000 tets), which is faster
                          where the mesh outgrows the cache
+  --format F             OUT's format: msh41, msh22 (OUT a .msh), vtk, vtu, mesh; default: a .msh
+                         keeps a .msh input's version (2.x: msh22), else the extension's
+                         (.msh: msh41)
   --report FILE.json     also write a JSON report: dim, cells_before, cells_after, swaps,
                          steps (criterion, passes, swaps, by_kind, seconds), swap_seconds, linkage,
                          call_pattern, quality_before, quality_after
@@ -90,6 +94,13 @@ void check_report_path(const std::filesystem::path& file) {
     throw io::MeshFileError(file, "cannot create a file in directory '" + dir.string() + "': " + std::strerror(errno));
 }
 
+/// OUT's format when --format is not given: a .msh keeps the version of a .msh input (2.x in,
+/// 2.2 out: what older tools and meshio read best), else the extension's (.msh: 4.1).
+io::OutputFormat default_output_format(const std::filesystem::path& out, const io::ReadReport& read) {
+  if (out.extension() == ".msh" && read.msh_version.starts_with("2")) return io::OutputFormat::msh22;
+  return io::OutputFormat::by_extension;
+}
+
 }  // namespace
 
 int run_swap(int argc, char** argv) {
@@ -105,6 +116,7 @@ int run_swap(int argc, char** argv) {
                                          {"connect", true},
                                          {"spawn-server", false},
                                          {"count-calls", false},
+                                         {"format", true},
                                          {"help", false}});
   if (args.has("help")) {
     std::cout << kSwapHelp;
@@ -126,7 +138,7 @@ int run_swap(int argc, char** argv) {
   if (!pattern) throw UsageError("unknown call pattern '" + *args.value("call-pattern") + "' (single, block)");
   const ApiCalls how{*pattern, args.has("count-calls")};
   if (how.counted && *linkage == Linkage::native) throw UsageError("--count-calls counts interface calls: not for native");
-  RemoteTarget target{args.value("connect"), args.has("spawn-server")};
+  RemoteTarget target{args.value("connect"), args.has("spawn-server"), ""};
   if (*linkage == Linkage::remote && target.connect.has_value() == target.spawn) {
     throw UsageError("--linkage remote needs one of --connect ADDRESS and --spawn-server");
   }
@@ -135,8 +147,16 @@ int run_swap(int argc, char** argv) {
   }
 
   if (auto report = args.value("report")) check_report_path(*report);
+  std::optional<io::OutputFormat> format;
+  if (auto name = args.value("format")) {
+    format = io::parse_output_format(*name);
+    if (!format) throw UsageError("unknown format '" + *name + "' (msh41, msh22, vtk, vtu, mesh)");
+  }
+  io::check_output_format(out, format.value_or(io::OutputFormat::by_extension));  // before any work
   LoadedMesh loaded = load_mesh(in);
   std::cerr << describe_read_report(in, loaded.report);
+  if (!format) format = default_output_format(out, loaded.report);
+  if (*format != io::OutputFormat::by_extension) target.save_options = std::string("format=") + io::output_format_name(*format);
   const MeshStats before = compute_stats(loaded.db);
   SwapRun run;
   MeshStats after;
@@ -150,7 +170,7 @@ int run_swap(int argc, char** argv) {
     clear_progress();
     const io::MeshData swapped = db::to_mesh_data(mesh->db());
     after = compute_stats(mesh->db(), swapped);
-    io::write_mesh(swapped, out);
+    io::write_mesh(swapped, out, *format);
   }
   if (auto report = args.value("report")) {
     const bool via_api = *linkage != Linkage::native;

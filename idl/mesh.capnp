@@ -103,7 +103,8 @@ interface Mesh {
   load @2 (set :UInt64, name :Text, options :Text) -> ();
   # Reads the mesh file `name` (a path where the database runs) into the set. Options: "".
   save @3 (set :UInt64, name :Text, options :Text) -> ();
-  # Writes the set (the root set: the whole mesh) to the file `name`. Options: "".
+  # Writes the set (the root set: the whole mesh) to the file `name`. Options: "" (the format
+  # of the name's extension; .msh: 4.1) or "format=F", F one of msh41, msh22, vtk, vtu, mesh.
 
   # ---- counts and entities -----------------------------------------------------------------
 

@@ -40,14 +40,28 @@ void DbMesh::load(std::uint64_t set, std::string_view name, std::string_view opt
   }
 }
 
+namespace {
+
+/// save's options: "" (the format of the file's extension) or "format=F" (F: msh41, msh22,
+/// vtk, vtu, mesh).
+io::OutputFormat save_format(std::string_view options, const char* call) {
+  if (options.empty()) return io::OutputFormat::by_extension;
+  constexpr std::string_view prefix = "format=";
+  const auto format = options.starts_with(prefix) ? io::parse_output_format(options.substr(prefix.size())) : std::nullopt;
+  if (!format) throw DbError(ErrorCode::not_supported, call, "options '" + std::string(options) + "' (\"\" or \"format=msh41|msh22|vtk|vtu|mesh\")");
+  return *format;
+}
+
+}  // namespace
+
 void DbMesh::save(std::uint64_t set, std::string_view name, std::string_view options) {
   const char* call = "save";
-  expect_no_options(options, call);
+  const io::OutputFormat format = save_format(options, call);
   if (!db().sets().is_root(live_set(set, call))) {
     throw DbError(ErrorCode::not_supported, call, "only the whole mesh (the root set) is saved");
   }
   try {
-    io::write_mesh(db::to_mesh_data(db()), std::string(name));
+    io::write_mesh(db::to_mesh_data(db()), std::string(name), format);
   } catch (const io::MeshFileError& e) {
     throw DbError(ErrorCode::file_write_error, call, e.what());
   }

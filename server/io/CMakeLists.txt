@@ -31,7 +31,9 @@ add_library(meshswap_io STATIC
   output_file.cpp
   write_msh_entities.cpp
   write_msh.cpp
+  write_msh22.cpp
   write_vtk_medit.cpp
+  write_vtu.cpp
   write_mesh.cpp
   text_file.cpp
 )

@@ -14,6 +14,7 @@ FileFormat format_of(const std::filesystem::path& file) {
   if (ext == ".msh") return FileFormat::Msh;
   if (ext == ".vtk") return FileFormat::Vtk;
   if (ext == ".mesh") return FileFormat::Medit;
+  if (ext == ".vtu") throw MeshFileError(file, "meshswap writes .vtu files but does not read them (read .vtk, .msh or .mesh)");
   throw MeshFileError(file, "unknown mesh file extension '" + ext + "' (expected .msh, .vtk or .mesh)");
 }
 

@@ -15,7 +15,9 @@
 //          inferred again on reading.
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include "io/infer_classification.hpp"
 #include "io/mesh_data.hpp"
@@ -31,6 +33,7 @@ struct ReadReport {
   bool classification_inferred = false;  ///< file had no facet classification: see infer_boundary_classification
   std::size_t inferred_model_faces = 0;  ///< model entities of dimension dim-1 made by the inference
   std::size_t regions = 0;               ///< model entities of dimension dim (regions) of the mesh read
+  std::string msh_version;               ///< .msh: the file's version ("2.2", "4.1"); empty for other formats
   std::string regions_from;              ///< .vtk: the CELL_DATA array the regions came from (empty: one region)
   std::string regions_ignored;           ///< .vtk: why a CELL_DATA array of a region name was not used
   std::size_t merged_facet_copies = 0;   ///< .mesh: facets listed again (CGAL: once per side), dropped
@@ -65,6 +68,21 @@ MeshData mesh_from_gmsh_model(const std::string& label, ReadReport* report = nul
 /// from a file: the same checks, re-orientation of inverted cells and, when no facet is
 /// listed, the inferred classification; `label` names it in messages (MeshFileError).
 MeshData checked_mesh(MeshData mesh, const std::string& label, ReadReport* report = nullptr);
+
+/// The formats written: by the file's extension (.msh: 4.1), or named (`--format`). .vtu
+/// (VTK XML, for ParaView: cells and their regions as CellEntityIds) is written, not read.
+enum class OutputFormat { by_extension, msh41, msh22, vtk, vtu, medit };
+
+/// "msh41", "msh22", "vtk", "vtu", "mesh" (the command line's names); nullopt for another.
+std::optional<OutputFormat> parse_output_format(std::string_view name);
+const char* output_format_name(OutputFormat format);
+
+/// MeshFileError unless `format` fits the file's extension (msh41 and msh22: .msh; vtk:
+/// .vtk; vtu: .vtu; medit: .mesh; by_extension: any of them).
+void check_output_format(const std::filesystem::path& file, OutputFormat format);
+
+/// Writes `mesh` (which must satisfy validate_mesh_data) in `format` (check_output_format).
+void write_mesh(const MeshData& mesh, const std::filesystem::path& file, OutputFormat format);
 
 /// Writes `mesh` (which must satisfy validate_mesh_data) in the format of the file's extension.
 /// The data goes to a temporary file in the same directory, renamed into place only when

@@ -11,6 +11,7 @@
 #include "io/gmsh_session.hpp"
 #include "io/infer_steps.hpp"
 #include "io/mesh_io.hpp"
+#include "io/text_scanner.hpp"
 #include "io/validate_steps.hpp"
 #include "io/vtk_reader.hpp"
 
@@ -42,6 +43,15 @@ std::size_t reorient_cells(MeshData& mesh) {
 std::size_t count_dimension(const MeshData& mesh, int dim) {
   return static_cast<std::size_t>(std::count_if(mesh.model.begin(), mesh.model.end(),
                                                 [&](const ModelEntity& e) { return e.ref.dim == dim; }));
+}
+
+/// The version a .msh file's $MeshFormat names ("2.2", "4.1"); the structure check has held
+/// the file to it.
+std::string msh_version(std::string_view bytes) {
+  const auto at = bytes.find("$MeshFormat");
+  if (at == std::string_view::npos) return {};
+  TextScanner in(bytes.substr(at + 11));
+  return std::string(in.token());
 }
 
 /// A .vtk file, read by our own reader (gmsh reads no VTK 5.x and no CELL_DATA).
@@ -94,7 +104,9 @@ MeshData read_mesh(const std::filesystem::path& file, ReadReport* report) {
     check_structure(format, bytes, file);
     mesh = to_mesh_data(load_with_gmsh(file), format, file);
   }
-  return checked_mesh_data(std::move(mesh), file, report, format == FileFormat::Medit);
+  mesh = checked_mesh_data(std::move(mesh), file, report, format == FileFormat::Medit);
+  if (report && format == FileFormat::Msh) report->msh_version = msh_version(bytes);
+  return mesh;
 }
 
 MeshData checked_mesh(MeshData mesh, const std::string& label, ReadReport* report) {

@@ -58,6 +58,8 @@ void put_entity(OutputFile& out, const ModelEntity& e, const EntityInfo& info) {
   out.put("\n");
 }
 
+}  // namespace
+
 void write_physical_names(const MeshData& mesh, OutputFile& out) {
   const auto named = std::count_if(mesh.physicals.begin(), mesh.physicals.end(), [](const PhysicalGroup& g) { return !g.name.empty(); });
   if (named == 0) return;
@@ -70,8 +72,6 @@ void write_physical_names(const MeshData& mesh, OutputFile& out) {
       out.put(static_cast<std::int64_t>(g.dim)).put(" ").put(static_cast<std::int64_t>(g.tag)).put(" \"").put(g.name).put("\"\n");
   out.put("$EndPhysicalNames\n");
 }
-
-}  // namespace
 
 void write_msh_header(const MeshData& mesh, OutputFile& out) {
   out.put("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n");

@@ -12,10 +12,15 @@ namespace meshswap::io::detail {
 
 void write_msh(const MeshData& mesh, OutputFile& out);    ///< .msh 4.1 ASCII
 void write_vtk(const MeshData& mesh, OutputFile& out);    ///< legacy ASCII .vtk
+void write_vtu(const MeshData& mesh, OutputFile& out);    ///< VTK XML .vtu, ASCII
 void write_medit(const MeshData& mesh, OutputFile& out);  ///< Medit .mesh
+
+void write_msh22(const MeshData& mesh, OutputFile& out);  ///< .msh 2.2 ASCII
 
 /// .msh 4.1: $MeshFormat, $PhysicalNames, $Entities.
 void write_msh_header(const MeshData& mesh, OutputFile& out);
+/// .msh (2.2 and 4.1): $PhysicalNames of the named groups; none if no group has a name.
+void write_physical_names(const MeshData& mesh, OutputFile& out);
 
 /// A list of elements of one gmsh type, as MeshData stores them.
 struct ElementSet {

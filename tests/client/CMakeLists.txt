@@ -35,3 +35,9 @@ target_link_libraries(test_faults PRIVATE meshswap_cli)
 target_compile_definitions(test_faults PRIVATE MESHSWAP_BINARY="$<TARGET_FILE:meshswap>"
   MESHSWAP_SERVER_BINARY="$<TARGET_FILE:meshswap-server>")
 add_dependencies(test_faults meshswap meshswap-server)
+
+# OUT's format (--format, a .msh input's version kept), every linkage writing the same file.
+meshswap_test(test_output_format test_output_format.cpp)
+target_link_libraries(test_output_format PRIVATE meshswap_io)
+target_compile_definitions(test_output_format PRIVATE MESHSWAP_BINARY="$<TARGET_FILE:meshswap>")
+add_dependencies(test_output_format meshswap meshswap-server)

@@ -2,9 +2,10 @@
 // (meshio through Debian's python3-meshio, gmsh through its API, CGAL's Mesh_3 through
 // make_cgal_medit). Each must read, swap through the command line keeping every invariant of
 // the property tests (tests/property/mesh_invariants.hpp), and the swapped file must read back
-// in the tool it came from with the same cells and regions. meshio's msh 4.1 files are
-// rewritten from gmsh's and read back by gmsh: meshio 5 cannot read .msh files with physical
-// groups on some entities only, as ours are.
+// in the tool it came from with the same cells and regions. A 2.2 .msh gives a 2.2 output,
+// which meshio reads too; meshio's msh 4.1 files are rewritten from gmsh's and their outputs
+// read back by gmsh: meshio 5 cannot read 4.1 files with physical groups on some entities
+// only, as ours then are.
 #include <gmsh.h>
 #include <gtest/gtest.h>
 
@@ -40,6 +41,9 @@ std::vector<int> region_tags(const io::MeshData& mesh) {
   return tags;
 }
 
+/// What the corpus swaps with: Delaunay, then the quality criterion of the dimension.
+std::string criteria_for(int dim) { return dim == 3 ? "delaunay,max-min-sine" : "delaunay,min-max-angle"; }
+
 class Corpus : public ::testing::Test {
  protected:
   /// `in` swapped by the CLI into `out` (the format of out's extension), and returned. The
@@ -47,7 +51,7 @@ class Corpus : public ::testing::Test {
   /// (.vtk keeps the regions only, .mesh no vertex classification); `out` must hold its cells.
   io::MeshData swapped(const std::filesystem::path& in, const std::filesystem::path& out) {
     const io::MeshData before = io::read_mesh(in);
-    const std::string criteria = before.dim == 3 ? "delaunay,max-min-sine" : "delaunay,min-max-angle";
+    const std::string criteria = criteria_for(before.dim);
     const auto full = std::filesystem::path(out).replace_extension(".full.msh");
     for (const auto& target : {full, out}) {
       const CliResult r = run_cli("swap " + quoted(in) + " " + quoted(target) + " --criterion " + criteria);
@@ -124,7 +128,6 @@ TEST_F(Corpus, MeshioFilesReadSwapAndReadBackInMeshio) {
     const io::MeshData after = swapped(file, dir / ("out-" + name));
     EXPECT_EQ(after.cells, reference.cells);
     EXPECT_EQ(after.cell_class, reference.cell_class);
-    if (ext == ".msh") continue;  // meshio 5 cannot read .msh files with groups on some entities only
     MeshioView back = meshio_read(dir / ("out-" + name));
     EXPECT_EQ(back.points, after.vertex_count());
     EXPECT_EQ(back.cells["tetra"], after.cell_count());
@@ -243,6 +246,65 @@ TEST_F(Corpus, GmshFilesReadSwapAndReadBackInGmsh) {
     const auto out = dir / ("out-" + file.filename().string());
     const io::MeshData after = swapped(file, out);
     EXPECT_EQ(gmsh_tets_per_volume(out), cells_per_region(after));
+    if (!file.filename().string().starts_with("gmsh-22")) continue;
+    // A 2.2 input gives a 2.2 output, which meshio reads too (not our 4.1 of groups on some
+    // entities only: meshio 5 refuses those).
+    MeshioView back = meshio_read(out);
+    EXPECT_EQ(back.points, after.vertex_count());
+    EXPECT_EQ(back.cells["tetra"], after.cell_count());
+    EXPECT_EQ(back.regions, region_tags(after));
+  }
+}
+
+// ---- every format we write, read back by meshio and by gmsh
+
+/// gmsh's reading of `file`: the cells of the mesh's dimension per entity (legacy .vtk: all on
+/// one entity, for gmsh reads no cell data).
+std::map<int, std::size_t> gmsh_cells_per_entity(const std::filesystem::path& file, int dim) {
+  const io::GmshSession session;
+  io::GmshSession::clear_models();
+  gmsh::open(file.string());
+  std::map<int, std::size_t> cells;
+  gmsh::vectorpair entities;
+  gmsh::model::getEntities(entities, dim);
+  for (const auto& [d, tag] : entities) {
+    std::vector<std::size_t> tags, nodes;
+    gmsh::model::mesh::getElementsByType(dim == 3 ? 4 : 2, tags, nodes, tag);
+    if (!tags.empty()) cells[tag] = tags.size();
+  }
+  io::GmshSession::clear_models();
+  return cells;
+}
+
+std::size_t total(const std::map<int, std::size_t>& counts) {
+  std::size_t n = 0;
+  for (const auto& [tag, c] : counts) n += c;
+  return n;
+}
+
+TEST_F(Corpus, EveryOutputFormatReadsBackInMeshioAndGmsh) {
+  // A 2D and a 3D mesh of two regions each (no physical groups, as a generated mesh has none).
+  for (const io::MeshData& source : {random_square_mesh(3, 2), random_cube_mesh(3, 2, 300)}) {
+    const std::string d = source.dim == 3 ? "3d" : "2d";
+    const auto source_file = dir / ("source-" + d + ".msh");
+    io::write_mesh(source, source_file);
+    const io::MeshData after = swapped(source_file, dir / ("ref-" + d + ".msh"));
+    for (const char* format : {"msh41", "msh22", "vtk", "vtu", "mesh"}) {
+      const std::string ext = std::string(format).starts_with("msh") ? "msh" : format;
+      const auto out = dir / ("out-" + d + "-" + format + "." + ext);
+      SCOPED_TRACE(out.filename().string());
+      const CliResult r = run_cli("swap " + quoted(source_file) + " " + quoted(out) + " --format " + format +
+                                  " --criterion " + criteria_for(source.dim));
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      MeshioView back = meshio_read(out);
+      EXPECT_EQ(back.points, after.vertex_count());
+      EXPECT_EQ(back.cells[source.dim == 3 ? "tetra" : "triangle"], after.cell_count());
+      EXPECT_EQ(back.regions, region_tags(after));
+      if (ext == "vtu") continue;  // gmsh 4.8 reads no .vtu
+      const auto by_gmsh = gmsh_cells_per_entity(out, source.dim);
+      if (ext == "vtk") EXPECT_EQ(total(by_gmsh), after.cell_count());
+      else EXPECT_EQ(by_gmsh, cells_per_region(after));
+    }
   }
 }
 

@@ -57,7 +57,7 @@ void expect_remote_keeps_the_mesh_whole(const io::MeshData& start, bool boundary
   for (CallPattern pattern : {CallPattern::single, CallPattern::block}) {
     SCOPED_TRACE(cli::call_pattern_name(pattern));
     const auto out = dir / (std::string("out-") + cli::call_pattern_name(pattern) + ".msh");
-    const cli::SwapRun run = cli::run_remote(in.string(), out.string(), {server.address(), false}, {pattern, false}, plan);
+    const cli::SwapRun run = cli::run_remote(in.string(), out.string(), {server.address(), false, ""}, {pattern, false}, plan);
     EXPECT_GT(run.swaps(), 0u);
     std::cout << describe(start) << ", " << cli::call_pattern_name(pattern) << ": " << run.swaps() << " swaps in "
               << run.seconds << " s\n";

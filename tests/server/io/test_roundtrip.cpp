@@ -93,6 +93,50 @@ TEST(IoRoundTrip, VtkKeepsGeometryAndReinfersTheClassification) {
   EXPECT_NE(test::read_text(dir / "cube.vtk").find("CellEntityIds"), std::string::npos);
 }
 
+TEST(IoRoundTrip, Msh22KeepsCellsFacetsClassesAndGroups) {
+  // 2.2 has no $Entities: what an element names (its entity and one physical group) survives,
+  // the entities' boundaries do not.
+  test::ScratchDir dir;
+  for (const MeshData& m : {classified_cube(), test::classified_square()}) {
+    const auto file = dir / (m.dim == 3 ? "cube22.msh" : "square22.msh");
+    write_mesh(m, file, OutputFormat::msh22);
+    EXPECT_TRUE(test::read_text(file).starts_with("$MeshFormat\n2.2 0 8\n"));
+    ReadReport report;
+    const MeshData back = read_mesh(file, &report);
+    EXPECT_EQ(report.msh_version, "2.2");
+    EXPECT_EQ(0, std::memcmp(back.xyz.data(), m.xyz.data(), m.xyz.size() * sizeof(double)));
+    EXPECT_EQ(back.cells, m.cells);
+    EXPECT_EQ(back.cell_class, m.cell_class);
+    EXPECT_EQ(back.facets, m.facets);
+    EXPECT_EQ(back.facet_class, m.facet_class);
+    ASSERT_EQ(back.lower.size(), m.lower.size());
+    for (std::size_t i = 0; i < m.lower.size(); ++i) {
+      EXPECT_EQ(back.lower[i].vertices, m.lower[i].vertices);
+      EXPECT_EQ(back.lower[i].classes, m.lower[i].classes);
+    }
+    ASSERT_EQ(back.physicals.size(), m.physicals.size());
+    for (std::size_t i = 0; i < m.physicals.size(); ++i) {
+      EXPECT_EQ(back.physicals[i].tag, m.physicals[i].tag);
+      EXPECT_EQ(back.physicals[i].name, m.physicals[i].name);
+      EXPECT_EQ(back.physicals[i].entity_tags, m.physicals[i].entity_tags);
+    }
+  }
+}
+
+TEST(IoRoundTrip, AFormatThatDoesNotFitTheExtensionIsRefused) {
+  test::ScratchDir dir;
+  for (const auto& [name, format] : std::vector<std::pair<std::string, OutputFormat>>{
+           {"a.vtk", OutputFormat::msh22}, {"a.msh", OutputFormat::vtk}, {"a.mesh", OutputFormat::msh41}}) {
+    try {
+      write_mesh(classified_cube(), dir / name, format);
+      ADD_FAILURE() << name << " written as " << output_format_name(format);
+    } catch (const MeshFileError& e) {
+      EXPECT_NE(std::string(e.what()).find("does not fit the extension"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / name));
+  }
+}
+
 TEST(IoRoundTrip, MeditKeepsRefs3D) {
   test::ScratchDir dir;
   const MeshData cube = classified_cube();
