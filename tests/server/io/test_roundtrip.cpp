@@ -93,9 +93,9 @@ TEST(IoRoundTrip, VtkKeepsGeometryAndReinfersTheClassification) {
   EXPECT_NE(test::read_text(dir / "cube.vtk").find("CellEntityIds"), std::string::npos);
 }
 
-TEST(IoRoundTrip, Msh22KeepsCellsFacetsClassesAndGroups) {
+TEST(IoRoundTrip, Msh22KeepsAllButTheEntitiesBoundariesAndNames) {
   // 2.2 has no $Entities: what an element names (its entity and one physical group) survives,
-  // the entities' boundaries do not.
+  // the entities' boundaries and names do not.
   test::ScratchDir dir;
   for (const MeshData& m : {classified_cube(), test::classified_square()}) {
     const auto file = dir / (m.dim == 3 ? "cube22.msh" : "square22.msh");
@@ -104,22 +104,9 @@ TEST(IoRoundTrip, Msh22KeepsCellsFacetsClassesAndGroups) {
     ReadReport report;
     const MeshData back = read_mesh(file, &report);
     EXPECT_EQ(report.msh_version, "2.2");
-    EXPECT_EQ(0, std::memcmp(back.xyz.data(), m.xyz.data(), m.xyz.size() * sizeof(double)));
-    EXPECT_EQ(back.cells, m.cells);
-    EXPECT_EQ(back.cell_class, m.cell_class);
-    EXPECT_EQ(back.facets, m.facets);
-    EXPECT_EQ(back.facet_class, m.facet_class);
-    ASSERT_EQ(back.lower.size(), m.lower.size());
-    for (std::size_t i = 0; i < m.lower.size(); ++i) {
-      EXPECT_EQ(back.lower[i].vertices, m.lower[i].vertices);
-      EXPECT_EQ(back.lower[i].classes, m.lower[i].classes);
-    }
-    ASSERT_EQ(back.physicals.size(), m.physicals.size());
-    for (std::size_t i = 0; i < m.physicals.size(); ++i) {
-      EXPECT_EQ(back.physicals[i].tag, m.physicals[i].tag);
-      EXPECT_EQ(back.physicals[i].name, m.physicals[i].name);
-      EXPECT_EQ(back.physicals[i].entity_tags, m.physicals[i].entity_tags);
-    }
+    MeshData expected = m;
+    for (auto& e : expected.model) e.boundary_tags.clear(), e.name.clear();
+    test::expect_same_mesh(expected, back);
   }
 }
 
