@@ -12,7 +12,7 @@
 namespace meshswap::io::detail {
 namespace {
 
-void write_nodes(const MeshData& mesh, OutputFile& out) {
+void write_nodes_22(const MeshData& mesh, OutputFile& out) {
   out.put("$Nodes\n").put(static_cast<std::int64_t>(mesh.vertex_count())).put("\n");
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
     out.put(static_cast<std::int64_t>(v + 1)).put(" ").put_double(mesh.xyz[3 * v]).put(" ");
@@ -29,7 +29,7 @@ std::map<ModelRef, int> first_physical(const MeshData& mesh) {
   return out;
 }
 
-void write_elements(const MeshData& mesh, OutputFile& out) {
+void write_elements_22(const MeshData& mesh, OutputFile& out) {
   const auto sets = element_sets(mesh);
   const auto physical = first_physical(mesh);
   std::int64_t count = 0;
@@ -53,8 +53,8 @@ void write_elements(const MeshData& mesh, OutputFile& out) {
 void write_msh22(const MeshData& mesh, OutputFile& out) {
   out.put("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n");
   write_physical_names(mesh, out);
-  write_nodes(mesh, out);
-  write_elements(mesh, out);
+  write_nodes_22(mesh, out);
+  write_elements_22(mesh, out);
 }
 
 }  // namespace meshswap::io::detail
