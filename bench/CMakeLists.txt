@@ -15,3 +15,9 @@ add_executable(bench_calls bench_calls.cpp)
 target_link_libraries(bench_calls PRIVATE meshswap_cli benchmark::benchmark meshswap_warnings)
 set_target_properties(bench_calls PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/client)
 add_dependencies(bench_calls meshswap-server)
+
+# Google Benchmark: our hand-written containers and algorithms beside the libraries' (Boost,
+# KJ, std) that could replace them.
+add_executable(bench_support bench_support.cpp)
+target_link_libraries(bench_support PRIVATE meshswap_swap meshswap_io CapnProto::kj benchmark::benchmark meshswap_warnings)
+set_target_properties(bench_support PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/client)
