@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdlib>
 #include <cstring>
+#include <string>
 
 namespace meshswap::io::detail {
 namespace {
@@ -96,12 +98,18 @@ std::optional<std::int64_t> parse_integer(std::string_view token) {
   return value;
 }
 
-bool is_number(std::string_view token) {
+std::optional<double> parse_number(std::string_view token) {
   if (!token.empty() && token.front() == '+') token.remove_prefix(1);
   double value = 0;
   const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-  return !token.empty() && end == token.data() + token.size() &&
-         (ec == std::errc() || ec == std::errc::result_out_of_range);
+  if (token.empty() || end != token.data() + token.size()) return std::nullopt;
+  if (ec == std::errc()) return value;
+  if (ec != std::errc::result_out_of_range) return std::nullopt;
+  // from_chars leaves the value as it was when it is out of range: strtod gives what C gives
+  // (+-inf above the largest double, 0 or a subnormal below the smallest).
+  return std::strtod(std::string(token).c_str(), nullptr);
 }
+
+bool is_number(std::string_view token) { return parse_number(token).has_value(); }
 
 }  // namespace meshswap::io::detail

@@ -43,6 +43,8 @@ class TextScanner {
 
 /// Whole-token parses; nullopt if the token is not such a number.
 std::optional<std::int64_t> parse_integer(std::string_view token);
+/// A decimal number as strtod reads it (out of range: +-inf or 0), "inf" and "nan" included.
+std::optional<double> parse_number(std::string_view token);
 bool is_number(std::string_view token);
 
 }  // namespace meshswap::io::detail

@@ -1,8 +1,6 @@
 #include "io/vtk_input.hpp"
 
 #include <bit>
-#include <charconv>
-#include <cstring>
 #include <optional>
 
 #include "io/mesh_file_error.hpp"
@@ -40,15 +38,6 @@ double binary_real(const unsigned char* p, const VtkType& type) {
   const std::uint64_t v = big_endian(p, type.bytes);
   if (type.bytes == 4) return static_cast<double>(std::bit_cast<float>(static_cast<std::uint32_t>(v)));
   return std::bit_cast<double>(v);
-}
-
-std::optional<double> parse_real(std::string_view t) {
-  if (!t.empty() && t.front() == '+') t.remove_prefix(1);
-  double v = 0;
-  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-  if (t.empty() || end != t.data() + t.size() || (ec != std::errc() && ec != std::errc::result_out_of_range))
-    return std::nullopt;
-  return v;
 }
 
 }  // namespace
@@ -95,7 +84,7 @@ double VtkInput::real(const VtkSection& section, const VtkType& type, std::int64
     return type.is_signed ? static_cast<double>(sign_extend(v, type.bytes)) : static_cast<double>(v);
   }
   const auto t = ascii_value(section, i / per_item);
-  const auto v = parse_real(t);
+  const auto v = parse_number(t);
   if (!v) short_section(section, i / per_item, t);
   return *v;
 }

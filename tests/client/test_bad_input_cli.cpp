@@ -169,6 +169,7 @@ const std::vector<BadInput>& bad_inputs() {
         {"NanCoordinate", "nan.msh", replaced(tet22, {{"3 0 1 0", "3 0 nan 0"}}), {"vertex 2 has a non-finite coordinate"}},
         {"InfiniteCoordinate", "inf.msh", replaced(tet22, {{"4 0 0 1", "4 0 0 -inf"}}), {"vertex 3 has a non-finite coordinate"}},
         {"VtkInfiniteCoordinate", "inf.vtk", replaced(vtk(), {{"0 1 0\n", "0 inf 0\n"}}), {"non-finite coordinate"}},
+        {"VtkCoordinateBeyondDouble", "huge.vtk", replaced(vtk(), {{"0 1 0\n", "0 1e400 0\n"}}), {"non-finite coordinate"}},
         {"Msh22NodeOutOfRange", "index.msh", replaced(tet22, {{"1 2 3 4\n", "1 2 3 5\n"}}), {"element 1 names node 5, which the file does not define"}},
         {"VtkPointIndexOutOfRange", "index.vtk", replaced(vtk(), {{"4 0 1 2 3", "4 0 1 2 4"}}), {"cell 0 names point 4, but there are 4 points"}},
         {"VtkNegativePointIndex", "index.vtk", replaced(vtk(), {{"4 0 1 2 3", "4 0 1 -1 3"}}), {"cell 0 names point -1"}},
