@@ -44,10 +44,11 @@ std::vector<Item> random_items(std::size_t n) {
 
 // ---- heaps: push all, pop all (a min-heap by quality)
 
-void heap_ours(benchmark::State& state) {
+template <class Heap>
+void heap_push_pop(benchmark::State& state) {
   const auto items = random_items(static_cast<std::size_t>(state.range(0)));
   for (auto _ : state) {
-    meshswap::swap::FourAryHeap<Item> heap;
+    Heap heap;
     for (const auto& i : items) heap.push(i);
     double sum = 0;
     while (!heap.empty()) sum += heap.top().first, heap.pop();
@@ -55,27 +56,9 @@ void heap_ours(benchmark::State& state) {
   }
 }
 
-void heap_boost_d_ary(benchmark::State& state) {
-  const auto items = random_items(static_cast<std::size_t>(state.range(0)));
-  for (auto _ : state) {
-    boost::heap::d_ary_heap<Item, boost::heap::arity<4>, boost::heap::compare<std::greater<Item>>> heap;
-    for (const auto& i : items) heap.push(i);
-    double sum = 0;
-    while (!heap.empty()) sum += heap.top().first, heap.pop();
-    benchmark::DoNotOptimize(sum);
-  }
-}
-
-void heap_std_priority_queue(benchmark::State& state) {
-  const auto items = random_items(static_cast<std::size_t>(state.range(0)));
-  for (auto _ : state) {
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
-    for (const auto& i : items) heap.push(i);
-    double sum = 0;
-    while (!heap.empty()) sum += heap.top().first, heap.pop();
-    benchmark::DoNotOptimize(sum);
-  }
-}
+using OurHeap = meshswap::swap::FourAryHeap<Item>;
+using BoostDAryHeap = boost::heap::d_ary_heap<Item, boost::heap::arity<4>, boost::heap::compare<std::greater<Item>>>;
+using StdPriorityQueue = std::priority_queue<Item, std::vector<Item>, std::greater<Item>>;
 
 // ---- hash maps of handles: insert n, look each up, erase half
 
@@ -197,11 +180,12 @@ void union_find_boost_disjoint_sets(benchmark::State& state) {
 
 // ---- small vectors on the stack: an edge ring's worth (up to 16), filled and read
 
-void fixed_vector_ours(benchmark::State& state) {
+template <class SmallVector>
+void small_vector_fill_read(benchmark::State& state) {
   for (auto _ : state) {
     std::uint64_t sum = 0;
     for (int round = 0; round < 1000; ++round) {
-      meshswap::swap::FixedVector<std::uint32_t, 16> v;
+      SmallVector v;
       for (std::uint32_t i = 0; i < 16; ++i) v.push_back(i + static_cast<std::uint32_t>(round));
       for (std::size_t i = 0; i < v.size(); ++i) sum += v[i];
     }
@@ -209,25 +193,16 @@ void fixed_vector_ours(benchmark::State& state) {
   }
 }
 
-void fixed_vector_boost_static_vector(benchmark::State& state) {
-  for (auto _ : state) {
-    std::uint64_t sum = 0;
-    for (int round = 0; round < 1000; ++round) {
-      boost::container::static_vector<std::uint32_t, 16> v;
-      for (std::uint32_t i = 0; i < 16; ++i) v.push_back(i + static_cast<std::uint32_t>(round));
-      for (std::size_t i = 0; i < v.size(); ++i) sum += v[i];
-    }
-    benchmark::DoNotOptimize(sum);
-  }
-}
+using OurFixedVector = meshswap::swap::FixedVector<std::uint32_t, 16>;
+using BoostStaticVector = boost::container::static_vector<std::uint32_t, 16>;
 
 }  // namespace
 
 // Sizes: the worst-first queue and the handle maps hold about a mesh's faces (10^4 to 10^6);
 // the classification's union-find a boundary's facets.
-BENCHMARK(heap_ours)->Arg(1 << 14)->Arg(1 << 20);
-BENCHMARK(heap_boost_d_ary)->Arg(1 << 14)->Arg(1 << 20);
-BENCHMARK(heap_std_priority_queue)->Arg(1 << 14)->Arg(1 << 20);
+BENCHMARK_TEMPLATE(heap_push_pop, OurHeap)->Arg(1 << 14)->Arg(1 << 20);
+BENCHMARK_TEMPLATE(heap_push_pop, BoostDAryHeap)->Arg(1 << 14)->Arg(1 << 20);
+BENCHMARK_TEMPLATE(heap_push_pop, StdPriorityQueue)->Arg(1 << 14)->Arg(1 << 20);
 BENCHMARK(map_ours)->Arg(1 << 14)->Arg(1 << 20);
 BENCHMARK(map_kj_hash_map)->Arg(1 << 14)->Arg(1 << 20);
 BENCHMARK(map_std_unordered_map)->Arg(1 << 14)->Arg(1 << 20);
@@ -236,7 +211,7 @@ BENCHMARK(sort_std_sort)->Arg(1 << 14)->Arg(1 << 20);
 BENCHMARK(sort_boost_spreadsort)->Arg(1 << 14)->Arg(1 << 20);
 BENCHMARK(union_find_ours)->Arg(1 << 14)->Arg(1 << 20);
 BENCHMARK(union_find_boost_disjoint_sets)->Arg(1 << 14)->Arg(1 << 20);
-BENCHMARK(fixed_vector_ours);
-BENCHMARK(fixed_vector_boost_static_vector);
+BENCHMARK_TEMPLATE(small_vector_fill_read, OurFixedVector);
+BENCHMARK_TEMPLATE(small_vector_fill_read, BoostStaticVector);
 
 BENCHMARK_MAIN();

@@ -150,7 +150,7 @@ int run_swap(int argc, char** argv) {
   std::optional<io::OutputFormat> format;
   if (auto name = args.value("format")) {
     format = io::parse_output_format(*name);
-    if (!format) throw UsageError("unknown format '" + *name + "' (msh41, msh22, vtk, vtu, mesh)");
+    if (!format) throw UsageError("unknown format '" + *name + "' (" + io::output_format_names() + ")");
   }
   io::check_output_format(out, format.value_or(io::OutputFormat::by_extension));  // before any work
   LoadedMesh loaded = load_mesh(in);

@@ -10,6 +10,7 @@
 
 #include "cli_args.hpp"
 #include "io/mesh_file_error.hpp"
+#include "io/mesh_io.hpp"
 #include "swap_arrays.hpp"
 #include "swap_run.hpp"
 
@@ -65,7 +66,7 @@ py::tuple swap(const Points& points, const Indices& cells, std::optional<Indices
     throw py::value_error("cells must be an (m, 3) array of triangles or an (m, 4) array of tetrahedra");
   if (regions && regions->ndim() != 1) throw py::value_error("regions must be a one-dimensional array, one per cell");
   const int dim = static_cast<int>(cells.shape(1)) - 1;
-  const std::vector<double> xyz = xyz_of(points);
+  std::vector<double> xyz = xyz_of(points);
   std::optional<PythonMeasure> user;
   ArraySwapOptions options;
   if (measure) {
@@ -87,7 +88,7 @@ py::tuple swap(const Points& points, const Indices& cells, std::optional<Indices
   ArraySwapResult r;
   {
     const py::gil_scoped_release unlocked;
-    r = swap_arrays(dim, xyz, cell_span, region_span, options);
+    r = swap_arrays(dim, std::move(xyz), cell_span, region_span, options);
   }
   Indices out_cells({static_cast<py::ssize_t>(r.cells.size() / static_cast<std::size_t>(dim + 1)), py::ssize_t{dim + 1}});
   std::copy(r.cells.begin(), r.cells.end(), out_cells.mutable_data());
@@ -110,6 +111,9 @@ PYBIND11_MODULE(_meshswap, m) {
       PyErr_SetString(PyExc_ValueError, e.what());
     }
   });
+  py::tuple region_names(std::size(meshswap::io::kRegionArrayNames));
+  for (std::size_t i = 0; i < region_names.size(); ++i) region_names[i] = py::str(std::string(meshswap::io::kRegionArrayNames[i]));
+  m.attr("REGION_NAMES") = region_names;
   m.def("swap", &meshswap::python::swap, py::arg("points"), py::arg("cells"), py::arg("regions"), py::arg("criteria"),
         py::arg("measure"), py::arg("minimize"), py::arg("recursion"), py::arg("edge_swap"), py::arg("boundary_mutable"),
         py::arg("max_edge_ring"),

@@ -36,7 +36,7 @@ struct ArraySwapResult {
 /// flat side). Throws io::MeshFileError naming "arrays" for a bad mesh (a cell index out of
 /// range, a flat cell, a facet on three cells, ...); inverted cells are re-oriented, as a
 /// file's are, and counted in the report.
-ArraySwapResult swap_arrays(int dim, std::span<const double> xyz, std::span<const std::int64_t> cells,
+ArraySwapResult swap_arrays(int dim, std::vector<double> xyz, std::span<const std::int64_t> cells,
                             std::span<const std::int64_t> regions, const ArraySwapOptions& options);
 
 }  // namespace meshswap::python

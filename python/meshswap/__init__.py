@@ -20,7 +20,7 @@ from . import _meshswap
 
 # The cell data names a region tag is found under in a meshio mesh, most preferred first
 # (the names meshswap's VTK reader looks for).
-REGION_NAMES = ("CellEntityIds", "gmsh:geometrical", "gmsh:physical", "medit:ref")
+REGION_NAMES = _meshswap.REGION_NAMES
 
 
 @dataclass

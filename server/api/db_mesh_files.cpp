@@ -48,7 +48,9 @@ io::OutputFormat save_format(std::string_view options, const char* call) {
   if (options.empty()) return io::OutputFormat::by_extension;
   constexpr std::string_view prefix = "format=";
   const auto format = options.starts_with(prefix) ? io::parse_output_format(options.substr(prefix.size())) : std::nullopt;
-  if (!format) throw DbError(ErrorCode::not_supported, call, "options '" + std::string(options) + "' (\"\" or \"format=msh41|msh22|vtk|vtu|mesh\")");
+  if (!format)
+    throw DbError(ErrorCode::not_supported, call,
+                  "options '" + std::string(options) + "' (\"\" or \"format=F\", F one of " + io::output_format_names() + ")");
   return *format;
 }
 

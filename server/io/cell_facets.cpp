@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "io/key_order.hpp"
+#include "io/text_format.hpp"
 
 namespace meshswap::io::detail {
 namespace {
@@ -18,6 +19,10 @@ std::vector<ListedFacet> listed_facets_by_key(const MeshData& mesh) {
   std::sort(out.begin(), out.end(),
             [](const ListedFacet& a, const ListedFacet& b) { return key_then_less(a.key, a.facet, b.key, b.facet); });
   return out;
+}
+
+std::string describe_key(const FacetKey& key, int dim) {
+  return "(" + join_indices(std::span(key.data(), static_cast<std::size_t>(dim))) + ")";
 }
 
 FacetKey facet_key(std::span<const std::uint32_t> facet_vertices) {

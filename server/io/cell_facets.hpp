@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "io/key_runs.hpp"
@@ -26,6 +27,8 @@ using FacetKey = std::array<std::uint32_t, 3>;
 inline constexpr std::uint32_t kNoVertex = UINT32_MAX;
 
 FacetKey facet_key(std::span<const std::uint32_t> facet_vertices);
+/// "(a b c)" (2D: "(a b)") for messages.
+std::string describe_key(const FacetKey& key, int dim);
 
 /// Position of the local facet's vertices within its cell (dim 2 or 3).
 std::span<const int> local_facet(int dim, int facet);

@@ -8,16 +8,14 @@
 
 #include "io/key_runs.hpp"
 #include "io/mesh_file_error.hpp"
-#include "io/text_format.hpp"
 
 namespace meshswap::io::detail {
 namespace {
 
 /// True if the facet `key` lies between two cells of different regions.
 bool is_interface(const MeshData& mesh, const std::vector<CellFacet>& cf, const FacetKey& key) {
-  const auto it = std::lower_bound(cf.begin(), cf.end(), key,
-                                   [](const CellFacet& e, const FacetKey& k) { return compare_keys(e.key, k) < 0; });
-  if (it == cf.end() || !same_key(it->key, key) || it + 1 == cf.end() || !same_key((it + 1)->key, key)) return false;
+  const auto it = first_of_key(cf, key);
+  if (it == cf.end() || it + 1 == cf.end() || !same_key((it + 1)->key, key)) return false;
   return mesh.cell_class[it->cell] != mesh.cell_class[(it + 1)->cell];
 }
 
@@ -86,8 +84,7 @@ FacetCopies merge_facet_copies(MeshData& mesh, const std::vector<CellFacet>& cel
       interfaces[{refs[0].tag, refs[1].tag}].push_back(listed[first].facet);
       return;
     }
-    throw MeshFileError(file, "facet (" + join_indices(std::span(listed[first].key.data(), static_cast<std::size_t>(mesh.dim))) +
-                                  ") is listed " + std::to_string(last - first) + " times with the references " +
+    throw MeshFileError(file, "facet " + describe_key(listed[first].key, mesh.dim) + " is listed " + std::to_string(last - first) + " times with the references " +
                                   describe_refs(refs) +
                                   ": copies of a facet with different references are read only as the two sides "
                                   "of an interface between two regions");

@@ -1,11 +1,20 @@
 #pragma once
-// Walking a vector sorted by a `key` member in runs of equal keys (internal to io/).
+// A vector sorted by a `key` member: finding a key, walking runs of equal keys (internal to io/).
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
 #include "io/key_order.hpp"
 
 namespace meshswap::io::detail {
+
+/// The first entry of `sorted` (by its .key) whose key is `key`, or sorted.end().
+template <class Entry, class Key>
+typename std::vector<Entry>::const_iterator first_of_key(const std::vector<Entry>& sorted, const Key& key) {
+  const auto it = std::lower_bound(sorted.begin(), sorted.end(), key,
+                                   [](const Entry& e, const Key& k) { return compare_keys(e.key, k) < 0; });
+  return it != sorted.end() && same_key(it->key, key) ? it : sorted.end();
+}
 
 /// Calls f(first, last) for each maximal run [first, last) of equal .key in sorted.
 template <class Entry, class F>

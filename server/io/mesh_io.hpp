@@ -1,8 +1,9 @@
 #pragma once
 // Mesh files <-> MeshData. Reading goes through gmsh (.msh 2.2/4.1 ASCII or binary, Medit
-// .mesh) or our own reader (legacy .vtk 2.0-5.1, vtk_reader.hpp); writing uses our own writers (.msh 4.1 ASCII, legacy ASCII .vtk, Medit
-// .mesh) because gmsh's writers print coordinates with too few digits (%.16g) for bit-exact
-// round trips; ours print the shortest text that reads back to the same double.
+// .mesh) or our own reader (legacy .vtk 2.0-5.1, vtk_reader.hpp); writing uses our own writers
+// (.msh 4.1 and 2.2 ASCII, legacy ASCII .vtk, .vtu, Medit .mesh) because gmsh's writers print
+// coordinates with too few digits (%.16g) for bit-exact round trips; ours print the shortest
+// text that reads back to the same double.
 //
 // Round trip (read -> write -> read): bit-identical coordinates, the same cells in the same
 // order, and
@@ -25,6 +26,11 @@
 #include "io/validate_mesh_data.hpp"
 
 namespace meshswap::io {
+
+/// The cell data names a cell's region tag is looked for under (in a .vtk file's CELL_DATA;
+/// by the Python module in a meshio mesh), most preferred first: ours and VTK's, then meshio's.
+inline constexpr std::string_view kRegionArrayNames[] = {"CellEntityIds", "gmsh:geometrical", "gmsh:physical",
+                                                         "medit:ref"};
 
 /// What a read did to the data beyond copying it.
 struct ReadReport {
@@ -50,8 +56,8 @@ struct ReadReport {
 /// the reason; never returns a partial mesh. Inverted cells are re-oriented (two vertices
 /// swapped) and counted in *report. A file that lists no facets (every .vtk) is classified by
 /// infer_boundary_classification. A .mesh file's facet listed more than once is one facet
-/// (facet_copies.hpp: CGAL lists each twice); any other format's is an error. A file that lists some boundary facets but not all is an
-/// error. The result is in a canonical order: vertices, cells, facets and lower elements by
+/// (facet_copies.hpp: CGAL lists each twice); any other format's is an error. A file that
+/// lists some boundary facets but not all is an error. The result is in a canonical order: vertices, cells, facets and lower elements by
 /// the file's node/element tag (file order for .vtk/.mesh), lower elements points first then
 /// lines, model entities and physical groups by (dim, tag), a group's entity tags increasing.
 /// Vertex and cell numbers in messages are 0-based positions in the MeshData (for .msh
@@ -76,6 +82,8 @@ enum class OutputFormat { by_extension, msh41, msh22, vtk, vtu, medit };
 /// "msh41", "msh22", "vtk", "vtu", "mesh" (the command line's names); nullopt for another.
 std::optional<OutputFormat> parse_output_format(std::string_view name);
 const char* output_format_name(OutputFormat format);
+/// "msh41, msh22, vtk, vtu, mesh": the names, for messages.
+std::string output_format_names();
 
 /// MeshFileError unless `format` fits the file's extension (msh41 and msh22: .msh; vtk:
 /// .vtk; vtu: .vtu; medit: .mesh; by_extension: any of them).

@@ -1,5 +1,6 @@
 // read_mesh: extension -> bytes -> structure check -> gmsh -> MeshData -> checks, orientation,
-// classification -> validate (.vtk: bytes -> our own reader -> MeshData -> the same checks). Every failure is a MeshFileError; nothing partial is returned.
+// classification -> validate (.vtk: bytes -> our own reader -> MeshData -> the same checks).
+// Every failure is a MeshFileError; nothing partial is returned.
 #include <algorithm>
 #include <map>
 

@@ -24,10 +24,6 @@ std::string describe_cell(const MeshData& mesh, std::size_t c) {
   return "cell " + std::to_string(c) + " (vertices " + join_indices(cell_span(mesh, c)) + ")";
 }
 
-std::string describe_key(const FacetKey& key, int dim) {
-  return "(" + join_indices(std::span(key.data(), static_cast<std::size_t>(dim))) + ")";
-}
-
 void check_orientations(const MeshData& mesh, const std::filesystem::path& file) {
   for (std::size_t c = 0; c < mesh.cell_count(); ++c) {
     const int o = cell_orientation(mesh, c);
@@ -62,16 +58,9 @@ void check_duplicates(const MeshData& mesh, const std::filesystem::path& file) {
   }
 }
 
-bool contains_key(const std::vector<CellFacet>& cf, const FacetKey& key) {
-  auto it = std::lower_bound(cf.begin(), cf.end(), key,
-                             [](const CellFacet& e, const FacetKey& k) { return compare_keys(e.key, k) < 0; });
-  return it != cf.end() && same_key(it->key, key);
-}
-
-bool contains_key(const std::vector<ListedFacet>& listed, const FacetKey& key) {
-  auto it = std::lower_bound(listed.begin(), listed.end(), key,
-                             [](const ListedFacet& e, const FacetKey& k) { return compare_keys(e.key, k) < 0; });
-  return it != listed.end() && same_key(it->key, key);
+template <class Entry>
+bool contains_key(const std::vector<Entry>& sorted, const FacetKey& key) {
+  return first_of_key(sorted, key) != sorted.end();
 }
 
 void check_listed_are_faces(const MeshData& mesh, const std::vector<ListedFacet>& listed,

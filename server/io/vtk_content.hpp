@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include "io/mesh_io.hpp"  // kRegionArrayNames
+
 namespace meshswap::io::detail {
 
 struct VtkContent {
@@ -20,10 +22,6 @@ struct VtkContent {
 
   std::size_t cell_count() const { return types.size(); }
 };
-
-/// The names CELL_DATA region tags are looked for under, most preferred first.
-inline constexpr std::string_view kRegionArrayNames[] = {"CellEntityIds", "gmsh:geometrical", "gmsh:physical",
-                                                         "medit:ref"};
 
 VtkContent parse_vtk(std::string_view bytes, const std::filesystem::path& file);
 

@@ -118,17 +118,18 @@ void VtkInput::fail(const std::string& reason) const { throw MeshFileError(file_
 
 std::string_view VtkInput::ascii_value(const VtkSection& section, std::int64_t item) {
   const auto t = in_.token();
-  if (t.empty())
-    fail("truncated: the file ends inside " + section.name + " (after " + std::to_string(item) + " of " +
-         std::to_string(section.declared) + " " + section.noun + ")");
+  if (t.empty()) ends_inside(section, item);
   return t;
 }
 
 const unsigned char* VtkInput::binary_value(const VtkSection& section, const VtkType& type, std::int64_t item) {
-  if (!in_.read_raw(raw_, static_cast<std::size_t>(type.bytes)))
-    fail("truncated: the file ends inside " + section.name + " (after " + std::to_string(item) + " of " +
-         std::to_string(section.declared) + " " + section.noun + ")");
+  if (!in_.read_raw(raw_, static_cast<std::size_t>(type.bytes))) ends_inside(section, item);
   return raw_;
+}
+
+void VtkInput::ends_inside(const VtkSection& section, std::int64_t item) const {
+  fail("truncated: the file ends inside " + section.name + " (after " + std::to_string(item) + " of " +
+       std::to_string(section.declared) + " " + section.noun + ")");
 }
 
 void VtkInput::short_section(const VtkSection& section, std::int64_t item, std::string_view found) {

@@ -74,6 +74,7 @@ class VtkInput {
   std::string_view ascii_value(const VtkSection& section, std::int64_t item);
   const unsigned char* binary_value(const VtkSection& section, const VtkType& type, std::int64_t item);
   [[noreturn]] void short_section(const VtkSection& section, std::int64_t item, std::string_view found);
+  [[noreturn]] void ends_inside(const VtkSection& section, std::int64_t item) const;
 
   TextScanner in_;
   const std::filesystem::path& file_;

@@ -296,23 +296,26 @@ class VtkParser {
   }
 
   bool read_region_array(const std::string& name, const char* what, std::int64_t n, const VtkType& type) {
-    if (type.bytes == 0 && in_.binary()) return false;
-    const VtkSection section{std::string(what) + " " + excerpt(name), "values", n};
-    in_.begin_array(section, type, n, 1);
     std::vector<double> values;
     values.reserve(static_cast<std::size_t>(std::min<std::int64_t>(n, 1 << 20)));
-    for_each_value(n, 1, [&](std::int64_t i) { values.push_back(in_.real(section, type, i, 1)); });
-    in_.end_array(section);
+    if (!read_array({std::string(what) + " " + excerpt(name), "values", n}, 1, type, [&](double v) { values.push_back(v); }))
+      return false;
     out_.region_arrays.emplace(name, std::move(values));
     return true;
   }
 
   /// Reads past n items of `per_item` values; false if the type cannot be read past.
   bool skip_array(const std::string& what, const char* noun, std::int64_t n, int per_item, const VtkType& type) {
+    return read_array({what, noun, n}, per_item, type, [](double) {});
+  }
+
+  /// Gives take() each of the section's items x per_item values; false (nothing read) if
+  /// the type cannot be read in this encoding.
+  template <class Take>
+  bool read_array(const VtkSection& section, int per_item, const VtkType& type, Take&& take) {
     if (type.bytes == 0 && in_.binary()) return false;
-    const VtkSection section{what, noun, n};
-    in_.begin_array(section, type, n, per_item);
-    for_each_value(n, per_item, [&](std::int64_t i) { in_.real(section, type, i, per_item); });
+    in_.begin_array(section, type, section.declared, per_item);
+    for_each_value(section.declared, per_item, [&](std::int64_t i) { take(in_.real(section, type, i, per_item)); });
     in_.end_array(section);
     return true;
   }

@@ -1,42 +1,36 @@
 // write_mesh: validate, choose the writer by format or extension, write through an OutputFile.
+#include <algorithm>
 #include <array>
-#include <utility>
+#include <string>
 
-#include "io/file_access.hpp"
 #include "io/mesh_io.hpp"
 #include "io/writers.hpp"
 
 namespace meshswap::io {
 namespace {
 
-constexpr std::array<std::pair<OutputFormat, const char*>, 5> kNames{{{OutputFormat::msh41, "msh41"},
-                                                                       {OutputFormat::msh22, "msh22"},
-                                                                       {OutputFormat::vtk, "vtk"},
-                                                                       {OutputFormat::vtu, "vtu"},
-                                                                       {OutputFormat::medit, "mesh"}}};
-
-/// The format a file's extension names (.vtu is written, never read: not a FileFormat).
-OutputFormat natural_format(const std::filesystem::path& file) {
-  if (file.extension() == ".vtu") return OutputFormat::vtu;
-  try {
-    switch (detail::format_of(file)) {
-      case detail::FileFormat::Msh: return OutputFormat::msh41;
-      case detail::FileFormat::Vtk: return OutputFormat::vtk;
-      case detail::FileFormat::Medit: return OutputFormat::medit;
-    }
-  } catch (const MeshFileError&) {
-  }
-  throw MeshFileError(file, "unknown mesh file extension '" + file.extension().string() +
-                                "' (meshswap writes .msh, .vtk, .vtu or .mesh)");
-}
+/// Each format: its command-line name and the extension it is written under; the first of an
+/// extension is what the extension alone names.
+struct FormatEntry {
+  OutputFormat format;
+  std::string_view name;
+  std::string_view extension;
+};
+constexpr std::array<FormatEntry, 5> kFormats{{{OutputFormat::msh41, "msh41", ".msh"},
+                                               {OutputFormat::msh22, "msh22", ".msh"},
+                                               {OutputFormat::vtk, "vtk", ".vtk"},
+                                               {OutputFormat::vtu, "vtu", ".vtu"},
+                                               {OutputFormat::medit, "mesh", ".mesh"}}};
 
 OutputFormat format_for(OutputFormat asked, const std::filesystem::path& file) {
-  const OutputFormat natural = natural_format(file);
-  if (asked == OutputFormat::by_extension) return natural;
-  const bool fits = asked == natural || (asked == OutputFormat::msh22 && natural == OutputFormat::msh41);
-  if (!fits)
-    throw MeshFileError(file, std::string("the format ") + output_format_name(asked) + " does not fit the extension '" +
-                                  file.extension().string() + "'");
+  const std::string extension = file.extension().string();
+  const auto natural = std::find_if(kFormats.begin(), kFormats.end(), [&](const FormatEntry& f) { return f.extension == extension; });
+  if (natural == kFormats.end())
+    throw MeshFileError(file, "unknown mesh file extension '" + extension + "' (meshswap writes .msh, .vtk, .vtu or .mesh)");
+  if (asked == OutputFormat::by_extension) return natural->format;
+  const auto entry = std::find_if(kFormats.begin(), kFormats.end(), [&](const FormatEntry& f) { return f.format == asked; });
+  if (entry->extension != extension)
+    throw MeshFileError(file, "the format " + std::string(entry->name) + " does not fit the extension '" + extension + "'");
   return asked;
 }
 
@@ -47,15 +41,21 @@ void check_output_format(const std::filesystem::path& file, OutputFormat format)
 }
 
 std::optional<OutputFormat> parse_output_format(std::string_view name) {
-  for (const auto& [format, n] : kNames)
-    if (name == n) return format;
+  for (const auto& f : kFormats)
+    if (f.name == name) return f.format;
   return std::nullopt;
 }
 
 const char* output_format_name(OutputFormat format) {
-  for (const auto& [f, n] : kNames)
-    if (f == format) return n;
+  for (const auto& f : kFormats)
+    if (f.format == format) return f.name.data();  // the names are literals: terminated
   return "by-extension";
+}
+
+std::string output_format_names() {
+  std::string out;
+  for (const auto& f : kFormats) out += (out.empty() ? "" : ", ") + std::string(f.name);
+  return out;
 }
 
 void write_mesh(const MeshData& mesh, const std::filesystem::path& file, OutputFormat format) {

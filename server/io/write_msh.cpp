@@ -20,8 +20,7 @@ void write_nodes(const MeshData& mesh, OutputFile& out) {
     out.put(static_cast<std::int64_t>(ref.dim)).put(" ").put(static_cast<std::int64_t>(ref.tag)).put(" 0 ")
         .put(static_cast<std::int64_t>(vertices.size())).put("\n");
     for (const auto v : vertices) out.put(static_cast<std::int64_t>(v + 1)).put("\n");
-    for (const auto v : vertices)
-      out.put_double(mesh.xyz[3 * v]).put(" ").put_double(mesh.xyz[3 * v + 1]).put(" ").put_double(mesh.xyz[3 * v + 2]).put("\n");
+    for (const auto v : vertices) put_point(out, mesh, v), out.put("\n");
   }
   out.put("$EndNodes\n");
 }

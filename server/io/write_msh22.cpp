@@ -15,8 +15,9 @@ namespace {
 void write_nodes_22(const MeshData& mesh, OutputFile& out) {
   out.put("$Nodes\n").put(static_cast<std::int64_t>(mesh.vertex_count())).put("\n");
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
-    out.put(static_cast<std::int64_t>(v + 1)).put(" ").put_double(mesh.xyz[3 * v]).put(" ");
-    out.put_double(mesh.xyz[3 * v + 1]).put(" ").put_double(mesh.xyz[3 * v + 2]).put("\n");
+    out.put(static_cast<std::int64_t>(v + 1)).put(" ");
+    put_point(out, mesh, v);
+    out.put("\n");
   }
   out.put("$EndNodes\n");
 }

@@ -9,10 +9,6 @@
 namespace meshswap::io::detail {
 namespace {
 
-void put_point(OutputFile& out, const MeshData& mesh, std::size_t v) {
-  out.put_double(mesh.xyz[3 * v]).put(" ").put_double(mesh.xyz[3 * v + 1]).put(" ").put_double(mesh.xyz[3 * v + 2]);
-}
-
 void medit_section(OutputFile& out, const char* keyword, const std::vector<std::uint32_t>& vertices,
                    const std::vector<ModelRef>& classes) {
   if (classes.empty()) return;
@@ -25,6 +21,10 @@ void medit_section(OutputFile& out, const char* keyword, const std::vector<std::
 }
 
 }  // namespace
+
+void put_point(OutputFile& out, const MeshData& mesh, std::size_t v) {
+  out.put_double(mesh.xyz[3 * v]).put(" ").put_double(mesh.xyz[3 * v + 1]).put(" ").put_double(mesh.xyz[3 * v + 2]);
+}
 
 void write_vtk(const MeshData& mesh, OutputFile& out) {
   const auto cells = static_cast<std::int64_t>(mesh.cell_count());

@@ -23,8 +23,9 @@ void write_points(const MeshData& mesh, OutputFile& out) {
   out.put("      <Points>\n");
   open_array(out, "Float64", "Points", 3);
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
-    out.put("          ").put_double(mesh.xyz[3 * v]).put(" ").put_double(mesh.xyz[3 * v + 1]).put(" ");
-    out.put_double(mesh.xyz[3 * v + 2]).put("\n");
+    out.put("          ");
+    put_point(out, mesh, v);
+    out.put("\n");
   }
   close_array(out);
   out.put("      </Points>\n");

@@ -17,6 +17,9 @@ void write_medit(const MeshData& mesh, OutputFile& out);  ///< Medit .mesh
 
 void write_msh22(const MeshData& mesh, OutputFile& out);  ///< .msh 2.2 ASCII
 
+/// "x y z" of vertex v, each the shortest text that reads back to the same double.
+void put_point(OutputFile& out, const MeshData& mesh, std::size_t v);
+
 /// .msh 4.1: $MeshFormat, $PhysicalNames, $Entities.
 void write_msh_header(const MeshData& mesh, OutputFile& out);
 /// .msh (2.2 and 4.1): $PhysicalNames of the named groups; none if no group has a name.

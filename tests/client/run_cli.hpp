@@ -39,19 +39,22 @@ class TempDir {
   std::filesystem::path path_;
 };
 
-/// args are appended to the binary's path as they are (the caller quotes them); shell_prefix,
-/// when given, runs before the binary in the same shell (say "ulimit -v N && ").
-inline CliResult run_cli(const std::string& args, const std::string& shell_prefix = "") {
+/// A shell command's exit code (-1 if it did not exit), standard output and standard error.
+inline CliResult run_shell(const std::string& command) {
   static TempDir scratch;
   const auto out = scratch / "stdout", err = scratch / "stderr";
-  const std::string command = shell_prefix + "'" + MESHSWAP_BINARY + "' " + args + " >'" + out.string() + "' 2>'" +
-                              err.string() + "'";
-  const int status = std::system(command.c_str());
+  const int status = std::system((command + " >'" + out.string() + "' 2>'" + err.string() + "'").c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = slurp(out);
   r.err = slurp(err);
   return r;
+}
+
+/// args are appended to the binary's path as they are (the caller quotes them); shell_prefix,
+/// when given, runs before the binary in the same shell (say "ulimit -v N && ").
+inline CliResult run_cli(const std::string& args, const std::string& shell_prefix = "") {
+  return run_shell(shell_prefix + "'" + MESHSWAP_BINARY + "' " + args);
 }
 
 }  // namespace meshswap::testing

@@ -23,14 +23,6 @@
 namespace meshswap::testing {
 namespace {
 
-/// A shell command's exit code and standard output (standard error goes with it).
-CliResult run_command(const std::string& command) {
-  static TempDir scratch;
-  const auto out = scratch / "stdout";
-  const int status = std::system((command + " >'" + out.string() + "' 2>&1").c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), {}};
-}
-
 std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
 
 /// The region tag of every cell, sorted: what another tool must read back.
@@ -52,8 +44,9 @@ class Corpus : public ::testing::Test {
   io::MeshData swapped(const std::filesystem::path& in, const std::filesystem::path& out) {
     const io::MeshData before = io::read_mesh(in);
     const std::string criteria = criteria_for(before.dim);
-    const auto full = std::filesystem::path(out).replace_extension(".full.msh");
-    for (const auto& target : {full, out}) {
+    // A .msh output is itself the full record; another one is made once more as .msh.
+    const auto full = out.extension() == ".msh" ? out : std::filesystem::path(out).replace_extension(".full.msh");
+    for (const auto& target : out == full ? std::vector{out} : std::vector{full, out}) {
       const CliResult r = run_cli("swap " + quoted(in) + " " + quoted(target) + " --criterion " + criteria);
       EXPECT_EQ(r.exit_code, 0) << in << ": " << r.err;
     }
@@ -80,8 +73,8 @@ struct MeshioView {
 };
 
 MeshioView meshio_read(const std::filesystem::path& file) {
-  const CliResult r = run_command(std::string(MESHSWAP_PYTHON) + " " + MESHIO_CORPUS + " read " + quoted(file));
-  EXPECT_EQ(r.exit_code, 0) << "meshio could not read " << file << ": " << r.out;
+  const CliResult r = run_shell(std::string(MESHSWAP_PYTHON) + " " + MESHIO_CORPUS + " read " + quoted(file));
+  EXPECT_EQ(r.exit_code, 0) << "meshio could not read " << file << ": " << r.err;
   // {"points": N, "cells": {"tetra": N, ...}, "regions": [t, ...]}: read without a JSON library.
   MeshioView v;
   std::string text = r.out.substr(std::min(r.out.find('{'), r.out.size()));
@@ -104,14 +97,14 @@ TEST_F(Corpus, MeshioFilesReadSwapAndReadBackInMeshio) {
   const io::MeshData source = random_cube_mesh(7, 2, 300);
   io::write_mesh(source, dir / "source.vtk");
   const io::MeshData read_source = io::read_mesh(dir / "source.vtk");
-  const CliResult made = run_command(std::string(MESHSWAP_PYTHON) + " " + MESHIO_CORPUS + " write " +
+  const CliResult made = run_shell(std::string(MESHSWAP_PYTHON) + " " + MESHIO_CORPUS + " write " +
                                      quoted(dir / "source.vtk") + " " + quoted(dir.path()));
-  ASSERT_EQ(made.exit_code, 0) << made.out;
+  ASSERT_EQ(made.exit_code, 0) << made.out << made.err;
   std::istringstream names(made.out);
   std::vector<std::string> files;
   for (std::string name; names >> name;)
     if (name.starts_with("meshio-")) files.push_back(name);
-  ASSERT_EQ(files.size(), 7u) << made.out;
+  ASSERT_EQ(files.size(), 7u) << made.out << made.err;
 
   const io::MeshData reference = swapped(dir / "source.vtk", dir / "reference.msh");
   for (const auto& name : files) {
@@ -142,9 +135,9 @@ TEST_F(Corpus, Rand1ThroughMeshioVtk51SwapsToTheShippedFilesOutput) {
   // The shipped file declares its points "float" but holds decimals no float can: meshio
   // would round them to float32. Our writer gives meshio the same mesh as doubles.
   io::write_mesh(io::read_mesh(shipped), dir / "rand1-double.vtk");
-  const CliResult made = run_command(std::string(MESHSWAP_PYTHON) + " " + MESHIO_CORPUS + " write " +
+  const CliResult made = run_shell(std::string(MESHSWAP_PYTHON) + " " + MESHIO_CORPUS + " write " +
                                      quoted(dir / "rand1-double.vtk") + " " + quoted(dir.path()));
-  ASSERT_EQ(made.exit_code, 0) << made.out;
+  ASSERT_EQ(made.exit_code, 0) << made.out << made.err;
   const std::string options = " --criterion delaunay,max-min-sine --boundary-mutable";
   ASSERT_EQ(run_cli("swap " + quoted(shipped) + " " + quoted(dir / "shipped-out.msh") + options).exit_code, 0);
   const std::string expected = slurp(dir / "shipped-out.msh");
@@ -217,14 +210,14 @@ std::vector<std::filesystem::path> make_gmsh_files(const TempDir& dir) {
 /// meshio's msh 4.1 files, ASCII and binary, rewritten from gmsh's `source` (meshio writes
 /// 4.1 with its $Entities only from a mesh it read from a .msh).
 std::vector<std::filesystem::path> meshio_msh41_from(const std::filesystem::path& source, const TempDir& dir) {
-  const CliResult made = run_command(std::string(MESHSWAP_PYTHON) + " " + MESHIO_CORPUS + " write-msh41 " + quoted(source) +
+  const CliResult made = run_shell(std::string(MESHSWAP_PYTHON) + " " + MESHIO_CORPUS + " write-msh41 " + quoted(source) +
                                      " " + quoted(dir.path()));
-  EXPECT_EQ(made.exit_code, 0) << made.out;
+  EXPECT_EQ(made.exit_code, 0) << made.out << made.err;
   std::vector<std::filesystem::path> files;
   std::istringstream names(made.out);
   for (std::string name; names >> name;)
     if (name.starts_with("meshio-")) files.push_back(dir / name);
-  EXPECT_EQ(files.size(), 2u) << made.out;
+  EXPECT_EQ(files.size(), 2u) << made.out << made.err;
   return files;
 }
 
@@ -312,14 +305,14 @@ TEST_F(Corpus, EveryOutputFormatReadsBackInMeshioAndGmsh) {
 
 TEST_F(Corpus, CgalTwoMaterialMeditReadsSwapsAndReadsBackInCgal) {
   const auto file = dir / "cgal.mesh";
-  const CliResult made = run_command(std::string(MAKE_CGAL_MEDIT) + " " + quoted(file) + " --size 0.15");
-  ASSERT_EQ(made.exit_code, 0) << made.out;
+  const CliResult made = run_shell(std::string(MAKE_CGAL_MEDIT) + " " + quoted(file) + " --size 0.15");
+  ASSERT_EQ(made.exit_code, 0) << made.out << made.err;
   // "cells N facets F": the complex's cells and surface facets, as CGAL counts them.
   std::istringstream counts(made.out.substr(made.out.find("cells ")));
   std::string word;
   std::size_t cells = 0, facets = 0;
   counts >> word >> cells >> word >> facets;
-  ASSERT_GT(facets, 0u) << made.out;
+  ASSERT_GT(facets, 0u) << made.out << made.err;
 
   io::ReadReport report;
   const io::MeshData read = io::read_mesh(file, &report);
@@ -333,9 +326,9 @@ TEST_F(Corpus, CgalTwoMaterialMeditReadsSwapsAndReadsBackInCgal) {
   const auto out = dir / "cgal-swapped.mesh";
   const io::MeshData after = swapped(file, out);
   EXPECT_EQ(cells_per_region(after).size(), 2u);
-  const CliResult back = run_command(std::string(MAKE_CGAL_MEDIT) + " --check " + quoted(out));
-  ASSERT_EQ(back.exit_code, 0) << back.out;
-  EXPECT_NE(back.out.find("cells " + std::to_string(after.cell_count()) + " subdomains 1,2"), std::string::npos) << back.out;
+  const CliResult back = run_shell(std::string(MAKE_CGAL_MEDIT) + " --check " + quoted(out));
+  ASSERT_EQ(back.exit_code, 0) << back.out << back.err;
+  EXPECT_NE(back.out.find("cells " + std::to_string(after.cell_count()) + " subdomains 1,2"), std::string::npos) << back.out << back.err;
 }
 
 }  // namespace
