@@ -1,6 +1,8 @@
 #include "views/api_swap_view.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace meshswap::views {
 
@@ -35,6 +37,24 @@ swap::LargeVector<Id> ApiSwapView::facets_in_scope() {
     if (in_scope(f)) out.push_back(f);
   }
   return out;
+}
+
+std::uint32_t ApiSwapView::input_order(Id v) const {
+  if (vertex_places_.size() == 0) list_vertices();
+  const std::uint32_t* place = vertex_places_.find(v);
+  if (!place) throw std::invalid_argument("input_order: " + std::to_string(v) + " is not a vertex of the mesh");
+  return *place;
+}
+
+void ApiSwapView::list_vertices() const {
+  const Id it = api_.mesh.initEntIter(api_.mesh.getRootSet(), EntityType::VERTEX, EntityTopology::ALL_TOPOLOGIES);
+  Id next = 0;
+  for (bool more = true;;) {
+    api_.mesh.getNextEntIter(it, next, more);
+    if (!more) break;
+    vertex_places_.try_emplace(next, static_cast<std::uint32_t>(vertex_places_.size()));
+  }
+  api_.mesh.endEntIter(it);
 }
 
 bool ApiSwapView::in_scope(Id f) const {

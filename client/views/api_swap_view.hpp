@@ -8,6 +8,7 @@
 // Liveness: handles are never reused for another entity (iMesh leaves that open; meshswap's
 // database guarantees it with generations), and while a swap runs only this view changes the
 // mesh, so a facet is live unless this view deleted it.
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -30,6 +31,8 @@ class ApiSwapView {
   std::array<Id, 4> cell_vertices(Id c) const { return mirror_.cell(c).vertices; }  // 2D: the first 3
   std::array<Id, 4> cell_facets(Id c) const { return mirror_.cell(c).facets; }      // 2D: the first 3
   std::array<double, 3> coords(Id v) const { return mirror_.coords(v); }
+  /// The vertex's place in the database's list of vertices, which is the input's order.
+  std::uint32_t input_order(Id v) const;
   Id facet_model(Id f) const { return mirror_.facet_model(f); }
   int model_dim(Id m) const { return mirror_.model_dim(m); }
   Id cell_region(Id c) const { return mirror_.cell(c).region; }
@@ -41,6 +44,8 @@ class ApiSwapView {
     std::vector<Id> kept, inner;  // facets bounding the cavity, facets inside it
   };
   Cavity cavity_of(std::span<const Id> old_cells) const;
+  /// Lists the vertices, one per call (the single pattern), the first time a place is asked.
+  void list_vertices() const;
 
   ApiMesh api_;
   Scope scope_;
@@ -49,6 +54,7 @@ class ApiSwapView {
   idl::EntityType facet_type_;
   mutable MeshMirror mirror_;     // fills itself as it is asked (the single pattern)
   swap::FlatMap<Id, bool> dead_;  // facets this view deleted (all true)
+  mutable swap::FlatMap<Id, std::uint32_t> vertex_places_;  // filled whole by list_vertices
 };
 
 }  // namespace meshswap::views

@@ -3,6 +3,7 @@
 // kernels' concepts (swap2d/edge_swap_view.hpp, swap3d/swap_view_3d.hpp). Every handle is an
 // IDL Id. The block pattern's views are in block_views.hpp.
 #include <array>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -26,6 +27,7 @@ class ApiView2D {
   std::array<Vertex, 3> cell_vertices(Cell c) const { return first3(view_.cell_vertices(c)); }
   std::array<Edge, 3> cell_edges(Cell c) const { return first3(view_.cell_facets(c)); }
   std::array<double, 3> coords(Vertex v) const { return view_.coords(v); }
+  std::uint32_t input_order(Vertex v) const { return view_.input_order(v); }
   int edge_model_dim(Edge e) const { return view_.model_dim(view_.facet_model(e)); }
   Id cell_region(Cell c) const { return view_.cell_region(c); }
   std::vector<Cell> replace_cells(std::span<const Cell> old_cells, std::span<const std::array<Vertex, 3>> new_cells) {
@@ -54,6 +56,7 @@ class ApiView3D {
   std::array<Vertex, 4> cell_vertices(Cell c) const { return view_.cell_vertices(c); }
   std::array<Face, 4> cell_faces(Cell c) const { return view_.cell_facets(c); }
   std::array<double, 3> coords(Vertex v) const { return view_.coords(v); }
+  std::uint32_t input_order(Vertex v) const { return view_.input_order(v); }
   Model face_model(Face f) const { return view_.facet_model(f); }
   int model_dim(Model m) const { return view_.model_dim(m); }
   Model cell_region(Cell c) const { return view_.cell_region(c); }

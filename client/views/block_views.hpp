@@ -3,6 +3,7 @@
 // (swap2d/edge_swap_view.hpp, swap3d/swap_view_3d.hpp). Every handle is a local id of the
 // copy (LocalMesh); kNoLocal is "no cell".
 #include <array>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -26,6 +27,8 @@ class BlockView2D {
   std::array<Vertex, 3> cell_vertices(Cell c) const { return first3(mesh().cell(c).vertices); }
   std::array<Edge, 3> cell_edges(Cell c) const { return first3(mesh().cell(c).facets); }
   std::array<double, 3> coords(Vertex v) const { return mesh().coords(v); }
+  /// The copy numbers vertices in the database's order of listing them: the input's.
+  std::uint32_t input_order(Vertex v) const { return v; }
   int edge_model_dim(Edge e) const { return mesh().model_dim(mesh().facet_model(e)); }
   Local cell_region(Cell c) const { return mesh().cell(c).region; }
   std::vector<Cell> replace_cells(std::span<const Cell> old_cells, std::span<const std::array<Vertex, 3>> new_cells) {
@@ -64,6 +67,8 @@ class BlockView3D {
   /// ListsFaceVertices (swap_view_3d.hpp).
   std::array<Vertex, 3> face_vertices(Face f) const { return mesh().facet_vertices(f); }
   std::array<double, 3> coords(Vertex v) const { return mesh().coords(v); }
+  /// The copy numbers vertices in the database's order of listing them: the input's.
+  std::uint32_t input_order(Vertex v) const { return v; }
   Model face_model(Face f) const { return mesh().facet_model(f); }
   int model_dim(Model m) const { return mesh().model_dim(m); }
   Model cell_region(Cell c) const { return mesh().cell(c).region; }

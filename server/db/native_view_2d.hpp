@@ -40,6 +40,8 @@ class NativeView2D : public NativeScope {
     const double* p = db_.vertex_xyz(v.index());
     return {p[0], p[1], p[2]};
   }
+  /// Vertices are never deleted: their slots are the input's order.
+  std::uint32_t input_order(Vertex v) const { return v.index(); }
   int edge_model_dim(Edge e) const { return db_.model().dim_of(db_.facet_class(e.index())); }
   long long cell_region(Cell c) const { return db_.cell_class(c.index()); }
   std::vector<Cell> replace_cells(std::span<const Cell> old_cells, std::span<const std::array<Vertex, 3>> new_cells);

@@ -37,6 +37,8 @@ class NativeView3D : public NativeScope {
     const double* p = db_.vertex_xyz(v);
     return {p[0], p[1], p[2]};
   }
+  /// Vertices are never deleted: their slots are the input's order.
+  std::uint32_t input_order(Vertex v) const { return v; }
   /// ListsFaceVertices (swap_view_3d.hpp).
   std::array<Vertex, 3> face_vertices(Face f) const { return db_.facet_vertices(f.index()); }
   /// The model entity the face is classified on, and its dimension (2: a model face).

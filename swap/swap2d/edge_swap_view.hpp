@@ -1,13 +1,16 @@
 #pragma once
 // EdgeSwapView2D: all that the 2D edge swap asks of a mesh. One implementation per linkage
 // (the database's native view; views over the generated interfaces); every one gives the same
-// answers in the same order, so the swap does the same work on each.
+// answers about the mesh, so the swap does the same work on each: which swaps happen, and in
+// which order, depends on the mesh alone (its vertices' input order, coordinates, cells,
+// classification), never on handle values or a database's order of listing.
 //
 // Handles are values: Edge, Cell, Vertex. A view is bound to a scope (a set of the mesh and
 // optionally a tag) fixed when it is made: in_scope(e) says whether the swap may touch edge e;
 // entities a replacement creates join the scope.
 #include <array>
 #include <concepts>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -19,7 +22,7 @@ template <typename V>
 concept EdgeSwapView2D = requires(V& v, const V& cv, typename V::Edge e, typename V::Cell c,
                                   typename V::Vertex x, std::span<const typename V::Cell> old_cells,
                                   std::span<const std::array<typename V::Vertex, 3>> new_cells) {
-  /// The in-scope edges, in a fixed order (the first pass visits them in it): a large array.
+  /// The in-scope edges, in any order (the swap sorts them): a large array.
   { v.edges_in_scope() } -> std::same_as<LargeVector<typename V::Edge>>;
   { cv.in_scope(e) } -> std::same_as<bool>;
   /// False once the edge is deleted (a stale handle is never a different, live edge).
@@ -31,6 +34,9 @@ concept EdgeSwapView2D = requires(V& v, const V& cv, typename V::Edge e, typenam
   { cv.cell_vertices(c) } -> std::same_as<std::array<typename V::Vertex, 3>>;
   { cv.cell_edges(c) } -> std::same_as<std::array<typename V::Edge, 3>>;
   { cv.coords(x) } -> std::same_as<std::array<double, 3>>;
+  /// The vertex's place in the mesh's input (0, 1, 2 ...): the swap orders its work by these
+  /// places alone (edge_swapper.hpp), never by handles or the order edges_in_scope lists.
+  { cv.input_order(x) } -> std::convertible_to<std::uint32_t>;
   /// The dimension of the model entity the edge is classified on (1: a model edge, which
   /// is never swapped; 2: inside a region).
   { cv.edge_model_dim(e) } -> std::same_as<int>;
@@ -38,7 +44,8 @@ concept EdgeSwapView2D = requires(V& v, const V& cv, typename V::Edge e, typenam
   { cv.cell_region(c) } -> std::convertible_to<long long>;
   /// Deletes old_cells and every edge left without a cell, creates new_cells (counter-
   /// clockwise) on the old cells' region, their new edges classified on it too; new entities
-  /// join the scope. Returns the new cells in order. Applied whole or not at all.
+  /// join the scope. Returns the new cells in order, each with its vertices in the order
+  /// given. Applied whole or not at all.
   { v.replace_cells(old_cells, new_cells) } -> std::same_as<std::vector<typename V::Cell>>;
   // Optional: pass_ended(), called as each pass of the swap ends (edge_swapper.hpp).
 };

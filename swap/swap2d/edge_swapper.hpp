@@ -8,20 +8,23 @@
 // passes repeat until one swaps nothing. Either way swap_all ends with every in-scope edge
 // locally optimal, so a second call returns 0.
 //
-// The first pass visits the view's edges in the view's order; each later pass visits the
-// edges of the pass before that are still live, in that order, then the diagonals that pass
-// made that are still live, in the order made. So the swap asks the view for its edges once
-// (a view that queues its changes need not wait for them to land before the next pass), and
-// the order, like everything else the swap does, is the same on every view. A swap deletes
+// The first pass visits the edges in the order of their vertex pairs (by the vertices' places
+// in the input: support/vertex_tuple_order.hpp); each later pass visits the edges of the pass
+// before that are still live, in that order, then the diagonals that pass made that are
+// still live, in the order made. So the swap asks the view for its edges once (a view that
+// queues its changes need not wait for them to land before the next pass), and the order,
+// like everything else the swap does, depends on the mesh alone: the same on every view. A swap deletes
 // one edge and makes one, so each pass visits every live in-scope edge exactly once. A view
 // with pass_ended() hears of each pass's end (one that queues its changes sends them then,
 // to be applied while the next pass runs).
 #include <cstddef>
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "support/huge_pages.hpp"
 #include "support/index_in.hpp"
+#include "support/vertex_tuple_order.hpp"
 #include "swap2d/decide.hpp"
 #include "swap2d/edge_swap_view.hpp"
 
@@ -58,7 +61,7 @@ class EdgeSwapper2D {
   /// Swaps until no in-scope edge should be swapped; returns the swaps and passes made.
   SwapResult swap_all(const Progress& progress = {}) {
     SwapResult result;
-    LargeVector<Edge> edges = view_.edges_in_scope();
+    LargeVector<Edge> edges = edges_in_order();
     for (;;) {
       const std::size_t swaps_before = result.swaps;
       std::size_t visited = 0;
@@ -77,6 +80,16 @@ class EdgeSwapper2D {
 
  private:
   using Vertex = typename View::Vertex;
+
+  LargeVector<Edge> edges_in_order() const {
+    return sorted_by_vertex_tuple<2>(view_.edges_in_scope(), [&](Edge e) {
+      const auto cells = view_.edge_cells(e);
+      const Cell c = view_.is_cell(cells[0]) ? cells[0] : cells[1];
+      const auto v = view_.cell_vertices(c);
+      const auto i = static_cast<std::size_t>(index_in(view_.cell_edges(c), e));
+      return rising<2>({view_.input_order(v[(i + 1) % 3]), view_.input_order(v[(i + 2) % 3])});
+    });
+  }
 
   bool try_swap(Edge e) {
     if (!view_.is_live(e) || !view_.in_scope(e)) return false;
@@ -109,7 +122,8 @@ class EdgeSwapper2D {
   }
 
   // The quadrilateral of edge (a, b) as edge_quad.hpp draws it, with its cells and the
-  // four outer edges (b c), (c a), (a d), (d b).
+  // four outer edges (b c), (c a), (a d), (d b); a before b in input order, whatever the
+  // view's order of the edge's cells.
   struct Local {
     Vertex a, b, c, d;
     std::array<Cell, 2> cells;
@@ -117,7 +131,12 @@ class EdgeSwapper2D {
     EdgeQuad quad;
   };
 
-  Local local_configuration(Edge e, const std::array<Cell, 2>& cells) const {
+  Local local_configuration(Edge e, std::array<Cell, 2> cells) const {
+    {
+      const auto v = view_.cell_vertices(cells[0]);  // counter-clockwise: a, b follow c
+      const auto i = static_cast<std::size_t>(index_in(view_.cell_edges(cells[0]), e));
+      if (view_.input_order(v[(i + 1) % 3]) > view_.input_order(v[(i + 2) % 3])) std::swap(cells[0], cells[1]);
+    }
     const auto left = view_.cell_vertices(cells[0]);
     const auto left_edges = view_.cell_edges(cells[0]);
     const int i = index_in(left_edges, e);  // c = left[i], a and b follow it

@@ -1,9 +1,13 @@
 #pragma once
-// SwapView3D: all that the 3D swap asks of a mesh (one implementation per linkage; all give
-// the same answers in the same order). Scope as in swap2d/edge_swap_view.hpp. Cells are
+// SwapView3D: all that the 3D swap asks of a mesh (one implementation per linkage and per
+// database). Which swaps happen, and in which order, depends only on the answers about the
+// mesh itself (vertices and their input order, coordinates, cells, classification), never on
+// handle values or a database's order of listing: every view of one mesh gives the same
+// output cells. Scope as in swap2d/edge_swap_view.hpp. Cells are
 // hashable (std::hash<Cell>): the kernel remembers each live tet's quality.
 #include <array>
 #include <concepts>
+#include <cstdint>
 #include <functional>
 #include <span>
 #include <vector>
@@ -17,7 +21,8 @@ concept SwapView3D = requires(V& v, const V& cv, typename V::Face f, typename V:
                               typename V::Model m, std::span<const typename V::Cell> old_cells,
                               std::span<const std::array<typename V::Vertex, 4>> new_cells) {
   { std::hash<typename V::Cell>{}(c) } -> std::convertible_to<std::size_t>;
-  /// The in-scope faces, in a fixed order: a large array (a pass's list is as long as the mesh).
+  /// The in-scope faces, in any order (the kernel sorts them): a large array (a pass's list is
+  /// as long as the mesh).
   { v.faces_in_scope() } -> std::same_as<LargeVector<typename V::Face>>;
   { cv.in_scope(f) } -> std::same_as<bool>;
   { cv.is_live(f) } -> std::same_as<bool>;
@@ -28,6 +33,11 @@ concept SwapView3D = requires(V& v, const V& cv, typename V::Face f, typename V:
   { cv.cell_vertices(c) } -> std::same_as<std::array<typename V::Vertex, 4>>;
   { cv.cell_faces(c) } -> std::same_as<std::array<typename V::Face, 4>>;
   { cv.coords(x) } -> std::same_as<std::array<double, 3>>;
+  /// The vertex's place in the mesh's input (0, 1, 2 ...). The kernel orders its work by
+  /// these places alone (support/vertex_tuple_order.hpp), never by handles or by the order
+  /// faces_in_scope lists: so databases that list the input's vertices in its order give the
+  /// same output cells.
+  { cv.input_order(x) } -> std::convertible_to<std::uint32_t>;
   /// Classification: the face's model entity, the dimension of a model entity (2: a model
   /// face; 3: a region), the cell's region. Model values compare equal for the same entity.
   { cv.face_model(f) } -> std::same_as<typename V::Model>;
@@ -35,7 +45,7 @@ concept SwapView3D = requires(V& v, const V& cv, typename V::Face f, typename V:
   { cv.cell_region(c) } -> std::same_as<typename V::Model>;
   /// Deletes old_cells and the faces inside the cavity, creates new_cells on the old cells'
   /// region; new boundary faces (a boundary reconfiguration) go on new_boundary. Whole or
-  /// not at all. Returns the new cells.
+  /// not at all. Returns the new cells, in order, each with its vertices in the order given.
   { v.replace_cells(old_cells, new_cells, m) } -> std::same_as<std::vector<typename V::Cell>>;
 };
 

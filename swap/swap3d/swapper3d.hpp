@@ -15,8 +15,11 @@
 // kImprovementMargin. With recursion, Delaunay checks the faces of every new tet next (most
 // recent first); the quality criteria keep every face waiting in a worst-first queue
 // (worst_first_queue.hpp), so the worst tet of the mesh is always the next one worked on,
-// and the faces of new tets join the queue. Without recursion, each pass visits the faces in
-// order and passes repeat until one swaps nothing; with it, a pass is one sweep (or one queue
+// and the faces of new tets join the queue. A pass's faces are listed by their vertex tuples
+// (vertex_tuple_order.hpp; local_of names each face from its vertices' input order too), and
+// equal keys in the queue keep that order: the work depends on the mesh alone, not on the
+// view. Without recursion, each pass visits the faces in that order and passes repeat until
+// one swaps nothing; with it, a pass is one sweep (or one queue
 // run), repeated until one swaps nothing. A swap never mixes regions, never
 // touches a face on a model face but by a 2-2 within one model face, and never inverts a tet.
 // Attempts whose outcome is known are not made (a face or an edge none of whose vertices a
@@ -49,6 +52,7 @@
 #include "support/index_in.hpp"
 #include "support/permutation_parity.hpp"
 #include "support/touch_clock.hpp"
+#include "support/vertex_tuple_order.hpp"
 #include "swap3d/edge_walk.hpp"
 #include "swap3d/swap_view_3d.hpp"
 #include "swap3d/tet_measure.hpp"
@@ -225,7 +229,7 @@ class Swapper3D {
     const bool only_wanting = tracks_wanting() && result_.passes > 0;
     if (only_wanting && wanting_ == 0) return;
     std::size_t visited = 0;
-    const LargeVector<Face> faces = view_.faces_in_scope();
+    const LargeVector<Face> faces = faces_in_order();
     make_memo_room(faces.size());
     for (Face f : faces) {
       if (!only_wanting || wants_.get(f)) swap(f);
@@ -235,7 +239,7 @@ class Swapper3D {
 
   // Every face in scope, worst first, until the queue is empty (see the file comment).
   void run_worst_first(const Progress& progress) {
-    LargeVector<Face> faces = view_.faces_in_scope();
+    LargeVector<Face> faces = faces_in_order();
     if (!grid_) grid_ = block_grid_of(faces);
     WorstFirstQueue<Face> queue;
     const struct Unhold {
@@ -421,6 +425,15 @@ class Swapper3D {
     return BlockGrid(lo, hi, n);
   }
 
+  // The in-scope faces in the order of their vertex tuples (vertex_tuple_order.hpp): the
+  // order of a pass, from the mesh alone.
+  LargeVector<Face> faces_in_order() const {
+    return sorted_by_vertex_tuple<3>(view_.faces_in_scope(), [&](Face f) {
+      const auto v = vertices_of(f, [&] { return a_cell_of(f); });
+      return rising<3>({view_.input_order(v[0]), view_.input_order(v[1]), view_.input_order(v[2])});
+    });
+  }
+
   Cell a_cell_of(Face f) const {
     const auto cells = view_.face_cells(f);
     return view_.is_cell(cells[0]) ? cells[0] : cells[1];
@@ -480,6 +493,9 @@ class Swapper3D {
     return swaps;
   }
 
+  // The face as the mesh alone names it, whatever the view's order of its cells and of their
+  // vertices: a b c its vertices in input order, cells[0] the side where (a, b, c, d) is
+  // positive, d its fourth vertex, e that of cells[1].
   std::optional<Local> local_of(Face f) const {
     const auto cells = view_.face_cells(f);
     if (!view_.is_cell(cells[0]) || !view_.is_cell(cells[1])) return std::nullopt;
@@ -493,13 +509,20 @@ class Swapper3D {
     for (int j = 0; j < 4; ++j) {
       if (j != i) l.v[static_cast<std::size_t>(k++)] = cv[static_cast<std::size_t>(j)];
     }
+    std::sort(l.v.begin(), l.v.begin() + 3,
+              [&](Vertex x, Vertex y) { return view_.input_order(x) < view_.input_order(y); });
     l.v[3] = cv[static_cast<std::size_t>(i)];
     for (Vertex x : view_.cell_vertices(cells[1])) {
       if (index_in(std::array<Vertex, 3>{l.v[0], l.v[1], l.v[2]}, x) < 0) l.v[4] = x;
     }
-    // (a, b, c, d) must be positive: it is cells[0]'s own order with d moved from place i
-    // to the end, i.e. 3 - i transpositions, so it is negative exactly when i is even.
-    if (i % 2 == 0) std::swap(l.v[1], l.v[2]);
+    // cells[0] is positive in its own order, so (a, b, c, d) is positive exactly when it is an
+    // even permutation of it; otherwise (a, b, c, e) is (d and e lie on either side of abc).
+    std::array<int, 4> place{};
+    for (std::size_t j = 0; j < 4; ++j) place[j] = index_in(cv, l.v[j]);
+    if (!is_even_permutation(place)) {
+      std::swap(l.v[3], l.v[4]);
+      std::swap(l.cells[0], l.cells[1]);
+    }
     for (int j = 0; j < 5; ++j) l.p[static_cast<std::size_t>(j)] = at(l.v[static_cast<std::size_t>(j)]);
     return l;
   }

@@ -31,3 +31,7 @@ target_link_libraries(test_swap3d PRIVATE meshswap_swap meshswap_db meshswap_gen
 # malloc's settings are the process's: a test executable of their own.
 meshswap_test(test_huge_page_heap test_huge_page_heap.cpp)
 target_link_libraries(test_huge_page_heap PRIVATE meshswap_geometry)  # for its include directory
+
+# The order of work from the mesh alone: a mesh listed otherwise swaps to the same cells.
+meshswap_test(test_canonical_order test_canonical_order.cpp)
+target_link_libraries(test_canonical_order PRIVATE meshswap_swap meshswap_db meshswap_gen meshswap_io CGAL::CGAL)

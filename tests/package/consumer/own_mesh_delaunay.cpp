@@ -5,6 +5,7 @@
 // determinant of our own. Exit code 0 only then.
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <iostream>
 #include <map>
 #include <span>
@@ -42,6 +43,7 @@ class OwnMesh {
   std::array<Vertex, 3> cell_vertices(Cell c) const { return cells_[c].vertices; }
   std::array<Edge, 3> cell_edges(Cell c) const { return cells_[c].edges; }
   std::array<double, 3> coords(Vertex v) const { return points_[v]; }
+  std::uint32_t input_order(Vertex v) const { return static_cast<std::uint32_t>(v); }
   int edge_model_dim(Edge e) const { return is_cell(edges_[e].cells[0]) && is_cell(edges_[e].cells[1]) ? 2 : 1; }
   long long cell_region(Cell) const { return 1; }
 

@@ -1,0 +1,131 @@
+// The kernels' order of work comes from the mesh alone (swap3d/swap_view_3d.hpp): the same
+// vertices and cells, handed to the database in another order — cells shuffled, each cell's
+// vertices rotated (an even permutation, so still positive), the boundary facets listed
+// backwards — give the database other slots, other handles and another order of listing, and
+// must give the same output cells and classification.
+#include <algorithm>
+#include <map>
+#include <random>
+#include <set>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "db/convert.hpp"
+#include "db/native_view_2d.hpp"
+#include "db/native_view_3d.hpp"
+#include "gen/random_cube.hpp"
+#include "swap2d/edge_swapper.hpp"
+#include "swap2d_meshes.hpp"
+#include "swap3d/swapper3d.hpp"
+#include "two_region_cube.hpp"
+
+namespace meshswap::testing {
+namespace {
+
+using db::MeshDb;
+using swap::Criterion;
+
+/// The same mesh listed otherwise: cells in a shuffled order, each cell's vertices rotated
+/// (3D: the first three, an even permutation; 2D: all three), the listed facets reversed.
+io::MeshData relisted(const io::MeshData& d, unsigned seed) {
+  const std::size_t per = static_cast<std::size_t>(d.dim + 1);
+  std::vector<std::size_t> order(d.cell_count());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::shuffle(order.begin(), order.end(), std::mt19937(seed));
+  io::MeshData out = d;
+  out.cells.clear();
+  out.cell_class.clear();
+  for (std::size_t c : order) {
+    const std::uint32_t* t = &d.cells[per * c];
+    out.cells.insert(out.cells.end(), {t[1], t[2], t[0]});
+    if (per == 4) out.cells.push_back(t[3]);
+    out.cell_class.push_back(d.cell_class[c]);
+  }
+  const std::size_t fper = static_cast<std::size_t>(d.dim);
+  out.facets.clear();
+  out.facet_class.clear();
+  for (std::size_t f = d.facet_count(); f-- > 0;) {
+    out.facets.insert(out.facets.end(), d.facets.begin() + static_cast<std::ptrdiff_t>(fper * f),
+                      d.facets.begin() + static_cast<std::ptrdiff_t>(fper * (f + 1)));
+    out.facet_class.push_back(d.facet_class[f]);
+  }
+  return out;
+}
+
+/// A mesh as sets: each cell as its sorted vertices with its region, each listed facet as its
+/// sorted vertices with its model entity.
+struct CellsAndFacets {
+  std::set<std::pair<std::vector<std::uint32_t>, io::ModelRef>> cells, facets;
+  bool operator==(const CellsAndFacets&) const = default;
+};
+
+CellsAndFacets as_sets(const io::MeshData& d) {
+  CellsAndFacets out;
+  const auto add = [](auto& set, const std::vector<std::uint32_t>& flat, std::size_t per, std::size_t i,
+                      io::ModelRef model) {
+    std::vector<std::uint32_t> t(flat.begin() + static_cast<std::ptrdiff_t>(per * i),
+                                 flat.begin() + static_cast<std::ptrdiff_t>(per * (i + 1)));
+    std::sort(t.begin(), t.end());
+    set.emplace(t, model);
+  };
+  for (std::size_t c = 0; c < d.cell_count(); ++c) add(out.cells, d.cells, d.dim + 1, c, d.cell_class[c]);
+  for (std::size_t f = 0; f < d.facet_count(); ++f) add(out.facets, d.facets, d.dim, f, d.facet_class[f]);
+  return out;
+}
+
+CellsAndFacets swapped_3d(const io::MeshData& start, Criterion c, bool blocks) {
+  MeshDb db = db::from_mesh_data(start);
+  db::NativeView3D view(db, db.sets().root(), std::nullopt);
+  swap::Swap3DSettings settings;
+  settings.choice = {c, nullptr};
+  settings.boundary_mutable = true;
+  if (blocks) {
+    settings.faces_per_block = 64;
+    settings.blocked_from_faces = 0;
+  }
+  swap::Swapper3D<db::NativeView3D> swapper(view, settings);
+  EXPECT_GT(swapper.swap_all().swaps, 0u) << "the test needs a mesh with swaps to make";
+  return as_sets(db::to_mesh_data(db));
+}
+
+CellsAndFacets swapped_2d(const io::MeshData& start, Criterion c, bool recursion) {
+  MeshDb db = db::from_mesh_data(start);
+  db::NativeView2D view(db, db.sets().root(), std::nullopt);
+  swap::EdgeSwapper2D<db::NativeView2D> swapper(view, {c, nullptr}, recursion);
+  EXPECT_GT(swapper.swap_all().swaps, 0u) << "the test needs a mesh with swaps to make";
+  return as_sets(db::to_mesh_data(db));
+}
+
+constexpr Criterion kCriteria[] = {Criterion::delaunay, Criterion::max_min_sine, Criterion::min_max_angle};
+
+TEST(CanonicalOrder, A3DMeshListedOtherwiseSwapsToTheSameCells) {
+  for (const auto& [name, start] : {std::pair<std::string, io::MeshData>{"random cube", gen::random_cube(400, 5)},
+                                    {"two-region cube", two_region_cube(400, 7)}}) {
+    const io::MeshData other = relisted(start, 11);
+    ASSERT_NE(start.cells, other.cells);
+    ASSERT_TRUE(as_sets(start) == as_sets(other)) << "the same mesh";
+    for (Criterion c : kCriteria) {
+      for (bool blocks : {false, true}) {
+        EXPECT_TRUE(swapped_3d(start, c, blocks) == swapped_3d(other, c, blocks))
+            << name << ", " << swap::criterion_name(c) << (blocks ? ", in blocks" : "");
+      }
+    }
+  }
+}
+
+TEST(CanonicalOrder, A2DMeshListedOtherwiseSwapsToTheSameCells) {
+  const io::MeshData start = two_material_mesh_with_hole(300, 3);
+  const io::MeshData other = relisted(start, 13);
+  ASSERT_NE(start.cells, other.cells);
+  ASSERT_TRUE(as_sets(start) == as_sets(other)) << "the same mesh";
+  for (Criterion c : kCriteria) {
+    for (bool recursion : {true, false}) {
+      EXPECT_TRUE(swapped_2d(start, c, recursion) == swapped_2d(other, c, recursion))
+          << swap::criterion_name(c) << (recursion ? "" : ", no recursion");
+    }
+  }
+}
+
+}  // namespace
+}  // namespace meshswap::testing
