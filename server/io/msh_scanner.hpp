@@ -43,6 +43,7 @@ class MshScanner {
   void entity_v4(int dim);
   void nodes_v2();
   void elements_v2();
+  void check_no_partitions_v2(std::int64_t element, std::uint64_t index, std::int64_t value) const;
   void nodes_v4();
   void elements_v4();
   void skip_section(std::string_view name);

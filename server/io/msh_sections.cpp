@@ -32,6 +32,15 @@ void MshScanner::check_node(std::int64_t element, std::int64_t node) const {
   fail("element " + std::to_string(element) + " names node " + std::to_string(node) + ", which the file does not define");
 }
 
+// A 2.x element's third tag counts the partitions it belongs to, their ids follow. gmsh 4.8
+// turns them into partition entities as it reads, and crashes on some inconsistent ones
+// (found by fuzz_read_mesh), so a 2.x element in any partition is refused before gmsh reads.
+void MshScanner::check_no_partitions_v2(std::int64_t element, std::uint64_t index, std::int64_t value) const {
+  if (index != 2 || value == 0) return;
+  fail("$Elements: element " + std::to_string(element) + " lies in " + std::to_string(value) +
+       " partition(s): meshswap does not read partitioned 2.x files (save the mesh unpartitioned, or as 4.1)");
+}
+
 void MshScanner::elements_v2() {
   enter("Elements", "elements", 0);
   declared_ = ascii_count();
@@ -39,7 +48,8 @@ void MshScanner::elements_v2() {
     for (; seen_ < declared_; ++seen_) {
       const auto tag = int32_value();
       const auto type = int32_value();
-      for (auto tags = ascii_count(); tags > 0; --tags) int32_value();
+      const auto tags = ascii_count();
+      for (std::uint64_t t = 0; t < tags; ++t) check_no_partitions_v2(tag, t, int32_value());
       for (auto k = nodes_of(type); k > 0; --k) check_node(tag, int32_value());
     }
   } else {
@@ -51,7 +61,7 @@ void MshScanner::elements_v2() {
       const auto nodes = nodes_of(type);
       for (std::uint32_t e = 0; e < n && seen_ < declared_; ++e, ++seen_) {
         const auto tag = bin_i32();
-        bin_skip(tags, sizeof(std::int32_t));
+        for (std::uint32_t t = 0; t < tags; ++t) check_no_partitions_v2(tag, t, bin_i32());
         for (auto k = nodes; k > 0; --k) check_node(tag, bin_i32());
       }
     }

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cstring>
+#include <iterator>
 #include <sstream>
 
 #include "io/gmsh_session.hpp"
@@ -160,6 +161,21 @@ TEST_F(IoBadStructure, Msh22ElementCountAboveTheElementsGiven) {
     count = std::to_string(std::stoi(count) + 3);
   });
   expect_read_error(file, {"truncated $Elements section"});
+}
+
+TEST_F(IoBadStructure, Msh22PartitionedElementIsRefusedBeforeGmshReadsIt) {
+  // "tag type ntags physical elementary npartitions partition... nodes...": gmsh 4.8 crashes
+  // on some inconsistent partitions (a fuzzer's finding), so none are read.
+  const auto file = msh22([](auto& l) {
+    std::istringstream in(l[test::line_index(l, "$Elements") + 2]);
+    std::vector<std::string> words{std::istream_iterator<std::string>(in), {}};
+    words[2] = "4";
+    words.insert(words.begin() + 5, {"1", "2"});
+    std::string line;
+    for (const auto& w : words) line += (line.empty() ? "" : " ") + w;
+    l[test::line_index(l, "$Elements") + 2] = line;
+  });
+  expect_read_error(file, {"lies in 1 partition(s)", "does not read partitioned 2.x files"});
 }
 
 TEST_F(IoBadStructure, Msh22CutInsideElements) {
