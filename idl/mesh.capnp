@@ -224,6 +224,11 @@ interface Mesh {
   # The tags the entity holds a value of.
 
   # ---- cavity replacement (meshswap's extension: a swap's whole change in one call) --------
+  # Optional: a database may offer none of the calls below (replaceCavities, the cavity
+  # streams); each then raises ErrorType.notSupported. A client finds out with an empty
+  # replaceCavities (no cavities: oldOffsets and newOffsets [0]), which changes nothing, and
+  # then swaps through createEnt and deleteEnt and the classification calls (the paper's way;
+  # client/views/api_swap_view.cpp). The block call pattern needs them.
 
   replaceCavities @48 (set :UInt64, tag :UInt64,
                        oldCells :List(UInt64), oldMade :List(UInt32), oldOffsets :List(Int32),

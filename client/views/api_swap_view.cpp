@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "runtime/api_error.hpp"
+
 namespace meshswap::views {
 
 using idl::EntityTopology;
@@ -13,6 +15,20 @@ namespace {
 
 bool contains(const std::vector<Id>& list, Id x) { return std::find(list.begin(), list.end(), x) != list.end(); }
 
+// Whether the database offers Mesh.replaceCavities: an empty call changes nothing, and one
+// that does not offer it answers notSupported (idl/mesh.capnp).
+bool offers_replace_cavities(idl::glue::MeshApi& mesh) {
+  const std::vector<std::int32_t> no_cavities{0};
+  std::vector<Id> cells, facets;
+  try {
+    mesh.replaceCavities(mesh.getRootSet(), 0, {}, {}, no_cavities, {}, no_cavities, {}, cells, facets);
+  } catch (const glue::ApiError& e) {
+    if (e.code() == static_cast<int>(glue::ErrorCode::not_supported)) return false;
+    throw;
+  }
+  return true;
+}
+
 }  // namespace
 
 ApiSwapView::ApiSwapView(ApiMesh api, Scope scope)
@@ -20,6 +36,7 @@ ApiSwapView::ApiSwapView(ApiMesh api, Scope scope)
   if (scope_.set == 0) scope_.set = api_.mesh.getRootSet();
   whole_mesh_ = scope_.set == api_.mesh.getRootSet();
   facet_type_ = type_of_dimension(dim_ - 1);
+  offers_replace_cavities_ = offers_replace_cavities(api_.mesh);
 }
 
 swap::LargeVector<Id> ApiSwapView::facets_in_scope() {
@@ -90,31 +107,85 @@ std::vector<Id> ApiSwapView::replace_cells(std::span<const Id> old_cells, std::s
                                            Id new_boundary) {
   const Id region = cell_region(old_cells[0]);
   const Cavity cavity = cavity_of(old_cells);
-  const std::size_t per = static_cast<std::size_t>(dim_ + 1);
-  const std::vector<std::uint32_t> handles_only(old_cells.size(), 0);
-  const std::vector<std::int32_t> old_offsets{0, static_cast<std::int32_t>(old_cells.size())};
-  const std::vector<std::int32_t> new_offsets{0, static_cast<std::int32_t>(new_cells.size() / per)};
-  std::vector<Id> cells, facets;
-  api_.mesh.replaceCavities(scope_.set, scope_.tag.value_or(0), old_cells, handles_only, old_offsets, new_cells,
-                            new_offsets, std::vector<Id>{new_boundary}, cells, facets);
+  const Made made = offers_replace_cavities_
+                        ? replace_in_one_call(old_cells, new_cells, new_boundary)
+                        : replace_by_plain_calls(old_cells, new_cells, new_boundary, region, cavity);
   // What the database did, told to the mirror: the inner facets went, and so did the kept
   // facets no new cell is on (boundary facets a reconfiguration replaced); the new cells'
   // other facets are new, on the region, or on new_boundary when only one new cell has them.
   std::vector<Id> gone = cavity.inner;
   for (Id f : cavity.kept) {
-    if (!contains(facets, f)) gone.push_back(f);
+    if (!contains(made.facets, f)) gone.push_back(f);
   }
   mirror_.forget(old_cells, gone);
   for (Id f : gone) dead_.try_emplace(f, true);
-  mirror_.add_cells(cells, new_cells, facets, region);
+  mirror_.add_cells(made.cells, new_cells, made.facets, region);
   std::vector<Id> created, models;
-  for (Id f : facets) {
+  for (Id f : made.facets) {
     if (contains(cavity.kept, f) || contains(created, f)) continue;
     created.push_back(f);
-    models.push_back(std::count(facets.begin(), facets.end(), f) == 1 ? new_boundary : region);
+    models.push_back(std::count(made.facets.begin(), made.facets.end(), f) == 1 ? new_boundary : region);
   }
   mirror_.add_facets(created, models);
-  return cells;
+  return made.cells;
+}
+
+ApiSwapView::Made ApiSwapView::replace_in_one_call(std::span<const Id> old_cells, std::span<const Id> new_cells,
+                                                   Id new_boundary) {
+  const std::size_t per = static_cast<std::size_t>(dim_ + 1);
+  const std::vector<std::uint32_t> handles_only(old_cells.size(), 0);
+  const std::vector<std::int32_t> old_offsets{0, static_cast<std::int32_t>(old_cells.size())};
+  const std::vector<std::int32_t> new_offsets{0, static_cast<std::int32_t>(new_cells.size() / per)};
+  Made made;
+  api_.mesh.replaceCavities(scope_.set, scope_.tag.value_or(0), old_cells, handles_only, old_offsets, new_cells,
+                            new_offsets, std::vector<Id>{new_boundary}, made.cells, made.facets);
+  return made;
+}
+
+// ---- replacement by the plain calls (a database without replaceCavities) --------------------
+// The paper's order: the old cells go, then the facets inside the cavity (no cell is left on
+// them); each new cell is made on its vertices (its missing facets with it) and classified
+// on the region, its new facets on the region, or on new_boundary where one new cell alone
+// has them; last, the cavity's boundary facets no new cell is on (a boundary reconfiguration
+// replaced them). Not checked whole first, as replaceCavities is: the kernel hands over only
+// cavities it has made (new cells strictly positive, filling the old cells' space).
+ApiSwapView::Made ApiSwapView::replace_by_plain_calls(std::span<const Id> old_cells, std::span<const Id> new_cells,
+                                                      Id new_boundary, Id region, const Cavity& cavity) {
+  for (Id c : old_cells) api_.mesh.deleteEnt(c);
+  for (Id f : cavity.inner) api_.mesh.deleteEnt(f);
+  const std::size_t per = static_cast<std::size_t>(dim_ + 1);
+  const EntityTopology topology = dim_ == 2 ? EntityTopology::TRIANGLE : EntityTopology::TETRAHEDRON;
+  Made made;
+  std::vector<Id> facets;
+  for (std::size_t k = 0; k < new_cells.size() / per; ++k) {
+    Id cell = 0;
+    idl::CreationStatus status{};
+    api_.mesh.createEnt(topology, new_cells.subspan(per * k, per), cell, status);
+    api_.relations.setEntClassification(cell, region);
+    join_scope(cell, false);
+    made.cells.push_back(cell);
+    api_.mesh.getEntAdj(cell, facet_type_, facets);
+    made.facets.insert(made.facets.end(), facets.begin(), facets.end());
+  }
+  std::vector<Id> classified;
+  for (Id f : made.facets) {
+    if (contains(cavity.kept, f) || contains(classified, f)) continue;
+    classified.push_back(f);
+    const bool on_one_cell = std::count(made.facets.begin(), made.facets.end(), f) == 1;
+    api_.relations.setEntClassification(f, on_one_cell ? new_boundary : region);
+    join_scope(f, true);
+  }
+  for (Id f : cavity.kept) {
+    if (!contains(made.facets, f)) api_.mesh.deleteEnt(f);
+  }
+  return made;
+}
+
+// New cells and facets join the scope's set (unless it is the whole mesh); with a tag, new
+// facets get its value 1 (as replaceCavities does).
+void ApiSwapView::join_scope(Id entity, bool is_facet) {
+  if (!whole_mesh_) api_.mesh.addEntToSet(entity, scope_.set);
+  if (is_facet && scope_.tag) api_.mesh.setIntData(entity, *scope_.tag, 1);
 }
 
 }  // namespace meshswap::views

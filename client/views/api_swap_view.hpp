@@ -3,7 +3,9 @@
 // the paper's call pattern (one entity per call), for either dimension; ApiView2D and
 // ApiView3D (api_views.hpp) give it the names of the swap kernels' concepts. What it knows
 // comes from a MeshMirror (mesh_mirror.hpp). A replacement is one Mesh.replaceCavities call,
-// which the database checks whole and applies whole or not at all, as the native views do.
+// which the database checks whole and applies whole or not at all, as the native views do;
+// on a database that does not offer that optional call (idl/mesh.capnp), the paper's
+// createEnt and deleteEnt calls.
 //
 // Liveness: handles are never reused for another entity (iMesh leaves that open; meshswap's
 // database guarantees it with generations), and while a swap runs only this view changes the
@@ -44,6 +46,14 @@ class ApiSwapView {
     std::vector<Id> kept, inner;  // facets bounding the cavity, facets inside it
   };
   Cavity cavity_of(std::span<const Id> old_cells) const;
+  /// What a replacement made: its cells in order and their facets (dim+1 each).
+  struct Made {
+    std::vector<Id> cells, facets;
+  };
+  Made replace_in_one_call(std::span<const Id> old_cells, std::span<const Id> new_cells, Id new_boundary);
+  Made replace_by_plain_calls(std::span<const Id> old_cells, std::span<const Id> new_cells, Id new_boundary,
+                              Id region, const Cavity& cavity);
+  void join_scope(Id entity, bool is_facet);
   /// Lists the vertices, one per call (the single pattern), the first time a place is asked.
   void list_vertices() const;
 
@@ -52,6 +62,7 @@ class ApiSwapView {
   bool whole_mesh_;
   int dim_;
   idl::EntityType facet_type_;
+  bool offers_replace_cavities_;  // the optional call (idl/mesh.capnp), found out once
   mutable MeshMirror mirror_;     // fills itself as it is asked (the single pattern)
   swap::FlatMap<Id, bool> dead_;  // facets this view deleted (all true)
   mutable swap::FlatMap<Id, std::uint32_t> vertex_places_;  // filled whole by list_vertices

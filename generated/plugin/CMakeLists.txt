@@ -5,6 +5,7 @@ add_executable(capnpc-meshswap
   emit_common.cpp
   emit_counting.cpp
   emit_files.cpp
+  emit_forwarding.cpp
   emit_skeleton.cpp
   emit_stub.cpp
   main.cpp

@@ -22,7 +22,8 @@ std::string api_signature(const Method& method, const std::string& leading,
 std::vector<std::string> forwarded_arguments(const Method& method);
 std::string join(const std::vector<std::string>& items, const std::string& separator);
 
-// The classes (emit_api.cpp, emit_stub.cpp, emit_skeleton.cpp, emit_counting.cpp).
+// The classes (emit_api.cpp, emit_stub.cpp, emit_skeleton.cpp, emit_counting.cpp,
+// emit_forwarding.cpp).
 
 void emit_api_class(CodeWriter& out, const Interface& interface);
 void emit_stub_class(CodeWriter& out, const Interface& interface);
@@ -31,6 +32,7 @@ void emit_skeleton_class(CodeWriter& out, const Interface& interface);
 void emit_skeleton_definitions(CodeWriter& out, const Interface& interface);
 void emit_counting_class(CodeWriter& out, const Interface& interface);
 void emit_counting_definitions(CodeWriter& out, const Interface& interface);
+void emit_forwarding_class(CodeWriter& out, const Interface& interface);
 
 // The files (emit_files.cpp).
 

@@ -90,7 +90,7 @@ std::string emit_header(const FileModel& file) {
   emit_banner(out, file);
   out.line("//");
   out.line("// Per interface X: XApi (the plain C++ interface), XStub (XApi over a capnp client),");
-  out.line("// XSkeleton (a capnp server over an XApi), kXMethodNames and XCounting (call counts).");
+  out.line("// XSkeleton (a capnp server over an XApi), kXMethodNames, XCounting (call counts) and XForwarding.");
   out.line("#pragma once");
   out.line();
   emit_includes(out, file);
@@ -113,6 +113,8 @@ std::string emit_header(const FileModel& file) {
     emit_skeleton_class(out, interface);
     out.line();
     emit_counting_class(out, interface);
+    out.line();
+    emit_forwarding_class(out, interface);
   }
   out.line();
   close_namespace(out, file);

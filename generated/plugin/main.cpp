@@ -1,6 +1,6 @@
 // capnpc-meshswap: a Cap'n Proto compiler plugin. For each requested schema foo.capnp it
 // writes foo.glue.hpp and foo.glue.cpp into the current directory (capnp runs a plugin in its
-// output directory): per interface X, XApi, XStub, XSkeleton, kXMethodNames and XCounting.
+// output directory): per interface X, XApi, XStub, XSkeleton, kXMethodNames, XCounting and XForwarding.
 // The rules are in README.md beside this file.
 //
 //   capnp compile -o capnpc-c++:out -o capnpc-meshswap:out foo.capnp

@@ -9,13 +9,12 @@
 // minimum sine), where ties in the worst-first queue keep this order.
 //
 // A counting sort on u, then each run of one u (about a dozen faces) sorted by the rest:
-// O(n + V). Only u is kept per item, not its tuple: at 10^7 tets a pass's list is 2*10^7
-// faces.
+// O(n + V), each tuple computed once. It holds the tuples and the sorted runs (12 + 16 bytes
+// a face, 3D) while it sorts: less than the worst-first queue's start holds just after.
 #include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
-#include <utility>
 #include <vector>
 
 #include "support/huge_pages.hpp"
@@ -28,37 +27,40 @@ namespace meshswap::swap {
 template <std::size_t N, typename Item, typename TupleOf>
 LargeVector<Item> sorted_by_vertex_tuple(const LargeVector<Item>& items, TupleOf tuple_of) {
   static_assert(N == 2 || N == 3);
-  LargeVector<std::uint32_t> first(items.size());
+  using Tuple = std::array<std::uint32_t, N>;
+  using Rest = std::array<std::uint32_t, N - 1>;
+  // Each tuple is computed once, in the list's own order (a view's, mostly its memory's).
+  LargeVector<Tuple> tuples(items.size());
   std::uint32_t most = 0;
   for (std::size_t i = 0; i < items.size(); ++i) {
-    first[i] = tuple_of(items[i])[0];
-    most = std::max(most, first[i]);
+    tuples[i] = tuple_of(items[i]);
+    most = std::max(most, tuples[i][0]);
   }
   // start[u]: where the run of items whose tuple begins with u begins.
   std::vector<std::size_t> start(items.empty() ? 1 : std::size_t{most} + 2, 0);
-  for (std::uint32_t u : first) ++start[std::size_t{u} + 1];
+  for (const Tuple& t : tuples) ++start[std::size_t{t[0]} + 1];
   for (std::size_t u = 1; u < start.size(); ++u) start[u] += start[u - 1];
-  LargeVector<Item> out(items.size());
+  struct Entry {
+    Rest rest;
+    Item item;
+  };
+  LargeVector<Entry> runs(items.size());
   {
     std::vector<std::size_t> next(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < items.size(); ++i) out[next[first[i]]++] = items[i];
-  }
-  using Rest = std::array<std::uint32_t, N - 1>;
-  std::vector<std::pair<Rest, Item>> run;
-  for (std::size_t u = 0; u + 1 < start.size(); ++u) {
-    const std::size_t begin = start[u], end = start[u + 1];
-    if (end - begin < 2) continue;
-    run.clear();
-    for (std::size_t i = begin; i < end; ++i) {
-      const auto t = tuple_of(out[i]);
-      Rest rest{};
-      std::copy(t.begin() + 1, t.end(), rest.begin());
-      run.emplace_back(rest, out[i]);
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      Entry& e = runs[next[tuples[i][0]]++];
+      std::copy(tuples[i].begin() + 1, tuples[i].end(), e.rest.begin());
+      e.item = items[i];
     }
-    std::sort(run.begin(), run.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (std::size_t i = begin; i < end; ++i) out[i] = run[i - begin].second;
   }
-  std::reverse(out.begin(), out.end());
+  tuples = {};
+  for (std::size_t u = 0; u + 1 < start.size(); ++u) {
+    if (start[u + 1] - start[u] < 2) continue;
+    std::sort(runs.begin() + static_cast<std::ptrdiff_t>(start[u]), runs.begin() + static_cast<std::ptrdiff_t>(start[u + 1]),
+              [](const Entry& a, const Entry& b) { return a.rest < b.rest; });
+  }
+  LargeVector<Item> out(items.size());
+  for (std::size_t i = 0; i < runs.size(); ++i) out[runs.size() - 1 - i] = runs[i].item;
   return out;
 }
 

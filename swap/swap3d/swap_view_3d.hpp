@@ -3,8 +3,15 @@
 // database). Which swaps happen, and in which order, depends only on the answers about the
 // mesh itself (vertices and their input order, coordinates, cells, classification), never on
 // handle values or a database's order of listing: every view of one mesh gives the same
-// output cells. Scope as in swap2d/edge_swap_view.hpp. Cells are
-// hashable (std::hash<Cell>): the kernel remembers each live tet's quality.
+// output cells. Scope as in swap2d/edge_swap_view.hpp.
+//
+// Keys: Face, Cell and Vertex are values the view gives and takes back, compared with ==;
+// a Face (and a Cell, where the view numbers none densely) is hashable (std::hash). A face
+// need not be stored: a derived key will do, e.g. its sorted vertices, found again through
+// the cells around them (tests/swap/derived_key_view.hpp). A database may reuse a deleted
+// cell's or face's id: the kernel asks is_live() of every face it takes from its queue and
+// checks the key it was queued with, and what it keeps per cell (quality, birth) is set
+// again for each new cell a replacement returns.
 #include <array>
 #include <concepts>
 #include <cstdint>

@@ -7,6 +7,11 @@ add_dependencies(test_cli meshswap)
 meshswap_test(test_block_swap_view test_block_swap_view.cpp)
 target_link_libraries(test_block_swap_view PRIVATE meshswap_cli)
 
+# A database without the optional cavity calls: the paper's pattern swaps it by createEnt and
+# deleteEnt; the block pattern stops with the error.
+meshswap_test(test_plain_calls test_plain_calls.cpp)
+target_link_libraries(test_plain_calls PRIVATE meshswap_cli meshswap_gen)
+
 # The block pattern's handle -> place table, against a std::unordered_map.
 meshswap_test(test_handle_index test_handle_index.cpp)
 target_link_libraries(test_handle_index PRIVATE meshswap_views)

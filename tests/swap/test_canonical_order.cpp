@@ -2,12 +2,14 @@
 // vertices and cells, handed to the database in another order — cells shuffled, each cell's
 // vertices rotated (an even permutation, so still positive), the boundary facets listed
 // backwards — give the database other slots, other handles and another order of listing, and
-// must give the same output cells and classification.
+// must give the same output cells and classification. So must a view of a database that
+// stores no faces (derived_key_view.hpp).
 #include <algorithm>
 #include <map>
 #include <random>
 #include <set>
 #include <string>
+#include <type_traits>
 
 #include <gtest/gtest.h>
 
@@ -18,6 +20,7 @@
 #include "swap2d/edge_swapper.hpp"
 #include "swap2d_meshes.hpp"
 #include "swap3d/swapper3d.hpp"
+#include "derived_key_view.hpp"
 #include "two_region_cube.hpp"
 
 namespace meshswap::testing {
@@ -74,9 +77,16 @@ CellsAndFacets as_sets(const io::MeshData& d) {
   return out;
 }
 
+template <typename View = db::NativeView3D>
 CellsAndFacets swapped_3d(const io::MeshData& start, Criterion c, bool blocks) {
   MeshDb db = db::from_mesh_data(start);
-  db::NativeView3D view(db, db.sets().root(), std::nullopt);
+  View view = [&] {
+    if constexpr (std::is_same_v<View, db::NativeView3D>) {
+      return View(db, db.sets().root(), std::nullopt);
+    } else {
+      return View(db);
+    }
+  }();
   swap::Swap3DSettings settings;
   settings.choice = {c, nullptr};
   settings.boundary_mutable = true;
@@ -84,8 +94,12 @@ CellsAndFacets swapped_3d(const io::MeshData& start, Criterion c, bool blocks) {
     settings.faces_per_block = 64;
     settings.blocked_from_faces = 0;
   }
-  swap::Swapper3D<db::NativeView3D> swapper(view, settings);
+  swap::Swapper3D<View> swapper(view, settings);
   EXPECT_GT(swapper.swap_all().swaps, 0u) << "the test needs a mesh with swaps to make";
+  if constexpr (requires { view.reused_ids(); }) {
+    EXPECT_GT(view.reused_ids(), 0u) << "no cell id was reused";
+  }
+  EXPECT_TRUE(db.is_valid());
   return as_sets(db::to_mesh_data(db));
 }
 
@@ -108,6 +122,21 @@ TEST(CanonicalOrder, A3DMeshListedOtherwiseSwapsToTheSameCells) {
     for (Criterion c : kCriteria) {
       for (bool blocks : {false, true}) {
         EXPECT_TRUE(swapped_3d(start, c, blocks) == swapped_3d(other, c, blocks))
+            << name << ", " << swap::criterion_name(c) << (blocks ? ", in blocks" : "");
+      }
+    }
+  }
+}
+
+// A database that stores no faces and reuses a deleted cell's id (derived_key_view.hpp) swaps
+// to the cells ours gives.
+TEST(CanonicalOrder, ADatabaseWithoutStoredFacesSwapsToTheSameCells) {
+  static_assert(swap::SwapView3D<DerivedKeyView3D>);
+  for (const auto& [name, start] : {std::pair<std::string, io::MeshData>{"random cube", gen::random_cube(300, 9)},
+                                    {"two-region cube", two_region_cube(300, 4)}}) {
+    for (Criterion c : kCriteria) {
+      for (bool blocks : {false, true}) {
+        EXPECT_TRUE(swapped_3d(start, c, blocks) == swapped_3d<DerivedKeyView3D>(start, c, blocks))
             << name << ", " << swap::criterion_name(c) << (blocks ? ", in blocks" : "");
       }
     }
