@@ -1,4 +1,6 @@
 #pragma once
+// Kept over kj::MainBuilder: that ends the process itself on a mistake, where meshswap throws
+// UsageError for its own exit code 2.
 // A small command-line parser: a subcommand's positional arguments and --options, checked
 // against what the subcommand declares. Any mistake is a UsageError (exit code 2).
 #include <map>

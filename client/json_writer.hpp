@@ -1,4 +1,6 @@
 #pragma once
+// Kept over capnp's JsonCodec: that writes 64-bit integers and non-finite numbers as strings;
+// the report's readers want numbers, and null.
 // JsonWriter: writes one JSON document, pretty-printed, in the order the calls make it.
 // Numbers that are not finite become null (JSON has no NaN).
 #include <cstdint>

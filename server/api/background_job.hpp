@@ -1,4 +1,6 @@
 #pragma once
+// Kept over kj::Thread, which runs one function: a cavity stream needs the bounded queue in
+// order, wait_idle() and the CPU placement below.
 // BackgroundJob: runs jobs one at a time, in order, on a thread of its own, so that the
 // caller can go on with its next pieces of work while the earlier ones are done — a cavity
 // stream's batches are applied here while the client makes the next ones
