@@ -509,17 +509,27 @@ class Swapper3D {
     for (int j = 0; j < 4; ++j) {
       if (j != i) l.v[static_cast<std::size_t>(k++)] = cv[static_cast<std::size_t>(j)];
     }
-    std::sort(l.v.begin(), l.v.begin() + 3,
-              [&](Vertex x, Vertex y) { return view_.input_order(x) < view_.input_order(y); });
     l.v[3] = cv[static_cast<std::size_t>(i)];
+    // (a, b, c, d) so far is cells[0]'s order with d moved from place i to the end: 3 - i
+    // transpositions. Sorting a b c by input order adds one per exchange.
+    int transpositions = 3 - i;
+    std::array<std::uint32_t, 3> order{view_.input_order(l.v[0]), view_.input_order(l.v[1]),
+                                       view_.input_order(l.v[2])};
+    const auto exchange = [&](std::size_t x, std::size_t y) {
+      if (order[x] < order[y]) return;
+      std::swap(order[x], order[y]);
+      std::swap(l.v[x], l.v[y]);
+      ++transpositions;
+    };
+    exchange(0, 1);
+    exchange(1, 2);
+    exchange(0, 1);
     for (Vertex x : view_.cell_vertices(cells[1])) {
       if (index_in(std::array<Vertex, 3>{l.v[0], l.v[1], l.v[2]}, x) < 0) l.v[4] = x;
     }
     // cells[0] is positive in its own order, so (a, b, c, d) is positive exactly when it is an
     // even permutation of it; otherwise (a, b, c, e) is (d and e lie on either side of abc).
-    std::array<int, 4> place{};
-    for (std::size_t j = 0; j < 4; ++j) place[j] = index_in(cv, l.v[j]);
-    if (!is_even_permutation(place)) {
+    if (transpositions % 2 != 0) {
       std::swap(l.v[3], l.v[4]);
       std::swap(l.cells[0], l.cells[1]);
     }
