@@ -9,8 +9,9 @@
 // minimum sine), where ties in the worst-first queue keep this order.
 //
 // A counting sort on u, then each run of one u (about a dozen faces) sorted by the rest:
-// O(n + V), each tuple computed once. It holds the tuples and the sorted runs (12 + 16 bytes
-// a face, 3D) while it sorts: less than the worst-first queue's start holds just after.
+// O(n + V), each tuple computed once. Besides the list, it holds the tuples and the sorted runs
+// (12 + 16 bytes a face, 3D) while it sorts: less than the worst-first queue's start holds
+// just after.
 #include <algorithm>
 #include <array>
 #include <cstddef>
@@ -22,10 +23,10 @@
 namespace meshswap::swap {
 
 /// `items` sorted by tuple_of(item), an std::array<std::uint32_t, N> whose entries rise,
-/// greatest first.
+/// greatest first, in the list's own memory.
 /// Precondition: no two items have the same tuple (two faces of a mesh never do).
 template <std::size_t N, typename Item, typename TupleOf>
-LargeVector<Item> sorted_by_vertex_tuple(const LargeVector<Item>& items, TupleOf tuple_of) {
+LargeVector<Item> sorted_by_vertex_tuple(LargeVector<Item> items, TupleOf tuple_of) {
   static_assert(N == 2 || N == 3);
   using Tuple = std::array<std::uint32_t, N>;
   using Rest = std::array<std::uint32_t, N - 1>;
@@ -59,9 +60,8 @@ LargeVector<Item> sorted_by_vertex_tuple(const LargeVector<Item>& items, TupleOf
     std::sort(runs.begin() + static_cast<std::ptrdiff_t>(start[u]), runs.begin() + static_cast<std::ptrdiff_t>(start[u + 1]),
               [](const Entry& a, const Entry& b) { return a.rest < b.rest; });
   }
-  LargeVector<Item> out(items.size());
-  for (std::size_t i = 0; i < runs.size(); ++i) out[runs.size() - 1 - i] = runs[i].item;
-  return out;
+  for (std::size_t i = 0; i < runs.size(); ++i) items[runs.size() - 1 - i] = runs[i].item;
+  return items;
 }
 
 /// Three (two) vertex places in rising order.

@@ -131,20 +131,29 @@ class EdgeSwapper2D {
     EdgeQuad quad;
   };
 
+  // One side of an edge: its cell's vertices (counter-clockwise) and edges, and i, the place
+  // of the vertex opposite the edge (the edge's own place among the cell's edges).
+  struct Side {
+    std::array<Vertex, 3> v;
+    std::array<Edge, 3> edges;
+    std::size_t i;
+  };
+  Side side_of(Cell c, Edge e) const {
+    Side s{view_.cell_vertices(c), view_.cell_edges(c), 0};
+    s.i = static_cast<std::size_t>(index_in(s.edges, e));
+    return s;
+  }
+
   Local local_configuration(Edge e, std::array<Cell, 2> cells) const {
-    {
-      const auto v = view_.cell_vertices(cells[0]);  // counter-clockwise: a, b follow c
-      const auto i = static_cast<std::size_t>(index_in(view_.cell_edges(cells[0]), e));
-      if (view_.input_order(v[(i + 1) % 3]) > view_.input_order(v[(i + 2) % 3])) std::swap(cells[0], cells[1]);
+    Side left = side_of(cells[0], e), right = side_of(cells[1], e);
+    // On the left, a and b follow c (left.v[i]); a comes before b in input order.
+    if (view_.input_order(left.v[(left.i + 1) % 3]) > view_.input_order(left.v[(left.i + 2) % 3])) {
+      std::swap(left, right);
+      std::swap(cells[0], cells[1]);
     }
-    const auto left = view_.cell_vertices(cells[0]);
-    const auto left_edges = view_.cell_edges(cells[0]);
-    const int i = index_in(left_edges, e);  // c = left[i], a and b follow it
-    const auto right = view_.cell_vertices(cells[1]);
-    const auto right_edges = view_.cell_edges(cells[1]);
-    const int j = index_in(right_edges, e);
-    Local l{left[(i + 1) % 3], left[(i + 2) % 3], left[i], right[j], cells, {}, {}};
-    l.outer = {left_edges[(i + 1) % 3], left_edges[(i + 2) % 3], right_edges[(j + 1) % 3], right_edges[(j + 2) % 3]};
+    const std::size_t i = left.i, j = right.i;
+    Local l{left.v[(i + 1) % 3], left.v[(i + 2) % 3], left.v[i], right.v[j], cells, {}, {}};
+    l.outer = {left.edges[(i + 1) % 3], left.edges[(i + 2) % 3], right.edges[(j + 1) % 3], right.edges[(j + 2) % 3]};
     l.quad = {view_.coords(l.a), view_.coords(l.b), view_.coords(l.c), view_.coords(l.d)};
     return l;
   }
