@@ -39,9 +39,10 @@ ApiSwapView::ApiSwapView(ApiMesh api, Scope scope)
   offers_replace_cavities_ = offers_replace_cavities(api_.mesh);
 }
 
-swap::LargeVector<Id> ApiSwapView::facets_in_scope() {
+// The set's entities of one type, one per call (the single pattern's iterator).
+std::vector<Id> ApiSwapView::iterate(Id set, EntityType type) const {
   std::vector<Id> all;
-  const Id it = api_.mesh.initEntIter(scope_.set, facet_type_, EntityTopology::ALL_TOPOLOGIES);
+  const Id it = api_.mesh.initEntIter(set, type, EntityTopology::ALL_TOPOLOGIES);
   Id next = 0;
   for (bool more = true;;) {
     api_.mesh.getNextEntIter(it, next, more);
@@ -49,8 +50,12 @@ swap::LargeVector<Id> ApiSwapView::facets_in_scope() {
     all.push_back(next);
   }
   api_.mesh.endEntIter(it);
+  return all;
+}
+
+swap::LargeVector<Id> ApiSwapView::facets_in_scope() {
   swap::LargeVector<Id> out;
-  for (Id f : all) {
+  for (Id f : iterate(scope_.set, facet_type_)) {
     if (in_scope(f)) out.push_back(f);
   }
   return out;
@@ -64,14 +69,9 @@ std::uint32_t ApiSwapView::input_order(Id v) const {
 }
 
 void ApiSwapView::list_vertices() const {
-  const Id it = api_.mesh.initEntIter(api_.mesh.getRootSet(), EntityType::VERTEX, EntityTopology::ALL_TOPOLOGIES);
-  Id next = 0;
-  for (bool more = true;;) {
-    api_.mesh.getNextEntIter(it, next, more);
-    if (!more) break;
-    vertex_places_.try_emplace(next, static_cast<std::uint32_t>(vertex_places_.size()));
+  for (Id v : iterate(api_.mesh.getRootSet(), EntityType::VERTEX)) {
+    vertex_places_.try_emplace(v, static_cast<std::uint32_t>(vertex_places_.size()));
   }
-  api_.mesh.endEntIter(it);
 }
 
 bool ApiSwapView::in_scope(Id f) const {
@@ -107,25 +107,26 @@ std::vector<Id> ApiSwapView::replace_cells(std::span<const Id> old_cells, std::s
                                            Id new_boundary) {
   const Id region = cell_region(old_cells[0]);
   const Cavity cavity = cavity_of(old_cells);
-  const Made made = offers_replace_cavities_
-                        ? replace_in_one_call(old_cells, new_cells, new_boundary)
-                        : replace_by_plain_calls(old_cells, new_cells, new_boundary, region, cavity);
-  // What the database did, told to the mirror: the inner facets went, and so did the kept
-  // facets no new cell is on (boundary facets a reconfiguration replaced); the new cells'
-  // other facets are new, on the region, or on new_boundary when only one new cell has them.
-  std::vector<Id> gone = cavity.inner;
+  const Made made = offers_replace_cavities_ ? replace_in_one_call(old_cells, new_cells, new_boundary)
+                                             : make_by_plain_calls(old_cells, new_cells, region, cavity);
+  // What the replacement did: the inner facets went, and so did the kept facets no new cell
+  // is on (boundary facets a reconfiguration replaced); the new cells' other facets are new,
+  // on the region, or on new_boundary when only one new cell has them.
+  std::vector<Id> gone = cavity.inner, replaced;
   for (Id f : cavity.kept) {
-    if (!contains(made.facets, f)) gone.push_back(f);
+    if (!contains(made.facets, f)) replaced.push_back(f);
   }
-  mirror_.forget(old_cells, gone);
-  for (Id f : gone) dead_.try_emplace(f, true);
-  mirror_.add_cells(made.cells, new_cells, made.facets, region);
+  gone.insert(gone.end(), replaced.begin(), replaced.end());
   std::vector<Id> created, models;
   for (Id f : made.facets) {
     if (contains(cavity.kept, f) || contains(created, f)) continue;
     created.push_back(f);
     models.push_back(std::count(made.facets.begin(), made.facets.end(), f) == 1 ? new_boundary : region);
   }
+  if (!offers_replace_cavities_) finish_by_plain_calls(created, models, replaced);
+  mirror_.forget(old_cells, gone);
+  for (Id f : gone) dead_.try_emplace(f, true);
+  mirror_.add_cells(made.cells, new_cells, made.facets, region);
   mirror_.add_facets(created, models);
   return made.cells;
 }
@@ -145,12 +146,12 @@ ApiSwapView::Made ApiSwapView::replace_in_one_call(std::span<const Id> old_cells
 // ---- replacement by the plain calls (a database without replaceCavities) --------------------
 // The paper's order: the old cells go, then the facets inside the cavity (no cell is left on
 // them); each new cell is made on its vertices (its missing facets with it) and classified
-// on the region, its new facets on the region, or on new_boundary where one new cell alone
-// has them; last, the cavity's boundary facets no new cell is on (a boundary reconfiguration
-// replaced them). Not checked whole first, as replaceCavities is: the kernel hands over only
-// cavities it has made (new cells strictly positive, filling the old cells' space).
-ApiSwapView::Made ApiSwapView::replace_by_plain_calls(std::span<const Id> old_cells, std::span<const Id> new_cells,
-                                                      Id new_boundary, Id region, const Cavity& cavity) {
+// on the region; then (finish_by_plain_calls) the new facets are classified, and the cavity's
+// boundary facets no new cell is on (a boundary reconfiguration replaced them) go last. Not
+// checked whole first, as replaceCavities is: the kernel hands over only cavities it has made
+// (new cells strictly positive, filling the old cells' space).
+ApiSwapView::Made ApiSwapView::make_by_plain_calls(std::span<const Id> old_cells, std::span<const Id> new_cells,
+                                                   Id region, const Cavity& cavity) {
   for (Id c : old_cells) api_.mesh.deleteEnt(c);
   for (Id f : cavity.inner) api_.mesh.deleteEnt(f);
   const std::size_t per = static_cast<std::size_t>(dim_ + 1);
@@ -167,18 +168,16 @@ ApiSwapView::Made ApiSwapView::replace_by_plain_calls(std::span<const Id> old_ce
     api_.mesh.getEntAdj(cell, facet_type_, facets);
     made.facets.insert(made.facets.end(), facets.begin(), facets.end());
   }
-  std::vector<Id> classified;
-  for (Id f : made.facets) {
-    if (contains(cavity.kept, f) || contains(classified, f)) continue;
-    classified.push_back(f);
-    const bool on_one_cell = std::count(made.facets.begin(), made.facets.end(), f) == 1;
-    api_.relations.setEntClassification(f, on_one_cell ? new_boundary : region);
-    join_scope(f, true);
-  }
-  for (Id f : cavity.kept) {
-    if (!contains(made.facets, f)) api_.mesh.deleteEnt(f);
-  }
   return made;
+}
+
+void ApiSwapView::finish_by_plain_calls(std::span<const Id> created, std::span<const Id> models,
+                                        std::span<const Id> replaced) {
+  for (std::size_t k = 0; k < created.size(); ++k) {
+    api_.relations.setEntClassification(created[k], models[k]);
+    join_scope(created[k], true);
+  }
+  for (Id f : replaced) api_.mesh.deleteEnt(f);
 }
 
 // New cells and facets join the scope's set (unless it is the whole mesh); with a tag, new

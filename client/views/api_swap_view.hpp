@@ -51,9 +51,13 @@ class ApiSwapView {
     std::vector<Id> cells, facets;
   };
   Made replace_in_one_call(std::span<const Id> old_cells, std::span<const Id> new_cells, Id new_boundary);
-  Made replace_by_plain_calls(std::span<const Id> old_cells, std::span<const Id> new_cells, Id new_boundary,
-                              Id region, const Cavity& cavity);
+  Made make_by_plain_calls(std::span<const Id> old_cells, std::span<const Id> new_cells, Id region,
+                           const Cavity& cavity);
+  /// The plain path's last steps: the new facets classified (created[k] on models[k]) and in
+  /// scope, the replaced boundary facets deleted.
+  void finish_by_plain_calls(std::span<const Id> created, std::span<const Id> models, std::span<const Id> replaced);
   void join_scope(Id entity, bool is_facet);
+  std::vector<Id> iterate(Id set, idl::EntityType type) const;
   /// Lists the vertices, one per call (the single pattern), the first time a place is asked.
   void list_vertices() const;
 
