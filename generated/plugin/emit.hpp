@@ -20,6 +20,8 @@ std::string api_signature(const Method& method, const std::string& leading,
                           const std::string& scope, const std::string& tail, int indent);
 /// The Api's arguments when forwarding a call: every parameter by name, capabilities moved.
 std::vector<std::string> forwarded_arguments(const Method& method);
+/// The call of `method` on `inner_` with forwarded_arguments, returning its value if any.
+void emit_forwarded_call(CodeWriter& out, const Method& method);
 std::string join(const std::vector<std::string>& items, const std::string& separator);
 
 // The classes (emit_api.cpp, emit_stub.cpp, emit_skeleton.cpp, emit_counting.cpp,

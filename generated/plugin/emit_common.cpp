@@ -26,6 +26,12 @@ std::string api_signature(const Method& method, const std::string& leading,
                    api_parameters(method), ")" + tail, indent);
 }
 
+void emit_forwarded_call(CodeWriter& out, const Method& method) {
+  const std::string call = std::string(method.returns_value() ? "return " : "") + "inner_." +
+                           method.idl_name + "(";
+  out.line(wrap_list(call, forwarded_arguments(method), ");", out.column()));
+}
+
 std::vector<std::string> forwarded_arguments(const Method& method) {
   std::vector<std::string> arguments;
   const auto forward = [&](const Field& field) {

@@ -29,9 +29,7 @@ void emit_counting_method(CodeWriter& out, const Interface& interface, const Met
                           std::size_t index) {
   out.open(api_signature(method, "", counting_name(interface) + "::", " {", 0));
   out.line("const runtime::CallTimer timer(stats_[" + std::to_string(index) + "]);");
-  const std::string call = std::string(method.returns_value() ? "return " : "") + "inner_." +
-                           method.idl_name + "(";
-  out.line(wrap_list(call, forwarded_arguments(method), ");", out.column()));
+  emit_forwarded_call(out, method);
   out.close();
 }
 

@@ -15,9 +15,7 @@ void emit_forwarding_class(CodeWriter& out, const Interface& interface) {
   for (const Method& method : interface.all_methods) {
     out.line();
     out.open(api_signature(method, "", "", " override {", out.column()));
-    const std::string call = std::string(method.returns_value() ? "return " : "") + "inner_." +
-                             method.idl_name + "(";
-    out.line(wrap_list(call, forwarded_arguments(method), ");", out.column()));
+    emit_forwarded_call(out, method);
     out.close();
   }
   out.line();
