@@ -113,34 +113,37 @@ CellsAndFacets swapped_2d(const io::MeshData& start, Criterion c, bool recursion
 
 constexpr Criterion kCriteria[] = {Criterion::delaunay, Criterion::max_min_sine, Criterion::min_max_angle};
 
-TEST(CanonicalOrder, A3DMeshListedOtherwiseSwapsToTheSameCells) {
-  for (const auto& [name, start] : {std::pair<std::string, io::MeshData>{"random cube", gen::random_cube(400, 5)},
-                                    {"two-region cube", two_region_cube(400, 7)}}) {
-    const io::MeshData other = relisted(start, 11);
-    ASSERT_NE(start.cells, other.cells);
-    ASSERT_TRUE(as_sets(start) == as_sets(other)) << "the same mesh";
+/// check(start, criterion, blocks, what) for a random cube and the two-region cube of
+/// `points` points (their seeds given), under every criterion, whole and in blocks.
+template <typename Check>
+void for_every_3d_case(std::size_t points, std::uint64_t cube_seed, std::uint64_t two_region_seed, Check check) {
+  for (const auto& [name, start] :
+       {std::pair<std::string, io::MeshData>{"random cube", gen::random_cube(points, cube_seed)},
+        {"two-region cube", two_region_cube(points, two_region_seed)}}) {
     for (Criterion c : kCriteria) {
       for (bool blocks : {false, true}) {
-        EXPECT_TRUE(swapped_3d(start, c, blocks) == swapped_3d(other, c, blocks))
-            << name << ", " << swap::criterion_name(c) << (blocks ? ", in blocks" : "");
+        check(start, c, blocks, name + ", " + swap::criterion_name(c) + (blocks ? ", in blocks" : ""));
       }
     }
   }
+}
+
+TEST(CanonicalOrder, A3DMeshListedOtherwiseSwapsToTheSameCells) {
+  for_every_3d_case(400, 5, 7, [](const io::MeshData& start, Criterion c, bool blocks, const std::string& what) {
+    const io::MeshData other = relisted(start, 11);
+    ASSERT_NE(start.cells, other.cells);
+    ASSERT_TRUE(as_sets(start) == as_sets(other)) << "the same mesh";
+    EXPECT_TRUE(swapped_3d(start, c, blocks) == swapped_3d(other, c, blocks)) << what;
+  });
 }
 
 // A database that stores no faces and reuses a deleted cell's id (derived_key_view.hpp) swaps
 // to the cells ours gives.
 TEST(CanonicalOrder, ADatabaseWithoutStoredFacesSwapsToTheSameCells) {
   static_assert(swap::SwapView3D<DerivedKeyView3D>);
-  for (const auto& [name, start] : {std::pair<std::string, io::MeshData>{"random cube", gen::random_cube(300, 9)},
-                                    {"two-region cube", two_region_cube(300, 4)}}) {
-    for (Criterion c : kCriteria) {
-      for (bool blocks : {false, true}) {
-        EXPECT_TRUE(swapped_3d(start, c, blocks) == swapped_3d<DerivedKeyView3D>(start, c, blocks))
-            << name << ", " << swap::criterion_name(c) << (blocks ? ", in blocks" : "");
-      }
-    }
-  }
+  for_every_3d_case(300, 9, 4, [](const io::MeshData& start, Criterion c, bool blocks, const std::string& what) {
+    EXPECT_TRUE(swapped_3d(start, c, blocks) == swapped_3d<DerivedKeyView3D>(start, c, blocks)) << what;
+  });
 }
 
 TEST(CanonicalOrder, A2DMeshListedOtherwiseSwapsToTheSameCells) {
