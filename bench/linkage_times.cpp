@@ -1,5 +1,5 @@
 // meshswap-linkage-times MESH [--criterion C,...] [--boundary-mutable] [--runs N] [--no-remote]
-//                             [--single-remote] [--json FILE]
+//                             [--single-remote] [--cgal] [--json FILE]
 //
 // The swap time of every linkage and call pattern relative to native, measured side by side:
 // each round runs every way once, in the same order, on a fresh copy of the mesh, so machine
@@ -8,7 +8,8 @@
 // linkage is slow (a socket round trip per entity), so it runs only with --single-remote.
 // --json FILE also writes every round's figures: mesh, cells, swaps, passes per step, and per
 // way its seconds in every round, median and ratio to native (in process also the CPU time's:
-// cpu_median, cpu_ratio).
+// cpu_median, cpu_ratio). --cgal adds "cgal native": the swap in CGAL's C3T3 through the
+// view straight over it (server/cgal/; 3D), its load into CGAL not timed, as ours is not.
 #include <time.h>
 
 #include <algorithm>
@@ -20,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "cgal_run.hpp"
 #include "cli_args.hpp"
 #include "io/text_file.hpp"
 #include "json_writer.hpp"
@@ -39,7 +41,9 @@ using namespace meshswap::cli;
 struct Way {
   Linkage linkage;
   views::CallPattern pattern;
+  bool in_cgal = false;  // native on CGAL's database
   std::string name() const {
+    if (in_cgal) return "cgal native";
     return linkage == Linkage::native ? "native" : std::string(linkage_name(linkage)) + " " + call_pattern_name(pattern);
   }
 };
@@ -49,9 +53,10 @@ double median(std::vector<double> v) {
   return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
-std::vector<Way> ways(bool remote, bool single_remote, bool block_only) {
+std::vector<Way> ways(bool remote, bool single_remote, bool block_only, bool cgal) {
   using views::CallPattern;
   std::vector<Way> out{{Linkage::native, CallPattern::block}};
+  if (cgal) out.push_back({Linkage::native, CallPattern::block, true});
   for (Linkage l : {Linkage::bypass, Linkage::glue, Linkage::remote}) {
     for (CallPattern p : {CallPattern::single, CallPattern::block}) {
       if (p == CallPattern::single && block_only) continue;
@@ -114,7 +119,7 @@ void write_json(const std::string& file, const std::string& mesh, std::size_t ce
 int run(int argc, char** argv) {
   ParsedArgs args(argc, argv, 1,
                   {{"criterion", true}, {"boundary-mutable", false}, {"runs", true}, {"no-remote", false},
-                   {"single-remote", false}, {"block-only", false}, {"json", true}});
+                   {"single-remote", false}, {"block-only", false}, {"cgal", false}, {"json", true}});
   args.expect_positional(1, "MESH");
   const std::string mesh = args.positional()[0];
   SwapPlan plan;
@@ -122,7 +127,7 @@ int run(int argc, char** argv) {
   plan.boundary_mutable = args.has("boundary-mutable");
   const int runs = static_cast<int>(args.number("runs", 5, 1, 1000));
   const io::MeshData data = io::read_mesh(mesh);
-  const auto all = ways(!args.has("no-remote"), args.has("single-remote"), args.has("block-only"));
+  const auto all = ways(!args.has("no-remote"), args.has("single-remote"), args.has("block-only"), args.has("cgal"));
   std::unique_ptr<SpawnedServer> server;
   if (!args.has("no-remote")) server = std::make_unique<SpawnedServer>(server_beside_this_program());
   const auto out = std::filesystem::temp_directory_path() / "meshswap-linkage-times.msh";
@@ -137,6 +142,12 @@ int run(int argc, char** argv) {
         r = run_remote(mesh, out.string(), RemoteTarget{server->address(), false, ""}, ApiCalls{w.pattern, false}, plan);
         t.whole_wall[w.name()].push_back(wall_seconds() - wall);
         t.whole_cpu[w.name()].push_back(process_cpu_seconds() + server->cpu_seconds() - cpu);
+      } else if (w.in_cgal) {
+        cgal::CgalMesh3 in_cgal;
+        cgal::load(in_cgal, data);
+        const double cpu = process_cpu_seconds();
+        r = run_swaps(in_cgal, plan);
+        t.cpu[w.name()].push_back(process_cpu_seconds() - cpu);
       } else {
         auto instance = std::make_shared<api::MeshInstance>(db::from_mesh_data(data));
         const double cpu = process_cpu_seconds();

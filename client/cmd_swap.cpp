@@ -9,6 +9,7 @@
 #include <iostream>
 #include <optional>
 
+#include "cgal_run.hpp"
 #include "cli_args.hpp"
 #include "commands.hpp"
 #include "db/convert.hpp"
@@ -28,7 +29,7 @@ constexpr const char* kSwapHelp = R"(usage: meshswap swap IN OUT [--criterion C[
                             [--no-edge-swap] [--boundary-mutable] [--max-edge-ring N]
                             [--block-faces N]
                             [--linkage native|bypass|glue|remote] [--call-pattern single|block]
-                            [--connect ADDRESS | --spawn-server] [--format F]
+                            [--connect ADDRESS | --spawn-server] [--format F] [--db ours|cgal]
 
 Swaps the mesh IN until no swap improves it and writes the result to OUT. Vertices never
 move; the boundary and the interfaces between model regions never change (in 3D, with
@@ -63,6 +64,12 @@ Prints the quality before and after (min/max angle, dihedral in 3D, 10-degree bi
                          or block (block calls into a mirror of the mesh; the default)
   --connect ADDRESS      remote: the server's address, unix:PATH or tcp:[HOST:]PORT
   --spawn-server         remote: start a meshswap-server of our own on a private socket
+  --db D                 the mesh database the file is loaded into and swapped in (the same
+                         output cells either way):
+                           ours  meshswap's own (default)
+                           cgal  CGAL's Mesh_complex_3_in_triangulation_3, swapped in place
+                                 through a view straight over it; 3D, --linkage native only
+                                 (bypass, glue and remote over CGAL are not built yet)
   --count-calls          bypass, glue, remote: count the interface calls per method (the
                          report's "calls"; the counting adds its own time)
 
@@ -117,6 +124,7 @@ int run_swap(int argc, char** argv) {
                                          {"spawn-server", false},
                                          {"count-calls", false},
                                          {"format", true},
+                                         {"db", true},
                                          {"help", false}});
   if (args.has("help")) {
     std::cout << kSwapHelp;
@@ -146,6 +154,12 @@ int run_swap(int argc, char** argv) {
     throw UsageError("--connect and --spawn-server are for --linkage remote");
   }
 
+  const std::string db_name = args.value("db").value_or("ours");
+  if (db_name != "ours" && db_name != "cgal") throw UsageError("unknown database '" + db_name + "' (ours, cgal)");
+  const bool in_cgal = db_name == "cgal";
+  if (in_cgal && *linkage != Linkage::native)
+    throw UsageError("--db cgal runs with --linkage native only (bypass, glue and remote over CGAL are not built yet)");
+
   if (auto report = args.value("report")) check_report_path(*report);
   std::optional<io::OutputFormat> format;
   if (auto name = args.value("format")) {
@@ -160,7 +174,14 @@ int run_swap(int argc, char** argv) {
   const MeshStats before = compute_stats(loaded.db);
   SwapRun run;
   MeshStats after;
-  if (*linkage == Linkage::remote) {
+  if (in_cgal) {
+    if (loaded.db.dim() != 3) throw UsageError("--db cgal holds 3D meshes only so far (" + in + " is 2D)");
+    CgalSwap swapped = swap_in_cgal(db::to_mesh_data(loaded.db), in, plan, terminal_progress());
+    clear_progress();
+    run = std::move(swapped.run);
+    after = compute_stats(db::from_mesh_data(swapped.swapped), swapped.swapped);
+    io::write_mesh(swapped.swapped, out, *format);
+  } else if (*linkage == Linkage::remote) {
     run = run_remote(in, out, target, how, plan, terminal_progress());
     clear_progress();
     after = compute_stats(load_mesh(out).db);

@@ -44,29 +44,31 @@ void finish(View& view) {
   if constexpr (requires { view.finish(); }) view.finish();
 }
 
-/// make_2d() / make_3d() return a view of the mesh; one view serves every step, so the block
-/// pattern copies the mesh once.
-template <typename Make2D, typename Make3D>
-SwapRun run_plan(int dim, const SwapPlan& plan, Make2D make_2d, Make3D make_3d, const ProgressReport& progress) {
+/// Each criterion of the plan in turn on one view (so the block pattern copies the mesh
+/// once), then the view's last changes sent; the run timed from the view's making.
+template <int Dim, typename Make>
+SwapRun run_plan_in(const SwapPlan& plan, Make make, const ProgressReport& progress) {
   SwapRun run;
   const auto start = std::chrono::steady_clock::now();
-  const auto run_steps = [&](auto& view, auto step) {
-    for (swap::Criterion c : plan.criteria) {
-      const auto step_start = std::chrono::steady_clock::now();
-      run.steps.push_back(step(view, plan, c, progress));
-      run.steps.back().seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
+  auto view = make();
+  for (swap::Criterion c : plan.criteria) {
+    const auto step_start = std::chrono::steady_clock::now();
+    if constexpr (Dim == 2) {
+      run.steps.push_back(swap_step_2d(view, plan, c, progress));
+    } else {
+      run.steps.push_back(swap_step_3d(view, plan, c, progress));
     }
-    finish(view);
-  };
-  if (dim == 2) {
-    auto view = make_2d();
-    run_steps(view, [](auto& v, const SwapPlan& p, swap::Criterion c, const ProgressReport& r) { return swap_step_2d(v, p, c, r); });
-  } else {
-    auto view = make_3d();
-    run_steps(view, [](auto& v, const SwapPlan& p, swap::Criterion c, const ProgressReport& r) { return swap_step_3d(v, p, c, r); });
+    run.steps.back().seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
   }
+  finish(view);
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;
+}
+
+/// make_2d() / make_3d() return a view of the mesh, of its dimension.
+template <typename Make2D, typename Make3D>
+SwapRun run_plan(int dim, const SwapPlan& plan, Make2D make_2d, Make3D make_3d, const ProgressReport& progress) {
+  return dim == 2 ? run_plan_in<2>(plan, make_2d, progress) : run_plan_in<3>(plan, make_3d, progress);
 }
 
 }  // namespace meshswap::cli

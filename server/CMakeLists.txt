@@ -3,5 +3,6 @@
 add_subdirectory(io)
 add_subdirectory(gen)
 add_subdirectory(db)
+add_subdirectory(cgal)
 add_subdirectory(api)
 add_subdirectory(service)

@@ -249,19 +249,45 @@ class Swapper3D {
     make_memo_room(faces.size());
     start_pass(queue, std::move(faces));
     std::size_t visited = 0;
+    push_ticks_.clear();
+    std::uint32_t pushes = 0;
     while (!queue.empty()) {
       prefetch_ahead(queue);
-      const auto [key, f] = queue.pop();
+      const auto entry = queue.pop();
+      const Face f = entry.face;
       // Unchanged faces first: the cheaper test, and such a face is never stale.
-      if (!worth_trying(f) || worst_next_to(f) != key) continue;  // or stale
+      if (!worth_trying(f) || is_stale(entry)) continue;
       pending_.clear();
       if (attempt(f)) {
-        for (Face g : pending_) queue.push(block_of(g), worst_next_to(g), g);
+        push_ticks_.push_back({clock_.now(), pushes});
+        for (Face g : pending_) queue.push(block_of(g), worst_next_to(g), g), ++pushes;
       }
       if (progress && ++visited % kProgressFaces == 0) progress(result_);
     }
     pending_.clear();
     touched_complete_ = held_queue_ != nullptr;  // the whole pass, holding faces back
+  }
+
+  // An entry is stale when a fresher one of its face exists: one of the face's tets was made
+  // after the entry was pushed (every face of a new tet is pushed again), which its key
+  // mostly shows. Asked of the tets' births, not of the face's handle, so that a face gone
+  // and made again (the same vertices) is told the same way by every view: by a handle that
+  // died, or by a key (its vertices) that lives again.
+  bool is_stale(const typename WorstFirstQueue<Face>::Entry& e) {
+    if (worst_next_to(e.face) != e.key) return true;
+    if (!tracks_births()) return false;
+    const Tick pushed_at = e.pushed == WorstFirstQueue<Face>::kStarting ? pass_start_ : tick_of_push(e.pushed);
+    for (Cell c : view_.face_cells(e.face)) {
+      if (view_.is_cell(c) && born_.get(c) > pushed_at) return true;
+    }
+    return false;
+  }
+  // The tick at which the pass's push number `pushed` was made (push_ticks_: each swap's
+  // tick and its first push).
+  Tick tick_of_push(std::uint32_t pushed) const {
+    const auto after = std::upper_bound(push_ticks_.begin(), push_ticks_.end(), pushed,
+                                        [](std::uint32_t p, const std::pair<Tick, std::uint32_t>& t) { return p < t.second; });
+    return std::prev(after)->first;
   }
 
   // ---- Delaunay: the faces left wanting a swap -----------------------------------------------
@@ -305,10 +331,10 @@ class Swapper3D {
   void start_pass(WorstFirstQueue<Face>& queue, LargeVector<Face> faces) {
     const auto key_of = [&](Face f) { return worst_next_to(f); };
     const auto block_of_face = [&](Face f) { return block_of(f); };
+    pass_start_ = clock_.now();
     if (!kCanHold || !settings_.skip_unchanged) {
       return queue.start(faces, grid_->blocks(), block_of_face, key_of);
     }
-    pass_start_ = clock_.now();
     const std::vector<Vertex> touched = std::exchange(touched_, {});
     const bool by_touched = touched_complete_ && touched.size() * kFacesPerTouchedVertex < faces.size();
     touched_complete_ = false;
@@ -605,7 +631,7 @@ class Swapper3D {
   // Whether born_ holds when each tet was made. Not for Delaunay: its recursion tries the
   // faces of each new tet at once, which have that tet beside them, and its later sweeps few
   // faces; noting the births cost it more than they spared (~5% on a 944,784-tet grid).
-  bool tracks_births() const { return settings_.skip_unchanged && !is_delaunay_criterion(); }
+  bool tracks_births() const { return !is_delaunay_criterion(); }
 
   // Whether each tet among a face's cells was made at tick `tick` or before (the first tets:
   // at 0). Asked only of a failure marked on_its_tets, which only a run noting births marks.
@@ -723,13 +749,18 @@ class Swapper3D {
     const auto star = star_of(s, n, l.cells[0]);
     if (star && failed > 0 && star_born_by(*star, failed)) return 0;
     const std::size_t swapped = star ? try_beyond_edge_star(*star) : 0;
-    if (!swapped) beyond_edge_failures_.failed(s, n, clock_.now());
+    if (!swapped) remember_failure(beyond_edge_failures_, s, n);
     return swapped;
   }
 
   // When the swaps of the edge (s, n) last failed, in memo (0: never, or skipping is off).
-  Tick edge_failure(const EdgeMemo<Vertex, Tick>& memo, Vertex s, Vertex n) const {
-    return settings_.skip_unchanged ? memo.last_failure(s, n) : 0;
+  // The memo names an edge by its ends' input places, so that what it forgets (a memo, not
+  // a record) depends on the mesh alone, never on a database's handles.
+  Tick edge_failure(const EdgeMemo<std::uint32_t, Tick>& memo, Vertex s, Vertex n) const {
+    return settings_.skip_unchanged ? memo.last_failure(view_.input_order(s), view_.input_order(n)) : 0;
+  }
+  void remember_failure(EdgeMemo<std::uint32_t, Tick>& memo, Vertex s, Vertex n) {
+    memo.failed(view_.input_order(s), view_.input_order(n), clock_.now());
   }
 
   bool ends_untouched_since(Vertex s, Vertex n, Tick tick) const {
@@ -830,7 +861,7 @@ class Swapper3D {
     const Tick failed = edge_failure(ring_failures_, star.s, star.n);
     if (failed > 0 && (ends_untouched_since(star.s, star.n, failed) || star_born_by(star, failed))) return 0;
     const std::size_t swapped = try_ring_swap_now(star, kind, boundary);
-    if (!swapped) ring_failures_.failed(star.s, star.n, clock_.now());
+    if (!swapped) remember_failure(ring_failures_, star.s, star.n);
     return swapped;
   }
 
@@ -960,8 +991,8 @@ class Swapper3D {
   Swap3DResult result_;
   SwapKindCounts kinds_;  // result_.by_kind, counted without naming each swap
   Clock clock_;
-  EdgeMemo<Vertex, Tick> beyond_edge_failures_;  // try_beyond_edge's failures
-  EdgeMemo<Vertex, Tick> ring_failures_;         // try_ring_swap's failures
+  EdgeMemo<std::uint32_t, Tick> beyond_edge_failures_;  // try_beyond_edge's failures
+  EdgeMemo<std::uint32_t, Tick> ring_failures_;         // try_ring_swap's failures
   EntityValues<Face, Tick, FaceIndexOf> last_failure_;  // when each face last failed (failure_mark; 0: never)
   // The tick each live tet was made at (0: before the first). A gone tet's stays until its
   // id is reused, and record() sets it then: only live tets' are read.
@@ -976,7 +1007,8 @@ class Swapper3D {
   WorstFirstQueue<Face>* held_queue_ = nullptr;
   std::vector<Vertex> touched_;    // the vertices touched in this pass (or the last), each once
   bool touched_complete_ = false;  // whether touched_ holds every vertex touched since the last pass began
-  Tick pass_start_ = 0;
+  Tick pass_start_ = 0;  // the clock when the worst-first pass began
+  std::vector<std::pair<Tick, std::uint32_t>> push_ticks_;  // each swap of the pass: its tick, its first push
   std::optional<BlockGrid> grid_;  // the worst-first passes' blocks, made by the first of them
 };
 

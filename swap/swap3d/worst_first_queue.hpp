@@ -41,9 +41,12 @@ namespace meshswap::swap {
 template <typename Face>
 class WorstFirstQueue {
  public:
+  /// Entry::pushed of a starting face (sorted or revived).
+  static constexpr std::uint32_t kStarting = std::numeric_limits<std::uint32_t>::max();
   struct Entry {
     double key;
     Face face;
+    std::uint32_t pushed = kStarting;  // a pushed face's place among the pass's pushes (0, 1, 2 ...)
   };
   /// A starting face's place in push order (the caller's numbering, 0, 1, 2 ...), asked for
   /// only to order a revived face against a sorted one of the same block and key.
@@ -76,10 +79,10 @@ class WorstFirstQueue {
 
   bool empty() const { return next_ == sorted_.size() && revived_.empty() && heap_.empty(); }
 
-  /// At most 2^32 - 1 pushes a pass (a face's order is 32 bits, which keeps an entry of the
+  /// At most 2^32 - 2 pushes a pass (a face's order is 32 bits, which keeps an entry of the
   /// heap at 24 bytes): far more than a pass over the largest mesh that fits in memory makes.
   void push(std::uint32_t block, double key, Face face) {
-    if (pushes_ == std::numeric_limits<std::uint32_t>::max()) {
+    if (pushes_ == kStarting - 1) {
       throw std::length_error("WorstFirstQueue: too many pushes in one pass");
     }
     heap_.push(Ranked::of(block, key, pushes_++, face));
@@ -113,7 +116,7 @@ class WorstFirstQueue {
       const auto& [key, face] = sorted_[next_];
       reach({sorted_block(), key, false, true, 0, face});
       ++next_;
-      return {key, face};
+      return {key, face, kStarting};
     }
     return take(heap_, false);
   }
@@ -212,7 +215,7 @@ class WorstFirstQueue {
     heap.pop();
     const double key = top.key();
     reach({top.block(), key, !starting, false, top.order(), top.face});
-    return {key, top.face};
+    return {key, top.face, starting ? kStarting : top.order()};
   }
 
   LargeVector<std::pair<double, Face>> sorted_;  // the starting faces, by block then key; popped from next_

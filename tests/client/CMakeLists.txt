@@ -2,6 +2,7 @@
 meshswap_test(test_cli test_cli.cpp)
 target_compile_definitions(test_cli PRIVATE MESHSWAP_BINARY="$<TARGET_FILE:meshswap>")
 add_dependencies(test_cli meshswap)
+target_link_libraries(test_cli PRIVATE meshswap_io meshswap_property_support)
 
 # The block pattern's view over the database's Apis: the copy's reused ids, named right.
 meshswap_test(test_block_swap_view test_block_swap_view.cpp)

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "cells_and_facets.hpp"
+#include "io/mesh_io.hpp"
 #include "run_cli.hpp"
 
 namespace meshswap::testing {
@@ -205,6 +207,40 @@ TEST(Cli, StatsOfRand1MatchesIndependentFigures) {
   EXPECT_EQ(json_number(s.out, "cells_min_below_10"), 724);
   EXPECT_EQ(json_number(s.out, "cells_max_above_160"), 654);
   EXPECT_NEAR(json_number(s.out, "mean_min_sine"), 0.391, 1e-3);
+}
+
+}  // namespace
+}  // namespace meshswap::testing
+
+namespace meshswap::testing {
+namespace {
+
+/// --db cgal: the file loaded into CGAL's C3T3 and swapped there gives the cells and the
+/// classification --db ours gives (listed in another order).
+TEST(Cli, SwapInCgalGivesTheSameCellsAsInOurs) {
+  TempDir dir;
+  const auto in = dir / "in.msh", ours = dir / "ours.msh", cgal = dir / "cgal.msh";
+  ASSERT_EQ(run_cli("generate random-cube '" + in.string() + "' --points 300 --seed 5").exit_code, 0);
+  const std::string options = " --criterion delaunay,max-min-sine --boundary-mutable";
+  ASSERT_EQ(run_cli("swap '" + in.string() + "' '" + ours.string() + "'" + options).exit_code, 0);
+  const CliResult r = run_cli("swap '" + in.string() + "' '" + cgal.string() + "'" + options + " --db cgal");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(as_sets(io::read_mesh(ours)) == as_sets(io::read_mesh(cgal)));
+}
+
+TEST(Cli, WhatCgalDoesNotHoldYetIsAUsageError) {
+  TempDir dir;
+  const auto square = dir / "hole.msh", cube = dir / "cube.msh", out = dir / "out.msh";
+  ASSERT_EQ(run_cli("generate hole '" + square.string() + "'").exit_code, 0);
+  ASSERT_EQ(run_cli("generate random-cube '" + cube.string() + "' --points 50").exit_code, 0);
+  const CliResult two_d = run_cli("swap '" + square.string() + "' '" + out.string() + "' --db cgal");
+  EXPECT_EQ(two_d.exit_code, 2);
+  EXPECT_NE(two_d.err.find("3D meshes only"), std::string::npos) << two_d.err;
+  const CliResult glue = run_cli("swap '" + cube.string() + "' '" + out.string() + "' --db cgal --linkage glue");
+  EXPECT_EQ(glue.exit_code, 2);
+  EXPECT_NE(glue.err.find("--linkage native only"), std::string::npos) << glue.err;
+  EXPECT_EQ(run_cli("swap '" + cube.string() + "' '" + out.string() + "' --db moab").exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cells_and_facets.hpp"
 #include "db/convert.hpp"
 #include "db/native_view_2d.hpp"
 #include "db/native_view_3d.hpp"
@@ -53,27 +54,6 @@ io::MeshData relisted(const io::MeshData& d, unsigned seed) {
                       d.facets.begin() + static_cast<std::ptrdiff_t>(fper * (f + 1)));
     out.facet_class.push_back(d.facet_class[f]);
   }
-  return out;
-}
-
-/// A mesh as sets: each cell as its sorted vertices with its region, each listed facet as its
-/// sorted vertices with its model entity.
-struct CellsAndFacets {
-  std::set<std::pair<std::vector<std::uint32_t>, io::ModelRef>> cells, facets;
-  bool operator==(const CellsAndFacets&) const = default;
-};
-
-CellsAndFacets as_sets(const io::MeshData& d) {
-  CellsAndFacets out;
-  const auto add = [](auto& set, const std::vector<std::uint32_t>& flat, std::size_t per, std::size_t i,
-                      io::ModelRef model) {
-    std::vector<std::uint32_t> t(flat.begin() + static_cast<std::ptrdiff_t>(per * i),
-                                 flat.begin() + static_cast<std::ptrdiff_t>(per * (i + 1)));
-    std::sort(t.begin(), t.end());
-    set.emplace(t, model);
-  };
-  for (std::size_t c = 0; c < d.cell_count(); ++c) add(out.cells, d.cells, d.dim + 1, c, d.cell_class[c]);
-  for (std::size_t f = 0; f < d.facet_count(); ++f) add(out.facets, d.facets, d.dim, f, d.facet_class[f]);
   return out;
 }
 

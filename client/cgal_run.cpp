@@ -1,0 +1,49 @@
+#include "cgal_run.hpp"
+
+#include <stdexcept>
+
+#include "cgal/cgal_view_3d.hpp"
+#include "cli_args.hpp"
+#include "io/mesh_file_error.hpp"
+#include "plan_runner.hpp"
+
+namespace meshswap::cli {
+namespace {
+
+/// True when every cell beyond the complex's boundary is an infinite cell.
+bool boundary_on_infinite_cells(const cgal::Complex3& c3t3) {
+  const auto& tr = c3t3.triangulation();
+  for (auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c) {
+    for (int i = 0; i < 4; ++i) {
+      const auto n = c->neighbor(i);
+      if (!c3t3.is_in_complex(n) && !tr.is_infinite(n)) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+SwapRun run_swaps(cgal::CgalMesh3& mesh, const SwapPlan& plan, const ProgressReport& progress) {
+  if (plan.boundary_mutable && !boundary_on_infinite_cells(mesh.c3t3))
+    throw UsageError("--boundary-mutable on CGAL: finite cells outside the complex lie on its boundary");
+  return run_plan_in<3>(plan, [&] { return cgal::CgalView3D<cgal::Complex3>(mesh.c3t3); }, progress);
+}
+
+CgalSwap swap_in_cgal(const io::MeshData& data, const std::string& source, const SwapPlan& plan,
+                      const ProgressReport& progress) {
+  cgal::CgalMesh3 mesh;
+  try {
+    cgal::load(mesh, data);
+  } catch (const std::invalid_argument& e) {
+    throw io::MeshFileError(source, std::string("CGAL: ") + e.what());
+  }
+  CgalSwap out;
+  out.run = run_swaps(mesh, plan, progress);
+  if (const std::string fault = cgal::validity_fault(mesh); !fault.empty())
+    throw io::MeshFileError(source, "the mesh is not valid in CGAL after the swap: " + fault);
+  out.swapped = cgal::to_mesh_data(mesh);
+  return out;
+}
+
+}  // namespace meshswap::cli

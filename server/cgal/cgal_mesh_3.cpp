@@ -1,0 +1,124 @@
+#include "cgal_mesh_3.hpp"
+
+#include <CGAL/Mesh_3/tet_soup_to_c3t3.h>
+
+#include <algorithm>
+#include <array>
+#include <map>
+#include <stdexcept>
+
+namespace meshswap::cgal {
+namespace {
+
+using Tr = Triangulation3;
+using Vertex_handle = Tr::Vertex_handle;
+using Cell_handle = Tr::Cell_handle;
+
+/// The index (1, 2, ...) of each distinct model entity in `refs`, in order of first use.
+int index_of(const io::ModelRef& ref, std::vector<io::ModelRef>& table, std::map<io::ModelRef, int>& known) {
+  const auto [it, added] = known.emplace(ref, static_cast<int>(table.size()) + 1);
+  if (added) table.push_back(ref);
+  return it->second;
+}
+
+/// The tet soup loader's facet key: the circular permutation that starts at the least index.
+std::array<int, 3> least_first(std::array<int, 3> f) {
+  while (f[0] != std::min({f[0], f[1], f[2]})) f = {f[1], f[2], f[0]};
+  return f;
+}
+
+}  // namespace
+
+void load(CgalMesh3& mesh, const io::MeshData& data) {
+  if (data.dim != 3) throw std::invalid_argument("the CGAL database holds 3D meshes here (got dimension " +
+                                                 std::to_string(data.dim) + ")");
+  std::vector<Tr::Point> points;
+  points.reserve(data.vertex_count());
+  for (std::size_t v = 0; v < data.vertex_count(); ++v)
+    points.emplace_back(Kernel::Point_3(data.xyz[3 * v], data.xyz[3 * v + 1], data.xyz[3 * v + 2]));
+
+  std::map<io::ModelRef, int> region_index, patch_index;
+  std::vector<std::array<int, 5>> cells(data.cell_count());
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    for (std::size_t k = 0; k < 4; ++k) cells[c][k] = static_cast<int>(data.cells[4 * c + k]);
+    cells[c][4] = index_of(data.cell_class[c], mesh.regions, region_index);
+  }
+  std::map<std::array<int, 3>, int> facets;
+  for (std::size_t f = 0; f < data.facet_count(); ++f) {
+    const std::array<int, 3> key{static_cast<int>(data.facets[3 * f]), static_cast<int>(data.facets[3 * f + 1]),
+                                 static_cast<int>(data.facets[3 * f + 2])};
+    facets[least_first(key)] = index_of(data.facet_class[f], mesh.patches, patch_index);
+  }
+
+  Tr& tr = mesh.c3t3.triangulation();
+  bool built = false;
+  try {
+    built = CGAL::build_triangulation<Tr, true>(tr, points, cells, facets, mesh.vertices);
+  } catch (const CGAL::Failure_exception& e) {  // its preconditions, where CGAL checks them
+    throw std::invalid_argument(std::string("CGAL's tet soup loader refuses the cells: ") + e.what());
+  }
+  if (!built) throw std::invalid_argument("CGAL's tet soup loader refuses the cells (a facet on more than two cells)");
+  mesh.vertices.erase(mesh.vertices.begin());  // [0] was the infinite vertex
+  mesh.c3t3.rescan_after_load_of_triangulation();
+  mesh.rest.dim = 3;
+  mesh.rest.vertex_class = data.vertex_class;
+  mesh.rest.lower = data.lower;
+  mesh.rest.model = data.model;
+  mesh.rest.physicals = data.physicals;
+  if (const std::string fault = validity_fault(mesh); !fault.empty())
+    throw std::invalid_argument("not a valid CGAL mesh after loading: " + fault);
+}
+
+io::MeshData to_mesh_data(const CgalMesh3& mesh) {
+  io::MeshData out = mesh.rest;
+  out.xyz.reserve(3 * mesh.vertices.size());
+  for (const Vertex_handle& v : mesh.vertices) {
+    const auto& p = v->point();
+    out.xyz.insert(out.xyz.end(), {p.x(), p.y(), p.z()});
+  }
+  const auto place = [](const Vertex_handle& v) { return static_cast<std::uint32_t>(v->time_stamp() - 1); };
+  const Complex3& c3t3 = mesh.c3t3;
+  for (auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c) {
+    for (int k = 0; k < 4; ++k) out.cells.push_back(place(c->vertex(k)));
+    out.cell_class.push_back(mesh.regions.at(static_cast<std::size_t>(c->subdomain_index() - 1)));
+  }
+  for (auto f = c3t3.facets_in_complex_begin(); f != c3t3.facets_in_complex_end(); ++f) {
+    const auto [c, i] = *f;
+    for (int k = 1; k < 4; ++k) out.facets.push_back(place(c->vertex((i + k) % 4)));
+    out.facet_class.push_back(mesh.patches.at(static_cast<std::size_t>(c->surface_patch_index(i) - 1)));
+  }
+  return out;
+}
+
+std::string validity_fault(const CgalMesh3& mesh) {
+  const Complex3& c3t3 = mesh.c3t3;
+  const Tr& tr = c3t3.triangulation();
+  try {
+    if (!tr.tds().is_valid()) return "CGAL's Triangulation_data_structure_3::is_valid() fails";
+  } catch (const CGAL::Failure_exception& e) {  // is_valid asserts, where CGAL's assertions are on
+    return std::string("CGAL's Triangulation_data_structure_3::is_valid() fails: ") + e.what();
+  }
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
+    if (mesh.vertices[i]->time_stamp() != i + 1) return "vertex " + std::to_string(i) + " out of the input's order";
+  std::size_t cells = 0, facets = 0;
+  for (auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) {
+    const auto at = [&](int k) { return c->vertex(k)->point().point(); };
+    if (CGAL::orientation(at(0), at(1), at(2), at(3)) != CGAL::POSITIVE) return "a finite cell is not positively oriented";
+  }
+  for (auto c = tr.all_cells_begin(); c != tr.all_cells_end(); ++c) {
+    cells += c3t3.is_in_complex(c);
+    for (int i = 0; i < 4; ++i) {
+      const Cell_handle n = c->neighbor(i);
+      const int j = n->index(c);
+      if (c->surface_patch_index(i) != n->surface_patch_index(j)) return "a facet's two sides name different patches";
+      if (c3t3.is_in_complex(c) != c3t3.is_in_complex(n) && c->surface_patch_index(i) == 0)
+        return "a facet of the complex's boundary has no surface patch";
+      if (&*c < &*n) facets += c->surface_patch_index(i) != 0;
+    }
+  }
+  if (cells != c3t3.number_of_cells_in_complex() || facets != c3t3.number_of_facets_in_complex())
+    return "the complex's counts of cells and facets disagree with its cells and facets";
+  return {};
+}
+
+}  // namespace meshswap::cgal

@@ -1,0 +1,130 @@
+// CGAL's C3T3 as a second mesh database (server/cgal/): the same input mesh swapped in CGAL
+// through the view straight over it gives the same output cells as in ours — the same cells
+// as vertex sets with their regions, the same boundary and interface facets with their model
+// faces — under every criterion, the list delaunay,max-min-sine, whole and in blocks, with
+// the boundary mutable; CGAL's own validity holds after each swap, and CGAL reused the
+// memory of the cells the swap deleted.
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "cgal/cgal_mesh_3.hpp"
+#include "cgal/cgal_view_3d.hpp"
+#include "cgal_run.hpp"
+#include "cells_and_facets.hpp"
+#include "db/convert.hpp"
+#include "io/mesh_io.hpp"
+#include "random_meshes.hpp"
+#include "swap3d/swapper3d.hpp"
+#include "swap_run.hpp"
+
+namespace meshswap::testing {
+namespace {
+
+using swap::Criterion;
+
+cli::SwapPlan plan_of(std::vector<Criterion> criteria, bool blocks) {
+  cli::SwapPlan plan;
+  plan.criteria = std::move(criteria);
+  plan.boundary_mutable = true;
+  if (blocks) plan.faces_per_block = 64;
+  return plan;
+}
+
+/// Swapped in ours and in CGAL: the same sets, and swaps made.
+void expect_same_cells(const io::MeshData& start, const cli::SwapPlan& plan, const std::string& what) {
+  db::MeshDb ours = db::from_mesh_data(start);
+  const cli::SwapRun ours_run = cli::run_swaps(ours, plan);
+  const cli::CgalSwap in_cgal = cli::swap_in_cgal(start, what, plan);  // throws if CGAL finds it invalid
+  EXPECT_GT(ours_run.swaps(), 0u) << what << ": the test needs a mesh with swaps to make";
+  EXPECT_EQ(in_cgal.run.swaps(), ours_run.swaps()) << what;
+  EXPECT_TRUE(as_sets(in_cgal.swapped) == as_sets(db::to_mesh_data(ours))) << what << ": other cells in CGAL";
+}
+
+constexpr Criterion kCriteria[] = {Criterion::delaunay, Criterion::max_min_sine, Criterion::min_max_angle};
+
+TEST(CgalDatabase, RandomMeshesSwapToTheSameCellsAsInOurs) {
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    for (int regions : {1, 2}) {
+      const io::MeshData start = random_cube_mesh(seed, regions);
+      const std::string name = "seed " + std::to_string(seed) + ", " + describe(start);
+      for (Criterion c : kCriteria) {
+        for (bool blocks : {false, true}) {
+          expect_same_cells(start, plan_of({c}, blocks),
+                            name + ", " + swap::criterion_name(c) + (blocks ? ", in blocks" : ""));
+        }
+      }
+      expect_same_cells(start, plan_of({Criterion::delaunay, Criterion::max_min_sine}, false),
+                        name + ", delaunay,max-min-sine");
+    }
+  }
+}
+
+/// The paper's Rand1 and Rand2, when the shared data is beside the project.
+TEST(CgalDatabase, Rand1AndRand2SwapToTheSameCellsAsInOurs) {
+  const char* dir = std::getenv("MESHSWAP_SHARED_DATA");
+  if (!dir || !std::filesystem::exists(std::filesystem::path(dir) / "rand1.vtk")) GTEST_SKIP() << "no shared data";
+  for (const char* name : {"rand1.vtk", "rand2.vtk"}) {
+    const io::MeshData start = io::read_mesh(std::filesystem::path(dir) / name);
+    for (Criterion c : kCriteria) expect_same_cells(start, plan_of({c}, false), std::string(name) + ", " + swap::criterion_name(c));
+    expect_same_cells(start, plan_of({Criterion::delaunay, Criterion::max_min_sine}, false),
+                      std::string(name) + ", delaunay,max-min-sine");
+  }
+}
+
+TEST(CgalDatabase, CgalReusesTheMemoryOfDeletedCells) {
+  const io::MeshData start = random_cube_mesh(4, 1);
+  cgal::CgalMesh3 mesh;
+  cgal::load(mesh, start);
+  const std::size_t cells_before = mesh.c3t3.triangulation().tds().cells().size();
+  swap::Swap3DSettings settings;
+  settings.choice = {Criterion::max_min_sine, nullptr};
+  cgal::CgalView3D<cgal::Complex3> view(mesh.c3t3);
+  swap::Swapper3D<cgal::CgalView3D<cgal::Complex3>> swapper(view, settings);
+  const auto result = swapper.swap_all();
+  ASSERT_GT(result.swaps, 10u);
+  // Every swap makes at least two cells; without reuse the container would have grown by that.
+  EXPECT_LT(mesh.c3t3.triangulation().tds().cells().capacity(), cells_before + 2 * result.swaps);
+  EXPECT_EQ(cgal::validity_fault(mesh), "");
+}
+
+TEST(CgalDatabase, AFacetOnThreeCellsIsRefusedByCgalsLoader) {
+  io::MeshData fan;  // three tets on the facet (0, 1, 2), apexes above, below and beside
+  fan.dim = 3;
+  fan.xyz = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0.2, 0.2, 1, 0.2, 0.2, -1, 0.3, 0.3, 0.5};
+  fan.vertex_class.assign(6, {3, 1});
+  fan.cells = {0, 1, 2, 3, 0, 2, 1, 4, 0, 1, 2, 5};
+  fan.cell_class.assign(3, {3, 1});
+  fan.model = {{{3, 1}, "", {}}};
+  cgal::CgalMesh3 mesh;
+  try {
+    cgal::load(mesh, fan);
+    FAIL() << "loaded";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("refuses"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CgalDatabase, AnInvertedCellIsNamedByTheValidityCheck) {
+  cgal::CgalMesh3 mesh;
+  cgal::load(mesh, random_cube_mesh(5, 1));
+  ASSERT_EQ(cgal::validity_fault(mesh), "");
+  const auto c = mesh.c3t3.cells_in_complex_begin();
+  const auto v0 = c->vertex(0);
+  c->set_vertex(0, c->vertex(1));
+  c->set_vertex(1, v0);
+  EXPECT_NE(cgal::validity_fault(mesh), "");
+}
+
+TEST(CgalDatabase, ATwoDimensionalMeshIsRefused) {
+  cgal::CgalMesh3 mesh;
+  EXPECT_THROW(cgal::load(mesh, random_square_mesh(1, 1)), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace meshswap::testing
