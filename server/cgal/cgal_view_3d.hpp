@@ -53,6 +53,10 @@ class CgalView3D {
     return out;
   }
   bool in_scope(const Face&) const { return true; }
+  /// TellsOutlivedKeys (swap_view_3d.hpp): the hint no longer a live cell holding the face.
+  bool key_outlived(const Face& f) const {
+    return f.hint == Cell() || !tr_.tds().cells().is_used(f.hint) || index_missing(f.hint, f) < 0;
+  }
   bool is_live(const Face& f) const { return find(f).has_value(); }
   std::array<Cell, 2> face_cells(const Face& f) const {
     const auto at = find(f);
@@ -99,6 +103,7 @@ class CgalView3D {
 
   std::vector<Cell> replace_cells(std::span<const Cell> old_cells, std::span<const std::array<Vertex, 4>> new_cells,
                                   const Model& new_boundary) {
+    last_searched_ = {};
     return cavity_.replace(old_cells, new_cells, new_boundary.patch);
   }
 
@@ -111,10 +116,37 @@ class CgalView3D {
     if (f.hint != Cell() && tr_.tds().cells().is_used(f.hint)) {
       if (const int i = index_missing(f.hint, f); i >= 0) return std::pair{f.hint, i};
     }
-    Cell c;
-    int i = 0, j = 0, k = 0;
-    if (!tr_.tds().is_facet(f.v[0], f.v[1], f.v[2], c, i, j, k)) return std::nullopt;
-    return std::pair{c, 6 - i - j - k};
+    // The kernel asks of one face several times in a row (is_live, face_cells, face_model):
+    // the last search's answer stands until the next replacement.
+    if (!(last_searched_ == f.v)) {
+      last_searched_ = f.v;
+      last_found_ = search_around(f);
+    }
+    return last_found_;
+  }
+  /// The cells around f.v[0], from the one it names, across the facets holding it (its star
+  /// is connected so), until one holds the other two. CGAL's per-cell mark keeps each
+  /// visited once, and is cleared again before returning.
+  std::optional<std::pair<Cell, int>> search_around(const Face& f) const {
+    visited_.assign(1, f.v[0]->cell());
+    visited_[0]->tds_data().mark_in_conflict();
+    std::optional<std::pair<Cell, int>> found;
+    for (std::size_t next = 0; next < visited_.size() && !found; ++next) {
+      const Cell c = visited_[next];
+      if (const int i = index_missing(c, f); i >= 0) {
+        found = std::pair{c, i};
+        break;
+      }
+      const int at = c->index(f.v[0]);
+      for (int k = 0; k < 4; ++k) {
+        const Cell n = c->neighbor(k);
+        if (k == at || !n->tds_data().is_clear()) continue;
+        n->tds_data().mark_in_conflict();
+        visited_.push_back(n);
+      }
+    }
+    for (Cell c : visited_) c->tds_data().clear();
+    return found;
   }
   /// The index of c's one vertex not on f, or -1 when c does not hold f.
   static int index_missing(Cell c, const Face& f) {
@@ -131,7 +163,9 @@ class CgalView3D {
   C3t3& c3t3_;
   Tr& tr_;
   CavityReplacement3<C3t3> cavity_;
-  mutable std::vector<Cell> around_;
+  mutable std::vector<Cell> around_, visited_;
+  mutable std::array<Vertex, 3> last_searched_{};  // the last face search_around looked for ...
+  mutable std::optional<std::pair<Cell, int>> last_found_;  // ... and what it found
 };
 
 }  // namespace meshswap::cgal

@@ -94,6 +94,16 @@ concept ListsFaceVertices = requires(const V& cv, typename V::Face f) {
   { cv.face_vertices(f) } -> std::convertible_to<std::array<typename V::Vertex, 3>>;
 };
 
+/// Optional: a view whose face keys remember a cell they were made from (a hint) says, with
+/// key_outlived(f), that this cell no longer holds the face (it is gone, or its memory holds
+/// another cell): the face, if it lives, has a tet newer than the key. The worst-first passes
+/// then drop a starting face's entry without looking the face up, as they would drop it as
+/// stale after looking (swapper3d.hpp, is_stale).
+template <typename V>
+concept TellsOutlivedKeys = requires(const V& cv, typename V::Face f) {
+  { cv.key_outlived(f) } -> std::same_as<bool>;
+};
+
 /// Optional: a view that can list the cells around a vertex, for_each_cell_around(x, fn),
 /// lets the worst-first passes hold back the faces that cannot be tried (swapper3d.hpp).
 template <typename V>

@@ -256,7 +256,7 @@ class Swapper3D {
       const auto entry = queue.pop();
       const Face f = entry.face;
       // Unchanged faces first: the cheaper test, and such a face is never stale.
-      if (!worth_trying(f) || is_stale(entry)) continue;
+      if (outlived(entry) || !worth_trying(f) || is_stale(entry)) continue;
       pending_.clear();
       if (attempt(f)) {
         push_ticks_.push_back({clock_.now(), pushes});
@@ -281,6 +281,16 @@ class Swapper3D {
       if (view_.is_cell(c) && born_.get(c) > pushed_at) return true;
     }
     return false;
+  }
+  // A starting entry whose key the view knows outlived (TellsOutlivedKeys): stale, as
+  // is_stale would find after looking the face up. (A starting face's key was made from a
+  // cell of the face at the pass's start; that cell gone, the face's tet there is newer.)
+  bool outlived(const typename WorstFirstQueue<Face>::Entry& e) const {
+    if constexpr (TellsOutlivedKeys<View>) {
+      return tracks_births() && e.pushed == WorstFirstQueue<Face>::kStarting && view_.key_outlived(e.face);
+    } else {
+      return false;
+    }
   }
   // The tick at which the pass's push number `pushed` was made (push_ticks_: each swap's
   // tick and its first push).
