@@ -26,6 +26,7 @@ add_subdirectory(swap)
 add_subdirectory(generated)
 add_subdirectory(server)
 add_subdirectory(client)
+add_subdirectory(examples)
 # The Python module (python/); not in the sanitized build (an instrumented module would need
 # the sanitizer's runtime preloaded into the interpreter).
 if(MESHSWAP_PYTHON_MODULE)

@@ -3,29 +3,15 @@
 #include <stdexcept>
 
 #include "cgal/cgal_view_3d.hpp"
+#include "cgal/swap_in_place.hpp"
 #include "cli_args.hpp"
 #include "io/mesh_file_error.hpp"
 #include "plan_runner.hpp"
 
 namespace meshswap::cli {
-namespace {
-
-/// True when every cell beyond the complex's boundary is an infinite cell.
-bool boundary_on_infinite_cells(const cgal::Complex3& c3t3) {
-  const auto& tr = c3t3.triangulation();
-  for (auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c) {
-    for (int i = 0; i < 4; ++i) {
-      const auto n = c->neighbor(i);
-      if (!c3t3.is_in_complex(n) && !tr.is_infinite(n)) return false;
-    }
-  }
-  return true;
-}
-
-}  // namespace
 
 SwapRun run_swaps(cgal::CgalMesh3& mesh, const SwapPlan& plan, const ProgressReport& progress) {
-  if (plan.boundary_mutable && !boundary_on_infinite_cells(mesh.c3t3))
+  if (plan.boundary_mutable && !cgal::boundary_on_infinite_cells(mesh.c3t3))
     throw UsageError("--boundary-mutable on CGAL: finite cells outside the complex lie on its boundary");
   return run_plan_in<3>(plan, [&] { return cgal::CgalView3D<cgal::Complex3>(mesh.c3t3); }, progress);
 }

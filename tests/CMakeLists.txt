@@ -29,5 +29,6 @@ if(MESHSWAP_BENCH)
   add_subdirectory(bench)   # runs the bench/ programs
 endif()
 add_subdirectory(property)
+add_subdirectory(examples)
 add_subdirectory(corpus)
 add_subdirectory(package)
