@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "cgal/cgal_view_2d.hpp"
 #include "cgal/cgal_view_3d.hpp"
 #include "cgal/swap_in_place.hpp"
 #include "cli_args.hpp"
@@ -16,9 +17,16 @@ SwapRun run_swaps(cgal::CgalMesh3& mesh, const SwapPlan& plan, const ProgressRep
   return run_plan_in<3>(plan, [&] { return cgal::CgalView3D<cgal::Complex3>(mesh.c3t3); }, progress);
 }
 
-CgalSwap swap_in_cgal(const io::MeshData& data, const std::string& source, const SwapPlan& plan,
-                      const ProgressReport& progress) {
-  cgal::CgalMesh3 mesh;
+SwapRun run_swaps(cgal::CgalMesh2& mesh, const SwapPlan& plan, const ProgressReport& progress) {
+  return run_plan_in<2>(plan, [&] { return cgal::CgalView2D(mesh.ct); }, progress);
+}
+
+namespace {
+
+template <typename Mesh>
+CgalSwap swap_in(const io::MeshData& data, const std::string& source, const SwapPlan& plan,
+                 const ProgressReport& progress) {
+  Mesh mesh;
   try {
     cgal::load(mesh, data);
   } catch (const std::invalid_argument& e) {
@@ -30,6 +38,14 @@ CgalSwap swap_in_cgal(const io::MeshData& data, const std::string& source, const
     throw io::MeshFileError(source, "the mesh is not valid in CGAL after the swap: " + fault);
   out.swapped = cgal::to_mesh_data(mesh);
   return out;
+}
+
+}  // namespace
+
+CgalSwap swap_in_cgal(const io::MeshData& data, const std::string& source, const SwapPlan& plan,
+                      const ProgressReport& progress) {
+  return data.dim == 2 ? swap_in<cgal::CgalMesh2>(data, source, plan, progress)
+                       : swap_in<cgal::CgalMesh3>(data, source, plan, progress);
 }
 
 }  // namespace meshswap::cli

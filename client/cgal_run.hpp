@@ -3,6 +3,7 @@
 // through the view straight over it (the native linkage on CGAL), then read back.
 #include <string>
 
+#include "cgal/cgal_mesh_2.hpp"
 #include "cgal/cgal_mesh_3.hpp"
 #include "io/mesh_data.hpp"
 #include "swap_run.hpp"
@@ -12,13 +13,15 @@ namespace meshswap::cli {
 /// The plan on the C3T3, in place. A boundary swap (plan.boundary_mutable) needs infinite
 /// cells beyond the complex's boundary, as a loaded mesh has: a UsageError else.
 SwapRun run_swaps(cgal::CgalMesh3& mesh, const SwapPlan& plan, const ProgressReport& progress = {});
+/// The plan on the constrained triangulation, in place.
+SwapRun run_swaps(cgal::CgalMesh2& mesh, const SwapPlan& plan, const ProgressReport& progress = {});
 
 struct CgalSwap {
   io::MeshData swapped;
   SwapRun run;
 };
 
-/// `data` (read from `source`) loaded into CGAL, swapped, checked valid by CGAL's own checks
+/// `data` (read from `source`) loaded into CGAL (2D or 3D), swapped, checked valid by CGAL's own checks
 /// (cgal::validity_fault) and read back. A mesh CGAL refuses, or one it finds invalid after
 /// the swap, is a MeshFileError naming `source`.
 CgalSwap swap_in_cgal(const io::MeshData& data, const std::string& source, const SwapPlan& plan,

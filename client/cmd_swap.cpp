@@ -67,9 +67,11 @@ Prints the quality before and after (min/max angle, dihedral in 3D, 10-degree bi
   --db D                 the mesh database the file is loaded into and swapped in (the same
                          output cells either way):
                            ours  meshswap's own (default)
-                           cgal  CGAL's Mesh_complex_3_in_triangulation_3, swapped in place
-                                 through a view straight over it; 3D, --linkage native only
-                                 (bypass, glue and remote over CGAL are not built yet)
+                           cgal  CGAL's, swapped in place through a view straight over it:
+                                 3D a Mesh_complex_3_in_triangulation_3, 2D a
+                                 Constrained_triangulation_2 (model edges constrained);
+                                 --linkage native only (bypass, glue and remote over CGAL
+                                 are not built yet)
   --count-calls          bypass, glue, remote: count the interface calls per method (the
                          report's "calls"; the counting adds its own time)
 
@@ -175,7 +177,6 @@ int run_swap(int argc, char** argv) {
   SwapRun run;
   MeshStats after;
   if (in_cgal) {
-    if (loaded.db.dim() != 3) throw UsageError("--db cgal holds 3D meshes only so far (" + in + " is 2D)");
     CgalSwap swapped = swap_in_cgal(db::to_mesh_data(loaded.db), in, plan, terminal_progress());
     clear_progress();
     run = std::move(swapped.run);

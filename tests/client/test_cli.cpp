@@ -220,22 +220,23 @@ namespace {
 TEST(Cli, SwapInCgalGivesTheSameCellsAsInOurs) {
   TempDir dir;
   const auto in = dir / "in.msh", ours = dir / "ours.msh", cgal = dir / "cgal.msh";
-  ASSERT_EQ(run_cli("generate random-cube '" + in.string() + "' --points 300 --seed 5").exit_code, 0);
-  const std::string options = " --criterion delaunay,max-min-sine --boundary-mutable";
-  ASSERT_EQ(run_cli("swap '" + in.string() + "' '" + ours.string() + "'" + options).exit_code, 0);
-  const CliResult r = run_cli("swap '" + in.string() + "' '" + cgal.string() + "'" + options + " --db cgal");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(as_sets(io::read_mesh(ours)) == as_sets(io::read_mesh(cgal)));
+  for (const std::string& kind : {std::string("random-cube --points 300 --seed 5"), std::string("hole")}) {
+    ASSERT_EQ(run_cli("generate " + kind.substr(0, kind.find(' ')) + " '" + in.string() + "'" +
+                      (kind.find(' ') == std::string::npos ? "" : kind.substr(kind.find(' '))))
+                  .exit_code,
+              0);
+    const std::string options = " --criterion delaunay,max-min-sine" + std::string(kind == "hole" ? "" : " --boundary-mutable");
+    ASSERT_EQ(run_cli("swap '" + in.string() + "' '" + ours.string() + "'" + options).exit_code, 0);
+    const CliResult r = run_cli("swap '" + in.string() + "' '" + cgal.string() + "'" + options + " --db cgal");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(as_sets(io::read_mesh(ours)) == as_sets(io::read_mesh(cgal))) << kind;
+  }
 }
 
 TEST(Cli, WhatCgalDoesNotHoldYetIsAUsageError) {
   TempDir dir;
-  const auto square = dir / "hole.msh", cube = dir / "cube.msh", out = dir / "out.msh";
-  ASSERT_EQ(run_cli("generate hole '" + square.string() + "'").exit_code, 0);
+  const auto cube = dir / "cube.msh", out = dir / "out.msh";
   ASSERT_EQ(run_cli("generate random-cube '" + cube.string() + "' --points 50").exit_code, 0);
-  const CliResult two_d = run_cli("swap '" + square.string() + "' '" + out.string() + "' --db cgal");
-  EXPECT_EQ(two_d.exit_code, 2);
-  EXPECT_NE(two_d.err.find("3D meshes only"), std::string::npos) << two_d.err;
   const CliResult glue = run_cli("swap '" + cube.string() + "' '" + out.string() + "' --db cgal --linkage glue");
   EXPECT_EQ(glue.exit_code, 2);
   EXPECT_NE(glue.err.find("--linkage native only"), std::string::npos) << glue.err;

@@ -1,5 +1,6 @@
-// CGAL's C3T3 as a second mesh database (server/cgal/): the same input mesh swapped in CGAL
-// through the view straight over it gives the same output cells as in ours — the same cells
+// CGAL as a second mesh database (server/cgal/: a C3T3 in 3D, a constrained triangulation in
+// 2D): the same input mesh swapped in CGAL through the view straight over it gives the same
+// output cells as in ours — the same cells
 // as vertex sets with their regions, the same boundary and interface facets with their model
 // faces — under every criterion, the list delaunay,max-min-sine, whole and in blocks, with
 // the boundary mutable; CGAL's own validity holds after each swap, and CGAL reused the
@@ -18,6 +19,8 @@
 #include "cgal_run.hpp"
 #include "cells_and_facets.hpp"
 #include "db/convert.hpp"
+#include "degrade.hpp"
+#include "gen/shapes.hpp"
 #include "io/mesh_io.hpp"
 #include "random_meshes.hpp"
 #include "swap3d/swapper3d.hpp"
@@ -77,6 +80,50 @@ TEST(CgalDatabase, Rand1AndRand2SwapToTheSameCellsAsInOurs) {
   }
 }
 
+TEST(CgalDatabase, RandomSquaresSwapToTheSameCellsAsInOurs) {
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    for (int regions : {1, 2}) {
+      const io::MeshData start = random_square_mesh(seed, regions);
+      const std::string name = "seed " + std::to_string(seed) + ", " + describe(start);
+      for (Criterion c : kCriteria) expect_same_cells(start, plan_of({c}, false), name + ", " + swap::criterion_name(c));
+    }
+  }
+}
+
+/// A good 2D mesh made poor as meshswap generate makes it (client/degrade.hpp).
+io::MeshData degraded(const io::MeshData& good) {
+  db::MeshDb db = db::from_mesh_data(good);
+  cli::degrade_2d(db);
+  return db::to_mesh_data(db);
+}
+
+/// The paper's 2D meshes, as meshswap generate makes them; and a user's own measure (the
+/// worsening one the generator uses) on the good ones.
+TEST(CgalDatabase, HoleAndCircleSwapToTheSameCellsAsInOurs) {
+  for (const auto& [name, good] : {std::pair<std::string, io::MeshData>{"hole", gen::hole_mesh(1)},
+                                   {"circle", gen::circle_mesh(1)}}) {
+    const cli::WorseningMeasure worsening;
+    cli::SwapPlan user = plan_of({Criterion::user}, false);
+    user.user = &worsening;
+    expect_same_cells(good, user, name + ", a user's measure");
+    const io::MeshData start = degraded(good);
+    for (Criterion c : kCriteria) expect_same_cells(start, plan_of({c}, false), name + ", " + swap::criterion_name(c));
+    expect_same_cells(start, plan_of({Criterion::delaunay, Criterion::max_min_sine}, false), name + ", delaunay,max-min-sine");
+  }
+}
+
+TEST(CgalDatabase, ATriangleOverlappingAnotherIsRefused) {
+  io::MeshData bad;  // two triangles on the same three corners' square, crossing diagonals
+  bad.dim = 2;
+  bad.xyz = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0};
+  bad.vertex_class.assign(4, {2, 1});
+  bad.cells = {0, 1, 2, 1, 3, 0};  // the second crosses the first's diagonal (0 2)
+  bad.cell_class.assign(2, {2, 1});
+  bad.model = {{{2, 1}, "", {}}};
+  cgal::CgalMesh2 mesh;
+  EXPECT_THROW(cgal::load(mesh, bad), std::invalid_argument);
+}
+
 TEST(CgalDatabase, CgalReusesTheMemoryOfDeletedCells) {
   const io::MeshData start = random_cube_mesh(4, 1);
   cgal::CgalMesh3 mesh;
@@ -121,9 +168,11 @@ TEST(CgalDatabase, AnInvertedCellIsNamedByTheValidityCheck) {
   EXPECT_NE(cgal::validity_fault(mesh), "");
 }
 
-TEST(CgalDatabase, ATwoDimensionalMeshIsRefused) {
-  cgal::CgalMesh3 mesh;
-  EXPECT_THROW(cgal::load(mesh, random_square_mesh(1, 1)), std::invalid_argument);
+TEST(CgalDatabase, AMeshOfTheOtherDimensionIsRefused) {
+  cgal::CgalMesh3 mesh3;
+  EXPECT_THROW(cgal::load(mesh3, random_square_mesh(1, 1)), std::invalid_argument);
+  cgal::CgalMesh2 mesh2;
+  EXPECT_THROW(cgal::load(mesh2, random_cube_mesh(1, 1)), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,0 +1,116 @@
+#include "cgal_mesh_2.hpp"
+
+#include <algorithm>
+#include <map>
+#include <stdexcept>
+
+namespace meshswap::cgal {
+namespace {
+
+using Tr = Triangulation2;
+using Vertex_handle = Tr::Vertex_handle;
+using Face_handle = Tr::Face_handle;
+
+/// The index (1, 2, ...) of each distinct model entity, in order of first use.
+int index_of(const io::ModelRef& ref, std::vector<io::ModelRef>& table, std::map<io::ModelRef, int>& known) {
+  const auto [it, added] = known.emplace(ref, static_cast<int>(table.size()) + 1);
+  if (added) table.push_back(ref);
+  return it->second;
+}
+
+std::pair<std::uint32_t, std::uint32_t> rising(std::uint32_t a, std::uint32_t b) { return {std::min(a, b), std::max(a, b)}; }
+
+/// The face of the triangle (a, b, c), or none.
+Face_handle face_of(const Tr& ct, Vertex_handle a, Vertex_handle b, Vertex_handle c) {
+  Face_handle f;
+  return ct.is_face(a, b, c, f) ? f : Face_handle();
+}
+
+}  // namespace
+
+void load(CgalMesh2& mesh, const io::MeshData& data) {
+  if (data.dim != 2) throw std::invalid_argument("not a 2D mesh (dimension " + std::to_string(data.dim) + ")");
+  Tr& ct = mesh.ct;
+  Vertex_handle hint;
+  for (std::size_t v = 0; v < data.vertex_count(); ++v) {
+    hint = ct.insert(Kernel2::Point_2(data.xyz[3 * v], data.xyz[3 * v + 1]), hint == Vertex_handle() ? Face_handle() : hint->face());
+    if (ct.number_of_vertices() != v + 1) throw std::invalid_argument("vertex " + std::to_string(v) + " lies on another");
+    hint->info() = static_cast<std::uint32_t>(v);
+    mesh.vertices.push_back(hint);
+  }
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> model_of_edge;
+  std::map<io::ModelRef, int> region_index, model_index;
+  for (std::size_t e = 0; e < data.facet_count(); ++e)
+    model_of_edge[rising(data.facets[2 * e], data.facets[2 * e + 1])] = index_of(data.facet_class[e], mesh.models, model_index);
+  for (std::size_t c = 0; c < data.cell_count(); ++c)
+    for (std::size_t k = 0; k < 3; ++k)
+      ct.insert_constraint(mesh.vertices[data.cells[3 * c + k]], mesh.vertices[data.cells[3 * c + (k + 1) % 3]]);
+  if (ct.number_of_vertices() != data.vertex_count()) throw std::invalid_argument("the triangles' edges cross");
+  for (std::size_t c = 0; c < data.cell_count(); ++c) {
+    const std::uint32_t* t = &data.cells[3 * c];
+    const Face_handle f = face_of(ct, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
+    if (f == Face_handle())
+      throw std::invalid_argument("triangle " + std::to_string(c) + " is not a face of CGAL's constrained triangulation");
+    f->info().region = index_of(data.cell_class[c], mesh.regions, region_index);
+  }
+  for (auto e = ct.all_edges_begin(); e != ct.all_edges_end(); ++e) {
+    const auto [f, i] = *e;
+    const Face_handle n = f->neighbor(i);
+    const int j = n->index(f);
+    const Vertex_handle a = f->vertex(Tr::ccw(i)), b = f->vertex(Tr::cw(i));
+    int model = 0;
+    if (!ct.is_infinite(a) && !ct.is_infinite(b)) {
+      const auto found = model_of_edge.find(rising(a->info(), b->info()));
+      if (found != model_of_edge.end()) model = found->second;
+    }
+    f->info().edge_model[static_cast<std::size_t>(i)] = n->info().edge_model[static_cast<std::size_t>(j)] = model;
+    f->set_constraint(i, model != 0);
+    n->set_constraint(j, model != 0);
+  }
+  mesh.rest.dim = 2;
+  mesh.rest.vertex_class = data.vertex_class;
+  mesh.rest.lower = data.lower;
+  mesh.rest.model = data.model;
+  mesh.rest.physicals = data.physicals;
+  if (const std::string fault = validity_fault(mesh); !fault.empty())
+    throw std::invalid_argument("not a valid CGAL triangulation after loading: " + fault);
+}
+
+io::MeshData to_mesh_data(const CgalMesh2& mesh) {
+  io::MeshData out = mesh.rest;
+  for (const Vertex_handle& v : mesh.vertices) out.xyz.insert(out.xyz.end(), {v->point().x(), v->point().y(), 0.0});
+  for (auto f = mesh.ct.finite_faces_begin(); f != mesh.ct.finite_faces_end(); ++f) {
+    if (f->info().region == 0) continue;
+    for (int k = 0; k < 3; ++k) out.cells.push_back(f->vertex(k)->info());
+    out.cell_class.push_back(mesh.regions.at(static_cast<std::size_t>(f->info().region - 1)));
+  }
+  for (auto e = mesh.ct.finite_edges_begin(); e != mesh.ct.finite_edges_end(); ++e) {
+    const auto [f, i] = *e;
+    const int model = f->info().edge_model[static_cast<std::size_t>(i)];
+    if (model == 0) continue;
+    out.facets.insert(out.facets.end(), {f->vertex(Tr::ccw(i))->info(), f->vertex(Tr::cw(i))->info()});
+    out.facet_class.push_back(mesh.models.at(static_cast<std::size_t>(model - 1)));
+  }
+  return out;
+}
+
+std::string validity_fault(const CgalMesh2& mesh) {
+  try {
+    if (!mesh.ct.is_valid()) return "CGAL's Constrained_triangulation_2::is_valid() fails";
+  } catch (const CGAL::Failure_exception& e) {  // is_valid asserts, where CGAL's assertions are on
+    return std::string("CGAL's Constrained_triangulation_2::is_valid() fails: ") + e.what();
+  }
+  for (auto f = mesh.ct.all_faces_begin(); f != mesh.ct.all_faces_end(); ++f) {
+    for (int i = 0; i < 3; ++i) {
+      const Face_handle n = f->neighbor(i);
+      const int j = n->index(f);
+      if (f->info().edge_model[static_cast<std::size_t>(i)] != n->info().edge_model[static_cast<std::size_t>(j)])
+        return "an edge's two sides name different model edges";
+      if (f->info().region != n->info().region && f->info().edge_model[static_cast<std::size_t>(i)] == 0)
+        return "an edge between two regions is on no model edge";
+    }
+  }
+  return {};
+}
+
+}  // namespace meshswap::cgal
