@@ -98,7 +98,8 @@ concept ListsFaceVertices = requires(const V& cv, typename V::Face f) {
 /// key_outlived(f), that this cell no longer holds the face (it is gone, or its memory holds
 /// another cell): the face, if it lives, has a tet newer than the key. The worst-first passes
 /// then drop a starting face's entry without looking the face up, as they would drop it as
-/// stale after looking (swapper3d.hpp, is_stale).
+/// stale after looking (swapper3d.hpp, is_stale); the sweeps with recursion skip a listed
+/// face so, as it was tried again after that tet went (tried_since_listed).
 template <typename V>
 concept TellsOutlivedKeys = requires(const V& cv, typename V::Face f) {
   { cv.key_outlived(f) } -> std::same_as<bool>;

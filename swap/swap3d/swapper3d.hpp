@@ -232,8 +232,20 @@ class Swapper3D {
     const LargeVector<Face> faces = faces_in_order();
     make_memo_room(faces.size());
     for (Face f : faces) {
-      if (!only_wanting || wants_.get(f)) swap(f);
+      if ((!only_wanting || wants_.get(f)) && !tried_since_listed(f)) swap(f);
       if (progress && ++visited % kProgressFaces == 0) progress(result_);
+    }
+  }
+
+  // With recursion, a listed face whose key the view knows outlived (TellsOutlivedKeys: a tet
+  // it had when listed is gone) was tried again after its last change, as a face of a new
+  // tet (or lies inside a Delaunay flip's cavity, locally Delaunay by construction), or is
+  // gone: trying it here would find what that try found. Skipping it changes nothing.
+  bool tried_since_listed(Face f) const {
+    if constexpr (TellsOutlivedKeys<View>) {
+      return settings_.recursion && view_.key_outlived(f);
+    } else {
+      return false;
     }
   }
 
