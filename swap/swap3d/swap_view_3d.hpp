@@ -97,7 +97,7 @@ concept ListsFaceVertices = requires(const V& cv, typename V::Face f) {
 /// Optional: a view whose face keys remember a cell they were made from (a hint) says, with
 /// key_outlived(f), that this cell no longer holds the face (it is gone, or its memory holds
 /// another cell): the face, if it lives, has a tet newer than the key. The worst-first passes
-/// then drop a starting face's entry without looking the face up, as they would drop it as
+/// then drop a face's entry without looking the face up, as they would drop it as
 /// stale after looking (swapper3d.hpp, is_stale); the sweeps with recursion skip a listed
 /// face so, as it was tried again after that tet went (tried_since_listed).
 template <typename V>

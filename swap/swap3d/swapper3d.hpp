@@ -294,12 +294,14 @@ class Swapper3D {
     }
     return false;
   }
-  // A starting entry whose key the view knows outlived (TellsOutlivedKeys): stale, as
-  // is_stale would find after looking the face up. (A starting face's key was made from a
-  // cell of the face at the pass's start; that cell gone, the face's tet there is newer.)
+  // An entry whose key the view knows outlived (TellsOutlivedKeys): stale, as is_stale
+  // would find after looking the face up. Every key queued was made from a live tet of its
+  // face (a starting face's at the pass's start; a pushed face is a face of a tet the
+  // attempt just made, and an attempt makes at most one swap): that tet gone, the face's tet
+  // there is newer than the entry.
   bool outlived(const typename WorstFirstQueue<Face>::Entry& e) const {
     if constexpr (TellsOutlivedKeys<View>) {
-      return tracks_births() && e.pushed == WorstFirstQueue<Face>::kStarting && view_.key_outlived(e.face);
+      return tracks_births() && view_.key_outlived(e.face);
     } else {
       return false;
     }
