@@ -1,4 +1,5 @@
 #include "cgal_mesh_2.hpp"
+#include "model_numbers.hpp"
 
 #include <algorithm>
 #include <map>
@@ -10,13 +11,6 @@ namespace {
 using Tr = Triangulation2;
 using Vertex_handle = Tr::Vertex_handle;
 using Face_handle = Tr::Face_handle;
-
-/// The index (1, 2, ...) of each distinct model entity, in order of first use.
-int index_of(const io::ModelRef& ref, std::vector<io::ModelRef>& table, std::map<io::ModelRef, int>& known) {
-  const auto [it, added] = known.emplace(ref, static_cast<int>(table.size()) + 1);
-  if (added) table.push_back(ref);
-  return it->second;
-}
 
 std::pair<std::uint32_t, std::uint32_t> rising(std::uint32_t a, std::uint32_t b) { return {std::min(a, b), std::max(a, b)}; }
 
@@ -39,9 +33,9 @@ void load(CgalMesh2& mesh, const io::MeshData& data) {
     mesh.vertices.push_back(hint);
   }
   std::map<std::pair<std::uint32_t, std::uint32_t>, int> model_of_edge;
-  std::map<io::ModelRef, int> region_index, model_index;
+  ModelNumbers region_index(mesh.regions), model_index(mesh.models);
   for (std::size_t e = 0; e < data.facet_count(); ++e)
-    model_of_edge[rising(data.facets[2 * e], data.facets[2 * e + 1])] = index_of(data.facet_class[e], mesh.models, model_index);
+    model_of_edge[rising(data.facets[2 * e], data.facets[2 * e + 1])] = model_index.number_of(data.facet_class[e]);
   for (std::size_t c = 0; c < data.cell_count(); ++c)
     for (std::size_t k = 0; k < 3; ++k)
       ct.insert_constraint(mesh.vertices[data.cells[3 * c + k]], mesh.vertices[data.cells[3 * c + (k + 1) % 3]]);
@@ -51,7 +45,7 @@ void load(CgalMesh2& mesh, const io::MeshData& data) {
     const Face_handle f = face_of(ct, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
     if (f == Face_handle())
       throw std::invalid_argument("triangle " + std::to_string(c) + " is not a face of CGAL's constrained triangulation");
-    f->info().region = index_of(data.cell_class[c], mesh.regions, region_index);
+    f->info().region = region_index.number_of(data.cell_class[c]);
   }
   for (auto e = ct.all_edges_begin(); e != ct.all_edges_end(); ++e) {
     const auto [f, i] = *e;

@@ -1,4 +1,5 @@
 #include "cgal_mesh_3.hpp"
+#include "model_numbers.hpp"
 
 #include <CGAL/Mesh_3/tet_soup_to_c3t3.h>
 
@@ -13,13 +14,6 @@ namespace {
 using Tr = Triangulation3;
 using Vertex_handle = Tr::Vertex_handle;
 using Cell_handle = Tr::Cell_handle;
-
-/// The index (1, 2, ...) of each distinct model entity in `refs`, in order of first use.
-int index_of(const io::ModelRef& ref, std::vector<io::ModelRef>& table, std::map<io::ModelRef, int>& known) {
-  const auto [it, added] = known.emplace(ref, static_cast<int>(table.size()) + 1);
-  if (added) table.push_back(ref);
-  return it->second;
-}
 
 /// The tet soup loader's facet key: the circular permutation that starts at the least index.
 std::array<int, 3> least_first(std::array<int, 3> f) {
@@ -37,17 +31,17 @@ void load(CgalMesh3& mesh, const io::MeshData& data) {
   for (std::size_t v = 0; v < data.vertex_count(); ++v)
     points.emplace_back(Kernel::Point_3(data.xyz[3 * v], data.xyz[3 * v + 1], data.xyz[3 * v + 2]));
 
-  std::map<io::ModelRef, int> region_index, patch_index;
+  ModelNumbers region_index(mesh.regions), patch_index(mesh.patches);
   std::vector<std::array<int, 5>> cells(data.cell_count());
   for (std::size_t c = 0; c < cells.size(); ++c) {
     for (std::size_t k = 0; k < 4; ++k) cells[c][k] = static_cast<int>(data.cells[4 * c + k]);
-    cells[c][4] = index_of(data.cell_class[c], mesh.regions, region_index);
+    cells[c][4] = region_index.number_of(data.cell_class[c]);
   }
   std::map<std::array<int, 3>, int> facets;
   for (std::size_t f = 0; f < data.facet_count(); ++f) {
     const std::array<int, 3> key{static_cast<int>(data.facets[3 * f]), static_cast<int>(data.facets[3 * f + 1]),
                                  static_cast<int>(data.facets[3 * f + 2])};
-    facets[least_first(key)] = index_of(data.facet_class[f], mesh.patches, patch_index);
+    facets[least_first(key)] = patch_index.number_of(data.facet_class[f]);
   }
 
   Tr& tr = mesh.c3t3.triangulation();
