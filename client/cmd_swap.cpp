@@ -52,7 +52,7 @@ Prints the quality before and after (min/max angle, dihedral in 3D, 10-degree bi
                          keeps a .msh input's version (2.x: msh22), else the extension's
                          (.msh: msh41)
   --report FILE.json     also write a JSON report: dim, cells_before, cells_after, swaps,
-                         steps (criterion, passes, swaps, by_kind, seconds), swap_seconds, linkage,
+                         steps (criterion, passes, swaps, by_kind, seconds), swap_seconds, db, linkage,
                          call_pattern, quality_before, quality_after
   --linkage L            how the swap reaches the mesh (the same output file every way):
                            native  the database's own view (default)
@@ -196,7 +196,8 @@ int run_swap(int argc, char** argv) {
   }
   if (auto report = args.value("report")) {
     const bool via_api = *linkage != Linkage::native;
-    write_swap_report(*report, before, after, run, linkage_name(*linkage), via_api ? call_pattern_name(*pattern) : "");
+    write_swap_report(*report, before, after, run, linkage_name(*linkage), via_api ? call_pattern_name(*pattern) : "",
+                      db_name);
   }
 
   std::cout << in << " -> " << out << ": " << run.swaps() << " swaps";

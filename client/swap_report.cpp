@@ -6,7 +6,7 @@
 namespace meshswap::cli {
 
 std::string swap_report_json(const MeshStats& before, const MeshStats& after, const SwapRun& run,
-                             const std::string& linkage, const std::string& call_pattern) {
+                             const std::string& linkage, const std::string& call_pattern, const std::string& db) {
   JsonWriter j;
   j.begin_object();
   j.key("dim").value(before.dim);
@@ -36,6 +36,7 @@ std::string swap_report_json(const MeshStats& before, const MeshStats& after, co
     }
     j.end_array();
   }
+  j.key("db").value(db);
   j.key("linkage").value(linkage);
   if (!call_pattern.empty()) j.key("call_pattern").value(call_pattern);
   j.key("quality_before");
@@ -47,8 +48,8 @@ std::string swap_report_json(const MeshStats& before, const MeshStats& after, co
 }
 
 void write_swap_report(const std::string& file, const MeshStats& before, const MeshStats& after, const SwapRun& run,
-                       const std::string& linkage, const std::string& call_pattern) {
-  io::write_text_file(file, swap_report_json(before, after, run, linkage, call_pattern));
+                       const std::string& linkage, const std::string& call_pattern, const std::string& db) {
+  io::write_text_file(file, swap_report_json(before, after, run, linkage, call_pattern, db));
 }
 
 }  // namespace meshswap::cli

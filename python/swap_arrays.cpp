@@ -76,7 +76,7 @@ ArraySwapResult swap_arrays(int dim, std::vector<double> xyz, std::span<const st
   ArraySwapResult out;
   out.cells.assign(swapped.cells.begin(), swapped.cells.end());
   for (const auto& r : swapped.cell_class) out.regions.push_back(r.tag);
-  out.report_json = cli::swap_report_json(before, after, run, "native", "");
+  out.report_json = cli::swap_report_json(before, after, run, "native", "", "ours");
   out.reoriented_cells = read.reoriented_cells;
   return out;
 }

@@ -8,26 +8,27 @@
 namespace meshswap::cgal {
 namespace {
 
-using Tr = Triangulation2;
-using Vertex_handle = Tr::Vertex_handle;
-using Face_handle = Tr::Face_handle;
+// (Names of their own in the library: its sources may compile as one unit.)
+using Tr2 = Triangulation2;
+using Vertex2 = Tr2::Vertex_handle;
+using Face2 = Tr2::Face_handle;
 
-std::pair<std::uint32_t, std::uint32_t> rising(std::uint32_t a, std::uint32_t b) { return {std::min(a, b), std::max(a, b)}; }
+std::pair<std::uint32_t, std::uint32_t> rising_pair(std::uint32_t a, std::uint32_t b) { return {std::min(a, b), std::max(a, b)}; }
 
 /// The face of the triangle (a, b, c), or none.
-Face_handle face_of(const Tr& ct, Vertex_handle a, Vertex_handle b, Vertex_handle c) {
-  Face_handle f;
-  return ct.is_face(a, b, c, f) ? f : Face_handle();
+Face2 face_of(const Tr2& ct, Vertex2 a, Vertex2 b, Vertex2 c) {
+  Face2 f;
+  return ct.is_face(a, b, c, f) ? f : Face2();
 }
 
 }  // namespace
 
 void load(CgalMesh2& mesh, const io::MeshData& data) {
   if (data.dim != 2) throw std::invalid_argument("not a 2D mesh (dimension " + std::to_string(data.dim) + ")");
-  Tr& ct = mesh.ct;
-  Vertex_handle hint;
+  Tr2& ct = mesh.ct;
+  Vertex2 hint;
   for (std::size_t v = 0; v < data.vertex_count(); ++v) {
-    hint = ct.insert(Kernel2::Point_2(data.xyz[3 * v], data.xyz[3 * v + 1]), hint == Vertex_handle() ? Face_handle() : hint->face());
+    hint = ct.insert(Kernel2::Point_2(data.xyz[3 * v], data.xyz[3 * v + 1]), hint == Vertex2() ? Face2() : hint->face());
     if (ct.number_of_vertices() != v + 1) throw std::invalid_argument("vertex " + std::to_string(v) + " lies on another");
     hint->info() = static_cast<std::uint32_t>(v);
     mesh.vertices.push_back(hint);
@@ -35,26 +36,26 @@ void load(CgalMesh2& mesh, const io::MeshData& data) {
   std::map<std::pair<std::uint32_t, std::uint32_t>, int> model_of_edge;
   ModelNumbers region_index(mesh.regions), model_index(mesh.models);
   for (std::size_t e = 0; e < data.facet_count(); ++e)
-    model_of_edge[rising(data.facets[2 * e], data.facets[2 * e + 1])] = model_index.number_of(data.facet_class[e]);
+    model_of_edge[rising_pair(data.facets[2 * e], data.facets[2 * e + 1])] = model_index.number_of(data.facet_class[e]);
   for (std::size_t c = 0; c < data.cell_count(); ++c)
     for (std::size_t k = 0; k < 3; ++k)
       ct.insert_constraint(mesh.vertices[data.cells[3 * c + k]], mesh.vertices[data.cells[3 * c + (k + 1) % 3]]);
   if (ct.number_of_vertices() != data.vertex_count()) throw std::invalid_argument("the triangles' edges cross");
   for (std::size_t c = 0; c < data.cell_count(); ++c) {
     const std::uint32_t* t = &data.cells[3 * c];
-    const Face_handle f = face_of(ct, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
-    if (f == Face_handle())
+    const Face2 f = face_of(ct, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
+    if (f == Face2())
       throw std::invalid_argument("triangle " + std::to_string(c) + " is not a face of CGAL's constrained triangulation");
     f->info().region = region_index.number_of(data.cell_class[c]);
   }
   for (auto e = ct.all_edges_begin(); e != ct.all_edges_end(); ++e) {
     const auto [f, i] = *e;
-    const Face_handle n = f->neighbor(i);
+    const Face2 n = f->neighbor(i);
     const int j = n->index(f);
-    const Vertex_handle a = f->vertex(Tr::ccw(i)), b = f->vertex(Tr::cw(i));
+    const Vertex2 a = f->vertex(Tr2::ccw(i)), b = f->vertex(Tr2::cw(i));
     int model = 0;
     if (!ct.is_infinite(a) && !ct.is_infinite(b)) {
-      const auto found = model_of_edge.find(rising(a->info(), b->info()));
+      const auto found = model_of_edge.find(rising_pair(a->info(), b->info()));
       if (found != model_of_edge.end()) model = found->second;
     }
     f->info().edge_model[static_cast<std::size_t>(i)] = n->info().edge_model[static_cast<std::size_t>(j)] = model;
@@ -72,7 +73,7 @@ void load(CgalMesh2& mesh, const io::MeshData& data) {
 
 io::MeshData to_mesh_data(const CgalMesh2& mesh) {
   io::MeshData out = mesh.rest;
-  for (const Vertex_handle& v : mesh.vertices) out.xyz.insert(out.xyz.end(), {v->point().x(), v->point().y(), 0.0});
+  for (const Vertex2& v : mesh.vertices) out.xyz.insert(out.xyz.end(), {v->point().x(), v->point().y(), 0.0});
   for (auto f = mesh.ct.finite_faces_begin(); f != mesh.ct.finite_faces_end(); ++f) {
     if (f->info().region == 0) continue;
     for (int k = 0; k < 3; ++k) out.cells.push_back(f->vertex(k)->info());
@@ -82,7 +83,7 @@ io::MeshData to_mesh_data(const CgalMesh2& mesh) {
     const auto [f, i] = *e;
     const int model = f->info().edge_model[static_cast<std::size_t>(i)];
     if (model == 0) continue;
-    out.facets.insert(out.facets.end(), {f->vertex(Tr::ccw(i))->info(), f->vertex(Tr::cw(i))->info()});
+    out.facets.insert(out.facets.end(), {f->vertex(Tr2::ccw(i))->info(), f->vertex(Tr2::cw(i))->info()});
     out.facet_class.push_back(mesh.models.at(static_cast<std::size_t>(model - 1)));
   }
   return out;
@@ -96,7 +97,7 @@ std::string validity_fault(const CgalMesh2& mesh) {
   }
   for (auto f = mesh.ct.all_faces_begin(); f != mesh.ct.all_faces_end(); ++f) {
     for (int i = 0; i < 3; ++i) {
-      const Face_handle n = f->neighbor(i);
+      const Face2 n = f->neighbor(i);
       const int j = n->index(f);
       if (f->info().edge_model[static_cast<std::size_t>(i)] != n->info().edge_model[static_cast<std::size_t>(j)])
         return "an edge's two sides name different model edges";

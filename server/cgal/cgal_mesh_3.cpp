@@ -11,9 +11,10 @@
 namespace meshswap::cgal {
 namespace {
 
-using Tr = Triangulation3;
-using Vertex_handle = Tr::Vertex_handle;
-using Cell_handle = Tr::Cell_handle;
+// (Names of their own in the library: its sources may compile as one unit.)
+using Tr3 = Triangulation3;
+using Vertex3 = Tr3::Vertex_handle;
+using Cell3 = Tr3::Cell_handle;
 
 /// The tet soup loader's facet key: the circular permutation that starts at the least index.
 std::array<int, 3> least_first(std::array<int, 3> f) {
@@ -26,7 +27,7 @@ std::array<int, 3> least_first(std::array<int, 3> f) {
 void load(CgalMesh3& mesh, const io::MeshData& data) {
   if (data.dim != 3) throw std::invalid_argument("the CGAL database holds 3D meshes here (got dimension " +
                                                  std::to_string(data.dim) + ")");
-  std::vector<Tr::Point> points;
+  std::vector<Tr3::Point> points;
   points.reserve(data.vertex_count());
   for (std::size_t v = 0; v < data.vertex_count(); ++v)
     points.emplace_back(Kernel::Point_3(data.xyz[3 * v], data.xyz[3 * v + 1], data.xyz[3 * v + 2]));
@@ -44,10 +45,10 @@ void load(CgalMesh3& mesh, const io::MeshData& data) {
     facets[least_first(key)] = patch_index.number_of(data.facet_class[f]);
   }
 
-  Tr& tr = mesh.c3t3.triangulation();
+  Tr3& tr = mesh.c3t3.triangulation();
   bool built = false;
   try {
-    built = CGAL::build_triangulation<Tr, true>(tr, points, cells, facets, mesh.vertices);
+    built = CGAL::build_triangulation<Tr3, true>(tr, points, cells, facets, mesh.vertices);
   } catch (const CGAL::Failure_exception& e) {  // its preconditions, where CGAL checks them
     throw std::invalid_argument(std::string("CGAL's tet soup loader refuses the cells: ") + e.what());
   }
@@ -66,11 +67,11 @@ void load(CgalMesh3& mesh, const io::MeshData& data) {
 io::MeshData to_mesh_data(const CgalMesh3& mesh) {
   io::MeshData out = mesh.rest;
   out.xyz.reserve(3 * mesh.vertices.size());
-  for (const Vertex_handle& v : mesh.vertices) {
+  for (const Vertex3& v : mesh.vertices) {
     const auto& p = v->point();
     out.xyz.insert(out.xyz.end(), {p.x(), p.y(), p.z()});
   }
-  const auto place = [](const Vertex_handle& v) { return static_cast<std::uint32_t>(v->time_stamp() - 1); };
+  const auto place = [](const Vertex3& v) { return static_cast<std::uint32_t>(v->time_stamp() - 1); };
   const Complex3& c3t3 = mesh.c3t3;
   for (auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c) {
     for (int k = 0; k < 4; ++k) out.cells.push_back(place(c->vertex(k)));
@@ -86,7 +87,7 @@ io::MeshData to_mesh_data(const CgalMesh3& mesh) {
 
 std::string validity_fault(const CgalMesh3& mesh) {
   const Complex3& c3t3 = mesh.c3t3;
-  const Tr& tr = c3t3.triangulation();
+  const Tr3& tr = c3t3.triangulation();
   try {
     if (!tr.tds().is_valid()) return "CGAL's Triangulation_data_structure_3::is_valid() fails";
   } catch (const CGAL::Failure_exception& e) {  // is_valid asserts, where CGAL's assertions are on
@@ -102,7 +103,7 @@ std::string validity_fault(const CgalMesh3& mesh) {
   for (auto c = tr.all_cells_begin(); c != tr.all_cells_end(); ++c) {
     cells += c3t3.is_in_complex(c);
     for (int i = 0; i < 4; ++i) {
-      const Cell_handle n = c->neighbor(i);
+      const Cell3 n = c->neighbor(i);
       const int j = n->index(c);
       if (c->surface_patch_index(i) != n->surface_patch_index(j)) return "a facet's two sides name different patches";
       if (c3t3.is_in_complex(c) != c3t3.is_in_complex(n) && c->surface_patch_index(i) == 0)

@@ -144,6 +144,7 @@ TEST(Cli, SwapRepairsThePoorHoleMeshAndReports) {
     EXPECT_NE(json.find(std::string("\"") + key + "\""), std::string::npos) << key;
   }
   EXPECT_NE(json.find("\"linkage\": \"native\""), std::string::npos);
+  EXPECT_NE(json.find("\"db\": \"ours\""), std::string::npos);
   EXPECT_EQ(json_number(json, "cells_before"), json_number(json, "cells_after"));
   EXPECT_GT(json_number(json, "swaps"), 100);
   const CliResult after = run_cli("stats '" + out.string() + "' --json");
@@ -227,8 +228,11 @@ TEST(Cli, SwapInCgalGivesTheSameCellsAsInOurs) {
               0);
     const std::string options = " --criterion delaunay,max-min-sine" + std::string(kind == "hole" ? "" : " --boundary-mutable");
     ASSERT_EQ(run_cli("swap '" + in.string() + "' '" + ours.string() + "'" + options).exit_code, 0);
-    const CliResult r = run_cli("swap '" + in.string() + "' '" + cgal.string() + "'" + options + " --db cgal");
+    const auto report = dir / "report.json";
+    const CliResult r = run_cli("swap '" + in.string() + "' '" + cgal.string() + "'" + options + " --db cgal --report '" +
+                                report.string() + "'");
     ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(slurp(report).find("\"db\": \"cgal\""), std::string::npos);
     EXPECT_TRUE(as_sets(io::read_mesh(ours)) == as_sets(io::read_mesh(cgal))) << kind;
   }
 }
