@@ -9,7 +9,7 @@
 // --json FILE also writes every round's figures: mesh, cells, swaps, passes per step, and per
 // way its seconds in every round, median and ratio to native (in process also the CPU time's:
 // cpu_median, cpu_ratio). --cgal adds "cgal native": the swap in CGAL's C3T3 through the
-// view straight over it (server/cgal/; 3D), its load into CGAL not timed, as ours is not.
+// view straight over it (server/cgal/; 2D or 3D), its load into CGAL not timed, as ours is not.
 #include <time.h>
 
 #include <algorithm>
@@ -85,6 +85,18 @@ double process_cpu_seconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
+/// The plan in CGAL's database (2D or 3D), its load not timed: the swap's run, and its CPU
+/// seconds in `cpu`.
+template <typename Mesh>
+SwapRun run_in_cgal(const io::MeshData& data, const SwapPlan& plan, double& cpu) {
+  Mesh mesh;
+  cgal::load(mesh, data);
+  const double start = process_cpu_seconds();
+  SwapRun r = run_swaps(mesh, plan);
+  cpu = process_cpu_seconds() - start;
+  return r;
+}
+
 double wall_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -143,11 +155,9 @@ int run(int argc, char** argv) {
         t.whole_wall[w.name()].push_back(wall_seconds() - wall);
         t.whole_cpu[w.name()].push_back(process_cpu_seconds() + server->cpu_seconds() - cpu);
       } else if (w.in_cgal) {
-        cgal::CgalMesh3 in_cgal;
-        cgal::load(in_cgal, data);
-        const double cpu = process_cpu_seconds();
-        r = run_swaps(in_cgal, plan);
-        t.cpu[w.name()].push_back(process_cpu_seconds() - cpu);
+        double cpu = 0;
+        r = data.dim == 2 ? run_in_cgal<cgal::CgalMesh2>(data, plan, cpu) : run_in_cgal<cgal::CgalMesh3>(data, plan, cpu);
+        t.cpu[w.name()].push_back(cpu);
       } else {
         auto instance = std::make_shared<api::MeshInstance>(db::from_mesh_data(data));
         const double cpu = process_cpu_seconds();
