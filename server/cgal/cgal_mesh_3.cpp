@@ -22,6 +22,13 @@ std::array<int, 3> least_first(std::array<int, 3> f) {
   return f;
 }
 
+/// CGAL's multi-line failure message on one line.
+std::string one_line(std::string text) {
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
+
 }  // namespace
 
 void load(CgalMesh3& mesh, const io::MeshData& data) {
@@ -50,7 +57,7 @@ void load(CgalMesh3& mesh, const io::MeshData& data) {
   try {
     built = CGAL::build_triangulation<Tr3, true>(tr, points, cells, facets, mesh.vertices);
   } catch (const CGAL::Failure_exception& e) {  // its preconditions, where CGAL checks them
-    throw std::invalid_argument(std::string("CGAL's tet soup loader refuses the cells: ") + e.what());
+    throw std::invalid_argument("CGAL's tet soup loader refuses the cells: " + one_line(e.what()));
   }
   if (!built) throw std::invalid_argument("CGAL's tet soup loader refuses the cells (a facet on more than two cells)");
   mesh.vertices.erase(mesh.vertices.begin());  // [0] was the infinite vertex
@@ -61,7 +68,12 @@ void load(CgalMesh3& mesh, const io::MeshData& data) {
   mesh.rest.model = data.model;
   mesh.rest.physicals = data.physicals;
   if (const std::string fault = validity_fault(mesh); !fault.empty())
-    throw std::invalid_argument("not a valid CGAL mesh after loading: " + fault);
+    // A triangulation closes the mesh's boundary around its one infinite vertex: a boundary
+    // that is not one sphere-like surface (two pieces, a tunnel, an inner void) breaks the
+    // Euler relation that is_valid() checks.
+    throw std::invalid_argument("not a valid CGAL mesh after loading: " + fault +
+                                " (CGAL's triangulation holds a mesh whose boundary is one closed surface around a "
+                                "ball: one piece, no tunnel, no inner void)");
 }
 
 io::MeshData to_mesh_data(const CgalMesh3& mesh) {
@@ -88,10 +100,11 @@ io::MeshData to_mesh_data(const CgalMesh3& mesh) {
 std::string validity_fault(const CgalMesh3& mesh) {
   const Complex3& c3t3 = mesh.c3t3;
   const Tr3& tr = c3t3.triangulation();
+  const std::string why = "CGAL's Triangulation_data_structure_3::is_valid() fails";
   try {
-    if (!tr.tds().is_valid()) return "CGAL's Triangulation_data_structure_3::is_valid() fails";
+    if (!tr.tds().is_valid()) return why;
   } catch (const CGAL::Failure_exception& e) {  // is_valid asserts, where CGAL's assertions are on
-    return std::string("CGAL's Triangulation_data_structure_3::is_valid() fails: ") + e.what();
+    return why + ": " + one_line(e.what());
   }
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
     if (mesh.vertices[i]->time_stamp() != i + 1) return "vertex " + std::to_string(i) + " out of the input's order";

@@ -1,4 +1,5 @@
 #include <cstdlib>
+#include <fstream>
 #include <regex>
 
 #include <gtest/gtest.h>
@@ -246,6 +247,19 @@ TEST(Cli, WhatCgalDoesNotHoldYetIsAUsageError) {
   EXPECT_NE(glue.err.find("--linkage native only"), std::string::npos) << glue.err;
   EXPECT_EQ(run_cli("swap '" + cube.string() + "' '" + out.string() + "' --db moab").exit_code, 2);
   EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(Cli, AMeshCgalCannotHoldIsBadInputNamingTheFile) {
+  TempDir dir;
+  const auto two = dir / "two.mesh", out = dir / "out.msh";
+  std::ofstream(two) << "MeshVersionFormatted 2\nDimension 3\nVertices\n8\n0 0 0 1\n1 0 0 1\n0 1 0 1\n0 0 1 1\n"
+                        "5 0 0 1\n6 0 0 1\n5 1 0 1\n5 0 1 1\nTetrahedra\n2\n1 2 3 4 1\n5 6 7 8 1\nEnd\n";
+  const CliResult r = run_cli("swap '" + two.string() + "' '" + out.string() + "' --db cgal");
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find(two.string()), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("one piece"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_EQ(run_cli("swap '" + two.string() + "' '" + out.string() + "'").exit_code, 0);  // ours holds it
 }
 
 }  // namespace

@@ -157,6 +157,23 @@ TEST(CgalDatabase, AFacetOnThreeCellsIsRefusedByCgalsLoader) {
   }
 }
 
+TEST(CgalDatabase, AMeshOfTwoPiecesIsRefusedSayingWhy) {
+  io::MeshData two;  // two tets far apart: CGAL closes both boundaries around one infinite vertex
+  two.dim = 3;
+  two.xyz = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 5, 0, 0, 6, 0, 0, 5, 1, 0, 5, 0, 1};
+  two.vertex_class.assign(8, {3, 1});
+  two.cells = {0, 1, 2, 3, 4, 5, 6, 7};
+  two.cell_class.assign(2, {3, 1});
+  two.model = {{{3, 1}, "", {}}};
+  cgal::CgalMesh3 mesh;
+  try {
+    cgal::load(mesh, two);
+    FAIL() << "loaded";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("one piece"), std::string::npos) << e.what();
+  }
+}
+
 TEST(CgalDatabase, AnInvertedCellIsNamedByTheValidityCheck) {
   cgal::CgalMesh3 mesh;
   cgal::load(mesh, random_cube_mesh(5, 1));
