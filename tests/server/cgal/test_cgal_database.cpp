@@ -3,8 +3,8 @@
 // output cells as in ours — the same cells
 // as vertex sets with their regions, the same boundary and interface facets with their model
 // faces — under every criterion, the list delaunay,max-min-sine, whole and in blocks, with
-// the boundary mutable; CGAL's own validity holds after each swap, and CGAL reused the
-// memory of the cells the swap deleted.
+// the boundary mutable; CGAL's own validity holds after each swap, the property tests'
+// invariants hold on CGAL's output, and CGAL reused the memory of the cells the swap deleted.
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -22,6 +22,7 @@
 #include "degrade.hpp"
 #include "gen/shapes.hpp"
 #include "io/mesh_io.hpp"
+#include "mesh_invariants.hpp"
 #include "random_meshes.hpp"
 #include "swap3d/swapper3d.hpp"
 #include "swap_run.hpp"
@@ -47,12 +48,17 @@ void expect_same_cells(const io::MeshData& start, const cli::SwapPlan& plan, con
   EXPECT_GT(ours_run.swaps(), 0u) << what << ": the test needs a mesh with swaps to make";
   EXPECT_EQ(in_cgal.run.swaps(), ours_run.swaps()) << what;
   EXPECT_TRUE(as_sets(in_cgal.swapped) == as_sets(db::to_mesh_data(ours))) << what << ": other cells in CGAL";
+  // And, measured without either database: what a swap must keep (vertices, volumes, each
+  // region's volume, the boundary's model faces and the interfaces), CGAL's output kept.
+  const bool fixed_boundary = start.dim == 2 || !plan.boundary_mutable;
+  EXPECT_EQ(swap_broke(invariants_of(start), invariants_of(in_cgal.swapped), fixed_boundary), std::vector<std::string>{})
+      << what;
 }
 
 constexpr Criterion kCriteria[] = {Criterion::delaunay, Criterion::max_min_sine, Criterion::min_max_angle};
 
 TEST(CgalDatabase, RandomMeshesSwapToTheSameCellsAsInOurs) {
-  for (std::uint64_t seed : {1u, 2u, 3u}) {
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     for (int regions : {1, 2}) {
       const io::MeshData start = random_cube_mesh(seed, regions);
       const std::string name = "seed " + std::to_string(seed) + ", " + describe(start);
@@ -81,7 +87,7 @@ TEST(CgalDatabase, Rand1AndRand2SwapToTheSameCellsAsInOurs) {
 }
 
 TEST(CgalDatabase, RandomSquaresSwapToTheSameCellsAsInOurs) {
-  for (std::uint64_t seed : {1u, 2u, 3u}) {
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     for (int regions : {1, 2}) {
       const io::MeshData start = random_square_mesh(seed, regions);
       const std::string name = "seed " + std::to_string(seed) + ", " + describe(start);
