@@ -8,6 +8,8 @@
 //   its cells   the faces of the mesh on its two sides (region != 0); any other is "no cell"
 //   classified  constrained: on a model edge (dim 1, never swapped); free: inside a region
 #include <array>
+#include <cstddef>
+#include <functional>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -31,6 +33,9 @@ class CgalView2D {
     Cell hint;                // checked before use: never trusted to be live
     bool operator==(const Edge& o) const { return v == o.v; }
   };
+
+  /// NamesEdgesByVertices (edge_swap_view.hpp): an edge's key is its vertices.
+  static constexpr bool kEdgesAreVertexPairs = true;
 
   explicit CgalView2D(Tr& ct) : ct_(ct) {}
 
@@ -106,3 +111,12 @@ class CgalView2D {
 };
 
 }  // namespace meshswap::cgal
+
+template <>
+struct std::hash<meshswap::cgal::CgalView2D::Edge> {
+  std::size_t operator()(const meshswap::cgal::CgalView2D::Edge& e) const {
+    const std::uint64_t h = (reinterpret_cast<std::uintptr_t>(&*e.v[0]) * 0x9E3779B97F4A7C15ull) ^
+                            reinterpret_cast<std::uintptr_t>(&*e.v[1]);
+    return static_cast<std::size_t>(h ^ (h >> 29));
+  }
+};

@@ -36,6 +36,8 @@ class CgalView3D {
   using Cell = typename Tr::Cell_handle;
   using Face = CgalFace<Vertex, Cell>;
   using Model = CgalModel<typename C3t3::Subdomain_index, typename C3t3::Surface_patch_index>;
+  /// NamesFacesByVertices (swap_view_3d.hpp): a face's key is its vertices.
+  static constexpr bool kFacesAreVertexSets = true;
 
   explicit CgalView3D(C3t3& c3t3) : c3t3_(c3t3), tr_(c3t3.triangulation()), cavity_(c3t3) {}
 

@@ -50,4 +50,12 @@ concept EdgeSwapView2D = requires(V& v, const V& cv, typename V::Edge e, typenam
   // Optional: pass_ended(), called as each pass of the swap ends (edge_swapper.hpp).
 };
 
+/// Optional: a view whose Edge is the edge's vertex pair, so that an edge deleted and made
+/// again has the same key (unlike a handle, which dies with its edge), says so with
+/// `static constexpr bool kEdgesAreVertexPairs = true` and makes Edge hashable (std::hash).
+/// The swap then notes when it deletes each edge and tells a listed or queued edge deleted
+/// since by that, as it tells a dead handle by is_live: the same work on both kinds of view.
+template <typename V>
+concept NamesEdgesByVertices = requires { requires V::kEdgesAreVertexPairs; };
+
 }  // namespace meshswap::swap

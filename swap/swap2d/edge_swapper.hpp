@@ -18,10 +18,14 @@
 // with pass_ended() hears of each pass's end (one that queues its changes sends them then,
 // to be applied while the next pass runs).
 #include <cstddef>
+#include <cstdint>
 #include <functional>
+#include <type_traits>
 #include <utility>
+#include <variant>
 #include <vector>
 
+#include "support/flat_map.hpp"
 #include "support/huge_pages.hpp"
 #include "support/index_in.hpp"
 #include "support/vertex_tuple_order.hpp"
@@ -46,13 +50,7 @@ class EdgeSwapper2D {
 
   /// Swaps edge e if it should be, and with recursion whatever that makes swappable around
   /// it; returns the number of swaps.
-  std::size_t swap(Edge e) {
-    pending_.clear();
-    std::size_t swaps = try_swap(e);
-    if (swaps && recursion_) swaps += drain_pending();
-    pending_.clear();
-    return swaps;
-  }
+  std::size_t swap(Edge e) { return swap_listed(e, ticks_); }
 
   /// Called with the totals so far every kProgressEdges edges visited and after each pass.
   using Progress = std::function<void(const SwapResult&)>;
@@ -66,8 +64,9 @@ class EdgeSwapper2D {
       const std::size_t swaps_before = result.swaps;
       std::size_t visited = 0;
       made_.clear();
+      pass_start_ = ticks_;
       for (Edge e : edges) {
-        result.swaps += swap(e);
+        result.swaps += swap_listed(e, pass_start_);
         if (progress && ++visited % kProgressEdges == 0) progress(result);
       }
       ++result.passes;
@@ -91,6 +90,27 @@ class EdgeSwapper2D {
     });
   }
 
+  // Swaps e, listed (or made) when ticks_ was `listed`, if it should be, and with recursion
+  // what that makes swappable around it.
+  std::size_t swap_listed(Edge e, std::uint64_t listed) {
+    pending_.clear();
+    std::size_t swaps = gone_since(e, listed) ? 0 : try_swap(e);
+    if (swaps && recursion_) swaps += drain_pending();
+    pending_.clear();
+    return swaps;
+  }
+
+  // Whether edge e, listed at tick `listed`, was deleted since (NamesEdgesByVertices; a
+  // view of handles tells by is_live).
+  bool gone_since(const Edge& e, std::uint64_t listed) const {
+    if constexpr (NamesEdgesByVertices<View>) {
+      const std::uint64_t* gone = gone_at_.find(e);
+      return gone && *gone > listed;
+    } else {
+      return false;
+    }
+  }
+
   bool try_swap(Edge e) {
     if (!view_.is_live(e) || !view_.in_scope(e)) return false;
     const auto cells = view_.edge_cells(e);
@@ -100,10 +120,12 @@ class EdgeSwapper2D {
     const Local local = local_configuration(e, cells);
     if (!is_strictly_convex(local.quad) || !swap_improves(choice_, local.quad)) return false;
     const std::array<std::array<Vertex, 3>, 2> next{{{local.a, local.d, local.c}, {local.d, local.b, local.c}}};
+    ++ticks_;
+    if constexpr (NamesEdgesByVertices<View>) gone_at_[e] = ticks_;
     const std::vector<Cell> made = view_.replace_cells(std::span<const Cell>(local.cells),
                                                        std::span<const std::array<Vertex, 3>>(next));
-    made_.push_back(view_.cell_edges(made[0])[0]);  // opposite a: the new diagonal (c d)
-    for (Edge outer : local.outer) pending_.push_back(outer);
+    made_.push_back({view_.cell_edges(made[0])[0], ticks_});  // opposite a: the new diagonal (c d)
+    for (Edge outer : local.outer) pending_.push_back({outer, ticks_});
     return true;
   }
 
@@ -113,10 +135,10 @@ class EdgeSwapper2D {
     LargeVector<Edge> next;
     next.reserve(visited.size());
     for (Edge e : visited) {
-      if (view_.is_live(e)) next.push_back(e);
+      if (view_.is_live(e) && !gone_since(e, pass_start_)) next.push_back(e);
     }
-    for (Edge e : made_) {
-      if (view_.is_live(e)) next.push_back(e);
+    for (const auto& [e, made_at] : made_) {
+      if (view_.is_live(e) && !gone_since(e, made_at)) next.push_back(e);
     }
     return next;
   }
@@ -161,9 +183,9 @@ class EdgeSwapper2D {
   std::size_t drain_pending() {
     std::size_t swaps = 0;
     while (!pending_.empty()) {
-      const Edge e = pending_.back();
+      const auto [e, pushed] = pending_.back();
       pending_.pop_back();
-      swaps += try_swap(e);
+      if (!gone_since(e, pushed)) swaps += try_swap(e);
     }
     return swaps;
   }
@@ -171,8 +193,13 @@ class EdgeSwapper2D {
   View& view_;
   CriterionChoice choice_;
   bool recursion_;
-  std::vector<Edge> pending_;
-  std::vector<Edge> made_;  // the diagonals this pass made, in order
+  // Ticks: ticks_ counts the swaps made; an edge listed or queued remembers the tick then.
+  std::uint64_t ticks_ = 0;
+  std::uint64_t pass_start_ = 0;
+  std::vector<std::pair<Edge, std::uint64_t>> pending_;  // queued by recursion, with the tick
+  std::vector<std::pair<Edge, std::uint64_t>> made_;     // the diagonals this pass made, in order, with the tick
+  // NamesEdgesByVertices: the tick each edge was last deleted at.
+  std::conditional_t<NamesEdgesByVertices<View>, FlatMap<Edge, std::uint64_t>, std::monostate> gone_at_;
 };
 
 }  // namespace meshswap::swap

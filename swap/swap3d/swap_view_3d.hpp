@@ -105,6 +105,14 @@ concept TellsOutlivedKeys = requires(const V& cv, typename V::Face f) {
   { cv.key_outlived(f) } -> std::same_as<bool>;
 };
 
+/// Optional: a view whose Face is the face's vertex set, so that a face deleted and made again
+/// has the same key (unlike a handle, which dies with its face), says so with
+/// `static constexpr bool kFacesAreVertexSets = true`. The sweeps without recursion then skip
+/// a listed face deleted since the list was made, as they skip a dead handle (is_live): the
+/// same work on both kinds of view.
+template <typename V>
+concept NamesFacesByVertices = requires { requires V::kFacesAreVertexSets; };
+
 /// Optional: a view that can list the cells around a vertex, for_each_cell_around(x, fn),
 /// lets the worst-first passes hold back the faces that cannot be tried (swapper3d.hpp).
 template <typename V>

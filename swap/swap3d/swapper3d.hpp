@@ -41,6 +41,7 @@
 #include <string>
 #include <type_traits>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "geometry/predicates.hpp"
@@ -231,9 +232,33 @@ class Swapper3D {
     std::size_t visited = 0;
     const LargeVector<Face> faces = faces_in_order();
     make_memo_room(faces.size());
+    if (tracks_gone()) gone_ = {};  // (false unless NamesFacesByVertices)
     for (Face f : faces) {
-      if ((!only_wanting || wants_.get(f)) && !tried_since_listed(f)) swap(f);
+      if ((!only_wanting || wants_.get(f)) && !tried_since_listed(f) && !gone_since_listed(f)) swap(f);
       if (progress && ++visited % kProgressFaces == 0) progress(result_);
+    }
+  }
+
+  // A sweep without recursion over a view naming faces by their vertices notes the faces its
+  // swaps delete (NamesFacesByVertices), so that one made again is not tried at its old
+  // place in the list, as a dead handle is not. (With recursion a sweep is Delaunay's, whose
+  // flips never make a deleted face again: each lowers the lifted triangulation.)
+  bool tracks_gone() const { return NamesFacesByVertices<View> && !settings_.recursion; }
+  bool gone_since_listed(Face f) const {
+    if constexpr (NamesFacesByVertices<View>) {
+      return tracks_gone() && gone_.contains(f);
+    } else {
+      return false;
+    }
+  }
+  // The faces inside a cavity (on two of its old tets), about to be deleted.
+  void note_gone(std::span<const Cell> old) {
+    for (std::size_t i = 0; i < old.size(); ++i) {
+      for (Face f : view_.cell_faces(old[i])) {
+        for (std::size_t j = i + 1; j < old.size(); ++j) {
+          if (index_in(view_.cell_faces(old[j]), f) >= 0) gone_[f] = 1;
+        }
+      }
     }
   }
 
@@ -693,6 +718,9 @@ class Swapper3D {
   // reviving the faces held back around it; the faces of its tets no longer wanting a swap.
   void touch_cavity(std::span<const Cell> old) {
     clock_.tick();
+    if constexpr (NamesFacesByVertices<View>) {
+      if (tracks_gone()) note_gone(old);
+    }
     for (Cell c : old) {
       if (tracks_wanting()) {
         for (Face g : view_.cell_faces(c)) note_wanting(g, false);
@@ -1027,6 +1055,9 @@ class Swapper3D {
   EntityValues<Face, std::uint32_t, FaceIndexOf> start_order_;
   EntityValues<Face, std::uint8_t, FaceIndexOf> held_;
   EntityValues<Face, std::uint8_t, FaceIndexOf> wants_;  // the Delaunay sweeps' faces wanting a swap
+  // tracks_gone: the faces this sweep's swaps deleted (a map only for views naming faces by
+  // their vertices, which are hashable).
+  std::conditional_t<NamesFacesByVertices<View>, FlatMap<Face, std::uint8_t>, std::monostate> gone_;
   std::size_t wanting_ = 0;
   WorstFirstQueue<Face>* held_queue_ = nullptr;
   std::vector<Vertex> touched_;    // the vertices touched in this pass (or the last), each once

@@ -46,6 +46,7 @@ class DerivedKeyView3D {
   using Vertex = std::uint32_t;
   using Model = db::ModelIndex;
   static constexpr Cell kNoCell = db::MeshDb::kNone;
+  static constexpr bool kFacesAreVertexSets = true;  // swap_view_3d.hpp's NamesFacesByVertices
 
   explicit DerivedKeyView3D(db::MeshDb& db) : db_(db), native_(db, db.sets().root(), std::nullopt) {}
 

@@ -58,7 +58,7 @@ io::MeshData relisted(const io::MeshData& d, unsigned seed) {
 }
 
 template <typename View = db::NativeView3D>
-CellsAndFacets swapped_3d(const io::MeshData& start, Criterion c, bool blocks) {
+CellsAndFacets swapped_3d(const io::MeshData& start, Criterion c, bool blocks, bool recursion = true) {
   MeshDb db = db::from_mesh_data(start);
   View view = [&] {
     if constexpr (std::is_same_v<View, db::NativeView3D>) {
@@ -70,6 +70,7 @@ CellsAndFacets swapped_3d(const io::MeshData& start, Criterion c, bool blocks) {
   swap::Swap3DSettings settings;
   settings.choice = {c, nullptr};
   settings.boundary_mutable = true;
+  settings.recursion = recursion;
   if (blocks) {
     settings.faces_per_block = 64;
     settings.blocked_from_faces = 0;
@@ -123,6 +124,10 @@ TEST(CanonicalOrder, ADatabaseWithoutStoredFacesSwapsToTheSameCells) {
   static_assert(swap::SwapView3D<DerivedKeyView3D>);
   for_every_3d_case(300, 9, 4, [](const io::MeshData& start, Criterion c, bool blocks, const std::string& what) {
     EXPECT_TRUE(swapped_3d(start, c, blocks) == swapped_3d<DerivedKeyView3D>(start, c, blocks)) << what;
+    if (!blocks) {
+      EXPECT_TRUE(swapped_3d(start, c, false, false) == swapped_3d<DerivedKeyView3D>(start, c, false, false))
+          << what << ", no recursion";
+    }
   });
 }
 

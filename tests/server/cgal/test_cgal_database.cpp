@@ -32,10 +32,11 @@ namespace {
 
 using swap::Criterion;
 
-cli::SwapPlan plan_of(std::vector<Criterion> criteria, bool blocks) {
+cli::SwapPlan plan_of(std::vector<Criterion> criteria, bool blocks, bool recursion = true) {
   cli::SwapPlan plan;
   plan.criteria = std::move(criteria);
   plan.boundary_mutable = true;
+  plan.recursion = recursion;
   if (blocks) plan.faces_per_block = 64;
   return plan;
 }
@@ -67,6 +68,7 @@ TEST(CgalDatabase, RandomMeshesSwapToTheSameCellsAsInOurs) {
           expect_same_cells(start, plan_of({c}, blocks),
                             name + ", " + swap::criterion_name(c) + (blocks ? ", in blocks" : ""));
         }
+        expect_same_cells(start, plan_of({c}, false, false), name + ", " + swap::criterion_name(c) + ", no recursion");
       }
       expect_same_cells(start, plan_of({Criterion::delaunay, Criterion::max_min_sine}, false),
                         name + ", delaunay,max-min-sine");
@@ -80,7 +82,13 @@ TEST(CgalDatabase, Rand1AndRand2SwapToTheSameCellsAsInOurs) {
   if (!dir || !std::filesystem::exists(std::filesystem::path(dir) / "rand1.vtk")) GTEST_SKIP() << "no shared data";
   for (const char* name : {"rand1.vtk", "rand2.vtk"}) {
     const io::MeshData start = io::read_mesh(std::filesystem::path(dir) / name);
-    for (Criterion c : kCriteria) expect_same_cells(start, plan_of({c}, false), std::string(name) + ", " + swap::criterion_name(c));
+    for (Criterion c : kCriteria) {
+      expect_same_cells(start, plan_of({c}, false), std::string(name) + ", " + swap::criterion_name(c));
+      // A sweep without recursion may delete a listed face and make it again (Rand1 does).
+      if (std::string(name) == "rand1.vtk") {
+        expect_same_cells(start, plan_of({c}, false, false), std::string(name) + ", " + swap::criterion_name(c) + ", no recursion");
+      }
+    }
     expect_same_cells(start, plan_of({Criterion::delaunay, Criterion::max_min_sine}, false),
                       std::string(name) + ", delaunay,max-min-sine");
   }
@@ -91,7 +99,12 @@ TEST(CgalDatabase, RandomSquaresSwapToTheSameCellsAsInOurs) {
     for (int regions : {1, 2}) {
       const io::MeshData start = random_square_mesh(seed, regions);
       const std::string name = "seed " + std::to_string(seed) + ", " + describe(start);
-      for (Criterion c : kCriteria) expect_same_cells(start, plan_of({c}, false), name + ", " + swap::criterion_name(c));
+      for (Criterion c : kCriteria) {
+        for (bool recursion : {true, false}) {
+          expect_same_cells(start, plan_of({c}, false, recursion),
+                            name + ", " + swap::criterion_name(c) + (recursion ? "" : ", no recursion"));
+        }
+      }
     }
   }
 }
@@ -113,6 +126,7 @@ TEST(CgalDatabase, HoleAndCircleSwapToTheSameCellsAsInOurs) {
     user.user = &worsening;
     expect_same_cells(good, user, name + ", a user's measure");
     const io::MeshData start = degraded(good);
+    for (Criterion c : kCriteria) expect_same_cells(start, plan_of({c}, false, false), name + ", " + swap::criterion_name(c) + ", no recursion");
     for (Criterion c : kCriteria) expect_same_cells(start, plan_of({c}, false), name + ", " + swap::criterion_name(c));
     expect_same_cells(start, plan_of({Criterion::delaunay, Criterion::max_min_sine}, false), name + ", delaunay,max-min-sine");
   }
