@@ -101,9 +101,12 @@ class EdgeSwapper2D {
   }
 
   // Whether edge e, listed at tick `listed`, was deleted since (NamesEdgesByVertices; a
-  // view of handles tells by is_live).
+  // view of handles tells by is_live). Delaunay's flips never make a deleted edge again
+  // (each lowers the lifted triangulation), so it keeps no note.
+  bool tracks_gone() const { return NamesEdgesByVertices<View> && choice_.criterion != Criterion::delaunay; }
   bool gone_since(const Edge& e, std::uint64_t listed) const {
     if constexpr (NamesEdgesByVertices<View>) {
+      if (!tracks_gone()) return false;
       const std::uint64_t* gone = gone_at_.find(e);
       return gone && *gone > listed;
     } else {
@@ -121,7 +124,9 @@ class EdgeSwapper2D {
     if (!is_strictly_convex(local.quad) || !swap_improves(choice_, local.quad)) return false;
     const std::array<std::array<Vertex, 3>, 2> next{{{local.a, local.d, local.c}, {local.d, local.b, local.c}}};
     ++ticks_;
-    if constexpr (NamesEdgesByVertices<View>) gone_at_[e] = ticks_;
+    if constexpr (NamesEdgesByVertices<View>) {
+      if (tracks_gone()) gone_at_[e] = ticks_;
+    }
     const std::vector<Cell> made = view_.replace_cells(std::span<const Cell>(local.cells),
                                                        std::span<const std::array<Vertex, 3>>(next));
     made_.push_back({view_.cell_edges(made[0])[0], ticks_});  // opposite a: the new diagonal (c d)
