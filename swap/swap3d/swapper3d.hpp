@@ -51,7 +51,6 @@
 #include "support/entity_values.hpp"
 #include "support/fixed_vector.hpp"
 #include "support/index_in.hpp"
-#include "support/permutation_parity.hpp"
 #include "support/touch_clock.hpp"
 #include "support/vertex_tuple_order.hpp"
 #include "swap3d/edge_walk.hpp"
@@ -253,10 +252,12 @@ class Swapper3D {
   }
   // The faces inside a cavity (on two of its old tets), about to be deleted.
   void note_gone(std::span<const Cell> old) {
-    for (std::size_t i = 0; i < old.size(); ++i) {
-      for (Face f : view_.cell_faces(old[i])) {
-        for (std::size_t j = i + 1; j < old.size(); ++j) {
-          if (index_in(view_.cell_faces(old[j]), f) >= 0) gone_[f] = 1;
+    FixedVector<std::array<Face, 4>, kMaxStarRing> faces;  // a cavity has at most a star's tets
+    for (Cell c : old) faces.push_back(view_.cell_faces(c));
+    for (std::size_t i = 0; i < faces.size(); ++i) {
+      for (Face f : faces[i]) {
+        for (std::size_t j = i + 1; j < faces.size(); ++j) {
+          if (index_in(faces[j], f) >= 0) gone_[f] = 1;
         }
       }
     }
@@ -287,7 +288,6 @@ class Swapper3D {
     start_pass(queue, std::move(faces));
     std::size_t visited = 0;
     push_ticks_.clear();
-    std::uint32_t pushes = 0;
     while (!queue.empty()) {
       prefetch_ahead(queue);
       const auto entry = queue.pop();
@@ -296,8 +296,8 @@ class Swapper3D {
       if (outlived(entry) || !worth_trying(f) || is_stale(entry)) continue;
       pending_.clear();
       if (attempt(f)) {
-        push_ticks_.push_back({clock_.now(), pushes});
-        for (Face g : pending_) queue.push(block_of(g), worst_next_to(g), g), ++pushes;
+        push_ticks_.push_back({clock_.now(), queue.pushes()});
+        for (Face g : pending_) queue.push(block_of(g), worst_next_to(g), g);
       }
       if (progress && ++visited % kProgressFaces == 0) progress(result_);
     }
@@ -311,10 +311,11 @@ class Swapper3D {
   // and made again (the same vertices) is told the same way by every view: by a handle that
   // died, or by a key (its vertices) that lives again.
   bool is_stale(const typename WorstFirstQueue<Face>::Entry& e) {
-    if (worst_next_to(e.face) != e.key) return true;
+    const auto cells = view_.face_cells(e.face);
+    if (worst_of(cells) != e.key) return true;
     if (!tracks_births()) return false;
     const Tick pushed_at = e.pushed == WorstFirstQueue<Face>::kStarting ? pass_start_ : tick_of_push(e.pushed);
-    for (Cell c : view_.face_cells(e.face)) {
+    for (Cell c : cells) {
       if (view_.is_cell(c) && born_.get(c) > pushed_at) return true;
     }
     return false;
@@ -540,9 +541,10 @@ class Swapper3D {
   }
 
   // The worst quality of the face's tets (one or two).
-  double worst_next_to(Face f) {
+  double worst_next_to(Face f) { return worst_of(view_.face_cells(f)); }
+  double worst_of(const std::array<Cell, 2>& cells) {
     double worst = std::numeric_limits<double>::infinity();
-    for (Cell c : view_.face_cells(f)) {
+    for (Cell c : cells) {
       if (view_.is_cell(c)) worst = std::min(worst, quality_of(c));
     }
     return worst;

@@ -88,6 +88,8 @@ class WorstFirstQueue {
     heap_.push(Ranked::of(block, key, pushes_++, face));
   }
   void push(double key, Face face) { push(0, key, face); }
+  /// How many faces this pass pushed: the next push's place among them (Entry::pushed).
+  std::uint32_t pushes() const { return pushes_; }
 
   /// A starting face held back from start(), with the block, key and order it would have had
   /// there. Precondition: still_to_come(block, key, order).
