@@ -1,9 +1,10 @@
 #include "cgal_mesh_2.hpp"
-#include "model_numbers.hpp"
 
 #include <algorithm>
 #include <map>
 #include <stdexcept>
+
+#include "load_support.hpp"
 
 namespace meshswap::cgal {
 namespace {
@@ -62,11 +63,7 @@ void load(CgalMesh2& mesh, const io::MeshData& data) {
     f->set_constraint(i, model != 0);
     n->set_constraint(j, model != 0);
   }
-  mesh.rest.dim = 2;
-  mesh.rest.vertex_class = data.vertex_class;
-  mesh.rest.lower = data.lower;
-  mesh.rest.model = data.model;
-  mesh.rest.physicals = data.physicals;
+  mesh.rest = what_cgal_does_not_hold(data);
   if (const std::string fault = validity_fault(mesh); !fault.empty())
     throw std::invalid_argument("not a valid CGAL triangulation after loading: " + fault);
 }
@@ -93,7 +90,7 @@ std::string validity_fault(const CgalMesh2& mesh) {
   try {
     if (!mesh.ct.is_valid()) return "CGAL's Constrained_triangulation_2::is_valid() fails";
   } catch (const CGAL::Failure_exception& e) {  // is_valid asserts, where CGAL's assertions are on
-    return std::string("CGAL's Constrained_triangulation_2::is_valid() fails: ") + e.what();
+    return "CGAL's Constrained_triangulation_2::is_valid() fails: " + one_line(e.what());
   }
   for (auto f = mesh.ct.all_faces_begin(); f != mesh.ct.all_faces_end(); ++f) {
     for (int i = 0; i < 3; ++i) {

@@ -1,5 +1,4 @@
 #include "cgal_mesh_3.hpp"
-#include "model_numbers.hpp"
 
 #include <CGAL/Mesh_3/tet_soup_to_c3t3.h>
 
@@ -7,6 +6,8 @@
 #include <array>
 #include <map>
 #include <stdexcept>
+
+#include "load_support.hpp"
 
 namespace meshswap::cgal {
 namespace {
@@ -20,13 +21,6 @@ using Cell3 = Tr3::Cell_handle;
 std::array<int, 3> least_first(std::array<int, 3> f) {
   while (f[0] != std::min({f[0], f[1], f[2]})) f = {f[1], f[2], f[0]};
   return f;
-}
-
-/// CGAL's multi-line failure message on one line.
-std::string one_line(std::string text) {
-  std::replace(text.begin(), text.end(), '\n', ' ');
-  while (!text.empty() && text.back() == ' ') text.pop_back();
-  return text;
 }
 
 }  // namespace
@@ -62,11 +56,7 @@ void load(CgalMesh3& mesh, const io::MeshData& data) {
   if (!built) throw std::invalid_argument("CGAL's tet soup loader refuses the cells (a facet on more than two cells)");
   mesh.vertices.erase(mesh.vertices.begin());  // [0] was the infinite vertex
   mesh.c3t3.rescan_after_load_of_triangulation();
-  mesh.rest.dim = 3;
-  mesh.rest.vertex_class = data.vertex_class;
-  mesh.rest.lower = data.lower;
-  mesh.rest.model = data.model;
-  mesh.rest.physicals = data.physicals;
+  mesh.rest = what_cgal_does_not_hold(data);
   if (const std::string fault = validity_fault(mesh); !fault.empty())
     // A triangulation closes the mesh's boundary around its one infinite vertex: a boundary
     // that is not one sphere-like surface (two pieces, a tunnel, an inner void) breaks the

@@ -56,9 +56,7 @@ class CgalView3D {
   }
   bool in_scope(const Face&) const { return true; }
   /// TellsOutlivedKeys (swap_view_3d.hpp): the hint no longer a live cell holding the face.
-  bool key_outlived(const Face& f) const {
-    return f.hint == Cell() || !tr_.tds().cells().is_used(f.hint) || index_missing(f.hint, f) < 0;
-  }
+  bool key_outlived(const Face& f) const { return at_hint(f) < 0; }
   bool is_live(const Face& f) const { return find(f).has_value(); }
   std::array<Cell, 2> face_cells(const Face& f) const {
     const auto at = find(f);
@@ -94,15 +92,6 @@ class CgalView3D {
   int model_dim(const Model& m) const { return m.dim; }
   Model cell_region(Cell c) const { return Model{3, c->subdomain_index(), {}}; }
 
-  /// EnumeratesCellsAround (swap_view_3d.hpp): the complex's cells around v.
-  template <typename Fn>
-  void for_each_cell_around(Vertex v, Fn fn) const {
-    around_.clear();
-    tr_.tds().incident_cells(v, std::back_inserter(around_));
-    for (Cell c : around_)
-      if (c3t3_.is_in_complex(c)) fn(c);
-  }
-
   std::vector<Cell> replace_cells(std::span<const Cell> old_cells, std::span<const std::array<Vertex, 4>> new_cells,
                                   const Model& new_boundary) {
     last_searched_ = {};
@@ -115,16 +104,18 @@ class CgalView3D {
   /// The facet as (cell, index): at the hint while it is a live cell holding the three
   /// vertices, else among the cells around them; nothing when they make no facet.
   std::optional<std::pair<Cell, int>> find(const Face& f) const {
-    if (f.hint != Cell() && tr_.tds().cells().is_used(f.hint)) {
-      if (const int i = index_missing(f.hint, f); i >= 0) return std::pair{f.hint, i};
-    }
+    if (const int i = at_hint(f); i >= 0) return std::pair{f.hint, i};
     // The kernel asks of one face several times in a row (is_live, face_cells, face_model):
-    // the last search's answer stands until the next replacement.
+    // the last search's answer stands until the next replacement (~2% of Rand1's swap).
     if (!(last_searched_ == f.v)) {
       last_searched_ = f.v;
       last_found_ = search_around(f);
     }
     return last_found_;
+  }
+  /// The face's index in its hint while the hint is a live cell holding it, else -1.
+  int at_hint(const Face& f) const {
+    return f.hint != Cell() && tr_.tds().cells().is_used(f.hint) ? index_missing(f.hint, f) : -1;
   }
   /// The cells around f.v[0], from the one it names, across the facets holding it (its star
   /// is connected so), until one holds the other two. CGAL's per-cell mark keeps each
@@ -165,7 +156,7 @@ class CgalView3D {
   C3t3& c3t3_;
   Tr& tr_;
   CavityReplacement3<C3t3> cavity_;
-  mutable std::vector<Cell> around_, visited_;
+  mutable std::vector<Cell> visited_;  // search_around's, kept for its memory
   mutable std::array<Vertex, 3> last_searched_{};  // the last face search_around looked for ...
   mutable std::optional<std::pair<Cell, int>> last_found_;  // ... and what it found
 };

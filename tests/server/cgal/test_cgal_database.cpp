@@ -132,16 +132,36 @@ TEST(CgalDatabase, HoleAndCircleSwapToTheSameCellsAsInOurs) {
   }
 }
 
+/// A small mesh of one region (2D: (2, 1); 3D: (3, 1)) on these points and cells, nothing
+/// classified on the boundary: for meshes CGAL must refuse.
+io::MeshData one_region(int dim, std::vector<double> xyz, std::vector<std::uint32_t> cells) {
+  io::MeshData m;
+  m.dim = dim;
+  m.xyz = std::move(xyz);
+  m.cells = std::move(cells);
+  m.vertex_class.assign(m.vertex_count(), {dim, 1});
+  m.cell_class.assign(m.cell_count(), {dim, 1});
+  m.model = {{{dim, 1}, "", {}}};
+  return m;
+}
+
+/// What cgal::load says refusing `data`; empty (a failure) when it loads.
+template <typename Mesh>
+std::string refusal_of(const io::MeshData& data) {
+  Mesh mesh;
+  try {
+    cgal::load(mesh, data);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "loaded";
+  return {};
+}
+
 TEST(CgalDatabase, ATriangleOverlappingAnotherIsRefused) {
-  io::MeshData bad;  // two triangles on the same three corners' square, crossing diagonals
-  bad.dim = 2;
-  bad.xyz = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0};
-  bad.vertex_class.assign(4, {2, 1});
-  bad.cells = {0, 1, 2, 1, 3, 0};  // the second crosses the first's diagonal (0 2)
-  bad.cell_class.assign(2, {2, 1});
-  bad.model = {{{2, 1}, "", {}}};
-  cgal::CgalMesh2 mesh;
-  EXPECT_THROW(cgal::load(mesh, bad), std::invalid_argument);
+  // Two triangles of the unit square: the second crosses the first's diagonal (0 2).
+  const io::MeshData bad = one_region(2, {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0}, {0, 1, 2, 1, 3, 0});
+  EXPECT_NE(refusal_of<cgal::CgalMesh2>(bad), "");
 }
 
 TEST(CgalDatabase, CgalReusesTheMemoryOfDeletedCells) {
@@ -161,37 +181,19 @@ TEST(CgalDatabase, CgalReusesTheMemoryOfDeletedCells) {
 }
 
 TEST(CgalDatabase, AFacetOnThreeCellsIsRefusedByCgalsLoader) {
-  io::MeshData fan;  // three tets on the facet (0, 1, 2), apexes above, below and beside
-  fan.dim = 3;
-  fan.xyz = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0.2, 0.2, 1, 0.2, 0.2, -1, 0.3, 0.3, 0.5};
-  fan.vertex_class.assign(6, {3, 1});
-  fan.cells = {0, 1, 2, 3, 0, 2, 1, 4, 0, 1, 2, 5};
-  fan.cell_class.assign(3, {3, 1});
-  fan.model = {{{3, 1}, "", {}}};
-  cgal::CgalMesh3 mesh;
-  try {
-    cgal::load(mesh, fan);
-    FAIL() << "loaded";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("refuses"), std::string::npos) << e.what();
-  }
+  // Three tets on the facet (0, 1, 2), apexes above, below and beside.
+  const io::MeshData fan = one_region(3, {0, 0, 0, 1, 0, 0, 0, 1, 0, 0.2, 0.2, 1, 0.2, 0.2, -1, 0.3, 0.3, 0.5},
+                                      {0, 1, 2, 3, 0, 2, 1, 4, 0, 1, 2, 5});
+  const std::string why = refusal_of<cgal::CgalMesh3>(fan);
+  EXPECT_NE(why.find("refuses"), std::string::npos) << why;
 }
 
 TEST(CgalDatabase, AMeshOfTwoPiecesIsRefusedSayingWhy) {
-  io::MeshData two;  // two tets far apart: CGAL closes both boundaries around one infinite vertex
-  two.dim = 3;
-  two.xyz = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 5, 0, 0, 6, 0, 0, 5, 1, 0, 5, 0, 1};
-  two.vertex_class.assign(8, {3, 1});
-  two.cells = {0, 1, 2, 3, 4, 5, 6, 7};
-  two.cell_class.assign(2, {3, 1});
-  two.model = {{{3, 1}, "", {}}};
-  cgal::CgalMesh3 mesh;
-  try {
-    cgal::load(mesh, two);
-    FAIL() << "loaded";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("one piece"), std::string::npos) << e.what();
-  }
+  // Two tets far apart: CGAL closes both boundaries around one infinite vertex.
+  const io::MeshData two = one_region(3, {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 5, 0, 0, 6, 0, 0, 5, 1, 0, 5, 0, 1},
+                                      {0, 1, 2, 3, 4, 5, 6, 7});
+  const std::string why = refusal_of<cgal::CgalMesh3>(two);
+  EXPECT_NE(why.find("one piece"), std::string::npos) << why;
 }
 
 TEST(CgalDatabase, AnInvertedCellIsNamedByTheValidityCheck) {
