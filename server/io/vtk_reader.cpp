@@ -197,6 +197,7 @@ class VtkParser {
   }
 
   void cell_types() {
+    if (types_seen_) in_.fail("a second CELL_TYPES section (line " + std::to_string(in_.line()) + ")");
     const auto n = in_.count("CELL_TYPES");
     if (!cells_seen_) in_.fail("CELL_TYPES comes before CELLS");
     const auto cells = static_cast<std::int64_t>(out_.offsets.size()) - 1;

@@ -460,6 +460,16 @@ TEST_F(IoVtkReaderBad51, CellTypesCountDifferentFromTheCells) {
   expect_error([](Vtk51Content& v) { v.types.push_back(10); }, {"CELL_TYPES lists 7 types for 6 cells"});
 }
 
+// Two CELL_TYPES sections would give more types than cells (a fuzzer's find).
+TEST_F(IoVtkReaderBad51, ASecondCellTypesSection) {
+  for (const auto& [name, layout] : layouts_51()) {
+    SCOPED_TRACE(name);
+    const std::string good = test::vtk51_text(cube_51(), layout);
+    const std::string types = good.substr(good.find("CELL_TYPES"));
+    expect_read_error(save("two-types.vtk", good + types), {"a second CELL_TYPES section"});
+  }
+}
+
 TEST_F(IoVtkReaderBad51, ATypeOfAnotherPointCount) {
   expect_error([](Vtk51Content& v) { v.types[2] = 5; }, {"cell 2 has 4 points but its VTK type 5 needs 3"});
 }
