@@ -26,7 +26,7 @@ add_library(meshswap_cli STATIC
 )
 target_include_directories(meshswap_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(meshswap_cli
-  PUBLIC meshswap_db meshswap_cgal meshswap_io meshswap_gen meshswap_quality meshswap_swap meshswap_views meshswap_service
+  PUBLIC meshswap_db meshswap_cgal meshswap_cgal_idl meshswap_io meshswap_gen meshswap_quality meshswap_swap meshswap_views meshswap_service
   PRIVATE meshswap_warnings)
 
 add_executable(meshswap main.cpp)

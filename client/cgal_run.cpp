@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "cgal/cgal_idl_3.hpp"
 #include "cgal/cgal_view_2d.hpp"
 #include "cgal/cgal_view_3d.hpp"
 #include "cgal/swap_in_place.hpp"
@@ -23,6 +24,14 @@ SwapRun run_swaps(cgal::CgalMesh2& mesh, const SwapPlan& plan, const ProgressRep
 
 namespace {
 
+/// The mesh swapped in CGAL: CGAL's own checks hold, and it is read back.
+template <typename Mesh>
+io::MeshData checked_contents(const Mesh& mesh, const std::string& source) {
+  if (const std::string fault = cgal::validity_fault(mesh); !fault.empty())
+    throw io::MeshFileError(source, "the mesh is not valid in CGAL after the swap: " + fault);
+  return cgal::to_mesh_data(mesh);
+}
+
 template <typename Mesh>
 CgalSwap swap_in(const io::MeshData& data, const std::string& source, const SwapPlan& plan,
                  const ProgressReport& progress) {
@@ -34,9 +43,7 @@ CgalSwap swap_in(const io::MeshData& data, const std::string& source, const Swap
   }
   CgalSwap out;
   out.run = run_swaps(mesh, plan, progress);
-  if (const std::string fault = cgal::validity_fault(mesh); !fault.empty())
-    throw io::MeshFileError(source, "the mesh is not valid in CGAL after the swap: " + fault);
-  out.swapped = cgal::to_mesh_data(mesh);
+  out.swapped = checked_contents(mesh, source);
   return out;
 }
 
@@ -46,6 +53,22 @@ CgalSwap swap_in_cgal(const io::MeshData& data, const std::string& source, const
                       const ProgressReport& progress) {
   return data.dim == 2 ? swap_in<cgal::CgalMesh2>(data, source, plan, progress)
                        : swap_in<cgal::CgalMesh3>(data, source, plan, progress);
+}
+
+CgalSwap swap_in_cgal_through(const io::MeshData& data, const std::string& source, Linkage linkage,
+                              const ApiCalls& how, const SwapPlan& plan, const ProgressReport& progress) {
+  if (data.dim != 3) throw UsageError("--db cgal with --linkage " + std::string(linkage_name(linkage)) +
+                                      ": the interfaces over CGAL serve 3D meshes (2D: --linkage native)");
+  cgal::CgalIdl3 idl;
+  try {
+    idl = cgal::new_cgal_idl_3(data);
+  } catch (const std::invalid_argument& e) {
+    throw io::MeshFileError(source, std::string("CGAL: ") + e.what());
+  }
+  CgalSwap out;
+  out.run = run_through({idl.mesh, idl.model, idl.relations}, linkage, how, plan, progress);
+  out.swapped = checked_contents(cgal::cgal_mesh_of(idl), source);
+  return out;
 }
 
 }  // namespace meshswap::cli

@@ -6,6 +6,7 @@
 #include "cgal/cgal_mesh_2.hpp"
 #include "cgal/cgal_mesh_3.hpp"
 #include "io/mesh_data.hpp"
+#include "linkage.hpp"
 #include "swap_run.hpp"
 
 namespace meshswap::cli {
@@ -26,5 +27,10 @@ struct CgalSwap {
 /// the swap, is a MeshFileError naming `source`.
 CgalSwap swap_in_cgal(const io::MeshData& data, const std::string& source, const SwapPlan& plan,
                       const ProgressReport& progress = {});
+
+/// The same through the IDL's interfaces over CGAL (server/cgal/cgal_idl_3.hpp), by
+/// `linkage` bypass or glue: 3D only (a UsageError for a 2D mesh).
+CgalSwap swap_in_cgal_through(const io::MeshData& data, const std::string& source, Linkage linkage,
+                              const ApiCalls& how, const SwapPlan& plan, const ProgressReport& progress = {});
 
 }  // namespace meshswap::cli

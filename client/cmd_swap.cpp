@@ -70,8 +70,9 @@ Prints the quality before and after (min/max angle, dihedral in 3D, 10-degree bi
                            cgal  CGAL's, swapped in place through a view straight over it:
                                  3D a Mesh_complex_3_in_triangulation_3, 2D a
                                  Constrained_triangulation_2 (model edges constrained);
-                                 --linkage native only (bypass, glue and remote over CGAL
-                                 are not built yet)
+                                 3D every linkage (the IDL's interfaces over CGAL;
+                                 remote: with --spawn-server, a meshswap-server --db cgal),
+                                 2D --linkage native only
   --count-calls          bypass, glue, remote: count the interface calls per method (the
                          report's "calls"; the counting adds its own time)
 
@@ -159,8 +160,10 @@ int run_swap(int argc, char** argv) {
   const std::string db_name = args.value("db").value_or("ours");
   if (db_name != "ours" && db_name != "cgal") throw UsageError("unknown database '" + db_name + "' (ours, cgal)");
   const bool in_cgal = db_name == "cgal";
-  if (in_cgal && *linkage != Linkage::native)
-    throw UsageError("--db cgal runs with --linkage native only (bypass, glue and remote over CGAL are not built yet)");
+  if (in_cgal && *linkage == Linkage::remote && !target.spawn)
+    throw UsageError("--db cgal --linkage remote needs --spawn-server (a server started on its own serves the "
+                     "database of its own --db)");
+  target.db = db_name;
 
   if (auto report = args.value("report")) check_report_path(*report);
   std::optional<io::OutputFormat> format;
@@ -171,13 +174,19 @@ int run_swap(int argc, char** argv) {
   io::check_output_format(out, format.value_or(io::OutputFormat::by_extension));  // before any work
   LoadedMesh loaded = load_mesh(in);
   std::cerr << describe_read_report(in, loaded.report);
+  if (in_cgal && *linkage != Linkage::native && loaded.db.dim() == 2)
+    throw UsageError(std::string("--db cgal with --linkage ") + linkage_name(*linkage) +
+                     ": the interfaces over CGAL serve 3D meshes (2D: --linkage native)");
   if (!format) format = default_output_format(out, loaded.report);
   if (*format != io::OutputFormat::by_extension) target.save_options = std::string("format=") + io::output_format_name(*format);
   const MeshStats before = compute_stats(loaded.db);
   SwapRun run;
   MeshStats after;
-  if (in_cgal) {
-    CgalSwap swapped = swap_in_cgal(db::to_mesh_data(loaded.db), in, plan, terminal_progress());
+  if (in_cgal && *linkage != Linkage::remote) {
+    const io::MeshData data = db::to_mesh_data(loaded.db);
+    CgalSwap swapped = *linkage == Linkage::native
+                           ? swap_in_cgal(data, in, plan, terminal_progress())
+                           : swap_in_cgal_through(data, in, *linkage, how, plan, terminal_progress());
     clear_progress();
     run = std::move(swapped.run);
     after = compute_stats(db::from_mesh_data(swapped.swapped), swapped.swapped);

@@ -41,14 +41,13 @@ const char* call_pattern_name(views::CallPattern pattern) {
 
 namespace {
 
-SwapRun run_glue(const std::shared_ptr<api::MeshInstance>& mesh, const ApiCalls& how, const SwapPlan& plan,
-                 const ProgressReport& progress) {
+SwapRun run_glue(const MeshInterfaces& on, const ApiCalls& how, const SwapPlan& plan, const ProgressReport& progress) {
   using namespace idl::glue;
   kj::EventLoop loop;
   kj::WaitScope wait(loop);
-  idl::Mesh::Client mesh_client = kj::heap<MeshSkeleton>(std::make_shared<api::DbMesh>(mesh), &wait);
-  idl::Model::Client model_client = kj::heap<ModelSkeleton>(std::make_shared<api::DbModel>(mesh), &wait);
-  idl::Relations::Client rel_client = kj::heap<RelationsSkeleton>(std::make_shared<api::DbRelations>(mesh), &wait);
+  idl::Mesh::Client mesh_client = kj::heap<MeshSkeleton>(on.mesh, &wait);
+  idl::Model::Client model_client = kj::heap<ModelSkeleton>(on.model, &wait);
+  idl::Relations::Client rel_client = kj::heap<RelationsSkeleton>(on.relations, &wait);
   MeshStub mesh_stub(mesh_client, wait);
   ModelStub model_stub(model_client, wait);
   RelationsStub rel_stub(rel_client, wait);
@@ -57,17 +56,22 @@ SwapRun run_glue(const std::shared_ptr<api::MeshInstance>& mesh, const ApiCalls&
 
 }  // namespace
 
+SwapRun run_through(const MeshInterfaces& on, Linkage linkage, const ApiCalls& how, const SwapPlan& plan,
+                    const ProgressReport& progress) {
+  assert(linkage == Linkage::bypass || linkage == Linkage::glue);
+  if (linkage == Linkage::glue) return run_glue(on, how, plan, progress);
+  return run_swaps(views::ApiMesh{*on.mesh, *on.model, *on.relations}, how, plan, progress);
+}
+
 SwapRun run_in_process(const std::shared_ptr<api::MeshInstance>& mesh, Linkage linkage, const ApiCalls& how,
                        const SwapPlan& plan, const ProgressReport& progress) {
   switch (linkage) {
     case Linkage::native: return run_swaps(mesh->db(), plan, progress);
-    case Linkage::bypass: {
-      api::DbMesh m(mesh);
-      api::DbModel g(mesh);
-      api::DbRelations r(mesh);
-      return run_swaps(views::ApiMesh{m, g, r}, how, plan, progress);
-    }
-    case Linkage::glue: return run_glue(mesh, how, plan, progress);
+    case Linkage::bypass:
+    case Linkage::glue:
+      return run_through({std::make_shared<api::DbMesh>(mesh), std::make_shared<api::DbModel>(mesh),
+                          std::make_shared<api::DbRelations>(mesh)},
+                         linkage, how, plan, progress);
     case Linkage::remote: break;
   }
   assert(false && "remote runs through run_remote");

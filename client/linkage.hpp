@@ -22,6 +22,18 @@ const char* linkage_name(Linkage linkage);
 std::optional<views::CallPattern> parse_call_pattern(std::string_view name);
 const char* call_pattern_name(views::CallPattern pattern);
 
+/// The three interfaces of one mesh, on whichever database.
+struct MeshInterfaces {
+  std::shared_ptr<idl::glue::MeshApi> mesh;
+  std::shared_ptr<idl::glue::ModelApi> model;
+  std::shared_ptr<idl::glue::RelationsApi> relations;
+};
+
+/// Runs the plan through the interfaces by bypass (called directly) or glue (through the
+/// generated stubs and skeletons, in this process).
+SwapRun run_through(const MeshInterfaces& on, Linkage linkage, const ApiCalls& how, const SwapPlan& plan,
+                    const ProgressReport& progress = {});
+
 /// Runs the plan on a mesh of this process through native, bypass or glue.
 SwapRun run_in_process(const std::shared_ptr<api::MeshInstance>& mesh, Linkage linkage, const ApiCalls& how,
                        const SwapPlan& plan, const ProgressReport& progress = {});

@@ -41,7 +41,7 @@ SwapRun swap_remotely(idl::glue::ServiceStub& service, const std::string& in, co
 SwapRun run_remote(const std::string& in, const std::string& out, const RemoteTarget& target,
                    const ApiCalls& how, const SwapPlan& plan, const ProgressReport& progress) {
   std::unique_ptr<SpawnedServer> spawned;
-  if (target.spawn) spawned = std::make_unique<SpawnedServer>(server_beside_this_program());
+  if (target.spawn) spawned = std::make_unique<SpawnedServer>(server_beside_this_program(), target.db);
   const std::string address = kj_address_of(spawned ? spawned->address() : target.connect.value_or(""));
   auto io = kj::setupAsyncIo();
   kj::Own<kj::AsyncIoStream> stream;

@@ -21,6 +21,7 @@ struct RemoteTarget {
   std::optional<std::string> connect;  // unix:PATH, tcp:[HOST:]PORT
   bool spawn = false;                  // or start a meshswap-server of our own
   std::string save_options;            // Mesh.save's options for OUT ("" or "format=F")
+  std::string db = "ours";             // the spawned server's database (its --db)
 };
 
 SwapRun run_remote(const std::string& in, const std::string& out, const RemoteTarget& target,

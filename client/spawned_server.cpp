@@ -20,7 +20,7 @@ std::filesystem::path server_beside_this_program() {
   return std::filesystem::read_symlink("/proc/self/exe").parent_path() / "meshswap-server";
 }
 
-SpawnedServer::SpawnedServer(const std::filesystem::path& server) {
+SpawnedServer::SpawnedServer(const std::filesystem::path& server, const std::string& db) {
   std::string pattern = (std::filesystem::temp_directory_path() / "meshswap-XXXXXX").string();
   if (!mkdtemp(pattern.data())) throw ServerUnreachable("cannot make a directory for the server's socket");
   dir_ = pattern;
@@ -32,7 +32,7 @@ SpawnedServer::SpawnedServer(const std::filesystem::path& server) {
     dup2(out[1], STDOUT_FILENO);
     close(out[0]);
     close(out[1]);
-    execl(server.c_str(), server.c_str(), "--listen", address_.c_str(), static_cast<char*>(nullptr));
+    execl(server.c_str(), server.c_str(), "--listen", address_.c_str(), "--db", db.c_str(), static_cast<char*>(nullptr));
     std::fprintf(stderr, "meshswap: cannot run %s: %s\n", server.c_str(), std::strerror(errno));
     _exit(127);
   }

@@ -11,8 +11,9 @@ namespace meshswap::cli {
 
 class SpawnedServer {
  public:
-  /// server: the meshswap-server binary. Throws ServerUnreachable if it does not come up.
-  explicit SpawnedServer(const std::filesystem::path& server);
+  /// server: the meshswap-server binary, serving database `db` (its --db: ours, cgal).
+  /// Throws ServerUnreachable if it does not come up.
+  explicit SpawnedServer(const std::filesystem::path& server, const std::string& db = "ours");
   ~SpawnedServer();
   SpawnedServer(const SpawnedServer&) = delete;
   SpawnedServer& operator=(const SpawnedServer&) = delete;

@@ -33,19 +33,19 @@ void check_dimension(std::int32_t dim, const char* call) {
 
 }  // namespace
 
-ModelIndex DbModel::index_of(std::uint64_t entity, const char* call) const {
+ModelIndex GeomModelApi::index_of(std::uint64_t entity, const char* call) const {
   if (entity == 0) throw DbError(ErrorCode::invalid_entity_handle, call, "the null model entity");
   return model_index(model(), entity, call);
 }
 
-std::int32_t DbModel::getNumOfType(std::int32_t dim) {
+std::int32_t GeomModelApi::getNumOfType(std::int32_t dim) {
   check_dimension(dim, "getNumOfType");
   std::int32_t n = 0;
   for (const auto& e : model().entities()) n += e.ref.dim == dim ? 1 : 0;
   return n;
 }
 
-void DbModel::getEntities(std::int32_t dim, std::vector<std::uint64_t>& entities) {
+void GeomModelApi::getEntities(std::int32_t dim, std::vector<std::uint64_t>& entities) {
   check_dimension(dim, "getEntities");
   entities.clear();
   for (std::size_t i = 0; i < model().size(); ++i) {
@@ -53,16 +53,16 @@ void DbModel::getEntities(std::int32_t dim, std::vector<std::uint64_t>& entities
   }
 }
 
-std::int32_t DbModel::getEntType(std::uint64_t entity) { return model().dim_of(index_of(entity, "getEntType")); }
+std::int32_t GeomModelApi::getEntType(std::uint64_t entity) { return model().dim_of(index_of(entity, "getEntType")); }
 
-void DbModel::getEntArrType(std::span<const std::uint64_t> entities, std::vector<std::int32_t>& dims) {
+void GeomModelApi::getEntArrType(std::span<const std::uint64_t> entities, std::vector<std::int32_t>& dims) {
   dims.resize(entities.size());
   for (std::size_t i = 0; i < entities.size(); ++i) dims[i] = model().dim_of(index_of(entities[i], "getEntArrType"));
 }
 
-std::int32_t DbModel::getEntId(std::uint64_t entity) { return model().entity(index_of(entity, "getEntId")).ref.tag; }
+std::int32_t GeomModelApi::getEntId(std::uint64_t entity) { return model().entity(index_of(entity, "getEntId")).ref.tag; }
 
-void DbModel::getEntAdj(std::uint64_t entity, std::int32_t dimRequested, std::vector<std::uint64_t>& adjacent) {
+void GeomModelApi::getEntAdj(std::uint64_t entity, std::int32_t dimRequested, std::vector<std::uint64_t>& adjacent) {
   const char* call = "getEntAdj";
   const ModelIndex i = index_of(entity, call);
   check_dimension(dimRequested, call);

@@ -1,7 +1,9 @@
 #pragma once
 // DbModel and DbRelations: the Model (idl/geom.capnp) and Relations (idl/rel.capnp)
-// interfaces on the database's geometric model and classification. A model entity's handle
+// interfaces on the database's geometric model and classification (GeomModelApi: the Model
+// interface on any database's GeomModel). A model entity's handle
 // is its ModelIndex + 1, so that 0 stays "none".
+#include <functional>
 #include <memory>
 
 #include "api/mesh_instance.hpp"
@@ -15,9 +17,11 @@ std::uint64_t model_handle(db::ModelIndex index);
 /// naming call otherwise).
 db::ModelIndex model_index(const db::GeomModel& model, std::uint64_t handle, const char* call);
 
-class DbModel final : public idl::glue::ModelApi {
+/// The Model interface on a geometric model, whichever database holds it: `model` gives it
+/// at each call (a load may replace it).
+class GeomModelApi : public idl::glue::ModelApi {
  public:
-  explicit DbModel(std::shared_ptr<MeshInstance> instance) : instance_(std::move(instance)) {}
+  explicit GeomModelApi(std::function<const db::GeomModel&()> model) : model_(std::move(model)) {}
 
   std::int32_t getNumOfType(std::int32_t dim) override;
   void getEntities(std::int32_t dim, std::vector<std::uint64_t>& entities) override;
@@ -27,10 +31,17 @@ class DbModel final : public idl::glue::ModelApi {
   void getEntAdj(std::uint64_t entity, std::int32_t dimRequested, std::vector<std::uint64_t>& adjacent) override;
 
  private:
-  const db::GeomModel& model() const { return instance_->db().model(); }
+  const db::GeomModel& model() const { return model_(); }
   db::ModelIndex index_of(std::uint64_t entity, const char* call) const;
 
-  std::shared_ptr<MeshInstance> instance_;
+  std::function<const db::GeomModel&()> model_;
+};
+
+/// The Model interface on meshswap's database.
+class DbModel final : public GeomModelApi {
+ public:
+  explicit DbModel(std::shared_ptr<MeshInstance> instance)
+      : GeomModelApi([instance = std::move(instance)]() -> const db::GeomModel& { return instance->db().model(); }) {}
 };
 
 class DbRelations final : public idl::glue::RelationsApi {

@@ -5,15 +5,18 @@
 #include "db/error.hpp"
 
 namespace meshswap::db {
-namespace {
 
-void load_model(const io::MeshData& data, GeomModel& model) {
+GeomModel model_of(const io::MeshData& data) {
   std::vector<io::ModelEntity> by_dim = data.model;
   std::stable_sort(by_dim.begin(), by_dim.end(),
                    [](const io::ModelEntity& a, const io::ModelEntity& b) { return a.ref.dim < b.ref.dim; });
+  GeomModel model;
   for (const io::ModelEntity& e : by_dim) model.add(e);
   model.physicals() = data.physicals;
+  return model;
 }
+
+namespace {
 
 /// A facet is listed in MeshData when it lies on the boundary, on an interface between two
 /// regions, or on a model entity of dimension dim-1 (an embedded model face).
@@ -28,7 +31,7 @@ bool listed(const MeshDb& db, std::uint32_t f) {
 
 MeshDb from_mesh_data(const io::MeshData& data) {
   MeshDb db(data.dim);
-  load_model(data, db.model());
+  db.model() = model_of(data);
   const GeomModel& model = db.model();
   const std::size_t cells = data.cell_count();
   db.reserve(data.vertex_count(), cells * static_cast<std::size_t>(data.dim + 1) / 2 + data.facet_count(), cells);

@@ -8,6 +8,8 @@ namespace meshswap::db {
 /// Builds a database from data satisfying the invariants of io/mesh_data.hpp. Facets not
 /// listed in the data are interior and classified on their cells' region.
 MeshDb from_mesh_data(const io::MeshData& data);
+/// The data's geometric model (entities by rising dimension, physical groups as read).
+GeomModel model_of(const io::MeshData& data);
 
 /// The live mesh as flat arrays: vertices and cells in slot order (renumbered densely), the
 /// boundary, interface and model-face facets listed, the model and physical groups as read.

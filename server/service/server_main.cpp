@@ -1,6 +1,6 @@
-// meshswap-server --listen unix:PATH | tcp:[HOST:]PORT [--mesh FILE]
+// meshswap-server --listen unix:PATH | tcp:[HOST:]PORT [--mesh FILE] [--db ours|cgal]
 //
-// Serves meshswap's mesh database over Cap'n Proto RPC: each client gets the Service
+// Serves meshswap's mesh database (or CGAL's, --db cgal) over Cap'n Proto RPC: each client gets the Service
 // interface (idl/service.capnp), makes meshes of its own (freed when it goes) or shares the
 // one given by --mesh, and runs the swap itself or asks the server's Swap service to.
 // Several clients at once; one client's failure or death never stops the others.
@@ -19,19 +19,24 @@
 
 #include "api/mesh_instance.hpp"
 #include "api/mesh_file.hpp"
+#include "cgal/cgal_idl_3.hpp"
+#include "db/error.hpp"
 #include "service/address.hpp"
 #include "service/mesh_service.hpp"
 #include "support/huge_page_heap.hpp"
 
 namespace {
 
-constexpr const char* kHelp = R"(usage: meshswap-server --listen ADDRESS [--mesh FILE]
+constexpr const char* kHelp = R"(usage: meshswap-server --listen ADDRESS [--mesh FILE] [--db ours|cgal]
 
 Serves meshes over Cap'n Proto RPC (idl/service.capnp) until SIGTERM or SIGINT.
   --listen unix:PATH       a Unix socket, created owner-only (a stale socket file is replaced)
   --listen tcp:PORT        TCP on 127.0.0.1 (loopback only); PORT 0 picks a free port
   --listen tcp:HOST:PORT   TCP on HOST: an explicit choice (0.0.0.0 listens on every interface)
-  --mesh FILE              a mesh every client can open (Service.sharedMesh)
+  --mesh FILE              a mesh every client can open (Service.sharedMesh; --db ours only)
+  --db ours|cgal           the database of the meshes clients make (Service.newMesh): meshswap's
+                           own (the default) or CGAL's (3D: a Mesh_complex_3_in_triangulation_3;
+                           what it offers of the Mesh interface: the README, "--db cgal")
 There is no authentication: anyone who can reach the address can read, change and save
 meshes, and make the server read and write files as its own user. Prefer a Unix socket.
 Prints "listening on ADDRESS" on stdout once it accepts connections.
@@ -41,6 +46,7 @@ exit codes: 0 stopped by a signal, 2 usage, 3 bad input (address or mesh file)
 struct Options {
   std::string listen;
   std::optional<std::string> mesh;
+  std::string db = "ours";
 };
 
 std::optional<Options> parse(int argc, char** argv) {
@@ -51,8 +57,8 @@ std::optional<Options> parse(int argc, char** argv) {
       std::cout << kHelp;
       std::exit(0);
     }
-    if ((a == "--listen" || a == "--mesh") && i + 1 < argc) {
-      (a == "--listen" ? o.listen : o.mesh.emplace()) = argv[++i];
+    if ((a == "--listen" || a == "--mesh" || a == "--db") && i + 1 < argc) {
+      (a == "--listen" ? o.listen : a == "--db" ? o.db : o.mesh.emplace()) = argv[++i];
       continue;
     }
     std::cerr << "meshswap-server: unexpected argument '" << a << "' (see --help)\n";
@@ -62,7 +68,28 @@ std::optional<Options> parse(int argc, char** argv) {
     std::cerr << "meshswap-server: --listen ADDRESS is required (see --help)\n";
     return std::nullopt;
   }
+  if (o.db != "ours" && o.db != "cgal") {
+    std::cerr << "meshswap-server: unknown database '" << o.db << "' (ours, cgal)\n";
+    return std::nullopt;
+  }
+  if (o.db == "cgal" && o.mesh) {
+    std::cerr << "meshswap-server: --mesh serves meshswap's own database (not with --db cgal)\n";
+    return std::nullopt;
+  }
   return o;
+}
+
+/// newMesh on CGAL's database: 3D meshes only.
+meshswap::service::NewMesh new_mesh_on(const std::string& db) {
+  using namespace meshswap;
+  if (db != "cgal") return {};
+  return [](std::int32_t dim, auto& mesh, auto& model, auto& relations) {
+    if (dim != 3) throw db::DbError(db::ErrorCode::not_supported, "newMesh", "the CGAL database serves 3D meshes");
+    cgal::CgalIdl3 made = cgal::new_cgal_idl_3();
+    mesh = made.mesh;
+    model = made.model;
+    relations = made.relations;
+  };
 }
 
 std::shared_ptr<meshswap::api::MeshInstance> load_shared(const std::optional<std::string>& file) {
@@ -86,7 +113,7 @@ int serve(const Options& options) {
   umask(old_mask);
 
   capnp::TwoPartyServer server(
-      kj::heap<idl::glue::ServiceSkeleton>(std::make_shared<service::MeshService>(shared), &io.waitScope));
+      kj::heap<idl::glue::ServiceSkeleton>(std::make_shared<service::MeshService>(shared, new_mesh_on(options.db)), &io.waitScope));
   auto serving = server.listen(*listener);
   service::Address actual = address;
   if (address.kind == service::Address::Kind::tcp) actual.port = static_cast<int>(listener->getPort());

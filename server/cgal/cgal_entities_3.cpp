@@ -1,0 +1,177 @@
+#include "cgal_entities_3.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "db/convert.hpp"
+#include "db/error.hpp"
+
+namespace meshswap::cgal {
+
+using db::DbError;
+using db::ErrorCode;
+
+namespace {
+
+std::unique_ptr<CgalMesh3> loaded(const io::MeshData& data) {
+  auto mesh = std::make_unique<CgalMesh3>();
+  load(*mesh, data);
+  return mesh;
+}
+
+[[noreturn]] void no_such(const char* what, std::uint64_t h, const char* call) {
+  throw DbError(ErrorCode::invalid_entity_handle, call,
+                std::string("no live ") + what + " with handle " + std::to_string(h) + " in the CGAL mesh");
+}
+
+/// The handles of the model entities `refs` names, in its order.
+std::vector<std::uint64_t> handles_of(const db::GeomModel& model, const std::vector<io::ModelRef>& refs) {
+  std::vector<std::uint64_t> out;
+  for (const io::ModelRef& r : refs) out.push_back(static_cast<std::uint64_t>(model.at(r, "CgalEntities3")) + 1);
+  return out;
+}
+
+}  // namespace
+
+CgalEntities3::CgalEntities3(const io::MeshData& data)
+    : mesh_(loaded(data)), view_(mesh_->c3t3), model_(db::model_of(mesh_->rest)) {
+  region_handles_ = handles_of(model_, mesh_->regions);
+  patch_handles_ = handles_of(model_, mesh_->patches);
+}
+
+// ---- handles <-> CGAL -----------------------------------------------------------------------
+
+CgalEntities3::Id CgalEntities3::cell_id(Cell c) {
+  const std::size_t stamp = c->time_stamp();
+  if (stamp >= cell_of_stamp_.size()) cell_of_stamp_.resize(std::max(stamp + 1, 2 * cell_of_stamp_.size()));
+  cell_of_stamp_[stamp] = c;
+  return tagged(Kind::cell, stamp);
+}
+
+CgalEntities3::Id CgalEntities3::facet_id(const Face& f) {
+  const auto [it, added] = number_of_facet_.try_emplace(f, facet_of_number_.size());
+  if (added) {
+    facet_of_number_.push_back(f);
+    facet_retired_.push_back(0);
+  }
+  return tagged(Kind::facet, it->second);
+}
+
+// A stamp names a live cell while the cell recorded for it is in use, still carries that
+// stamp (CGAL gives reused memory a new one) and is in the complex.
+bool CgalEntities3::live_cell(std::uint64_t stamp) const {
+  if (stamp >= cell_of_stamp_.size()) return false;
+  const Cell c = cell_of_stamp_[stamp];
+  return c != Cell() && mesh_->c3t3.triangulation().tds().cells().is_used(c) && c->time_stamp() == stamp &&
+         mesh_->c3t3.is_in_complex(c);
+}
+
+std::optional<std::size_t> CgalEntities3::live_facet(std::uint64_t number) const {
+  if (number >= facet_of_number_.size() || facet_retired_[number] != 0) return std::nullopt;
+  return static_cast<std::size_t>(number);
+}
+
+CgalEntities3::Vertex CgalEntities3::vertex(Id h, const char* call) const {
+  if (kind_of(h) != Kind::vertex || number_of(h) >= mesh_->vertices.size()) no_such("vertex", h, call);
+  return mesh_->vertices[number_of(h)];
+}
+
+CgalEntities3::Cell CgalEntities3::cell(Id h, const char* call) const {
+  if (kind_of(h) != Kind::cell || !live_cell(number_of(h))) no_such("cell", h, call);
+  return cell_of_stamp_[number_of(h)];
+}
+
+CgalEntities3::Face CgalEntities3::facet(Id h, const char* call) const {
+  const auto at = kind_of(h) == Kind::facet ? live_facet(number_of(h)) : std::nullopt;
+  if (!at) no_such("facet", h, call);
+  return facet_of_number_[*at];
+}
+
+bool CgalEntities3::is_live(Id h) const {
+  switch (kind_of(h)) {
+    case Kind::vertex: return number_of(h) < mesh_->vertices.size();
+    case Kind::cell: return live_cell(number_of(h));
+    case Kind::facet: return live_facet(number_of(h)).has_value();
+    default: return false;
+  }
+}
+
+// ---- classification -----------------------------------------------------------------------
+
+CgalEntities3::Id CgalEntities3::model_handle(const Model& m) const {
+  const auto& by_index = m.dim == 3 ? region_handles_ : patch_handles_;
+  const int index = m.dim == 3 ? m.region : m.patch;
+  return index >= 1 && static_cast<std::size_t>(index) <= by_index.size() ? by_index[index - 1] : 0;
+}
+
+CgalEntities3::Model CgalEntities3::model_face(Id handle, const char* call) const {
+  if (handle == 0) return Model{2, {}, {}};
+  const auto at = std::find(patch_handles_.begin(), patch_handles_.end(), handle);
+  if (at == patch_handles_.end())
+    throw DbError(ErrorCode::invalid_entity_handle, call,
+                  "model entity " + std::to_string(handle) + " is not a model face of the CGAL mesh's boundary");
+  return Model{2, {}, static_cast<int>(at - patch_handles_.begin()) + 1};
+}
+
+CgalEntities3::Id CgalEntities3::classification(Id h, const char* call) const {
+  switch (kind_of(h)) {
+    case Kind::vertex: {
+      const Vertex v = vertex(h, call);
+      const auto m = model_.find(mesh_->rest.vertex_class[v->time_stamp() - 1]);
+      return m ? static_cast<Id>(*m) + 1 : 0;
+    }
+    case Kind::cell: return model_handle(view_.cell_region(cell(h, call)));
+    case Kind::facet: return model_handle(view_.face_model(facet(h, call)));
+    default: no_such("entity", h, call);
+  }
+}
+
+// ---- listing ----------------------------------------------------------------------------------
+
+std::vector<CgalEntities3::Id> CgalEntities3::vertices() {
+  std::vector<Id> out;
+  out.reserve(mesh_->vertices.size());
+  for (const Vertex& v : mesh_->vertices) out.push_back(vertex_id(v));
+  return out;
+}
+
+std::vector<CgalEntities3::Id> CgalEntities3::facets() {
+  std::vector<Id> out;
+  for (const Face& f : view_.faces_in_scope()) out.push_back(facet_id(f));
+  return out;
+}
+
+std::vector<CgalEntities3::Id> CgalEntities3::cells() {
+  std::vector<Id> out;
+  out.reserve(mesh_->c3t3.number_of_cells_in_complex());
+  for (auto c = mesh_->c3t3.cells_in_complex_begin(); c != mesh_->c3t3.cells_in_complex_end(); ++c) out.push_back(cell_id(c));
+  return out;
+}
+
+// ---- replacement ------------------------------------------------------------------------------
+
+std::vector<CgalEntities3::Cell> CgalEntities3::replace(std::span<const Cell> old_cells,
+                                                        std::span<const std::array<Vertex, 4>> new_cells,
+                                                        const Model& new_boundary) {
+  std::vector<Face> old_faces;
+  for (const Cell c : old_cells) {
+    for (const Face& f : view_.cell_faces(c)) old_faces.push_back(f);
+    if (c->time_stamp() < cell_of_stamp_.size()) cell_of_stamp_[c->time_stamp()] = Cell();
+  }
+  std::vector<Cell> made = view_.replace_cells(old_cells, new_cells, new_boundary);
+  std::vector<Face> new_faces;
+  for (const Cell c : made) {
+    cell_id(c);
+    for (const Face& f : view_.cell_faces(c)) new_faces.push_back(f);
+  }
+  for (const Face& f : old_faces) {
+    if (std::find(new_faces.begin(), new_faces.end(), f) != new_faces.end()) continue;
+    if (const auto it = number_of_facet_.find(f); it != number_of_facet_.end()) {
+      facet_retired_[it->second] = 1;
+      number_of_facet_.erase(it);
+    }
+  }
+  return made;
+}
+
+}  // namespace meshswap::cgal
