@@ -168,7 +168,8 @@ class VtkParser {
     for (std::int64_t i = 0; i < m; ++i) {
       const auto o = in_.integer(offsets, offset_type, i, 1);
       if (i == 0 && o != 0) in_.fail("OFFSETS of " + keyword + " starts at " + std::to_string(o) + ", not 0");
-      if (i > 0) cell_size(o - last, first_cell + i - 1);
+      if (o < 0) in_.fail("OFFSETS of " + keyword + " holds a negative offset, " + std::to_string(o));
+      if (i > 0) cell_size(o - last, first_cell + i - 1);  // both offsets >= 0: no overflow
       if (o > size)
         in_.fail("OFFSETS of " + keyword + " reaches " + std::to_string(o) + ", beyond the " + std::to_string(size) +
                  " point indices it declares");

@@ -3,6 +3,7 @@
 //  - meshes the tests build, written in the 5.1 layout by a test-side writer (vtk51_writer.hpp)
 //    and in the older layout by our own writer,
 //  - region tags and interface facets counted here from the cells.
+#include <cstdint>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -458,6 +459,13 @@ TEST_F(IoVtkReaderBad51, ACellOf21Points) {
 TEST_F(IoVtkReaderBad51, CellTypesCountDifferentFromTheCells) {
   expect_error([](Vtk51Content& v) { v.types.pop_back(); }, {"CELL_TYPES lists 5 types for 6 cells"});
   expect_error([](Vtk51Content& v) { v.types.push_back(10); }, {"CELL_TYPES lists 7 types for 6 cells"});
+}
+
+// A negative offset is refused before it is subtracted: the least int64 once overflowed the
+// cell size's subtraction (a fuzzer's find, kept in tests/fuzz/regressions).
+TEST_F(IoVtkReaderBad51, ANegativeOffset) {
+  expect_error([](Vtk51Content& v) { v.offsets[2] = INT32_MIN; }, {"OFFSETS of CELLS holds a negative offset"});
+  expect_error([](Vtk51Content& v) { v.offsets[3] = -4; }, {"OFFSETS of CELLS holds a negative offset, -4"});
 }
 
 // Two CELL_TYPES sections would give more types than cells (a fuzzer's find).
