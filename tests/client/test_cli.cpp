@@ -217,8 +217,9 @@ TEST(Cli, StatsOfRand1MatchesIndependentFigures) {
 namespace meshswap::testing {
 namespace {
 
-/// --db cgal: the file loaded into CGAL's C3T3 and swapped there gives the cells and the
-/// classification --db ours gives (listed in another order).
+/// --db cgal: the file loaded into CGAL and swapped there gives the cells and the
+/// classification --db ours gives (listed in another order): natively in 2D and 3D, and in 3D
+/// through the interfaces over CGAL, by every linkage (remote: a meshswap-server --db cgal).
 TEST(Cli, SwapInCgalGivesTheSameCellsAsInOurs) {
   TempDir dir;
   const auto in = dir / "in.msh", ours = dir / "ours.msh", cgal = dir / "cgal.msh";
@@ -229,22 +230,34 @@ TEST(Cli, SwapInCgalGivesTheSameCellsAsInOurs) {
               0);
     const std::string options = " --criterion delaunay,max-min-sine" + std::string(kind == "hole" ? "" : " --boundary-mutable");
     ASSERT_EQ(run_cli("swap '" + in.string() + "' '" + ours.string() + "'" + options).exit_code, 0);
-    const auto report = dir / "report.json";
-    const CliResult r = run_cli("swap '" + in.string() + "' '" + cgal.string() + "'" + options + " --db cgal --report '" +
-                                report.string() + "'");
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_NE(slurp(report).find("\"db\": \"cgal\""), std::string::npos);
-    EXPECT_TRUE(as_sets(io::read_mesh(ours)) == as_sets(io::read_mesh(cgal))) << kind;
+    std::vector<std::string> ways{" --linkage native"};
+    if (kind != "hole")
+      ways.insert(ways.end(), {" --linkage bypass", " --linkage glue --call-pattern single",
+                               " --linkage remote --spawn-server", " --linkage remote --spawn-server --call-pattern single"});
+    for (const std::string& way : ways) {
+      const auto report = dir / "report.json";
+      const CliResult r = run_cli("swap '" + in.string() + "' '" + cgal.string() + "'" + options + way +
+                                  " --db cgal --report '" + report.string() + "'");
+      ASSERT_EQ(r.exit_code, 0) << kind << way << ": " << r.err;
+      EXPECT_NE(slurp(report).find("\"db\": \"cgal\""), std::string::npos);
+      EXPECT_TRUE(as_sets(io::read_mesh(ours)) == as_sets(io::read_mesh(cgal))) << kind << way;
+      std::filesystem::remove(cgal);
+    }
   }
 }
 
 TEST(Cli, WhatCgalDoesNotHoldYetIsAUsageError) {
   TempDir dir;
-  const auto cube = dir / "cube.msh", out = dir / "out.msh";
+  const auto cube = dir / "cube.msh", hole = dir / "hole.msh", out = dir / "out.msh";
   ASSERT_EQ(run_cli("generate random-cube '" + cube.string() + "' --points 50").exit_code, 0);
-  const CliResult glue = run_cli("swap '" + cube.string() + "' '" + out.string() + "' --db cgal --linkage glue");
-  EXPECT_EQ(glue.exit_code, 2);
-  EXPECT_NE(glue.err.find("--linkage native only"), std::string::npos) << glue.err;
+  ASSERT_EQ(run_cli("generate hole '" + hole.string() + "'").exit_code, 0);
+  const CliResult flat = run_cli("swap '" + hole.string() + "' '" + out.string() + "' --db cgal --linkage glue");
+  EXPECT_EQ(flat.exit_code, 2);
+  EXPECT_NE(flat.err.find("serve 3D meshes (2D: --linkage native)"), std::string::npos) << flat.err;
+  const CliResult connect = run_cli("swap '" + cube.string() + "' '" + out.string() +
+                                    "' --db cgal --linkage remote --connect unix:" + (dir / "none.sock").string());
+  EXPECT_EQ(connect.exit_code, 2);
+  EXPECT_NE(connect.err.find("needs --spawn-server"), std::string::npos) << connect.err;
   EXPECT_EQ(run_cli("swap '" + cube.string() + "' '" + out.string() + "' --db moab").exit_code, 2);
   EXPECT_FALSE(std::filesystem::exists(out));
 }
