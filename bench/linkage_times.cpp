@@ -9,7 +9,9 @@
 // --json FILE also writes every round's figures: mesh, cells, swaps, passes per step, and per
 // way its seconds in every round, median and ratio to native (in process also the CPU time's:
 // cpu_median, cpu_ratio). --cgal adds "cgal native": the swap in CGAL's C3T3 through the
-// view straight over it (server/cgal/; 2D or 3D), its load into CGAL not timed, as ours is not.
+// view straight over it (server/cgal/; 2D or 3D), its load into CGAL not timed, as ours is not;
+// and in 3D "cgal bypass" and "cgal glue" (single and block): the swap through the IDL's
+// interfaces over CGAL (server/cgal/cgal_idl_3.hpp).
 #include <time.h>
 
 #include <algorithm>
@@ -21,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "cgal/cgal_idl_3.hpp"
 #include "cgal_run.hpp"
 #include "cli_args.hpp"
 #include "io/text_file.hpp"
@@ -41,10 +44,11 @@ using namespace meshswap::cli;
 struct Way {
   Linkage linkage;
   views::CallPattern pattern;
-  bool in_cgal = false;  // native on CGAL's database
+  bool in_cgal = false;  // on CGAL's database
   std::string name() const {
-    if (in_cgal) return "cgal native";
-    return linkage == Linkage::native ? "native" : std::string(linkage_name(linkage)) + " " + call_pattern_name(pattern);
+    const std::string way =
+        linkage == Linkage::native ? "native" : std::string(linkage_name(linkage)) + " " + call_pattern_name(pattern);
+    return in_cgal ? "cgal " + way : way;
   }
 };
 
@@ -53,10 +57,17 @@ double median(std::vector<double> v) {
   return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
-std::vector<Way> ways(bool remote, bool single_remote, bool block_only, bool cgal) {
+/// cgal: native on CGAL (2D or 3D); cgal_idl: bypass and glue through the interfaces over
+/// CGAL too (3D).
+std::vector<Way> ways(bool remote, bool single_remote, bool block_only, bool cgal, bool cgal_idl) {
   using views::CallPattern;
   std::vector<Way> out{{Linkage::native, CallPattern::block}};
   if (cgal) out.push_back({Linkage::native, CallPattern::block, true});
+  for (Linkage l : {Linkage::bypass, Linkage::glue}) {
+    if (!cgal_idl) break;
+    if (!block_only) out.push_back({l, CallPattern::single, true});
+    out.push_back({l, CallPattern::block, true});
+  }
   for (Linkage l : {Linkage::bypass, Linkage::glue, Linkage::remote}) {
     for (CallPattern p : {CallPattern::single, CallPattern::block}) {
       if (p == CallPattern::single && block_only) continue;
@@ -139,7 +150,8 @@ int run(int argc, char** argv) {
   plan.boundary_mutable = args.has("boundary-mutable");
   const int runs = static_cast<int>(args.number("runs", 5, 1, 1000));
   const io::MeshData data = io::read_mesh(mesh);
-  const auto all = ways(!args.has("no-remote"), args.has("single-remote"), args.has("block-only"), args.has("cgal"));
+  const auto all = ways(!args.has("no-remote"), args.has("single-remote"), args.has("block-only"), args.has("cgal"),
+                        args.has("cgal") && data.dim == 3);
   std::unique_ptr<SpawnedServer> server;
   if (!args.has("no-remote")) server = std::make_unique<SpawnedServer>(server_beside_this_program());
   const auto out = std::filesystem::temp_directory_path() / "meshswap-linkage-times.msh";
@@ -154,6 +166,11 @@ int run(int argc, char** argv) {
         r = run_remote(mesh, out.string(), RemoteTarget{server->address(), false, ""}, ApiCalls{w.pattern, false}, plan);
         t.whole_wall[w.name()].push_back(wall_seconds() - wall);
         t.whole_cpu[w.name()].push_back(process_cpu_seconds() + server->cpu_seconds() - cpu);
+      } else if (w.in_cgal && w.linkage != Linkage::native) {
+        const cgal::CgalIdl3 idl = cgal::new_cgal_idl_3(data);
+        const double cpu = process_cpu_seconds();
+        r = run_through({idl.mesh, idl.model, idl.relations}, w.linkage, ApiCalls{w.pattern, false}, plan);
+        t.cpu[w.name()].push_back(process_cpu_seconds() - cpu);
       } else if (w.in_cgal) {
         double cpu = 0;
         r = data.dim == 2 ? run_in_cgal<cgal::CgalMesh2>(data, plan, cpu) : run_in_cgal<cgal::CgalMesh3>(data, plan, cpu);
@@ -165,7 +182,7 @@ int run(int argc, char** argv) {
         t.cpu[w.name()].push_back(process_cpu_seconds() - cpu);
       }
       seconds[w.name()].push_back(r.seconds);
-      if (w.linkage == Linkage::native) t.last = r;
+      if (w.linkage == Linkage::native && !w.in_cgal) t.last = r;
     }
     std::cerr << "round " << round + 1 << "/" << runs << " done\n";
   }
@@ -173,10 +190,10 @@ int run(int argc, char** argv) {
   if (auto json = args.value("json")) write_json(*json, mesh, data.cell_count(), t);
   const double native = median(seconds["native"]), native_cpu = median(t.cpu["native"]);
   std::printf("%s, %d rounds, medians of the swap time (transfers included)\n", mesh.c_str(), runs);
-  std::printf("%-16s %12s %10s %12s %10s\n", "way", "seconds", "/ native", "CPU seconds", "/ native");
+  std::printf("%-20s %12s %10s %12s %10s\n", "way", "seconds", "/ native", "CPU seconds", "/ native");
   for (const Way& w : all) {
     const double m = median(seconds[w.name()]);
-    std::printf("%-16s %12.4f %10.2f", w.name().c_str(), m, m / native);
+    std::printf("%-20s %12.4f %10.2f", w.name().c_str(), m, m / native);
     if (const auto c = t.cpu.find(w.name()); c != t.cpu.end()) {
       std::printf(" %12.4f %10.2f", median(c->second), median(c->second) / native_cpu);
     }
