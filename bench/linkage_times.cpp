@@ -10,8 +10,8 @@
 // way its seconds in every round, median and ratio to native (in process also the CPU time's:
 // cpu_median, cpu_ratio). --cgal adds "cgal native": the swap in CGAL's C3T3 through the
 // view straight over it (server/cgal/; 2D or 3D), its load into CGAL not timed, as ours is not;
-// and in 3D "cgal bypass" and "cgal glue" (single and block): the swap through the IDL's
-// interfaces over CGAL (server/cgal/cgal_idl_3.hpp).
+// and "cgal bypass" and "cgal glue" (single and block): the swap through the IDL's interfaces
+// over CGAL (server/cgal/cgal_idl.hpp).
 #include <time.h>
 
 #include <algorithm>
@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-#include "cgal/cgal_idl_3.hpp"
+#include "cgal/cgal_idl.hpp"
 #include "cgal_run.hpp"
 #include "cli_args.hpp"
 #include "io/text_file.hpp"
@@ -57,8 +57,7 @@ double median(std::vector<double> v) {
   return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
-/// cgal: native on CGAL (2D or 3D); cgal_idl: bypass and glue through the interfaces over
-/// CGAL too (3D).
+/// cgal: native on CGAL; cgal_idl: bypass and glue through the interfaces over CGAL too.
 std::vector<Way> ways(bool remote, bool single_remote, bool block_only, bool cgal, bool cgal_idl) {
   using views::CallPattern;
   std::vector<Way> out{{Linkage::native, CallPattern::block}};
@@ -151,7 +150,7 @@ int run(int argc, char** argv) {
   const int runs = static_cast<int>(args.number("runs", 5, 1, 1000));
   const io::MeshData data = io::read_mesh(mesh);
   const auto all = ways(!args.has("no-remote"), args.has("single-remote"), args.has("block-only"), args.has("cgal"),
-                        args.has("cgal") && data.dim == 3);
+                        args.has("cgal"));
   std::unique_ptr<SpawnedServer> server;
   if (!args.has("no-remote")) server = std::make_unique<SpawnedServer>(server_beside_this_program());
   const auto out = std::filesystem::temp_directory_path() / "meshswap-linkage-times.msh";
@@ -163,11 +162,11 @@ int run(int argc, char** argv) {
       SwapRun r;
       if (w.linkage == Linkage::remote) {
         const double wall = wall_seconds(), cpu = process_cpu_seconds() + server->cpu_seconds();
-        r = run_remote(mesh, out.string(), RemoteTarget{server->address(), false, ""}, ApiCalls{w.pattern, false}, plan);
+        r = run_remote(mesh, out.string(), RemoteTarget{server->address(), false, "", "ours", data.dim}, ApiCalls{w.pattern, false}, plan);
         t.whole_wall[w.name()].push_back(wall_seconds() - wall);
         t.whole_cpu[w.name()].push_back(process_cpu_seconds() + server->cpu_seconds() - cpu);
       } else if (w.in_cgal && w.linkage != Linkage::native) {
-        const cgal::CgalIdl3 idl = cgal::new_cgal_idl_3(data);
+        const cgal::CgalIdl idl = cgal::new_cgal_idl(data);
         const double cpu = process_cpu_seconds();
         r = run_through({idl.mesh, idl.model, idl.relations}, w.linkage, ApiCalls{w.pattern, false}, plan);
         t.cpu[w.name()].push_back(process_cpu_seconds() - cpu);

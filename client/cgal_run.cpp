@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "cgal/cgal_idl_3.hpp"
+#include "cgal/cgal_idl.hpp"
 #include "cgal/cgal_view_2d.hpp"
 #include "cgal/cgal_view_3d.hpp"
 #include "cgal/swap_in_place.hpp"
@@ -57,17 +57,17 @@ CgalSwap swap_in_cgal(const io::MeshData& data, const std::string& source, const
 
 CgalSwap swap_in_cgal_through(const io::MeshData& data, const std::string& source, Linkage linkage,
                               const ApiCalls& how, const SwapPlan& plan, const ProgressReport& progress) {
-  if (data.dim != 3) throw UsageError("--db cgal with --linkage " + std::string(linkage_name(linkage)) +
-                                      ": the interfaces over CGAL serve 3D meshes (2D: --linkage native)");
-  cgal::CgalIdl3 idl;
+  cgal::CgalIdl idl;
   try {
-    idl = cgal::new_cgal_idl_3(data);
+    idl = cgal::new_cgal_idl(data);
   } catch (const std::invalid_argument& e) {
     throw io::MeshFileError(source, std::string("CGAL: ") + e.what());
   }
   CgalSwap out;
   out.run = run_through({idl.mesh, idl.model, idl.relations}, linkage, how, plan, progress);
-  out.swapped = checked_contents(cgal::cgal_mesh_of(idl), source);
+  if (const std::string fault = cgal::validity_fault(idl); !fault.empty())
+    throw io::MeshFileError(source, "the mesh is not valid in CGAL after the swap: " + fault);
+  out.swapped = cgal::to_mesh_data(idl);
   return out;
 }
 

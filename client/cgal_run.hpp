@@ -28,8 +28,8 @@ struct CgalSwap {
 CgalSwap swap_in_cgal(const io::MeshData& data, const std::string& source, const SwapPlan& plan,
                       const ProgressReport& progress = {});
 
-/// The same through the IDL's interfaces over CGAL (server/cgal/cgal_idl_3.hpp), by
-/// `linkage` bypass or glue: 3D only (a UsageError for a 2D mesh).
+/// The same through the IDL's interfaces over CGAL (server/cgal/cgal_idl.hpp), by `linkage`
+/// bypass or glue.
 CgalSwap swap_in_cgal_through(const io::MeshData& data, const std::string& source, Linkage linkage,
                               const ApiCalls& how, const SwapPlan& plan, const ProgressReport& progress = {});
 

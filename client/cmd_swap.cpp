@@ -70,9 +70,9 @@ Prints the quality before and after (min/max angle, dihedral in 3D, 10-degree bi
                            cgal  CGAL's, swapped in place through a view straight over it:
                                  3D a Mesh_complex_3_in_triangulation_3, 2D a
                                  Constrained_triangulation_2 (model edges constrained);
-                                 3D every linkage (the IDL's interfaces over CGAL;
-                                 remote: with --spawn-server, a meshswap-server --db cgal),
-                                 2D --linkage native only
+                                 every linkage (bypass, glue: the IDL's interfaces over
+                                 CGAL; remote: with --spawn-server, a meshswap-server
+                                 --db cgal)
   --count-calls          bypass, glue, remote: count the interface calls per method (the
                          report's "calls"; the counting adds its own time)
 
@@ -174,10 +174,8 @@ int run_swap(int argc, char** argv) {
   io::check_output_format(out, format.value_or(io::OutputFormat::by_extension));  // before any work
   LoadedMesh loaded = load_mesh(in);
   std::cerr << describe_read_report(in, loaded.report);
-  if (in_cgal && *linkage != Linkage::native && loaded.db.dim() == 2)
-    throw UsageError(std::string("--db cgal with --linkage ") + linkage_name(*linkage) +
-                     ": the interfaces over CGAL serve 3D meshes (2D: --linkage native)");
   if (!format) format = default_output_format(out, loaded.report);
+  target.dim = loaded.db.dim();
   if (*format != io::OutputFormat::by_extension) target.save_options = std::string("format=") + io::output_format_name(*format);
   const MeshStats before = compute_stats(loaded.db);
   SwapRun run;

@@ -22,13 +22,13 @@ std::string kj_address_of(const std::string& text) {
   }
 }
 
-SwapRun swap_remotely(idl::glue::ServiceStub& service, const std::string& in, const std::string& out,
+SwapRun swap_remotely(idl::glue::ServiceStub& service, const std::string& in, const std::string& out, int dim,
                       const std::string& save_options, const ApiCalls& how, const SwapPlan& plan,
                       const ProgressReport& progress) {
   std::shared_ptr<idl::glue::MeshApi> mesh;
   std::shared_ptr<idl::glue::ModelApi> model;
   std::shared_ptr<idl::glue::RelationsApi> relations;
-  service.newMesh(3, mesh, model, relations);
+  service.newMesh(dim, mesh, model, relations);
   const std::uint64_t root = mesh->getRootSet();
   mesh->load(root, std::filesystem::absolute(in).string(), "");
   SwapRun run = run_swaps(views::ApiMesh{*mesh, *model, *relations}, how, plan, progress);
@@ -52,7 +52,7 @@ SwapRun run_remote(const std::string& in, const std::string& out, const RemoteTa
   }
   capnp::TwoPartyClient client(*stream);
   idl::glue::ServiceStub service(client.bootstrap().castAs<idl::Service>(), io.waitScope);
-  return swap_remotely(service, in, out, target.save_options, how, plan, progress);
+  return swap_remotely(service, in, out, target.dim, target.save_options, how, plan, progress);
 }
 
 }  // namespace meshswap::cli

@@ -22,6 +22,7 @@ struct RemoteTarget {
   bool spawn = false;                  // or start a meshswap-server of our own
   std::string save_options;            // Mesh.save's options for OUT ("" or "format=F")
   std::string db = "ours";             // the spawned server's database (its --db)
+  int dim = 3;                         // the mesh's dimension (Service.newMesh's)
 };
 
 SwapRun run_remote(const std::string& in, const std::string& out, const RemoteTarget& target,

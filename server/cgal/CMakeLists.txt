@@ -5,14 +5,14 @@ add_library(meshswap_cgal STATIC cgal_mesh_2.cpp cgal_mesh_3.cpp cgal_view_2d.cp
 target_include_directories(meshswap_cgal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(meshswap_cgal PUBLIC CGAL::CGAL meshswap_io meshswap_swap PRIVATE meshswap_warnings)
 
-# meshswap_cgal_idl: the IDL's Mesh, Model and Relations over CGAL's 3D database (cgal_idl_3.hpp),
-# for the bypass, glue and remote linkages.
+# meshswap_cgal_idl: the IDL's Mesh, Model and Relations over CGAL's database, 2D and 3D
+# (cgal_idl.hpp), for the bypass, glue and remote linkages.
 add_library(meshswap_cgal_idl STATIC
   cgal_cavity_check_3.cpp
+  cgal_entities_2.cpp
   cgal_entities_3.cpp
-  cgal_idl_3.cpp
-  cgal_mesh_api_3.cpp
-  cgal_mesh_cavities_3.cpp
+  cgal_idl.cpp
+  cgal_mesh_api.cpp
 )
 target_include_directories(meshswap_cgal_idl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(meshswap_cgal_idl PUBLIC meshswap_cgal meshswap_server_api meshswap_idl PRIVATE meshswap_warnings)

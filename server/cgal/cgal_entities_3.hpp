@@ -1,48 +1,47 @@
 #pragma once
-// CgalEntities3: a CgalMesh3 (cgal_mesh_3.hpp) with the IDL's handles on it, the state that
-// the Mesh, Model and Relations interfaces over CGAL share (cgal_idl_3.hpp).
+// CgalEntities3: a CgalMesh3 (cgal_mesh_3.hpp) with the IDL's handles on it (cgal_handles.hpp),
+// what the Mesh, Model and Relations interfaces over CGAL (cgal_idl.hpp) serve in 3D.
 //
-// CGAL stores no facets and reuses a deleted cell's memory; the IDL's handles are opaque
-// 64-bit values that never name another entity once theirs is gone. So:
+// CGAL stores no facets and reuses a deleted cell's memory; the IDL's handles never name
+// another entity once theirs is gone. So:
 //
-//   handle      kind (top byte) | number
-//   vertex      1 | its input place + 1            (CGAL never deletes a vertex in a swap)
-//   facet       2 | its entry in the facet table + 1: the table gives a facet a number the
-//                   first time one is asked of it, and retires the number when a
-//                   replacement deletes the facet (a facet made again later, on the same
-//                   vertices, gets a new number)
-//   cell        3 | its CGAL time stamp + 1: CGAL stamps every cell it makes with a new
-//                   number, so a reused cell's memory carries another stamp
-//   root set    4 | 1
-//   model       the model entity's place in the GeomModel + 1 (the Model interface's own
-//               handles: db::GeomModel, as on meshswap's database)
+//   vertex  its input place (CGAL never deletes a vertex in a swap)
+//   facet   its entry in a facet table: the table numbers a facet the first time one asks
+//           of it, and retires the number when a replacement deletes the facet (a facet made
+//           again later, on the same vertices, gets a new number)
+//   cell    its CGAL time stamp: CGAL stamps every cell it makes with a new number, so reused
+//           memory carries another stamp
+//   model   the model entity's place in the GeomModel + 1 (the Model interface's handles, as
+//           on meshswap's database)
 //
 // The facets of the mesh are the facets of the complex's cells; the cells are the complex's.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <span>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
+#include "cgal_handles.hpp"
 #include "cgal_mesh_3.hpp"
 #include "cgal_view_3d.hpp"
 #include "db/geom_model.hpp"
+#include "mesh.capnp.h"
 
 namespace meshswap::cgal {
 
 class CgalEntities3 {
  public:
+  static constexpr int kDim = 3;
+  using Mesh = CgalMesh3;
   using View = CgalView3D<Complex3>;
   using Vertex = View::Vertex;
   using Cell = View::Cell;
   using Face = View::Face;
   using Model = View::Model;
-  using Id = std::uint64_t;
-
-  enum class Kind : std::uint8_t { none = 0, vertex = 1, facet = 2, cell = 3, set = 4 };
-  static constexpr Id kRootSet = (Id{4} << 56) | 1;
-  static Kind kind_of(Id h) { return static_cast<Kind>(h >> 56); }
+  using NewCell = std::array<Vertex, 4>;
 
   /// Throws std::invalid_argument when CGAL refuses the data (cgal::load).
   explicit CgalEntities3(const io::MeshData& data);
@@ -52,7 +51,6 @@ class CgalEntities3 {
   CgalMesh3& mesh() { return *mesh_; }
   const CgalMesh3& mesh() const { return *mesh_; }
   View& view() { return view_; }
-  const View& view() const { return view_; }
   const db::GeomModel& model() const { return model_; }
 
   // ---- handles <-> CGAL ---------------------------------------------------------------------
@@ -64,36 +62,39 @@ class CgalEntities3 {
   Cell cell(Id h, const char* call) const;
   Face facet(Id h, const char* call) const;
   bool is_live(Id h) const;
+  std::array<double, 3> coords(Vertex v) const { return view_.coords(v); }
 
-  // ---- classification ---------------------------------------------------------------------
-  /// The model handle (0: none) of a model entity of the view, and back.
-  Id model_handle(const Model& m) const;
-  /// 0 gives the "no model face" value (patch 0); another handle must name a model face
-  /// that is one of the complex's surface patches.
-  Model model_face(Id handle, const char* call) const;
+  // ---- classification -----------------------------------------------------------------------
   /// The entity's model handle (0 for none).
   Id classification(Id h, const char* call) const;
+  /// A cavity's newBoundaries entry: 0, or a model face that is one of the complex's surface
+  /// patches.
+  Model model_face(Id handle, const char* call) const;
 
-  // ---- listing ----------------------------------------------------------------------------
+  // ---- listing and adjacency (idl/mesh.capnp's getEntAdj) -----------------------------------
   std::vector<Id> vertices();
   std::vector<Id> facets();  // each facet of the complex's cells once
   std::vector<Id> cells();
+  /// A cell: its vertices (CGAL's order, positive) or facets (facet i opposite vertex i). A
+  /// facet: its vertices in rising input place (reversed when its one cell sees them from
+  /// inside) or its cells (the one it faces out of first). A vertex: the cells around it.
+  void adjacent(Id entity, idl::EntityType type, std::vector<Id>& out, const char* call);
 
-  /// A cavity's replacement, as the view makes it: the facets of old_cells that no new cell
-  /// has go (their numbers retired), the old cells' stamps are forgotten. Returns the new cells.
-  std::vector<Cell> replace(std::span<const Cell> old_cells, std::span<const std::array<Vertex, 4>> new_cells,
-                            const Model& new_boundary);
+  /// Checks the cavity whole (cgal_cavity_check_3.hpp: a DbError naming `where`), then
+  /// replaces it: the facets of old_cells that no new cell has go (their numbers retired).
+  /// The new cells' handles, and their facets' (4 each), are appended to cells and facets.
+  void apply_cavity(std::span<const Cell> old_cells, std::span<const NewCell> new_cells, const Model& new_boundary,
+                    const std::string& where, std::vector<Id>& cells, std::vector<Id>& facets);
 
  private:
-  static Id tagged(Kind k, std::uint64_t number) { return (Id{static_cast<std::uint8_t>(k)} << 56) | (number + 1); }
-  static std::uint64_t number_of(Id h) { return (h & ((Id{1} << 56) - 1)) - 1; }
+  Id model_handle(const Model& m) const;
   bool live_cell(std::uint64_t stamp) const;
   std::optional<std::size_t> live_facet(std::uint64_t number) const;
 
   std::unique_ptr<CgalMesh3> mesh_;
   View view_;
   db::GeomModel model_;
-  std::vector<Id> region_handles_, patch_handles_;  // by subdomain / surface patch index
+  std::vector<Id> region_handles_, patch_handles_;  // by subdomain / surface patch index - 1
   std::vector<Cell> cell_of_stamp_;                 // Cell() where none (or gone)
   std::vector<Face> facet_of_number_;
   std::vector<std::uint8_t> facet_retired_;

@@ -31,6 +31,7 @@ namespace meshswap::cgal {
 struct FaceInfo2 {
   int region = 0;                   // 0: not a face of the mesh
   std::array<int, 3> edge_model{};  // per edge (opposite vertex i): 0, or model edge index + 1
+  std::uint64_t serial = 0;         // the IDL's number of the face (cgal_entities_2.hpp); 0: none yet
 };
 
 using Kernel2 = CGAL::Exact_predicates_inexact_constructions_kernel;

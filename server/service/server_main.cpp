@@ -19,7 +19,7 @@
 
 #include "api/mesh_instance.hpp"
 #include "api/mesh_file.hpp"
-#include "cgal/cgal_idl_3.hpp"
+#include "cgal/cgal_idl.hpp"
 #include "db/error.hpp"
 #include "service/address.hpp"
 #include "service/mesh_service.hpp"
@@ -35,8 +35,9 @@ Serves meshes over Cap'n Proto RPC (idl/service.capnp) until SIGTERM or SIGINT.
   --listen tcp:HOST:PORT   TCP on HOST: an explicit choice (0.0.0.0 listens on every interface)
   --mesh FILE              a mesh every client can open (Service.sharedMesh; --db ours only)
   --db ours|cgal           the database of the meshes clients make (Service.newMesh): meshswap's
-                           own (the default) or CGAL's (3D: a Mesh_complex_3_in_triangulation_3;
-                           what it offers of the Mesh interface: the README, "--db cgal")
+                           own (the default) or CGAL's (a Mesh_complex_3_in_triangulation_3 in
+                           3D, a Constrained_triangulation_2 in 2D; what it offers of the Mesh
+                           interface: the README, "CGAL, the worked example")
 There is no authentication: anyone who can reach the address can read, change and save
 meshes, and make the server read and write files as its own user. Prefer a Unix socket.
 Prints "listening on ADDRESS" on stdout once it accepts connections.
@@ -79,13 +80,12 @@ std::optional<Options> parse(int argc, char** argv) {
   return o;
 }
 
-/// newMesh on CGAL's database: 3D meshes only.
+/// newMesh on CGAL's database.
 meshswap::service::NewMesh new_mesh_on(const std::string& db) {
   using namespace meshswap;
   if (db != "cgal") return {};
   return [](std::int32_t dim, auto& mesh, auto& model, auto& relations) {
-    if (dim != 3) throw db::DbError(db::ErrorCode::not_supported, "newMesh", "the CGAL database serves 3D meshes");
-    cgal::CgalIdl3 made = cgal::new_cgal_idl_3();
+    cgal::CgalIdl made = cgal::new_cgal_idl(dim);
     mesh = made.mesh;
     model = made.model;
     relations = made.relations;

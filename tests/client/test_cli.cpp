@@ -218,8 +218,8 @@ namespace meshswap::testing {
 namespace {
 
 /// --db cgal: the file loaded into CGAL and swapped there gives the cells and the
-/// classification --db ours gives (listed in another order): natively in 2D and 3D, and in 3D
-/// through the interfaces over CGAL, by every linkage (remote: a meshswap-server --db cgal).
+/// classification --db ours gives (listed in another order), in 2D and 3D, by every linkage
+/// (bypass, glue: the interfaces over CGAL; remote: a meshswap-server --db cgal).
 TEST(Cli, SwapInCgalGivesTheSameCellsAsInOurs) {
   TempDir dir;
   const auto in = dir / "in.msh", ours = dir / "ours.msh", cgal = dir / "cgal.msh";
@@ -230,10 +230,9 @@ TEST(Cli, SwapInCgalGivesTheSameCellsAsInOurs) {
               0);
     const std::string options = " --criterion delaunay,max-min-sine" + std::string(kind == "hole" ? "" : " --boundary-mutable");
     ASSERT_EQ(run_cli("swap '" + in.string() + "' '" + ours.string() + "'" + options).exit_code, 0);
-    std::vector<std::string> ways{" --linkage native"};
-    if (kind != "hole")
-      ways.insert(ways.end(), {" --linkage bypass", " --linkage glue --call-pattern single",
-                               " --linkage remote --spawn-server", " --linkage remote --spawn-server --call-pattern single"});
+    const std::vector<std::string> ways{" --linkage native", " --linkage bypass", " --linkage glue --call-pattern single",
+                                        " --linkage remote --spawn-server",
+                                        " --linkage remote --spawn-server --call-pattern single"};
     for (const std::string& way : ways) {
       const auto report = dir / "report.json";
       const CliResult r = run_cli("swap '" + in.string() + "' '" + cgal.string() + "'" + options + way +
@@ -246,14 +245,10 @@ TEST(Cli, SwapInCgalGivesTheSameCellsAsInOurs) {
   }
 }
 
-TEST(Cli, WhatCgalDoesNotHoldYetIsAUsageError) {
+TEST(Cli, ARemoteCgalNeedsItsOwnServerAndAnUnknownDatabaseIsAUsageError) {
   TempDir dir;
-  const auto cube = dir / "cube.msh", hole = dir / "hole.msh", out = dir / "out.msh";
+  const auto cube = dir / "cube.msh", out = dir / "out.msh";
   ASSERT_EQ(run_cli("generate random-cube '" + cube.string() + "' --points 50").exit_code, 0);
-  ASSERT_EQ(run_cli("generate hole '" + hole.string() + "'").exit_code, 0);
-  const CliResult flat = run_cli("swap '" + hole.string() + "' '" + out.string() + "' --db cgal --linkage glue");
-  EXPECT_EQ(flat.exit_code, 2);
-  EXPECT_NE(flat.err.find("serve 3D meshes (2D: --linkage native)"), std::string::npos) << flat.err;
   const CliResult connect = run_cli("swap '" + cube.string() + "' '" + out.string() +
                                     "' --db cgal --linkage remote --connect unix:" + (dir / "none.sock").string());
   EXPECT_EQ(connect.exit_code, 2);

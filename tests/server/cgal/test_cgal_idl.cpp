@@ -1,5 +1,6 @@
-// The IDL's interfaces over CGAL (server/cgal/cgal_idl_3.hpp): a mesh swapped through them,
-// by bypass and glue in both call patterns, gives the cells a native swap in ours gives; the
+// The IDL's interfaces over CGAL (server/cgal/cgal_idl.hpp): a mesh swapped through them,
+// 2D or 3D, by bypass and glue in both call patterns, gives the cells a native swap in ours
+// gives; the
 // handles never name another entity once theirs is gone; the cavity calls refuse a cavity
 // that would break the mesh and leave it as it was; the calls this database does not offer
 // say so (notSupported), and so do bad handles and files.
@@ -14,9 +15,11 @@
 #include <unistd.h>
 
 #include "cells_and_facets.hpp"
-#include "cgal/cgal_idl_3.hpp"
+#include "cgal/cgal_idl.hpp"
 #include "cgal_run.hpp"
 #include "db/convert.hpp"
+#include "degrade.hpp"
+#include "gen/shapes.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh_invariants.hpp"
 #include "random_meshes.hpp"
@@ -53,7 +56,7 @@ void expect_same_cells_through_cgal(const io::MeshData& start, const cli::SwapPl
       const cli::CgalSwap in_cgal = cli::swap_in_cgal_through(start, what, linkage, {pattern, false}, plan);
       EXPECT_EQ(in_cgal.run.swaps(), ours_run.swaps()) << way;
       EXPECT_TRUE(as_sets(in_cgal.swapped) == expected) << way << ": other cells through CGAL's interfaces";
-      EXPECT_EQ(swap_broke(invariants_of(start), invariants_of(in_cgal.swapped), !plan.boundary_mutable),
+      EXPECT_EQ(swap_broke(invariants_of(start), invariants_of(in_cgal.swapped), start.dim == 2 || !plan.boundary_mutable),
                 std::vector<std::string>{})
           << way;
     }
@@ -70,6 +73,36 @@ TEST(CgalIdl, RandomMeshesSwapToTheSameCellsAsInOurs) {
       expect_same_cells_through_cgal(start, plan_of({Criterion::delaunay, Criterion::max_min_sine}, true),
                                      name + ", delaunay,max-min-sine in blocks");
     }
+  }
+}
+
+TEST(CgalIdl, RandomSquaresSwapToTheSameCellsAsInOurs) {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    for (int regions : {1, 2}) {
+      const io::MeshData start = random_square_mesh(seed, regions);
+      const std::string name = "seed " + std::to_string(seed) + ", " + describe(start);
+      for (Criterion c : {Criterion::delaunay, Criterion::max_min_sine, Criterion::min_max_angle})
+        expect_same_cells_through_cgal(start, plan_of({c}), name + ", " + swap::criterion_name(c));
+    }
+  }
+}
+
+/// The paper's 2D meshes made poor as meshswap generate makes them, and a user's own measure
+/// (the generator's worsening one) on the good ones.
+TEST(CgalIdl, HoleAndCircleSwapToTheSameCellsAsInOurs) {
+  for (const auto& [name, good] : {std::pair<std::string, io::MeshData>{"hole", gen::hole_mesh(1)},
+                                   {"circle", gen::circle_mesh(1)}}) {
+    db::MeshDb poor = db::from_mesh_data(good);
+    cli::degrade_2d(poor);
+    const io::MeshData start = db::to_mesh_data(poor);
+    for (Criterion c : {Criterion::delaunay, Criterion::max_min_sine, Criterion::min_max_angle})
+      expect_same_cells_through_cgal(start, plan_of({c}), name + ", " + swap::criterion_name(c));
+    expect_same_cells_through_cgal(start, plan_of({Criterion::delaunay, Criterion::max_min_sine}),
+                                   name + ", delaunay,max-min-sine");
+    const cli::WorseningMeasure worsening;
+    cli::SwapPlan user = plan_of({Criterion::user});
+    user.user = &worsening;
+    expect_same_cells_through_cgal(good, user, name + ", a user's measure");
   }
 }
 
@@ -99,37 +132,83 @@ std::vector<Id> all_of(idl::glue::MeshApi& mesh, EntityType type) {
 }
 
 TEST(CgalIdl, HandlesOfDeletedEntitiesAreStaleAndNeverGivenAgain) {
-  const cgal::CgalIdl3 idl = cgal::new_cgal_idl_3(random_cube_mesh(2, 2));
-  idl::glue::MeshApi& mesh = *idl.mesh;
-  const std::vector<Id> cells_before = all_of(mesh, EntityType::REGION), facets_before = all_of(mesh, EntityType::FACE);
-  const cli::SwapRun run =
-      cli::run_through({idl.mesh, idl.model, idl.relations}, cli::Linkage::bypass,
-                       {views::CallPattern::block, false}, plan_of({Criterion::delaunay, Criterion::max_min_sine}));
-  ASSERT_GT(run.swaps(), 0u);
-  const std::vector<Id> cells_after = all_of(mesh, EntityType::REGION), facets_after = all_of(mesh, EntityType::FACE);
-  std::vector<Id> adjacent;
-  std::size_t stale = 0;
-  for (const auto& [before, after] : {std::pair{&cells_before, &cells_after}, std::pair{&facets_before, &facets_after}}) {
-    for (const Id h : *before) {
-      if (std::find(after->begin(), after->end(), h) != after->end()) continue;
-      ++stale;
-      EXPECT_EQ(code_of([&] { mesh.getEntAdj(h, EntityType::VERTEX, adjacent); }),
-                static_cast<int>(ErrorCode::invalid_entity_handle));
-      EXPECT_FALSE(mesh.isEntContained(mesh.getRootSet(), h));
+  for (const io::MeshData& start : {random_cube_mesh(2, 2), random_square_mesh(2, 2)}) {
+    SCOPED_TRACE(describe(start));
+    const cgal::CgalIdl idl = cgal::new_cgal_idl(start);
+    idl::glue::MeshApi& mesh = *idl.mesh;
+    const EntityType cell_type = start.dim == 3 ? EntityType::REGION : EntityType::FACE;
+    const EntityType facet_type = start.dim == 3 ? EntityType::FACE : EntityType::EDGE;
+    const std::vector<Id> cells_before = all_of(mesh, cell_type), facets_before = all_of(mesh, facet_type);
+    const cli::SwapRun run =
+        cli::run_through({idl.mesh, idl.model, idl.relations}, cli::Linkage::bypass,
+                         {views::CallPattern::block, false}, plan_of({Criterion::delaunay, Criterion::max_min_sine}));
+    ASSERT_GT(run.swaps(), 0u);
+    const std::vector<Id> cells_after = all_of(mesh, cell_type), facets_after = all_of(mesh, facet_type);
+    std::vector<Id> adjacent;
+    std::size_t stale = 0;
+    for (const auto& [before, after] : {std::pair{&cells_before, &cells_after}, std::pair{&facets_before, &facets_after}}) {
+      for (const Id h : *before) {
+        if (std::find(after->begin(), after->end(), h) != after->end()) continue;
+        ++stale;
+        EXPECT_EQ(code_of([&] { mesh.getEntAdj(h, EntityType::VERTEX, adjacent); }),
+                  static_cast<int>(ErrorCode::invalid_entity_handle));
+        EXPECT_FALSE(mesh.isEntContained(mesh.getRootSet(), h));
+      }
     }
-  }
-  EXPECT_GT(stale, 0u) << "the swap deleted cells and facets";
-  EXPECT_EQ(cgal::validity_fault(cgal::cgal_mesh_of(idl)), "");
-  for (const Id bad : {Id{0}, Id{12345}, (Id{3} << 56) | 999999999}) {
-    EXPECT_EQ(code_of([&] { mesh.getEntAdj(bad, EntityType::VERTEX, adjacent); }),
-              static_cast<int>(ErrorCode::invalid_entity_handle));
+    EXPECT_GT(stale, 0u) << "the swap deleted cells and facets";
+    EXPECT_EQ(cgal::validity_fault(idl), "");
+    for (const Id bad : {Id{0}, Id{12345}, (Id{3} << 56) | 999999999}) {
+      EXPECT_EQ(code_of([&] { mesh.getEntAdj(bad, EntityType::VERTEX, adjacent); }),
+                static_cast<int>(ErrorCode::invalid_entity_handle));
+    }
   }
 }
 
-TEST(CgalIdl, ACavityThatWouldBreakTheMeshIsRefusedAndChangesNothing) {
-  const cgal::CgalIdl3 idl = cgal::new_cgal_idl_3(random_cube_mesh(1, 1));
+/// replaceCavities of one cavity: the old cells, the new cells' vertices; the error's code
+/// and message (code 0 when accepted).
+std::pair<int, std::string> replace_one(idl::glue::MeshApi& mesh, const std::vector<Id>& old_cells,
+                                        const std::vector<Id>& new_vertices, int per) {
+  std::vector<Id> cells, facets;
+  try {
+    mesh.replaceCavities(mesh.getRootSet(), 0, old_cells, std::vector<std::uint32_t>(old_cells.size(), 0),
+                         std::vector<std::int32_t>{0, static_cast<std::int32_t>(old_cells.size())}, new_vertices,
+                         std::vector<std::int32_t>{0, static_cast<std::int32_t>(new_vertices.size()) / per},
+                         std::vector<Id>{0}, cells, facets);
+  } catch (const glue::ApiError& e) {
+    return {e.code(), e.what()};
+  }
+  return {0, ""};
+}
+
+TEST(CgalIdl, A2DCavityMustBeAnEdgeFlipThatKeepsTheMeshValid) {
+  const cgal::CgalIdl idl = cgal::new_cgal_idl(random_square_mesh(1, 1));
   idl::glue::MeshApi& mesh = *idl.mesh;
-  const auto before = as_sets(cgal::to_mesh_data(cgal::cgal_mesh_of(idl)));
+  const auto before = as_sets(cgal::to_mesh_data(idl));
+  // Two faces on a free edge (an edge with two faces: the mesh's inner edges are free).
+  std::vector<Id> sides, a, b;
+  for (const Id e : all_of(mesh, EntityType::EDGE)) {
+    mesh.getEntAdj(e, EntityType::FACE, sides);
+    if (sides.size() == 2) break;
+  }
+  ASSERT_EQ(sides.size(), 2u);
+  mesh.getEntAdj(sides[0], EntityType::VERTEX, a);
+  mesh.getEntAdj(sides[1], EntityType::VERTEX, b);
+  const auto refused = [&](const std::vector<Id>& olds, const std::vector<Id>& news, const char* why) {
+    const auto [code, message] = replace_one(mesh, olds, news, 3);
+    EXPECT_EQ(code, static_cast<int>(ErrorCode::entity_creation_error)) << why;
+    EXPECT_NE(message.find(why), std::string::npos) << message;
+  };
+  refused({sides[0]}, {a[0], a[1], a[2]}, "two faces for two");
+  refused(sides, {a[1], a[0], a[2], b[1], b[0], b[2]}, "not counter-clockwise");
+  refused(sides, {a[0], a[1], a[2], b[0], b[1], b[2]}, "already an edge of the mesh");
+  EXPECT_TRUE(as_sets(cgal::to_mesh_data(idl)) == before);
+  EXPECT_EQ(cgal::validity_fault(idl), "");
+}
+
+TEST(CgalIdl, ACavityThatWouldBreakTheMeshIsRefusedAndChangesNothing) {
+  const cgal::CgalIdl idl = cgal::new_cgal_idl(random_cube_mesh(1, 1));
+  idl::glue::MeshApi& mesh = *idl.mesh;
+  const auto before = as_sets(cgal::to_mesh_data(idl));
   const Id cell = all_of(mesh, EntityType::REGION).front();
   std::vector<Id> v, cells, facets;
   mesh.getEntAdj(cell, EntityType::VERTEX, v);
@@ -152,12 +231,12 @@ TEST(CgalIdl, ACavityThatWouldBreakTheMeshIsRefusedAndChangesNothing) {
                                    one, std::vector<Id>{0}, cells, facets);
             }),
             static_cast<int>(ErrorCode::invalid_entity_handle));  // oldMade 2: no such new cell
-  EXPECT_TRUE(as_sets(cgal::to_mesh_data(cgal::cgal_mesh_of(idl))) == before);
-  EXPECT_EQ(cgal::validity_fault(cgal::cgal_mesh_of(idl)), "");
+  EXPECT_TRUE(as_sets(cgal::to_mesh_data(idl)) == before);
+  EXPECT_EQ(cgal::validity_fault(idl), "");
 }
 
 TEST(CgalIdl, TheCallsItDoesNotOfferSaySo) {
-  const cgal::CgalIdl3 idl = cgal::new_cgal_idl_3(random_cube_mesh(1, 1));
+  const cgal::CgalIdl idl = cgal::new_cgal_idl(random_cube_mesh(1, 1));
   idl::glue::MeshApi& mesh = *idl.mesh;
   const Id cell = all_of(mesh, EntityType::REGION).front();
   Id made = 0;
@@ -192,7 +271,7 @@ TEST(CgalIdl, LoadRefusesWhatItCannotHoldNamingTheFile) {
   const auto square = dir / "square.msh", cube = dir / "cube.msh";
   io::write_mesh(random_square_mesh(1, 1), square.string());
   io::write_mesh(random_cube_mesh(1, 1), cube.string());
-  const cgal::CgalIdl3 idl = cgal::new_cgal_idl_3();
+  const cgal::CgalIdl idl = cgal::new_cgal_idl(3);
   idl::glue::MeshApi& mesh = *idl.mesh;
   const Id root = mesh.getRootSet();
   std::vector<Id> cells;

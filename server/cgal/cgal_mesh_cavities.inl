@@ -1,16 +1,15 @@
-// CgalMeshApi3: the cavity calls (replaceCavities and the cavity streams). A stream's
-// batches are applied as they come, on the caller's thread: its answers are collected later.
+// CgalMeshApi: the cavity calls (replaceCavities and the cavity streams), part of
+// cgal_mesh_api.cpp (which instantiates them for 2D and 3D). A stream's batches are applied
+// as they come, on the caller's thread: its answers are collected later.
 #include <string>
 
-#include "cgal_cavity_check_3.hpp"
-#include "cgal_mesh_api_3.hpp"
+#include "cgal_mesh_api.hpp"
 #include "db/error.hpp"
 
 namespace meshswap::cgal {
 
 using db::DbError;
 using db::ErrorCode;
-using Id = CgalMeshApi3::Id;
 
 namespace {
 
@@ -30,9 +29,11 @@ void check_offsets(std::span<const std::int32_t> offsets, std::size_t parts, std
 
 }  // namespace
 
-void CgalMeshApi3::apply_cavities(const Cavities& in, std::vector<Id>& cells, std::vector<Id>& facets,
+template <typename Entities>
+void CgalMeshApi<Entities>::apply_cavities(const Cavities& in, std::vector<Id>& cells, std::vector<Id>& facets,
                                   const char* call) {
-  CgalEntities3& m = mesh(call);
+  Entities& m = mesh(call);
+  constexpr std::size_t per = Entities::kDim + 1;
   if (in.oldOffsets.empty()) throw DbError(ErrorCode::bad_array_size, call, "oldOffsets is empty");
   const std::size_t cavities = in.oldOffsets.size() - 1;
   if (in.oldMade.size() != in.oldCells.size())
@@ -40,32 +41,28 @@ void CgalMeshApi3::apply_cavities(const Cavities& in, std::vector<Id>& cells, st
   if (in.newBoundaries.size() != cavities)
     throw DbError(ErrorCode::bad_array_size, call, "one newBoundaries entry per cavity expected");
   check_offsets(in.oldOffsets, cavities, in.oldCells.size(), 1, "oldOffsets", call);
-  check_offsets(in.newOffsets, cavities, in.newVertices.size(), 4, "newOffsets", call);
+  check_offsets(in.newOffsets, cavities, in.newVertices.size(), per, "newOffsets", call);
   for (std::size_t k = 0; k < cavities; ++k) {
     const std::string where = std::string(call) + " (cavity " + std::to_string(k) + ")";
-    std::vector<CgalEntities3::Cell> old_cells;
+    std::vector<typename Entities::Cell> old_cells;
     for (auto i = static_cast<std::size_t>(in.oldOffsets[k]); i < static_cast<std::size_t>(in.oldOffsets[k + 1]); ++i) {
       const std::uint32_t made = in.oldMade[i];
       if (made > cells.size())
         throw DbError(ErrorCode::invalid_entity_handle, where, "oldMade " + std::to_string(made) + ": no such new cell");
       old_cells.push_back(m.cell(made > 0 ? cells[made - 1] : in.oldCells[i], where.c_str()));
     }
-    std::vector<std::array<CgalEntities3::Vertex, 4>> new_cells;
+    std::vector<typename Entities::NewCell> new_cells;
     for (auto c = static_cast<std::size_t>(in.newOffsets[k]); c < static_cast<std::size_t>(in.newOffsets[k + 1]); ++c) {
-      std::array<CgalEntities3::Vertex, 4> v;
-      for (std::size_t j = 0; j < 4; ++j) v[j] = m.vertex(in.newVertices[4 * c + j], where.c_str());
+      typename Entities::NewCell v;
+      for (std::size_t j = 0; j < per; ++j) v[j] = m.vertex(in.newVertices[per * c + j], where.c_str());
       new_cells.push_back(v);
     }
-    const CgalEntities3::Model boundary = m.model_face(in.newBoundaries[k], where.c_str());
-    check_cgal_cavity(m, old_cells, new_cells, boundary, where);
-    for (const auto& c : m.replace(old_cells, new_cells, boundary)) {
-      cells.push_back(m.cell_id(c));
-      for (const auto& f : m.view().cell_faces(c)) facets.push_back(m.facet_id(f));
-    }
+    m.apply_cavity(old_cells, new_cells, m.model_face(in.newBoundaries[k], where.c_str()), where, cells, facets);
   }
 }
 
-void CgalMeshApi3::replaceCavities(Id set, Id tag, std::span<const Id> oldCells, std::span<const std::uint32_t> oldMade,
+template <typename Entities>
+void CgalMeshApi<Entities>::replaceCavities(Id set, Id tag, std::span<const Id> oldCells, std::span<const std::uint32_t> oldMade,
                                    std::span<const std::int32_t> oldOffsets, std::span<const Id> newVertices,
                                    std::span<const std::int32_t> newOffsets, std::span<const Id> newBoundaries,
                                    std::vector<Id>& cells, std::vector<Id>& cellFacets) {
@@ -79,14 +76,16 @@ void CgalMeshApi3::replaceCavities(Id set, Id tag, std::span<const Id> oldCells,
 
 // ---- cavity streams -----------------------------------------------------------------------------
 
-CgalInstance3::Stream& CgalMeshApi3::stream_of(Id stream, const char* call) {
+template <typename Entities>
+typename CgalInstance<Entities>::Stream& CgalMeshApi<Entities>::stream_of(Id stream, const char* call) {
   const auto it = instance_->streams.find(stream);
   if (it == instance_->streams.end())
     throw DbError(ErrorCode::invalid_argument, call, "no open cavity stream " + std::to_string(stream));
   return it->second;
 }
 
-Id CgalMeshApi3::openCavityStream(Id set, Id tag) {
+template <typename Entities>
+Id CgalMeshApi<Entities>::openCavityStream(Id set, Id tag) {
   const char* call = "openCavityStream";
   root_only(set, call);
   no_tag(tag, call);
@@ -96,10 +95,11 @@ Id CgalMeshApi3::openCavityStream(Id set, Id tag) {
   return handle;
 }
 
-void CgalMeshApi3::streamCavities(Id stream, std::span<const Id> oldCells, std::span<const std::uint32_t> oldMade,
+template <typename Entities>
+void CgalMeshApi<Entities>::streamCavities(Id stream, std::span<const Id> oldCells, std::span<const std::uint32_t> oldMade,
                                   std::span<const std::int32_t> oldOffsets, std::span<const Id> newVertices,
                                   std::span<const std::int32_t> newOffsets, std::span<const Id> newBoundaries) {
-  CgalInstance3::Stream& s = stream_of(stream, "streamCavities");
+  auto& s = stream_of(stream, "streamCavities");
   if (s.failure) throw *s.failure;
   try {
     apply_cavities({oldCells, oldMade, oldOffsets, newVertices, newOffsets, newBoundaries}, s.cells, s.facets,
@@ -110,8 +110,9 @@ void CgalMeshApi3::streamCavities(Id stream, std::span<const Id> oldCells, std::
   }
 }
 
-void CgalMeshApi3::collectCavities(Id stream, std::vector<Id>& cells, std::vector<Id>& cellFacets) {
-  CgalInstance3::Stream& s = stream_of(stream, "collectCavities");
+template <typename Entities>
+void CgalMeshApi<Entities>::collectCavities(Id stream, std::vector<Id>& cells, std::vector<Id>& cellFacets) {
+  auto& s = stream_of(stream, "collectCavities");
   if (s.failure) throw *s.failure;
   cells = std::move(s.cells);
   cellFacets = std::move(s.facets);
@@ -119,7 +120,8 @@ void CgalMeshApi3::collectCavities(Id stream, std::vector<Id>& cells, std::vecto
   s.facets.clear();
 }
 
-void CgalMeshApi3::closeCavityStream(Id stream) {
+template <typename Entities>
+void CgalMeshApi<Entities>::closeCavityStream(Id stream) {
   stream_of(stream, "closeCavityStream");
   instance_->streams.erase(stream);
 }

@@ -1,6 +1,7 @@
 #pragma once
-// CgalMeshApi3: the Mesh interface over a C3T3 (what it offers: cgal_idl_3.hpp). Its state,
-// CgalInstance3, is shared with the Model and Relations interfaces of the same mesh.
+// CgalMeshApi<Entities>: the Mesh interface over a mesh in CGAL's database, 2D
+// (cgal_entities_2.hpp) or 3D (cgal_entities_3.hpp); what it offers: cgal_idl.hpp. Its state,
+// a CgalInstance, is shared with the Model and Relations interfaces of the same mesh.
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -8,7 +9,8 @@
 #include <unordered_map>
 #include <vector>
 
-#include "cgal_entities_3.hpp"
+#include "cgal_handles.hpp"
+#include "io/mesh_data.hpp"
 #include "mesh.glue.hpp"
 #include "runtime/api_error.hpp"
 
@@ -21,9 +23,9 @@ using idl::StorageOrder;
 using idl::TagValueType;
 
 /// One mesh on CGAL: empty until Mesh.load; the iterators and cavity streams of its clients.
-struct CgalInstance3 {
-  using Id = std::uint64_t;
-  std::unique_ptr<CgalEntities3> entities;
+template <typename Entities>
+struct CgalInstance {
+  std::unique_ptr<Entities> entities;
   /// An iterator's entities, listed when it starts (it survives their deletion: the dead
   /// are skipped).
   struct Iterator {
@@ -41,16 +43,16 @@ struct CgalInstance3 {
   Id handles_given = 0;  // iterators and streams
 
   /// The mesh, or a DbError(failure) naming `call` while nothing is loaded.
-  CgalEntities3& loaded(const char* call);
+  Entities& loaded(const char* call);
 };
 
-class CgalMeshApi3 final : public idl::glue::MeshApi {
+template <typename Entities>
+class CgalMeshApi final : public idl::glue::MeshApi {
  public:
-  using Id = std::uint64_t;
-  explicit CgalMeshApi3(std::shared_ptr<CgalInstance3> instance) : instance_(std::move(instance)) {}
+  explicit CgalMeshApi(std::shared_ptr<CgalInstance<Entities>> instance) : instance_(std::move(instance)) {}
 
-  Id getRootSet() override { return CgalEntities3::kRootSet; }
-  std::int32_t getGeometricDimension() override { return 3; }
+  Id getRootSet() override { return kRootSet; }
+  std::int32_t getGeometricDimension() override { return Entities::kDim; }
   void load(Id set, std::string_view name, std::string_view options) override;
   void save(Id set, std::string_view name, std::string_view options) override;
 
@@ -132,17 +134,16 @@ class CgalMeshApi3 final : public idl::glue::MeshApi {
   [[noreturn]] static void not_offered(const char* call);
   [[noreturn]] static void no_sets(const char* call);
   [[noreturn]] static void no_tags(const char* call);
-  CgalEntities3& mesh(const char* call) { return instance_->loaded(call); }
+  Entities& mesh(const char* call) { return instance_->loaded(call); }
   /// The set must be the root set (the only one this database has).
   static void root_only(Id set, const char* call);
   std::vector<Id> entities_of(EntityType type, EntityTopology topo, const char* call);
-  void adjacent_of(Id entity, EntityType type, std::vector<Id>& out, const char* call);
   /// Applies the cavities, each checked whole first; the cells made and their facets are
   /// appended to cells and facets, where oldMade j > 0 names cells[j - 1].
   void apply_cavities(const Cavities& cavities, std::vector<Id>& cells, std::vector<Id>& facets, const char* call);
-  CgalInstance3::Stream& stream_of(Id stream, const char* call);
+  typename CgalInstance<Entities>::Stream& stream_of(Id stream, const char* call);
 
-  std::shared_ptr<CgalInstance3> instance_;
+  std::shared_ptr<CgalInstance<Entities>> instance_;
 };
 
 }  // namespace meshswap::cgal
