@@ -32,7 +32,7 @@ std::vector<std::uint64_t> handles_of(const db::GeomModel& model, const std::vec
 }  // namespace
 
 CgalEntities3::CgalEntities3(const io::MeshData& data)
-    : mesh_(loaded(data)), view_(mesh_->c3t3), model_(db::model_of(mesh_->rest)) {
+    : mesh_(loaded(data)), view_(mesh_->c3t3), model_(db::model_of(mesh_->rest)), cell_of_serial_(1) {
   region_handles_ = handles_of(model_, mesh_->regions);
   patch_handles_ = handles_of(model_, mesh_->patches);
 }
@@ -41,9 +41,12 @@ CgalEntities3::CgalEntities3(const io::MeshData& data)
 
 Id CgalEntities3::cell_id(Cell c) {
   const std::size_t stamp = c->time_stamp();
-  if (stamp >= cell_of_stamp_.size()) cell_of_stamp_.resize(std::max(stamp + 1, 2 * cell_of_stamp_.size()));
-  cell_of_stamp_[stamp] = c;
-  return tagged(Kind::cell, stamp);
+  if (stamp >= serial_of_stamp_.size()) serial_of_stamp_.resize(std::max(stamp + 1, 2 * serial_of_stamp_.size()));
+  if (serial_of_stamp_[stamp] == 0) {
+    serial_of_stamp_[stamp] = cell_of_serial_.size();
+    cell_of_serial_.push_back(c);
+  }
+  return tagged(Kind::cell, serial_of_stamp_[stamp]);
 }
 
 Id CgalEntities3::facet_id(const Face& f) {
@@ -55,13 +58,12 @@ Id CgalEntities3::facet_id(const Face& f) {
   return tagged(Kind::facet, it->second);
 }
 
-// A stamp names a live cell while the cell recorded for it is in use, still carries that
-// stamp (CGAL gives reused memory a new one) and is in the complex.
-bool CgalEntities3::live_cell(std::uint64_t stamp) const {
-  if (stamp >= cell_of_stamp_.size()) return false;
-  const Cell c = cell_of_stamp_[stamp];
-  return c != Cell() && mesh_->c3t3.triangulation().tds().cells().is_used(c) && c->time_stamp() == stamp &&
-         mesh_->c3t3.is_in_complex(c);
+// A serial names a live cell while its cell is not gone (apply_cavity forgets it) and in the
+// complex.
+bool CgalEntities3::live_cell(std::uint64_t serial) const {
+  if (serial == 0 || serial >= cell_of_serial_.size()) return false;
+  const Cell c = cell_of_serial_[serial];
+  return c != Cell() && mesh_->c3t3.is_in_complex(c);
 }
 
 std::optional<std::size_t> CgalEntities3::live_facet(std::uint64_t number) const {
@@ -76,7 +78,7 @@ CgalEntities3::Vertex CgalEntities3::vertex(Id h, const char* call) const {
 
 CgalEntities3::Cell CgalEntities3::cell(Id h, const char* call) const {
   if (kind_of(h) != Kind::cell || !live_cell(number_of(h))) no_such("cell", h, call);
-  return cell_of_stamp_[number_of(h)];
+  return cell_of_serial_[number_of(h)];
 }
 
 CgalEntities3::Face CgalEntities3::facet(Id h, const char* call) const {
@@ -230,7 +232,10 @@ void CgalEntities3::apply_cavity(std::span<const Cell> old_cells, std::span<cons
   std::vector<Face> old_faces;
   for (const Cell c : old_cells) {
     for (const Face& f : view_.cell_faces(c)) old_faces.push_back(f);
-    if (c->time_stamp() < cell_of_stamp_.size()) cell_of_stamp_[c->time_stamp()] = Cell();
+    if (c->time_stamp() < serial_of_stamp_.size()) {
+      cell_of_serial_[serial_of_stamp_[c->time_stamp()]] = Cell();  // [0] stays unused: Cell()
+      serial_of_stamp_[c->time_stamp()] = 0;
+    }
   }
   const std::vector<Cell> made = view_.replace_cells(old_cells, new_cells, new_boundary);
   std::vector<Face> new_faces;

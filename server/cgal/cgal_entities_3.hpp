@@ -9,8 +9,9 @@
 //   facet   its entry in a facet table: the table numbers a facet the first time one asks
 //           of it, and retires the number when a replacement deletes the facet (a facet made
 //           again later, on the same vertices, gets a new number)
-//   cell    its CGAL time stamp: CGAL stamps every cell it makes with a new number, so reused
-//           memory carries another stamp
+//   cell    a serial, given the first time one asks of the cell and kept by its time stamp
+//           (CGAL gives a cell made in a deleted cell's memory that cell's stamp again: the
+//           serial is forgotten when its cell goes, so an old handle finds none, or another)
 //   model   the model entity's place in the GeomModel + 1 (the Model interface's handles, as
 //           on meshswap's database)
 //
@@ -88,14 +89,15 @@ class CgalEntities3 {
 
  private:
   Id model_handle(const Model& m) const;
-  bool live_cell(std::uint64_t stamp) const;
+  bool live_cell(std::uint64_t serial) const;
   std::optional<std::size_t> live_facet(std::uint64_t number) const;
 
   std::unique_ptr<CgalMesh3> mesh_;
   View view_;
   db::GeomModel model_;
   std::vector<Id> region_handles_, patch_handles_;  // by subdomain / surface patch index - 1
-  std::vector<Cell> cell_of_stamp_;                 // Cell() where none (or gone)
+  std::vector<std::uint64_t> serial_of_stamp_;      // 0: none (yet, or its cell is gone)
+  std::vector<Cell> cell_of_serial_;                // [0] unused
   std::vector<Face> facet_of_number_;
   std::vector<std::uint8_t> facet_retired_;
   std::unordered_map<Face, std::uint64_t> number_of_facet_;  // live facets that have a number

@@ -79,7 +79,8 @@ class CgalView3D {
   }
   std::uint32_t input_order(Vertex v) const { return static_cast<std::uint32_t>(v->time_stamp() - 1); }
   std::size_t vertex_index(Vertex v) const { return v->time_stamp(); }
-  /// A new cell takes a new stamp, so the numbers grow with the cells a run makes.
+  /// CGAL gives a cell made in a deleted cell's memory that cell's stamp: a number reused
+  /// once its cell is gone, as DenselyNumbersCells allows.
   std::size_t cell_index(Cell c) const { return c->time_stamp(); }
 
   Model face_model(const Face& f) const {

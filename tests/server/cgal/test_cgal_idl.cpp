@@ -139,16 +139,26 @@ TEST(CgalIdl, HandlesOfDeletedEntitiesAreStaleAndNeverGivenAgain) {
     const EntityType cell_type = start.dim == 3 ? EntityType::REGION : EntityType::FACE;
     const EntityType facet_type = start.dim == 3 ? EntityType::FACE : EntityType::EDGE;
     const std::vector<Id> cells_before = all_of(mesh, cell_type), facets_before = all_of(mesh, facet_type);
+    std::vector<std::vector<Id>> vertices_before;  // of each entity of cells_before, then facets_before
+    for (const auto* list : {&cells_before, &facets_before})
+      for (const Id h : *list) mesh.getEntAdj(h, EntityType::VERTEX, vertices_before.emplace_back());
     const cli::SwapRun run =
         cli::run_through({idl.mesh, idl.model, idl.relations}, cli::Linkage::bypass,
                          {views::CallPattern::block, false}, plan_of({Criterion::delaunay, Criterion::max_min_sine}));
     ASSERT_GT(run.swaps(), 0u);
     const std::vector<Id> cells_after = all_of(mesh, cell_type), facets_after = all_of(mesh, facet_type);
     std::vector<Id> adjacent;
-    std::size_t stale = 0;
+    std::size_t stale = 0, entity = 0;
     for (const auto& [before, after] : {std::pair{&cells_before, &cells_after}, std::pair{&facets_before, &facets_after}}) {
       for (const Id h : *before) {
-        if (std::find(after->begin(), after->end(), h) != after->end()) continue;
+        const std::vector<Id>& was_on = vertices_before[entity++];
+        if (std::find(after->begin(), after->end(), h) != after->end()) {
+          // A handle that lives on names the entity it named (CGAL reuses a deleted cell's
+          // memory and its stamp: the handle must not follow them).
+          mesh.getEntAdj(h, EntityType::VERTEX, adjacent);
+          EXPECT_EQ(adjacent, was_on) << "handle " << h << " names another entity now";
+          continue;
+        }
         ++stale;
         EXPECT_EQ(code_of([&] { mesh.getEntAdj(h, EntityType::VERTEX, adjacent); }),
                   static_cast<int>(ErrorCode::invalid_entity_handle));
