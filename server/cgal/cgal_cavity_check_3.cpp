@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <vector>
 
 #include "db/error.hpp"
@@ -34,13 +35,27 @@ Named named(const std::array<Vertex, 4>& v, int i, Cell cell) {
   return {Face{rising(local[0], local[1], local[2]), cell}, (i % 2 == 0) != (inversions % 2 == 1), cell, i};
 }
 
-std::size_t count_of(const std::vector<Named>& list, const Face& key) {
-  return static_cast<std::size_t>(std::count_if(list.begin(), list.end(), [&](const Named& n) { return n.key == key; }));
+/// Keys in rising order of their vertices' addresses: the lists are sorted so, and searched.
+bool key_before(const Face& a, const Face& b) {
+  for (std::size_t k = 0; k < 3; ++k)
+    if (a.v[k] != b.v[k]) return &*a.v[k] < &*b.v[k];
+  return false;
 }
 
+/// The entries of a sorted list named by `key`.
+std::span<const Named> named_by(const std::vector<Named>& list, const Face& key) {
+  const auto less = [](const Named& n, const Face& k) { return key_before(n.key, k); };
+  const auto first = std::lower_bound(list.begin(), list.end(), key, less);
+  auto last = first;
+  while (last != list.end() && last->key == key) ++last;
+  return {first, last};
+}
+
+std::size_t count_of(const std::vector<Named>& list, const Face& key) { return named_by(list, key).size(); }
+
 const Named* first_of(const std::vector<Named>& list, const Face& key) {
-  const auto it = std::find_if(list.begin(), list.end(), [&](const Named& n) { return n.key == key; });
-  return it == list.end() ? nullptr : &*it;
+  const auto named = named_by(list, key);
+  return named.empty() ? nullptr : &named.front();
 }
 
 double volume(const std::array<Vertex, 4>& v) {
@@ -83,12 +98,16 @@ class Check {
   }
 
   void facets(const CgalEntities3::Model& new_boundary) {
+    const auto by_key = [](const Named& a, const Named& b) { return key_before(a.key, b.key); };
+    std::sort(olds_.begin(), olds_.end(), by_key);
+    std::sort(news_.begin(), news_.end(), by_key);
     bool new_boundary_facets = false, replaced_boundary_facets = false;
     for (const Named& n : news_) {
-      const std::size_t times = count_of(news_, n.key), in_old = count_of(olds_, n.key);
+      const auto twins = named_by(news_, n.key);
+      const std::size_t times = twins.size(), in_old = count_of(olds_, n.key);
       if (times > 2) fail("a facet on three new cells");
       if (times == 2) {
-        const auto& other = *std::find_if(news_.begin(), news_.end(), [&](const Named& o) { return o.key == n.key && &o != &n; });
+        const Named& other = &twins[0] == &n ? twins[1] : twins[0];
         if (other.out == n.out) fail("two new cells on one side of a facet");
         if (in_old == 1) fail("a boundary facet of the cavity inside the new cells");
         if (in_old == 0 && mesh_.view().is_live(n.key)) fail("a new facet already in the mesh");
