@@ -61,24 +61,12 @@ Id CgalEntities2::cell_id(Cell c) {
   return tagged(Kind::cell, c->info().serial);
 }
 
-Id CgalEntities2::facet_id(const Face& e) {
-  const auto [it, added] = number_of_facet_.try_emplace(e, facet_of_number_.size());
-  if (added) {
-    facet_of_number_.push_back(e);
-    facet_retired_.push_back(0);
-  }
-  return tagged(Kind::facet, it->second);
-}
+Id CgalEntities2::facet_id(const Face& e) { return tagged(Kind::facet, facets_.number(e)); }
 
 bool CgalEntities2::live_cell(std::uint64_t serial) const {
   if (serial == 0 || serial >= cell_of_serial_.size()) return false;
   const Cell c = cell_of_serial_[serial];
   return c != Cell() && mesh_->ct.tds().faces().is_used(c) && c->info().serial == serial && c->info().region != 0;
-}
-
-std::optional<std::size_t> CgalEntities2::live_facet(std::uint64_t number) const {
-  if (number >= facet_of_number_.size() || facet_retired_[number] != 0) return std::nullopt;
-  return static_cast<std::size_t>(number);
 }
 
 CgalEntities2::Vertex CgalEntities2::vertex(Id h, const char* call) const {
@@ -92,16 +80,16 @@ CgalEntities2::Cell CgalEntities2::cell(Id h, const char* call) const {
 }
 
 CgalEntities2::Face CgalEntities2::facet(Id h, const char* call) const {
-  const auto at = kind_of(h) == Kind::facet ? live_facet(number_of(h)) : std::nullopt;
+  const auto at = kind_of(h) == Kind::facet ? facets_.live(number_of(h)) : std::nullopt;
   if (!at) no_such("edge", h, call);
-  return facet_of_number_[*at];
+  return *at;
 }
 
 bool CgalEntities2::is_live(Id h) const {
   switch (kind_of(h)) {
     case Kind::vertex: return number_of(h) < mesh_->vertices.size();
     case Kind::cell: return live_cell(number_of(h));
-    case Kind::facet: return live_facet(number_of(h)).has_value();
+    case Kind::facet: return facets_.live(number_of(h)).has_value();
     default: return false;
   }
 }
@@ -266,10 +254,7 @@ void CgalEntities2::apply_cavity(std::span<const Cell> old_cells, std::span<cons
     cells.push_back(cell_id(c));
     for (const Face& e : view_.cell_edges(c)) facets.push_back(facet_id(e));
   }
-  if (const auto it = number_of_facet_.find(diagonal); it != number_of_facet_.end()) {
-    facet_retired_[it->second] = 1;
-    number_of_facet_.erase(it);
-  }
+  facets_.retire(diagonal);
 }
 
 }  // namespace meshswap::cgal

@@ -19,9 +19,9 @@
 #include <optional>
 #include <span>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
+#include "cgal_facet_table.hpp"
 #include "cgal_handles.hpp"
 #include "cgal_mesh_2.hpp"
 #include "cgal_view_2d.hpp"
@@ -79,7 +79,6 @@ class CgalEntities2 {
 
  private:
   bool live_cell(std::uint64_t serial) const;
-  std::optional<std::size_t> live_facet(std::uint64_t number) const;
   void check_flip(std::span<const Cell> old_cells, std::span<const NewCell> new_cells, const std::string& where);
 
   std::unique_ptr<CgalMesh2> mesh_;
@@ -87,9 +86,7 @@ class CgalEntities2 {
   db::GeomModel model_;
   std::vector<Id> region_handles_, edge_model_handles_;  // by face region / edge model - 1
   std::vector<Cell> cell_of_serial_;                     // [0] unused; Cell() once gone
-  std::vector<Face> facet_of_number_;
-  std::vector<std::uint8_t> facet_retired_;
-  std::unordered_map<Face, std::uint64_t> number_of_facet_;
+  FacetTable<Face> facets_;
 };
 
 }  // namespace meshswap::cgal

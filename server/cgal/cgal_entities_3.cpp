@@ -49,14 +49,7 @@ Id CgalEntities3::cell_id(Cell c) {
   return tagged(Kind::cell, serial_of_stamp_[stamp]);
 }
 
-Id CgalEntities3::facet_id(const Face& f) {
-  const auto [it, added] = number_of_facet_.try_emplace(f, facet_of_number_.size());
-  if (added) {
-    facet_of_number_.push_back(f);
-    facet_retired_.push_back(0);
-  }
-  return tagged(Kind::facet, it->second);
-}
+Id CgalEntities3::facet_id(const Face& f) { return tagged(Kind::facet, facets_.number(f)); }
 
 // A serial names a live cell while its cell is not gone (apply_cavity forgets it) and in the
 // complex.
@@ -64,11 +57,6 @@ bool CgalEntities3::live_cell(std::uint64_t serial) const {
   if (serial == 0 || serial >= cell_of_serial_.size()) return false;
   const Cell c = cell_of_serial_[serial];
   return c != Cell() && mesh_->c3t3.is_in_complex(c);
-}
-
-std::optional<std::size_t> CgalEntities3::live_facet(std::uint64_t number) const {
-  if (number >= facet_of_number_.size() || facet_retired_[number] != 0) return std::nullopt;
-  return static_cast<std::size_t>(number);
 }
 
 CgalEntities3::Vertex CgalEntities3::vertex(Id h, const char* call) const {
@@ -82,16 +70,16 @@ CgalEntities3::Cell CgalEntities3::cell(Id h, const char* call) const {
 }
 
 CgalEntities3::Face CgalEntities3::facet(Id h, const char* call) const {
-  const auto at = kind_of(h) == Kind::facet ? live_facet(number_of(h)) : std::nullopt;
+  const auto at = kind_of(h) == Kind::facet ? facets_.live(number_of(h)) : std::nullopt;
   if (!at) no_such("facet", h, call);
-  return facet_of_number_[*at];
+  return *at;
 }
 
 bool CgalEntities3::is_live(Id h) const {
   switch (kind_of(h)) {
     case Kind::vertex: return number_of(h) < mesh_->vertices.size();
     case Kind::cell: return live_cell(number_of(h));
-    case Kind::facet: return live_facet(number_of(h)).has_value();
+    case Kind::facet: return facets_.live(number_of(h)).has_value();
     default: return false;
   }
 }
@@ -246,13 +234,8 @@ void CgalEntities3::apply_cavity(std::span<const Cell> old_cells, std::span<cons
       facets.push_back(facet_id(f));
     }
   }
-  for (const Face& f : old_faces) {
-    if (std::find(new_faces.begin(), new_faces.end(), f) != new_faces.end()) continue;
-    if (const auto it = number_of_facet_.find(f); it != number_of_facet_.end()) {
-      facet_retired_[it->second] = 1;
-      number_of_facet_.erase(it);
-    }
-  }
+  for (const Face& f : old_faces)
+    if (std::find(new_faces.begin(), new_faces.end(), f) == new_faces.end()) facets_.retire(f);
 }
 
 }  // namespace meshswap::cgal

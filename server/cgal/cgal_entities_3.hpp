@@ -22,9 +22,9 @@
 #include <optional>
 #include <span>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
+#include "cgal_facet_table.hpp"
 #include "cgal_handles.hpp"
 #include "cgal_mesh_3.hpp"
 #include "cgal_view_3d.hpp"
@@ -90,7 +90,6 @@ class CgalEntities3 {
  private:
   Id model_handle(const Model& m) const;
   bool live_cell(std::uint64_t serial) const;
-  std::optional<std::size_t> live_facet(std::uint64_t number) const;
 
   std::unique_ptr<CgalMesh3> mesh_;
   View view_;
@@ -98,9 +97,7 @@ class CgalEntities3 {
   std::vector<Id> region_handles_, patch_handles_;  // by subdomain / surface patch index - 1
   std::vector<std::uint64_t> serial_of_stamp_;      // 0: none (yet, or its cell is gone)
   std::vector<Cell> cell_of_serial_;                // [0] unused
-  std::vector<Face> facet_of_number_;
-  std::vector<std::uint8_t> facet_retired_;
-  std::unordered_map<Face, std::uint64_t> number_of_facet_;  // live facets that have a number
+  FacetTable<Face> facets_;
 };
 
 }  // namespace meshswap::cgal
