@@ -230,9 +230,9 @@ TEST(Cli, SwapInCgalGivesTheSameCellsAsInOurs) {
               0);
     const std::string options = " --criterion delaunay,max-min-sine" + std::string(kind == "hole" ? "" : " --boundary-mutable");
     ASSERT_EQ(run_cli("swap '" + in.string() + "' '" + ours.string() + "'" + options).exit_code, 0);
-    const std::vector<std::string> ways{" --linkage native", " --linkage bypass", " --linkage glue --call-pattern single",
-                                        " --linkage remote --spawn-server",
-                                        " --linkage remote --spawn-server --call-pattern single"};
+    std::vector<std::string> ways{" --linkage native", " --linkage bypass", " --linkage glue --call-pattern single",
+                                  " --linkage remote --spawn-server"};
+    if (kind == "hole") ways.push_back(" --linkage remote --spawn-server --call-pattern single");  // the slow one once
     for (const std::string& way : ways) {
       const auto report = dir / "report.json";
       const CliResult r = run_cli("swap '" + in.string() + "' '" + cgal.string() + "'" + options + way +

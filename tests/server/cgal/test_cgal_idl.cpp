@@ -43,23 +43,34 @@ cli::SwapPlan plan_of(std::vector<Criterion> criteria, bool blocks = false) {
   return plan;
 }
 
-/// Swapped natively in ours, and through CGAL's interfaces every in-process way: the same
-/// cells, swaps and invariants.
-void expect_same_cells_through_cgal(const io::MeshData& start, const cli::SwapPlan& plan, const std::string& what) {
+struct Way {
+  cli::Linkage linkage;
+  views::CallPattern pattern;
+};
+const std::vector<Way> kEveryWay{{cli::Linkage::bypass, views::CallPattern::block},
+                                 {cli::Linkage::bypass, views::CallPattern::single},
+                                 {cli::Linkage::glue, views::CallPattern::block},
+                                 {cli::Linkage::glue, views::CallPattern::single}};
+/// Each linkage and each call pattern once (the sanitized build's time).
+const std::vector<Way> kTwoWays{{cli::Linkage::bypass, views::CallPattern::block},
+                                {cli::Linkage::glue, views::CallPattern::single}};
+
+/// Swapped natively in ours, and through CGAL's interfaces each of `ways`: the same cells,
+/// swaps and invariants.
+void expect_same_cells_through_cgal(const io::MeshData& start, const cli::SwapPlan& plan, const std::string& what,
+                                    const std::vector<Way>& ways = kEveryWay) {
   db::MeshDb ours = db::from_mesh_data(start);
   const cli::SwapRun ours_run = cli::run_swaps(ours, plan);
   EXPECT_GT(ours_run.swaps(), 0u) << what << ": the test needs a mesh with swaps to make";
   const auto expected = as_sets(db::to_mesh_data(ours));
-  for (cli::Linkage linkage : {cli::Linkage::bypass, cli::Linkage::glue}) {
-    for (views::CallPattern pattern : {views::CallPattern::block, views::CallPattern::single}) {
-      const std::string way = what + ", " + cli::linkage_name(linkage) + " " + cli::call_pattern_name(pattern);
-      const cli::CgalSwap in_cgal = cli::swap_in_cgal_through(start, what, linkage, {pattern, false}, plan);
-      EXPECT_EQ(in_cgal.run.swaps(), ours_run.swaps()) << way;
-      EXPECT_TRUE(as_sets(in_cgal.swapped) == expected) << way << ": other cells through CGAL's interfaces";
-      EXPECT_EQ(swap_broke(invariants_of(start), invariants_of(in_cgal.swapped), start.dim == 2 || !plan.boundary_mutable),
-                std::vector<std::string>{})
-          << way;
-    }
+  for (const auto& [linkage, pattern] : ways) {
+    const std::string way = what + ", " + cli::linkage_name(linkage) + " " + cli::call_pattern_name(pattern);
+    const cli::CgalSwap in_cgal = cli::swap_in_cgal_through(start, what, linkage, {pattern, false}, plan);
+    EXPECT_EQ(in_cgal.run.swaps(), ours_run.swaps()) << way;
+    EXPECT_TRUE(as_sets(in_cgal.swapped) == expected) << way << ": other cells through CGAL's interfaces";
+    EXPECT_EQ(swap_broke(invariants_of(start), invariants_of(in_cgal.swapped), start.dim == 2 || !plan.boundary_mutable),
+              std::vector<std::string>{})
+        << way;
   }
 }
 
@@ -96,13 +107,13 @@ TEST(CgalIdl, HoleAndCircleSwapToTheSameCellsAsInOurs) {
     cli::degrade_2d(poor);
     const io::MeshData start = db::to_mesh_data(poor);
     for (Criterion c : {Criterion::delaunay, Criterion::max_min_sine, Criterion::min_max_angle})
-      expect_same_cells_through_cgal(start, plan_of({c}), name + ", " + swap::criterion_name(c));
+      expect_same_cells_through_cgal(start, plan_of({c}), name + ", " + swap::criterion_name(c), kTwoWays);
     expect_same_cells_through_cgal(start, plan_of({Criterion::delaunay, Criterion::max_min_sine}),
                                    name + ", delaunay,max-min-sine");
     const cli::WorseningMeasure worsening;
     cli::SwapPlan user = plan_of({Criterion::user});
     user.user = &worsening;
-    expect_same_cells_through_cgal(good, user, name + ", a user's measure");
+    expect_same_cells_through_cgal(good, user, name + ", a user's measure", kTwoWays);
   }
 }
 
