@@ -6,7 +6,8 @@
 #   bench/cgal_every_way.sh BUILD_DIR DATA_DIR [WORK_DIR]
 #
 # BUILD_DIR: a build tree (build/release); DATA_DIR: the folder holding rand1.vtk and
-# rand2.vtk. Remote single-entity runs are left out on Rand2 (minutes each).
+# rand2.vtk. Remote single-entity runs are left out on Rand2 (minutes each). PYTHON: a python3
+# with meshio (default Debian's, /usr/bin/python3, where python3-meshio is).
 set -euo pipefail
 [ $# -ge 2 ] || { echo "usage: $0 BUILD_DIR DATA_DIR [WORK_DIR]" >&2; exit 2; }
 meshswap=$(cd "$1" && pwd)/client/meshswap
@@ -17,8 +18,11 @@ mkdir -p "$work" && cd "$work"
 "$meshswap" generate circle circle.msh >/dev/null
 cp "$data/rand1.vtk" "$data/rand2.vtk" .
 
+python=${PYTHON:-/usr/bin/python3}
+"$python" -c "import meshio" || { echo "$0: $python has no meshio (apt-get install python3-meshio)" >&2; exit 2; }
+
 same_cells() {
-  /usr/bin/env python3 - "$1" "$2" <<'PY'
+  "$python" - "$1" "$2" <<'PY'
 import sys, meshio
 def cells(f):
     return {tuple(sorted(c)) for b in meshio.read(f).cells if b.type in ("triangle", "tetra") for c in b.data}
@@ -35,7 +39,7 @@ for mesh in hole.msh circle.msh rand1.vtk rand2.vtk; do
     for way in "${ways[@]}"; do
       # shellcheck disable=SC2086  # $way holds several options
       if "$meshswap" swap "$mesh" cgal.vtk --criterion "$criterion" "${boundary[@]}" --db cgal --linkage $way >/dev/null 2>log.txt; then
-        echo "$mesh | $criterion | $way | $(same_cells ours.vtk cgal.vtk 2>/dev/null)"
+        echo "$mesh | $criterion | $way | $(same_cells ours.vtk cgal.vtk 2>&1 | tail -1)"
       else
         echo "$mesh | $criterion | $way | FAILED: $(tail -1 log.txt)"
       fi
