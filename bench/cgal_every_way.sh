@@ -33,7 +33,7 @@ PY
 for mesh in hole.msh circle.msh rand1.vtk rand2.vtk; do
   boundary=(); [[ $mesh == rand* ]] && boundary=(--boundary-mutable)
   for criterion in delaunay max-min-sine min-max-angle delaunay,max-min-sine; do
-    "$meshswap" swap "$mesh" ours.vtk --criterion "$criterion" "${boundary[@]}" >/dev/null
+    "$meshswap" swap "$mesh" ours.vtk --criterion "$criterion" "${boundary[@]}" >/dev/null 2>log.txt
     ways=("native" "bypass" "bypass --call-pattern single" "glue" "glue --call-pattern single" "remote --spawn-server")
     [[ $mesh != rand2.vtk ]] && ways+=("remote --spawn-server --call-pattern single")
     for way in "${ways[@]}"; do
