@@ -2,10 +2,11 @@
 #include "cgal_mesh_api.hpp"
 
 #include <array>
-#include <filesystem>
 #include <utility>
 
 #include "cgal_entities_2.hpp"
+#include "api/idl_types.hpp"
+#include "api/mesh_file.hpp"
 #include "cgal_entities_3.hpp"
 #include "db/error.hpp"
 #include "io/mesh_io.hpp"
@@ -61,7 +62,7 @@ void CgalMeshApi<Entities>::load(Id set, std::string_view name, std::string_view
   try {
     data = io::read_mesh(file);
   } catch (const io::MeshFileError& e) {
-    throw DbError(std::filesystem::exists(file) ? ErrorCode::failure : ErrorCode::file_not_found, call, e.what());
+    api::throw_load_failure(file, e, call);
   }
   if (data.dim != Entities::kDim)
     throw DbError(ErrorCode::not_supported, call,
@@ -79,13 +80,7 @@ template <typename Entities>
 void CgalMeshApi<Entities>::save(Id set, std::string_view name, std::string_view options) {
   const char* call = "save";
   root_only(set, call);
-  io::OutputFormat format = io::OutputFormat::by_extension;
-  if (!options.empty()) {
-    constexpr std::string_view prefix = "format=";
-    const auto f = options.starts_with(prefix) ? io::parse_output_format(options.substr(prefix.size())) : std::nullopt;
-    if (!f) throw DbError(ErrorCode::not_supported, call, "options '" + std::string(options) + "'");
-    format = *f;
-  }
+  const io::OutputFormat format = api::save_format(options, call);
   const auto& m = mesh(call).mesh();
   // Never a file of a mesh CGAL itself finds broken.
   if (const std::string fault = validity_fault(m); !fault.empty())
@@ -101,36 +96,23 @@ void CgalMeshApi<Entities>::save(Id set, std::string_view name, std::string_view
 
 namespace {
 
-/// Which dimensions (0..3) a query of this type and topology asks for.
+/// Which dimensions (0..3) a query of this type and topology asks for (api::to_db checks the
+/// values, as on meshswap's database).
 std::array<bool, 4> dims_asked(EntityType type, EntityTopology topo, const char* call) {
-  std::array<bool, 4> by_type{true, true, true, true}, by_topo{true, true, true, true};
-  if (type != EntityType::ALL_TYPES) {
-    by_type = {};
-    by_type[static_cast<std::size_t>(type)] = true;
-  }
-  if (topo != EntityTopology::ALL_TOPOLOGIES) {
-    by_topo = {};
-    constexpr std::array<EntityTopology, 4> simplex{EntityTopology::POINT, EntityTopology::LINE_SEGMENT,
-                                                    EntityTopology::TRIANGLE, EntityTopology::TETRAHEDRON};
-    for (std::size_t d = 0; d < 4; ++d) by_topo[d] = topo == simplex[d];
-  }
+  const auto t = api::to_db(type, call);
+  const auto p = api::to_db(topo, call);
   std::array<bool, 4> out{};
-  bool any_topo = false;
-  for (std::size_t d = 0; d < 4; ++d) {
-    out[d] = by_type[d] && by_topo[d];
-    any_topo = any_topo || by_topo[d];
-  }
-  if (type != EntityType::ALL_TYPES && any_topo && !out[static_cast<std::size_t>(type)])
-    throw DbError(ErrorCode::bad_type_and_topo, call, "the topology is not of the type");
+  for (int d = 0; d < 4; ++d)
+    out[static_cast<std::size_t>(d)] = (!t || *t == db::type_of_dimension(d)) && (!p || *p == db::simplex_topology(d));
   return out;
 }
 
-/// The type of an entity of this kind in a mesh of dimension dim.
-EntityType type_of(Kind k, int dim, Id h, const char* call) {
+/// The dimension of an entity of this kind in a mesh of dimension dim.
+int dimension_of(Kind k, int dim, Id h, const char* call) {
   switch (k) {
-    case Kind::vertex: return EntityType::VERTEX;
-    case Kind::facet: return dim == 3 ? EntityType::FACE : EntityType::EDGE;
-    case Kind::cell: return dim == 3 ? EntityType::REGION : EntityType::FACE;
+    case Kind::vertex: return 0;
+    case Kind::facet: return dim - 1;
+    case Kind::cell: return dim;
     default: throw DbError(ErrorCode::invalid_entity_handle, call, "no entity with handle " + std::to_string(h));
   }
 }
@@ -174,17 +156,20 @@ void CgalMeshApi<Entities>::getEntities(Id set, EntityType type, EntityTopology 
 }
 
 template <typename Entities>
+int CgalMeshApi<Entities>::live_dimension(Id entity, const char* call) {
+  if (!mesh(call).is_live(entity))
+    throw DbError(ErrorCode::invalid_entity_handle, call, "no live entity with handle " + std::to_string(entity));
+  return dimension_of(kind_of(entity), Entities::kDim, entity, call);
+}
+
+template <typename Entities>
 EntityType CgalMeshApi<Entities>::getEntType(Id entity) {
-  if (!mesh("getEntType").is_live(entity))
-    throw DbError(ErrorCode::invalid_entity_handle, "getEntType", "no live entity with handle " + std::to_string(entity));
-  return type_of(kind_of(entity), Entities::kDim, entity, "getEntType");
+  return api::to_idl(db::type_of_dimension(live_dimension(entity, "getEntType")));
 }
 
 template <typename Entities>
 EntityTopology CgalMeshApi<Entities>::getEntTopo(Id entity) {
-  constexpr EntityTopology by_type[] = {EntityTopology::POINT, EntityTopology::LINE_SEGMENT, EntityTopology::TRIANGLE,
-                                        EntityTopology::TETRAHEDRON};
-  return by_type[static_cast<int>(getEntType(entity))];
+  return api::to_idl(db::simplex_topology(live_dimension(entity, "getEntTopo")));
 }
 
 template <typename Entities>

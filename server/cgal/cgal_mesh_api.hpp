@@ -138,6 +138,8 @@ class CgalMeshApi final : public idl::glue::MeshApi {
   /// The set must be the root set (the only one this database has).
   static void root_only(Id set, const char* call);
   std::vector<Id> entities_of(EntityType type, EntityTopology topo, const char* call);
+  /// The dimension of a live entity (a DbError naming `call` for any other handle).
+  int live_dimension(Id entity, const char* call);
   /// Applies the cavities, each checked whole first; the cells made and their facets are
   /// appended to cells and facets, where oldMade j > 0 names cells[j - 1].
   void apply_cavities(const Cavities& cavities, std::vector<Id>& cells, std::vector<Id>& facets, const char* call);
