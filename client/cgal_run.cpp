@@ -24,7 +24,8 @@ SwapRun run_swaps(cgal::CgalMesh2& mesh, const SwapPlan& plan, const ProgressRep
 
 namespace {
 
-/// The mesh swapped in CGAL: CGAL's own checks hold, and it is read back.
+/// The mesh swapped in CGAL (a CgalMesh2, a CgalMesh3 or the interfaces over either): CGAL's
+/// own checks hold, and it is read back.
 template <typename Mesh>
 io::MeshData checked_contents(const Mesh& mesh, const std::string& source) {
   if (const std::string fault = cgal::validity_fault(mesh); !fault.empty())
@@ -65,9 +66,7 @@ CgalSwap swap_in_cgal_through(const io::MeshData& data, const std::string& sourc
   }
   CgalSwap out;
   out.run = run_through({idl.mesh, idl.model, idl.relations}, linkage, how, plan, progress);
-  if (const std::string fault = cgal::validity_fault(idl); !fault.empty())
-    throw io::MeshFileError(source, "the mesh is not valid in CGAL after the swap: " + fault);
-  out.swapped = cgal::to_mesh_data(idl);
+  out.swapped = checked_contents(idl, source);
   return out;
 }
 

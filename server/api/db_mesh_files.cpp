@@ -35,26 +35,9 @@ void DbMesh::load(std::uint64_t set, std::string_view name, std::string_view opt
     instance_->iterators().clear();
     instance_->cavity_streams().clear();
   } catch (const io::MeshFileError& e) {
-    const bool missing = !std::filesystem::exists(file);
-    throw DbError(missing ? ErrorCode::file_not_found : ErrorCode::failure, call, e.what());
+    throw_load_failure(file, e, call);
   }
 }
-
-namespace {
-
-/// save's options: "" (the format of the file's extension) or "format=F" (F: msh41, msh22,
-/// vtk, vtu, mesh).
-io::OutputFormat save_format(std::string_view options, const char* call) {
-  if (options.empty()) return io::OutputFormat::by_extension;
-  constexpr std::string_view prefix = "format=";
-  const auto format = options.starts_with(prefix) ? io::parse_output_format(options.substr(prefix.size())) : std::nullopt;
-  if (!format)
-    throw DbError(ErrorCode::not_supported, call,
-                  "options '" + std::string(options) + "' (\"\" or \"format=F\", F one of " + io::output_format_names() + ")");
-  return *format;
-}
-
-}  // namespace
 
 void DbMesh::save(std::uint64_t set, std::string_view name, std::string_view options) {
   const char* call = "save";

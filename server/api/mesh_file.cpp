@@ -17,4 +17,20 @@ db::MeshDb read_database(const std::filesystem::path& file, io::ReadReport* repo
   }
 }
 
+void throw_load_failure(const std::filesystem::path& file, const io::MeshFileError& e, const char* call) {
+  const bool missing = !std::filesystem::exists(file);
+  throw db::DbError(missing ? db::ErrorCode::file_not_found : db::ErrorCode::failure, call, e.what());
+}
+
+io::OutputFormat save_format(std::string_view options, const char* call) {
+  if (options.empty()) return io::OutputFormat::by_extension;
+  constexpr std::string_view prefix = "format=";
+  const auto format = options.starts_with(prefix) ? io::parse_output_format(options.substr(prefix.size())) : std::nullopt;
+  if (!format)
+    throw db::DbError(db::ErrorCode::not_supported, call,
+                      "options '" + std::string(options) + "' (\"\" or \"format=F\", F one of " +
+                          io::output_format_names() + ")");
+  return *format;
+}
+
 }  // namespace meshswap::api
