@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <utility>
 
-#include "db/convert.hpp"
 #include "db/error.hpp"
 
 namespace meshswap::cgal {
@@ -17,18 +16,6 @@ using Tr2 = Triangulation2;
 using Cell2 = CgalEntities2::Cell;
 using Edge2 = CgalEntities2::Face;
 using Vertex2 = CgalEntities2::Vertex;
-
-std::unique_ptr<CgalMesh2> loaded_2d(const io::MeshData& data) {
-  auto mesh = std::make_unique<CgalMesh2>();
-  load(*mesh, data);
-  return mesh;
-}
-
-std::vector<Id> handles_of_2d(const db::GeomModel& model, const std::vector<io::ModelRef>& refs) {
-  std::vector<Id> out;
-  for (const io::ModelRef& r : refs) out.push_back(static_cast<Id>(model.at(r, "CgalEntities2")) + 1);
-  return out;
-}
 
 /// The index in face f of the vertex not on edge e (f holds e).
 int opposite(const Cell2& f, const Edge2& e) {
@@ -46,62 +33,21 @@ Edge2 edge_key(const Vertex2& a, const Vertex2& b) { return &*a < &*b ? Edge2{{a
 }  // namespace
 
 CgalEntities2::CgalEntities2(const io::MeshData& data)
-    : mesh_(loaded_2d(data)), view_(mesh_->ct), model_(db::model_of(mesh_->rest)), cell_of_serial_(1) {
-  region_handles_ = handles_of_2d(model_, mesh_->regions);
-  edge_model_handles_ = handles_of_2d(model_, mesh_->models);
-}
+    : CgalEntityTable(data), view_(mesh_->ct), region_handles_(handles_of(mesh_->regions)),
+      edge_model_handles_(handles_of(mesh_->models)) {}
 
 // ---- handles <-> CGAL -----------------------------------------------------------------------
 
 Id CgalEntities2::cell_id(Cell c) {
-  if (c->info().serial == 0) {
-    c->info().serial = cell_of_serial_.size();
-    cell_of_serial_.push_back(c);
-  }
+  if (c->info().serial == 0) c->info().serial = give_serial(c);
   return tagged(Kind::cell, c->info().serial);
-}
-
-Id CgalEntities2::facet_id(const Face& e) { return tagged(Kind::facet, facets_.number(e)); }
-
-bool CgalEntities2::live_cell(std::uint64_t serial) const {
-  if (serial == 0 || serial >= cell_of_serial_.size()) return false;
-  const Cell c = cell_of_serial_[serial];
-  return c != Cell() && mesh_->ct.tds().faces().is_used(c) && c->info().serial == serial && c->info().region != 0;
-}
-
-CgalEntities2::Vertex CgalEntities2::vertex(Id h, const char* call) const {
-  if (kind_of(h) != Kind::vertex || number_of(h) >= mesh_->vertices.size()) no_such("vertex", h, call);
-  return mesh_->vertices[number_of(h)];
-}
-
-CgalEntities2::Cell CgalEntities2::cell(Id h, const char* call) const {
-  if (kind_of(h) != Kind::cell || !live_cell(number_of(h))) no_such("face", h, call);
-  return cell_of_serial_[number_of(h)];
-}
-
-CgalEntities2::Face CgalEntities2::facet(Id h, const char* call) const {
-  const auto at = kind_of(h) == Kind::facet ? facets_.live(number_of(h)) : std::nullopt;
-  if (!at) no_such("edge", h, call);
-  return *at;
-}
-
-bool CgalEntities2::is_live(Id h) const {
-  switch (kind_of(h)) {
-    case Kind::vertex: return number_of(h) < mesh_->vertices.size();
-    case Kind::cell: return live_cell(number_of(h));
-    case Kind::facet: return facets_.live(number_of(h)).has_value();
-    default: return false;
-  }
 }
 
 // ---- classification -----------------------------------------------------------------------
 
 Id CgalEntities2::classification(Id h, const char* call) const {
   switch (kind_of(h)) {
-    case Kind::vertex: {
-      const auto m = model_.find(mesh_->rest.vertex_class[vertex(h, call)->info()]);
-      return m ? static_cast<Id>(*m) + 1 : 0;
-    }
+    case Kind::vertex: return vertex_model(vertex(h, call)->info());
     case Kind::cell: return region_handles_[static_cast<std::size_t>(cell(h, call)->info().region - 1)];
     case Kind::facet: {
       const Face e = facet(h, call);
@@ -122,12 +68,6 @@ CgalEntities2::Model CgalEntities2::model_face(Id handle, const char* call) cons
 }
 
 // ---- listing and adjacency --------------------------------------------------------------------
-
-std::vector<Id> CgalEntities2::vertices() {
-  std::vector<Id> out;
-  for (const Vertex& v : mesh_->vertices) out.push_back(vertex_id(v));
-  return out;
-}
 
 std::vector<Id> CgalEntities2::facets() {
   std::vector<Id> out;
@@ -249,7 +189,7 @@ void CgalEntities2::apply_cavity(std::span<const Cell> old_cells, std::span<cons
   check_flip(old_cells, new_cells, where);
   const Face diagonal = view_.cell_edges(old_cells[0])[static_cast<std::size_t>(old_cells[0]->index(old_cells[1]))];
   for (const Cell c : old_cells)
-    if (c->info().serial != 0) cell_of_serial_[c->info().serial] = Cell();
+    if (c->info().serial != 0) forget_serial(c->info().serial);
   for (const Cell c : view_.replace_cells(old_cells, new_cells)) {
     cells.push_back(cell_id(c));
     for (const Face& e : view_.cell_edges(c)) facets.push_back(facet_id(e));

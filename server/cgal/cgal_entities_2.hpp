@@ -15,22 +15,18 @@
 // quadrilateral's other diagonal (CgalView2D::replace_cells).
 #include <array>
 #include <cstdint>
-#include <memory>
-#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
-#include "cgal_facet_table.hpp"
-#include "cgal_handles.hpp"
+#include "cgal_entity_table.hpp"
 #include "cgal_mesh_2.hpp"
 #include "cgal_view_2d.hpp"
-#include "db/geom_model.hpp"
 #include "mesh.capnp.h"
 
 namespace meshswap::cgal {
 
-class CgalEntities2 {
+class CgalEntities2 : public CgalEntityTable<CgalMesh2, CgalView2D::Cell, CgalView2D::Edge> {
  public:
   static constexpr int kDim = 2;
   using Mesh = CgalMesh2;
@@ -46,25 +42,17 @@ class CgalEntities2 {
   CgalEntities2(const CgalEntities2&) = delete;
   CgalEntities2& operator=(const CgalEntities2&) = delete;
 
-  CgalMesh2& mesh() { return *mesh_; }
-  const CgalMesh2& mesh() const { return *mesh_; }
   View& view() { return view_; }
-  const db::GeomModel& model() const { return model_; }
 
+  // ---- handles <-> CGAL (the rest: CgalEntityTable) -----------------------------------------
   Id vertex_id(Vertex v) const { return tagged(Kind::vertex, v->info()); }
   Id cell_id(Cell c);
-  Id facet_id(const Face& e);
-  Vertex vertex(Id h, const char* call) const;
-  Cell cell(Id h, const char* call) const;
-  Face facet(Id h, const char* call) const;
-  bool is_live(Id h) const;
   std::array<double, 3> coords(Vertex v) const { return view_.coords(v); }
 
   Id classification(Id h, const char* call) const;
   /// 0 only: a DbError(not_supported) for a model edge, since a flip never makes boundary.
   Model model_face(Id handle, const char* call) const;
 
-  std::vector<Id> vertices();
   std::vector<Id> facets();
   std::vector<Id> cells();
   /// A face: its vertices (counter-clockwise) or edges (edge i opposite vertex i). An edge:
@@ -78,15 +66,10 @@ class CgalEntities2 {
                     const std::string& where, std::vector<Id>& cells, std::vector<Id>& facets);
 
  private:
-  bool live_cell(std::uint64_t serial) const;
   void check_flip(std::span<const Cell> old_cells, std::span<const NewCell> new_cells, const std::string& where);
 
-  std::unique_ptr<CgalMesh2> mesh_;
   View view_;
-  db::GeomModel model_;
   std::vector<Id> region_handles_, edge_model_handles_;  // by face region / edge model - 1
-  std::vector<Cell> cell_of_serial_;                     // [0] unused; Cell() once gone
-  FacetTable<Face> facets_;
 };
 
 }  // namespace meshswap::cgal

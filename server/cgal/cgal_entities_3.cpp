@@ -6,7 +6,6 @@
 #include <utility>
 
 #include "cgal_cavity_check_3.hpp"
-#include "db/convert.hpp"
 #include "db/error.hpp"
 
 namespace meshswap::cgal {
@@ -14,74 +13,17 @@ namespace meshswap::cgal {
 using db::DbError;
 using db::ErrorCode;
 
-namespace {
-
-std::unique_ptr<CgalMesh3> loaded(const io::MeshData& data) {
-  auto mesh = std::make_unique<CgalMesh3>();
-  load(*mesh, data);
-  return mesh;
-}
-
-/// The handles of the model entities `refs` names, in its order.
-std::vector<std::uint64_t> handles_of(const db::GeomModel& model, const std::vector<io::ModelRef>& refs) {
-  std::vector<std::uint64_t> out;
-  for (const io::ModelRef& r : refs) out.push_back(static_cast<std::uint64_t>(model.at(r, "CgalEntities3")) + 1);
-  return out;
-}
-
-}  // namespace
-
 CgalEntities3::CgalEntities3(const io::MeshData& data)
-    : mesh_(loaded(data)), view_(mesh_->c3t3), model_(db::model_of(mesh_->rest)), cell_of_serial_(1) {
-  region_handles_ = handles_of(model_, mesh_->regions);
-  patch_handles_ = handles_of(model_, mesh_->patches);
-}
+    : CgalEntityTable(data), view_(mesh_->c3t3), region_handles_(handles_of(mesh_->regions)),
+      patch_handles_(handles_of(mesh_->patches)) {}
 
 // ---- handles <-> CGAL -----------------------------------------------------------------------
 
 Id CgalEntities3::cell_id(Cell c) {
   const std::size_t stamp = c->time_stamp();
   if (stamp >= serial_of_stamp_.size()) serial_of_stamp_.resize(std::max(stamp + 1, 2 * serial_of_stamp_.size()));
-  if (serial_of_stamp_[stamp] == 0) {
-    serial_of_stamp_[stamp] = cell_of_serial_.size();
-    cell_of_serial_.push_back(c);
-  }
+  if (serial_of_stamp_[stamp] == 0) serial_of_stamp_[stamp] = give_serial(c);
   return tagged(Kind::cell, serial_of_stamp_[stamp]);
-}
-
-Id CgalEntities3::facet_id(const Face& f) { return tagged(Kind::facet, facets_.number(f)); }
-
-// A serial names a live cell while its cell is not gone (apply_cavity forgets it) and in the
-// complex.
-bool CgalEntities3::live_cell(std::uint64_t serial) const {
-  if (serial == 0 || serial >= cell_of_serial_.size()) return false;
-  const Cell c = cell_of_serial_[serial];
-  return c != Cell() && mesh_->c3t3.is_in_complex(c);
-}
-
-CgalEntities3::Vertex CgalEntities3::vertex(Id h, const char* call) const {
-  if (kind_of(h) != Kind::vertex || number_of(h) >= mesh_->vertices.size()) no_such("vertex", h, call);
-  return mesh_->vertices[number_of(h)];
-}
-
-CgalEntities3::Cell CgalEntities3::cell(Id h, const char* call) const {
-  if (kind_of(h) != Kind::cell || !live_cell(number_of(h))) no_such("cell", h, call);
-  return cell_of_serial_[number_of(h)];
-}
-
-CgalEntities3::Face CgalEntities3::facet(Id h, const char* call) const {
-  const auto at = kind_of(h) == Kind::facet ? facets_.live(number_of(h)) : std::nullopt;
-  if (!at) no_such("facet", h, call);
-  return *at;
-}
-
-bool CgalEntities3::is_live(Id h) const {
-  switch (kind_of(h)) {
-    case Kind::vertex: return number_of(h) < mesh_->vertices.size();
-    case Kind::cell: return live_cell(number_of(h));
-    case Kind::facet: return facets_.live(number_of(h)).has_value();
-    default: return false;
-  }
 }
 
 // ---- classification -----------------------------------------------------------------------
@@ -103,11 +45,7 @@ CgalEntities3::Model CgalEntities3::model_face(Id handle, const char* call) cons
 
 Id CgalEntities3::classification(Id h, const char* call) const {
   switch (kind_of(h)) {
-    case Kind::vertex: {
-      const Vertex v = vertex(h, call);
-      const auto m = model_.find(mesh_->rest.vertex_class[v->time_stamp() - 1]);
-      return m ? static_cast<Id>(*m) + 1 : 0;
-    }
+    case Kind::vertex: return vertex_model(vertex(h, call)->time_stamp() - 1);
     case Kind::cell: return model_handle(view_.cell_region(cell(h, call)));
     case Kind::facet: return model_handle(view_.face_model(facet(h, call)));
     default: no_such("entity", h, call);
@@ -115,13 +53,6 @@ Id CgalEntities3::classification(Id h, const char* call) const {
 }
 
 // ---- listing ----------------------------------------------------------------------------------
-
-std::vector<Id> CgalEntities3::vertices() {
-  std::vector<Id> out;
-  out.reserve(mesh_->vertices.size());
-  for (const Vertex& v : mesh_->vertices) out.push_back(vertex_id(v));
-  return out;
-}
 
 std::vector<Id> CgalEntities3::facets() {
   std::vector<Id> out;
@@ -221,7 +152,7 @@ void CgalEntities3::apply_cavity(std::span<const Cell> old_cells, std::span<cons
   for (const Cell c : old_cells) {
     for (const Face& f : view_.cell_faces(c)) old_faces.push_back(f);
     if (c->time_stamp() < serial_of_stamp_.size()) {
-      cell_of_serial_[serial_of_stamp_[c->time_stamp()]] = Cell();  // [0] stays unused: Cell()
+      forget_serial(serial_of_stamp_[c->time_stamp()]);
       serial_of_stamp_[c->time_stamp()] = 0;
     }
   }

@@ -18,22 +18,18 @@
 // The facets of the mesh are the facets of the complex's cells; the cells are the complex's.
 #include <array>
 #include <cstdint>
-#include <memory>
-#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
-#include "cgal_facet_table.hpp"
-#include "cgal_handles.hpp"
+#include "cgal_entity_table.hpp"
 #include "cgal_mesh_3.hpp"
 #include "cgal_view_3d.hpp"
-#include "db/geom_model.hpp"
 #include "mesh.capnp.h"
 
 namespace meshswap::cgal {
 
-class CgalEntities3 {
+class CgalEntities3 : public CgalEntityTable<CgalMesh3, CgalView3D<Complex3>::Cell, CgalView3D<Complex3>::Face> {
  public:
   static constexpr int kDim = 3;
   using Mesh = CgalMesh3;
@@ -49,20 +45,11 @@ class CgalEntities3 {
   CgalEntities3(const CgalEntities3&) = delete;
   CgalEntities3& operator=(const CgalEntities3&) = delete;
 
-  CgalMesh3& mesh() { return *mesh_; }
-  const CgalMesh3& mesh() const { return *mesh_; }
   View& view() { return view_; }
-  const db::GeomModel& model() const { return model_; }
 
-  // ---- handles <-> CGAL ---------------------------------------------------------------------
+  // ---- handles <-> CGAL (the rest: CgalEntityTable) -----------------------------------------
   Id vertex_id(Vertex v) const { return tagged(Kind::vertex, v->time_stamp() - 1); }
   Id cell_id(Cell c);
-  Id facet_id(const Face& f);
-  /// The live entity of the handle, or a DbError(invalid_entity_handle) naming `call`.
-  Vertex vertex(Id h, const char* call) const;
-  Cell cell(Id h, const char* call) const;
-  Face facet(Id h, const char* call) const;
-  bool is_live(Id h) const;
   std::array<double, 3> coords(Vertex v) const { return view_.coords(v); }
 
   // ---- classification -----------------------------------------------------------------------
@@ -73,7 +60,6 @@ class CgalEntities3 {
   Model model_face(Id handle, const char* call) const;
 
   // ---- listing and adjacency (idl/mesh.capnp's getEntAdj) -----------------------------------
-  std::vector<Id> vertices();
   std::vector<Id> facets();  // each facet of the complex's cells once
   std::vector<Id> cells();
   /// A cell: its vertices (CGAL's order, positive) or facets (facet i opposite vertex i). A
@@ -89,15 +75,10 @@ class CgalEntities3 {
 
  private:
   Id model_handle(const Model& m) const;
-  bool live_cell(std::uint64_t serial) const;
 
-  std::unique_ptr<CgalMesh3> mesh_;
   View view_;
-  db::GeomModel model_;
   std::vector<Id> region_handles_, patch_handles_;  // by subdomain / surface patch index - 1
   std::vector<std::uint64_t> serial_of_stamp_;      // 0: none (yet, or its cell is gone)
-  std::vector<Cell> cell_of_serial_;                // [0] unused
-  FacetTable<Face> facets_;
 };
 
 }  // namespace meshswap::cgal
