@@ -168,7 +168,7 @@ int run(int argc, char** argv) {
       } else if (w.in_cgal && w.linkage != Linkage::native) {
         const cgal::CgalIdl idl = cgal::new_cgal_idl(data);
         const double cpu = process_cpu_seconds();
-        r = run_through({idl.mesh, idl.model, idl.relations}, w.linkage, ApiCalls{w.pattern, false}, plan);
+        r = run_through(idl, w.linkage, ApiCalls{w.pattern, false}, plan);
         t.cpu[w.name()].push_back(process_cpu_seconds() - cpu);
       } else if (w.in_cgal) {
         double cpu = 0;

@@ -65,7 +65,7 @@ CgalSwap swap_in_cgal_through(const io::MeshData& data, const std::string& sourc
     throw io::MeshFileError(source, std::string("CGAL: ") + e.what());
   }
   CgalSwap out;
-  out.run = run_through({idl.mesh, idl.model, idl.relations}, linkage, how, plan, progress);
+  out.run = run_through(idl, linkage, how, plan, progress);
   out.swapped = checked_contents(idl, source);
   return out;
 }

@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "api/mesh_instance.hpp"
+#include "api/mesh_interfaces.hpp"
 #include "swap_run.hpp"
 #include "views/api_mesh.hpp"
 
@@ -22,12 +23,7 @@ const char* linkage_name(Linkage linkage);
 std::optional<views::CallPattern> parse_call_pattern(std::string_view name);
 const char* call_pattern_name(views::CallPattern pattern);
 
-/// The three interfaces of one mesh, on whichever database.
-struct MeshInterfaces {
-  std::shared_ptr<idl::glue::MeshApi> mesh;
-  std::shared_ptr<idl::glue::ModelApi> model;
-  std::shared_ptr<idl::glue::RelationsApi> relations;
-};
+using api::MeshInterfaces;
 
 /// Runs the plan through the interfaces by bypass (called directly) or glue (through the
 /// generated stubs and skeletons, in this process).

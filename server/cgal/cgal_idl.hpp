@@ -19,10 +19,8 @@
 #include <memory>
 #include <string>
 
-#include "geom.glue.hpp"
+#include "api/mesh_interfaces.hpp"
 #include "io/mesh_data.hpp"
-#include "mesh.glue.hpp"
-#include "rel.glue.hpp"
 
 namespace meshswap::cgal {
 
@@ -31,10 +29,8 @@ class CgalEntities3;
 template <typename Entities>
 struct CgalInstance;  // the mesh the three interfaces share (cgal_mesh_api.hpp)
 
-struct CgalIdl {
-  std::shared_ptr<idl::glue::MeshApi> mesh;
-  std::shared_ptr<idl::glue::ModelApi> model;
-  std::shared_ptr<idl::glue::RelationsApi> relations;
+/// The interfaces, and the mesh behind them.
+struct CgalIdl : api::MeshInterfaces {
   std::shared_ptr<CgalInstance<CgalEntities2>> instance_2d;  // one of the two, by dimension
   std::shared_ptr<CgalInstance<CgalEntities3>> instance_3d;
 };

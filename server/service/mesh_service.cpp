@@ -17,7 +17,13 @@ void interfaces_of(const std::shared_ptr<api::MeshInstance>& instance, std::shar
 void MeshService::newMesh(std::int32_t dim, std::shared_ptr<MeshApi>& mesh, std::shared_ptr<ModelApi>& model,
                           std::shared_ptr<RelationsApi>& relations) {
   if (dim != 2 && dim != 3) throw db::DbError(db::ErrorCode::invalid_argument, "newMesh", "dimension must be 2 or 3");
-  if (new_mesh_) return new_mesh_(dim, mesh, model, relations);
+  if (new_mesh_) {
+    api::MeshInterfaces made = new_mesh_(dim);
+    mesh = std::move(made.mesh);
+    model = std::move(made.model);
+    relations = std::move(made.relations);
+    return;
+  }
   auto instance = std::make_shared<api::MeshInstance>(dim);
   instance->batches_on_callers_thread();  // the server's loop runs beside its client already
   interfaces_of(instance, mesh, model, relations);

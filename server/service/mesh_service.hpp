@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "api/mesh_instance.hpp"
+#include "api/mesh_interfaces.hpp"
 #include "service.glue.hpp"
 
 namespace meshswap::service {
@@ -15,8 +16,7 @@ using idl::glue::ModelApi;
 using idl::glue::RelationsApi;
 
 /// Makes the three interfaces of a new, empty mesh of dimension dim on another database.
-using NewMesh = std::function<void(std::int32_t dim, std::shared_ptr<MeshApi>& mesh, std::shared_ptr<ModelApi>& model,
-                                   std::shared_ptr<RelationsApi>& relations)>;
+using NewMesh = std::function<api::MeshInterfaces(std::int32_t dim)>;
 
 class MeshService final : public idl::glue::ServiceApi {
  public:

@@ -84,12 +84,7 @@ std::optional<Options> parse(int argc, char** argv) {
 meshswap::service::NewMesh new_mesh_on(const std::string& db) {
   using namespace meshswap;
   if (db != "cgal") return {};
-  return [](std::int32_t dim, auto& mesh, auto& model, auto& relations) {
-    cgal::CgalIdl made = cgal::new_cgal_idl(dim);
-    mesh = made.mesh;
-    model = made.model;
-    relations = made.relations;
-  };
+  return [](std::int32_t dim) -> api::MeshInterfaces { return cgal::new_cgal_idl(dim); };
 }
 
 std::shared_ptr<meshswap::api::MeshInstance> load_shared(const std::optional<std::string>& file) {

@@ -154,7 +154,7 @@ TEST(CgalIdl, HandlesOfDeletedEntitiesAreStaleAndNeverGivenAgain) {
     for (const auto* list : {&cells_before, &facets_before})
       for (const Id h : *list) mesh.getEntAdj(h, EntityType::VERTEX, vertices_before.emplace_back());
     const cli::SwapRun run =
-        cli::run_through({idl.mesh, idl.model, idl.relations}, cli::Linkage::bypass,
+        cli::run_through(idl, cli::Linkage::bypass,
                          {views::CallPattern::block, false}, plan_of({Criterion::delaunay, Criterion::max_min_sine}));
     ASSERT_GT(run.swaps(), 0u);
     const std::vector<Id> cells_after = all_of(mesh, cell_type), facets_after = all_of(mesh, facet_type);
