@@ -1,6 +1,7 @@
 # meshswap_server_api: the IDL's Mesh, Model and Relations implemented on the database.
 add_library(meshswap_server_api STATIC
   background_job.cpp
+  cavity_lists.cpp
   db_mesh.cpp
   db_mesh_cavities.cpp
   db_mesh_edit.cpp

@@ -4,6 +4,7 @@
 // names the call) and leaves the mesh unchanged when it fails.
 #include <memory>
 
+#include "api/cavity_lists.hpp"
 #include "api/mesh_instance.hpp"
 #include "mesh.glue.hpp"
 
@@ -107,15 +108,7 @@ class DbMesh final : public idl::glue::MeshApi {
   void closeCavityStream(std::uint64_t stream) override;
 
  private:
-  /// replaceCavities' parameters.
-  struct Cavities {
-    std::span<const std::uint64_t> oldCells;
-    std::span<const std::uint32_t> oldMade;
-    std::span<const std::int32_t> oldOffsets;
-    std::span<const std::uint64_t> newVertices;
-    std::span<const std::int32_t> newOffsets;
-    std::span<const std::uint64_t> newBoundaries;
-  };
+  using Cavities = CavityLists;  // replaceCavities' parameters
   /// Applies the cavities in order, each checked whole first. The cells made, and their
   /// facets, are appended to cells and cellFacets; oldMade j > 0 names cells[j - 1].
   void apply_cavities(std::uint64_t set, std::uint64_t tag, const Cavities& cavities, std::vector<std::uint64_t>& cells,

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "api/cavity_lists.hpp"
 #include "api/db_mesh.hpp"
 #include "api/db_model.hpp"
 #include "db/cavity_check.hpp"
@@ -21,21 +22,6 @@ using db::Handle;
 namespace {
 
 constexpr const char* kCall = "replaceCavities";
-
-void check_offsets(std::span<const std::int32_t> offsets, std::size_t cavities, std::size_t total, const char* what,
-                   const char* call) {
-  if (offsets.size() != cavities + 1) {
-    throw DbError(ErrorCode::bad_array_size, call, std::string(what) + " needs one entry more than newBoundaries");
-  }
-  if (offsets[0] != 0 || static_cast<std::size_t>(offsets[cavities]) != total) {
-    throw DbError(ErrorCode::bad_array_size, call, std::string(what) + " must run from 0 to the number of entries");
-  }
-  for (std::size_t k = 0; k < cavities; ++k) {
-    if (offsets[k + 1] <= offsets[k]) {
-      throw DbError(ErrorCode::bad_array_size, call, std::string(what) + " gives cavity " + std::to_string(k) + " no entry");
-    }
-  }
-}
 
 /// The scope's tag (0: none), which must be an integer tag.
 std::optional<db::TagId> scope_tag_of(const db::MeshDb& db, std::uint64_t tag, const char* call) {
@@ -68,15 +54,7 @@ void DbMesh::apply_cavities(std::uint64_t set, std::uint64_t tag, const Cavities
                             std::vector<std::uint64_t>& cellFacets, const char* call) {
   db::MeshDb& mesh = db();  // once: on the instance's thread each db() asks whether to wait
   const std::size_t per = static_cast<std::size_t>(mesh.cell_size());
-  const std::size_t cavities = in.newBoundaries.size();
-  if (in.oldMade.size() != in.oldCells.size()) {
-    throw DbError(ErrorCode::bad_array_size, call, "oldMade and oldCells differ in length");
-  }
-  if (in.newVertices.size() % per != 0) {
-    throw DbError(ErrorCode::bad_array_size, call, "newVertices is not a multiple of " + std::to_string(per));
-  }
-  check_offsets(in.oldOffsets, cavities, in.oldCells.size(), "oldOffsets", call);
-  check_offsets(in.newOffsets, cavities, in.newVertices.size() / per, "newOffsets", call);
+  const std::size_t cavities = check_cavity_lists(in, per, call);
   db::NativeScope scope(mesh, live_set(set, call), scope_tag_of(mesh, tag, call));
   // The checks find facets on cells (MeshDb::find_facet) and the replacements among their
   // cavity's: keeping the index up to date for every facet made and dropped is wasted.

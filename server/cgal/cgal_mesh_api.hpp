@@ -9,6 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "api/cavity_lists.hpp"
 #include "cgal_handles.hpp"
 #include "io/mesh_data.hpp"
 #include "mesh.glue.hpp"
@@ -120,15 +121,7 @@ class CgalMeshApi final : public idl::glue::MeshApi {
   void collectCavities(Id stream, std::vector<Id>& cells, std::vector<Id>& cellFacets) override;
   void closeCavityStream(Id stream) override;
 
-  /// replaceCavities' parameters.
-  struct Cavities {
-    std::span<const Id> oldCells;
-    std::span<const std::uint32_t> oldMade;
-    std::span<const std::int32_t> oldOffsets;
-    std::span<const Id> newVertices;
-    std::span<const std::int32_t> newOffsets;
-    std::span<const Id> newBoundaries;
-  };
+  using Cavities = api::CavityLists;  // replaceCavities' parameters
 
  private:
   [[noreturn]] static void not_offered(const char* call);

@@ -3,6 +3,7 @@
 // as they come, on the caller's thread: its answers are collected later.
 #include <string>
 
+#include "api/cavity_lists.hpp"
 #include "cgal_mesh_api.hpp"
 #include "db/error.hpp"
 
@@ -17,16 +18,6 @@ void no_tag(Id tag, const char* call) {
   if (tag != 0) throw DbError(ErrorCode::not_supported, call, "a tag (the CGAL database holds no tags)");
 }
 
-/// Offsets of `parts` parts into a list of `size` entries (times `per`): 0 first, rising, the
-/// last one at the end.
-void check_offsets(std::span<const std::int32_t> offsets, std::size_t parts, std::size_t size, std::size_t per,
-                   const char* what, const char* call) {
-  bool ok = offsets.size() == parts + 1 && offsets[0] == 0 &&
-            static_cast<std::size_t>(offsets.back()) * per == size;
-  for (std::size_t k = 0; ok && k < parts; ++k) ok = offsets[k] <= offsets[k + 1];
-  if (!ok) throw DbError(ErrorCode::bad_array_size, call, std::string(what) + " do not fit the lists they cut");
-}
-
 }  // namespace
 
 template <typename Entities>
@@ -34,14 +25,7 @@ void CgalMeshApi<Entities>::apply_cavities(const Cavities& in, std::vector<Id>& 
                                   const char* call) {
   Entities& m = mesh(call);
   constexpr std::size_t per = Entities::kDim + 1;
-  if (in.oldOffsets.empty()) throw DbError(ErrorCode::bad_array_size, call, "oldOffsets is empty");
-  const std::size_t cavities = in.oldOffsets.size() - 1;
-  if (in.oldMade.size() != in.oldCells.size())
-    throw DbError(ErrorCode::bad_array_size, call, "oldMade is not as long as oldCells");
-  if (in.newBoundaries.size() != cavities)
-    throw DbError(ErrorCode::bad_array_size, call, "one newBoundaries entry per cavity expected");
-  check_offsets(in.oldOffsets, cavities, in.oldCells.size(), 1, "oldOffsets", call);
-  check_offsets(in.newOffsets, cavities, in.newVertices.size(), per, "newOffsets", call);
+  const std::size_t cavities = api::check_cavity_lists(in, per, call);
   for (std::size_t k = 0; k < cavities; ++k) {
     const std::string where = std::string(call) + " (cavity " + std::to_string(k) + ")";
     std::vector<typename Entities::Cell> old_cells;
