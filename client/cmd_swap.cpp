@@ -27,7 +27,7 @@ namespace {
 
 constexpr const char* kSwapHelp = R"(usage: meshswap swap IN OUT [--criterion C[,C...]] [--no-recursion] [--report FILE.json]
                             [--no-edge-swap] [--boundary-mutable] [--max-edge-ring N]
-                            [--block-faces N]
+                            [--block-faces N] [--threads N|all] [--patch-cells N]
                             [--linkage native|bypass|glue|remote] [--call-pattern single|block]
                             [--connect ADDRESS | --spawn-server] [--format F] [--db ours|cgal]
 
@@ -48,6 +48,16 @@ Prints the quality before and after (min/max angle, dihedral in 3D, 10-degree bi
                          the whole mesh (0: the whole mesh); default: blocks of 8192 faces in
                          meshes of 131,072 faces or more (~65,000 tets), which is faster
                          where the mesh outgrows the cache
+  --threads N|all        3D: swap by rounds of patches on N threads (all: every core this
+                         process may use). The mesh is cut into patches of about
+                         --patch-cells tets by its box alone, each patch swapped on a thread
+                         of its own, its seams moved from round to round: the output file is
+                         the same for every N, and by every linkage and call pattern (the
+                         patches' swaps are made on the mesh in one order). Meshes of less
+                         than about 2 patches, and 2D, are swapped whole on one thread.
+                         Without --threads: the whole mesh on one thread (the serial
+                         kernel's order: other cells, of the same quality to within ~0.1%)
+  --patch-cells N        with --threads: patches of about N tets (default 32768)
   --format F             OUT's format: msh41, msh22 (OUT a .msh), vtk, vtu, mesh; default: a .msh
                          keeps a .msh input's version (2.x: msh22), else the extension's
                          (.msh: msh41)
@@ -120,6 +130,8 @@ int run_swap(int argc, char** argv) {
                                          {"boundary-mutable", false},
                                          {"max-edge-ring", true},
                                          {"block-faces", true},
+                                         {"threads", true},
+                                         {"patch-cells", true},
                                          {"report", true},
                                          {"linkage", true},
                                          {"call-pattern", true},
@@ -142,6 +154,10 @@ int run_swap(int argc, char** argv) {
   plan.boundary_mutable = args.has("boundary-mutable");
   plan.max_edge_ring = static_cast<int>(args.number("max-edge-ring", 7, 3, 16));
   if (args.has("block-faces")) plan.faces_per_block = args.number("block-faces", 0, 0, std::uint64_t{1} << 40);
+  if (auto threads = args.value("threads")) {
+    plan.threads = *threads == "all" ? available_cores() : static_cast<unsigned>(args.number("threads", 1, 1, 1024));
+  }
+  if (args.has("patch-cells")) plan.cells_per_patch = args.number("patch-cells", 0, 0, std::uint64_t{1} << 40);
 
   const auto linkage = parse_linkage(args.value("linkage").value_or("native"));
   if (!linkage) throw UsageError("unknown linkage '" + *args.value("linkage") + "' (native, bypass, glue, remote)");
@@ -176,6 +192,7 @@ int run_swap(int argc, char** argv) {
   std::cerr << describe_read_report(in, loaded.report);
   if (!format) format = default_output_format(out, loaded.report);
   target.dim = loaded.db.dim();
+  plan.cell_count = loaded.db.count(loaded.db.cell_type());
   if (*format != io::OutputFormat::by_extension) target.save_options = std::string("format=") + io::output_format_name(*format);
   const MeshStats before = compute_stats(loaded.db);
   SwapRun run;

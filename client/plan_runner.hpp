@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "swap2d/edge_swapper.hpp"
+#include "parallel/view_patches.hpp"
 #include "swap3d/swapper3d.hpp"
 #include "swap_run.hpp"
 
@@ -19,8 +20,7 @@ SwapStep swap_step_2d(View& view, const SwapPlan& plan, swap::Criterion c, const
   return {c, r.passes, r.swaps, r.swaps, {}, false};
 }
 
-template <typename View>
-SwapStep swap_step_3d(View& view, const SwapPlan& plan, swap::Criterion c, const ProgressReport& progress) {
+inline swap::Swap3DSettings settings_3d(const SwapPlan& plan, swap::Criterion c) {
   swap::Swap3DSettings settings;
   settings.choice = {c, plan.user};
   settings.recursion = plan.recursion;
@@ -31,11 +31,44 @@ SwapStep swap_step_3d(View& view, const SwapPlan& plan, swap::Criterion c, const
     settings.faces_per_block = *plan.faces_per_block;
     settings.blocked_from_faces = 0;
   }
-  swap::Swapper3D<View> swapper(view, settings);
-  const swap::Swap3DResult r = swapper.swap_all([&](const swap::Swap3DResult& so_far) {
-    if (progress) progress(c, so_far.passes, so_far.swaps);
-  });
+  return settings;
+}
+
+inline swap::PatchSettings patch_settings(const SwapPlan& plan) {
+  swap::PatchSettings patches;
+  patches.threads = plan.threads;
+  if (plan.cells_per_patch) patches.cells_per_patch = *plan.cells_per_patch;
+  return patches;
+}
+
+inline SwapStep step_of(swap::Criterion c, const swap::Swap3DResult& r) {
   return {c, r.passes, r.swaps, r.flips, r.by_kind, r.pass_limit_hit};
+}
+
+template <typename View>
+SwapStep swap_step_3d(View& view, const SwapPlan& plan, swap::Criterion c, const ProgressReport& progress) {
+  swap::Swapper3D<View> swapper(view, settings_3d(plan, c));
+  return step_of(c, swapper.swap_all([&](const swap::Swap3DResult& so_far) {
+    if (progress) progress(c, so_far.passes, so_far.swaps);
+  }));
+}
+
+/// The plan's criteria by rounds of patches (swap/parallel/): the view's mesh read once into
+/// a soup, each patch's swaps made on the view as the rounds go.
+template <typename View>
+void run_in_patches(View& view, const SwapPlan& plan, const ProgressReport& progress, SwapRun& run) {
+  swap::ViewSoup<View> soup(view, view.faces_in_scope());
+  swap::PatchRounds rounds(soup.soup(), soup.next_id(), patch_settings(plan));
+  for (swap::Criterion c : plan.criteria) {
+    const auto step_start = std::chrono::steady_clock::now();
+    const swap::Swap3DResult r = rounds.swap_all(
+        settings_3d(plan, c), [&](const swap::SwapLog& log) { soup.make(log); },
+        [&](const swap::Swap3DResult& so_far) {
+          if (progress) progress(c, so_far.passes, so_far.swaps);
+        });
+    run.steps.push_back(step_of(c, r));
+    run.steps.back().seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
+  }
 }
 
 /// A view that queues its changes sends them before the step ends.
@@ -51,6 +84,14 @@ SwapRun run_plan_in(const SwapPlan& plan, Make make, const ProgressReport& progr
   SwapRun run;
   const auto start = std::chrono::steady_clock::now();
   auto view = make();
+  if constexpr (Dim == 3) {
+    if (plan.threads > 0 && swap::cuts_into_patches(plan.cell_count, patch_settings(plan))) {
+      run_in_patches(view, plan, progress, run);
+      finish(view);
+      run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      return run;
+    }
+  }
   for (swap::Criterion c : plan.criteria) {
     const auto step_start = std::chrono::steady_clock::now();
     if constexpr (Dim == 2) {

@@ -10,6 +10,7 @@ find_program(CAPNPC_CXX_EXECUTABLE capnpc-c++ REQUIRED)
 find_package(CGAL CONFIG REQUIRED)
 find_package(GTest CONFIG REQUIRED)
 find_package(benchmark CONFIG REQUIRED)
+find_package(Threads REQUIRED)               # the parallel swap's std::jthread
 
 # gmsh ships no CMake config: wrap the library and header in an imported target.
 find_library(GMSH_LIBRARY NAMES gmsh REQUIRED)

@@ -29,10 +29,13 @@ add_library(meshswap_swap STATIC
   swap3d/ring_dp.cpp
   swap3d/ring_tables.cpp
   swap3d/ring_triangle.cpp
+  parallel/patch_cut.cpp
+  parallel/patch_rounds.cpp
+  parallel/tet_patch.cpp
 )
 target_include_directories(meshswap_swap PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/meshswap/swap>)
-target_link_libraries(meshswap_swap PUBLIC meshswap_quality PRIVATE meshswap_warnings)
+target_link_libraries(meshswap_swap PUBLIC meshswap_quality Threads::Threads PRIVATE meshswap_warnings)
 
 # Installed (cmake/Package.cmake): the kernels and their headers, for a database of one's own.
 set_target_properties(meshswap_geometry PROPERTIES EXPORT_NAME geometry)

@@ -27,7 +27,7 @@ namespace meshswap::swap {
 /// Precondition: no two items have the same tuple (two faces of a mesh never do).
 template <std::size_t N, typename Item, typename TupleOf>
 LargeVector<Item> sorted_by_vertex_tuple(LargeVector<Item> items, TupleOf tuple_of) {
-  static_assert(N == 2 || N == 3);
+  static_assert(N >= 2 && N <= 4);  // edges, faces, tets
   using Tuple = std::array<std::uint32_t, N>;
   using Rest = std::array<std::uint32_t, N - 1>;
   // Each tuple is computed once, in the list's own order (a view's, mostly its memory's).

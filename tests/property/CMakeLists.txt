@@ -13,3 +13,7 @@ meshswap_test(test_remote_properties test_remote_properties.cpp)
 target_link_libraries(test_remote_properties PRIVATE meshswap_property_support meshswap_cli)
 target_compile_definitions(test_remote_properties PRIVATE MESHSWAP_SERVER_BINARY="$<TARGET_FILE:meshswap-server>")
 add_dependencies(test_remote_properties meshswap-server)
+
+# The parallel swap: random cubes in many small patches, any number of threads, every way.
+meshswap_test(test_patch_properties test_patch_properties.cpp)
+target_link_libraries(test_patch_properties PRIVATE meshswap_property_support meshswap_cli)

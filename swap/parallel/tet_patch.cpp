@@ -1,0 +1,225 @@
+#include "parallel/tet_patch.hpp"
+
+#include <algorithm>
+#include <bit>
+
+namespace meshswap::swap {
+
+namespace {
+
+// Face i of a positive tet (0 1 2 3) is opposite vertex i.
+constexpr int kPatchTetFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+
+std::array<std::uint32_t, 3> sorted_face(const std::array<std::uint32_t, 4>& v, int i) {
+  std::array<std::uint32_t, 3> f{v[kPatchTetFace[i][0]], v[kPatchTetFace[i][1]], v[kPatchTetFace[i][2]]};
+  std::sort(f.begin(), f.end());
+  return f;
+}
+
+}  // namespace
+
+void TetPatch::load(const TetSoup& soup, std::span<const std::uint32_t> members, std::span<const std::uint8_t> unsettled,
+                    VertexMap& map) {
+  model_dims_ = &soup.model_dims;
+  soup_vertex_.clear();
+  coords_.clear();
+  cells_.clear();
+  faces_.clear();
+  log_ = {};
+  add_vertices(soup, members, map);
+  add_cells_and_faces(soup, members, map);
+  for (std::uint32_t g : soup_vertex_) map[g] = kNone;
+  mark_seams();
+  hot_.assign(soup_vertex_.size(), unsettled.empty() ? 1 : 0);
+  if (!unsettled.empty()) {
+    for (std::size_t v = 0; v < hot_.size(); ++v) hot_[v] = unsettled[soup_vertex_[v]];
+  }
+}
+
+std::uint32_t& TetPatch::face_slot(const std::array<std::uint32_t, 3>& key) {
+  const std::size_t mask = table_.size() - 1;
+  const std::uint64_t h =
+      (key[0] * 0x9E3779B97F4A7C15ull) ^ (key[1] * 0xC2B2AE3D27D4EB4Full) ^ (key[2] * 0x165667B19E3779F9ull);
+  for (std::size_t i = (h >> 17) & mask;; i = (i + 1) & mask) {
+    FaceSlot& s = table_[i];
+    if (s.face == kNone) {
+      s.key = key;
+      return s.face;
+    }
+    if (s.key == key) return s.face;
+  }
+}
+
+void TetPatch::add_vertices(const TetSoup& soup, std::span<const std::uint32_t> members, VertexMap& map) {
+  soup_vertex_.reserve(members.size() / 4 + 16);
+  for (std::uint32_t c : members) {
+    for (std::uint32_t g : soup.cells[c]) {
+      if (map[g] != kNone) continue;
+      map[g] = static_cast<std::uint32_t>(soup_vertex_.size());
+      soup_vertex_.push_back(g);
+    }
+  }
+  coords_.reserve(soup_vertex_.size());
+  for (std::uint32_t g : soup_vertex_) coords_.push_back(soup.coords[g]);
+}
+
+void TetPatch::add_cells_and_faces(const TetSoup& soup, std::span<const std::uint32_t> members, const VertexMap& map) {
+  cells_.reserve(members.size() + members.size() / 4);
+  faces_.reserve(2 * members.size() + members.size() / 2 + 16);
+  table_.assign(std::bit_ceil(4 * members.size() + 32), FaceSlot{{}, kNone});
+  for (std::uint32_t m : members) {
+    const Cell c = static_cast<Cell>(cells_.size());
+    PatchCell cell{};
+    for (int i = 0; i < 4; ++i) cell.vertices[i] = map[soup.cells[m][i]];
+    cell.region = soup.regions[m];
+    cell.id = soup.ids[m];
+    cell.live = true;
+    for (int i = 0; i < 4; ++i) {
+      const auto key = sorted_face(cell.vertices, i);
+      std::uint32_t& f = face_slot(key);
+      if (f == kNone) f = add_face(key, soup.face_models[m][i]);
+      cell.faces[i] = f;
+    }
+    cells_.push_back(cell);
+    for (Face f : cell.faces) attach(f, c);
+  }
+  first_made_ = static_cast<Cell>(cells_.size());
+}
+
+// Seam faces get their own model.
+void TetPatch::mark_seams() {
+  on_seam_.assign(soup_vertex_.size(), 0);
+  for (std::size_t f = 0; f < faces_.size(); ++f) {
+    PatchFace& face = faces_[f];
+    if (face.cells[1] != kNone || model_dim(face.model) != 3) continue;
+    face.model = -2 - static_cast<Model>(f);
+    for (Vertex v : face.vertices) on_seam_[v] = 1;
+  }
+  seam_read_.assign(faces_.size(), 0);
+}
+
+TetPatch::Face TetPatch::add_face(const std::array<Vertex, 3>& sorted, Model model) {
+  faces_.push_back(PatchFace{sorted, {kNone, kNone}, model, model, 1});
+  return static_cast<Face>(faces_.size() - 1);
+}
+
+void TetPatch::attach(Face f, Cell c) {
+  auto& side = faces_[f].cells;
+  (side[0] == kNone ? side[0] : side[1]) = c;
+}
+
+LargeVector<TetPatch::Face> TetPatch::faces_in_scope() const {
+  LargeVector<Face> out;
+  for (std::size_t f = 0; f < faces_.size(); ++f) {
+    if (faces_[f].live && in_scope(static_cast<Face>(f))) out.push_back(static_cast<Face>(f));
+  }
+  return out;
+}
+
+std::vector<TetPatch::Cell> TetPatch::replace_cells(std::span<const Cell> old_cells,
+                                                    std::span<const std::array<Vertex, 4>> new_cells,
+                                                    Model new_boundary) {
+  // A face between two old cells lies inside the cavity and goes; any other face of an old
+  // cell bounds it and stays (told apart before any cell leaves its faces).
+  const Model region = cells_[old_cells[0]].region;
+  log_swap(old_cells, new_cells, new_boundary);
+  kept_.clear();
+  inner_.clear();
+  created_.clear();
+  for (std::size_t k = 0; k < old_cells.size(); ++k) {
+    for (Face f : cells_[old_cells[k]].faces) {
+      const auto& side = faces_[f].cells;
+      const Cell other = side[0] == old_cells[k] ? side[1] : side[0];
+      const auto at = std::find(old_cells.begin(), old_cells.end(), other);
+      if (at == old_cells.end()) {
+        kept_.push_back(f);
+      } else if (static_cast<std::size_t>(at - old_cells.begin()) < k) {
+        inner_.push_back(f);  // once, from its second cell
+      }
+    }
+  }
+  for (Cell c : old_cells) {
+    for (Face f : cells_[c].faces) {
+      auto& side = faces_[f].cells;
+      if (side[0] == c) side[0] = side[1];
+      side[1] = kNone;
+    }
+    cells_[c].live = false;
+  }
+  for (Face f : inner_) faces_[f].live = 0;
+  // The new cells' faces are the kept ones and those they make themselves (a cavity touches
+  // no face outside it).
+  std::vector<Cell> made;
+  made.reserve(new_cells.size());
+  for (const auto& vertices : new_cells) {
+    const Cell c = static_cast<Cell>(cells_.size());
+    PatchCell cell{vertices, {}, region, 0, true};
+    for (int i = 0; i < 4; ++i) {
+      const auto key = sorted_face(vertices, i);
+      auto same = [&](Face f) { return faces_[f].vertices == key; };
+      auto found = std::find_if(kept_.begin(), kept_.end(), same);
+      Face f = kNone;
+      if (found != kept_.end()) {
+        f = *found;
+      } else if (auto mine = std::find_if(created_.begin(), created_.end(), same); mine != created_.end()) {
+        f = *mine;
+      } else {
+        f = add_face(key, region);
+        created_.push_back(f);
+      }
+      cell.faces[i] = f;
+    }
+    cells_.push_back(cell);
+    for (Face f : cell.faces) attach(f, c);
+    for (Vertex v : vertices) hot_[v] = 1;
+    made.push_back(c);
+  }
+  for (Face f : created_) {
+    if (faces_[f].cells[1] == kNone) faces_[f].model = faces_[f].soup_model = new_boundary;
+  }
+  // Cavity faces left without a cell (a boundary reconfiguration replaced them) go too.
+  for (Face f : kept_) {
+    if (faces_[f].cells[0] == kNone) faces_[f].live = 0;
+  }
+  return made;
+}
+
+void TetPatch::log_swap(std::span<const Cell> old_cells, std::span<const std::array<Vertex, 4>> new_cells,
+                        Model new_boundary) {
+  log_.swaps.push_back({static_cast<std::uint32_t>(log_.old_ids.size()), static_cast<std::uint32_t>(old_cells.size()),
+                        static_cast<std::uint32_t>(log_.new_cells.size()), static_cast<std::uint32_t>(new_cells.size()),
+                        new_boundary});
+  for (Cell c : old_cells) log_.old_ids.push_back(name_of(c));
+  for (const auto& v : new_cells) {
+    log_.new_cells.push_back({soup_vertex_[v[0]], soup_vertex_[v[1]], soup_vertex_[v[2]], soup_vertex_[v[3]]});
+  }
+}
+
+void TetPatch::emit_cells(TetSoup& out) const {
+  for (const PatchCell& cell : cells_) {
+    if (!cell.live) continue;
+    std::array<std::uint32_t, 4> vertices{};
+    std::array<std::int32_t, 4> models{};
+    for (int i = 0; i < 4; ++i) {
+      vertices[i] = soup_vertex_[cell.vertices[i]];
+      models[i] = faces_[cell.faces[i]].soup_model;
+    }
+    out.push_back(vertices, cell.region, models, name_of(static_cast<Cell>(&cell - cells_.data())));
+  }
+}
+
+void TetPatch::emit_unsettled(std::vector<std::uint32_t>& out) const {
+  std::vector<std::uint8_t> flagged(soup_vertex_.size(), 0);
+  for (std::size_t c = first_made_; c < cells_.size(); ++c) {
+    for (Vertex v : cells_[c].vertices) flagged[v] |= on_seam_[v];
+  }
+  for (std::size_t f = 0; f < seam_read_.size(); ++f) {
+    if (!seam_read_[f]) continue;
+    for (Vertex v : faces_[f].vertices) flagged[v] = 1;
+  }
+  for (std::size_t v = 0; v < flagged.size(); ++v) {
+    if (flagged[v]) out.push_back(soup_vertex_[v]);
+  }
+}
+
+}  // namespace meshswap::swap
