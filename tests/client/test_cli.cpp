@@ -272,3 +272,39 @@ TEST(Cli, AMeshCgalCannotHoldIsBadInputNamingTheFile) {
 
 }  // namespace
 }  // namespace meshswap::testing
+
+namespace meshswap::testing {
+namespace {
+
+/// --threads: the same output file, byte for byte, for any number of threads and by every
+/// linkage (a small cube cut into small patches, so that it is cut at all); CGAL's the same
+/// cells. A bad count is a usage error.
+TEST(Cli, SwapOnThreadsGivesOneFileForAnyCountAndEveryLinkage) {
+  TempDir dir;
+  const auto in = dir / "in.msh", first = dir / "first.msh", out = dir / "out.msh";
+  ASSERT_EQ(run_cli("generate random-cube '" + in.string() + "' --points 1200 --seed 3").exit_code, 0);
+  const std::string swap = "swap '" + in.string() + "' '";
+  const std::string options = "' --criterion delaunay,max-min-sine --boundary-mutable --patch-cells 300";
+  const CliResult one = run_cli(swap + first.string() + options + " --threads 1");
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  for (const std::string& way : {std::string(" --threads 2"), std::string(" --threads 3"), std::string(" --threads 8"),
+                                 std::string(" --threads all"), std::string(" --threads 2 --linkage bypass"),
+                                 std::string(" --threads 2 --linkage glue --call-pattern single"),
+                                 std::string(" --threads 2 --linkage remote --spawn-server")}) {
+    const CliResult r = run_cli(swap + out.string() + options + way);
+    ASSERT_EQ(r.exit_code, 0) << way << ": " << r.err;
+    EXPECT_EQ(slurp(out), slurp(first)) << way;
+    std::filesystem::remove(out);
+  }
+  const CliResult cgal = run_cli(swap + out.string() + options + " --threads 2 --db cgal");
+  ASSERT_EQ(cgal.exit_code, 0) << cgal.err;
+  EXPECT_TRUE(as_sets(io::read_mesh(out)) == as_sets(io::read_mesh(first))) << "--db cgal";
+  std::filesystem::remove(out);
+  for (const std::string& bad : {std::string(" --threads 0"), std::string(" --threads many"), std::string(" --threads")}) {
+    EXPECT_EQ(run_cli(swap + out.string() + options + bad).exit_code, 2) << bad;
+    EXPECT_FALSE(std::filesystem::exists(out)) << bad;
+  }
+}
+
+}  // namespace
+}  // namespace meshswap::testing

@@ -35,3 +35,7 @@ target_link_libraries(test_huge_page_heap PRIVATE meshswap_geometry)  # for its 
 # The order of work from the mesh alone: a mesh listed otherwise swaps to the same cells.
 meshswap_test(test_canonical_order test_canonical_order.cpp)
 target_link_libraries(test_canonical_order PRIVATE meshswap_swap meshswap_db meshswap_gen meshswap_io meshswap_property_support CGAL::CGAL)
+
+# The parallel swap's rounds, on their own (also the ThreadSanitizer build's test: preset thread).
+meshswap_test(test_patch_rounds test_patch_rounds.cpp)
+target_link_libraries(test_patch_rounds PRIVATE meshswap_swap meshswap_db meshswap_gen meshswap_io)
