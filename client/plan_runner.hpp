@@ -3,6 +3,7 @@
 // swap_all in turn on one view, and the run is timed from the view's making to the last
 // change sent (so a view's set-up — the block pattern's copy — counts as swapping time).
 #include <chrono>
+#include <optional>
 
 #include "swap2d/edge_swapper.hpp"
 #include "parallel/view_patches.hpp"
@@ -37,7 +38,10 @@ inline swap::Swap3DSettings settings_3d(const SwapPlan& plan, swap::Criterion c)
 inline swap::PatchSettings patch_settings(const SwapPlan& plan) {
   swap::PatchSettings patches;
   patches.threads = plan.threads;
-  if (plan.cells_per_patch) patches.cells_per_patch = *plan.cells_per_patch;
+  if (plan.cells_per_patch) {  // as asked, whatever the cells' lengths
+    patches.cells_per_patch = *plan.cells_per_patch;
+    patches.fit_to_cells = false;
+  }
   return patches;
 }
 
@@ -53,20 +57,31 @@ SwapStep swap_step_3d(View& view, const SwapPlan& plan, swap::Criterion c, const
   }));
 }
 
-/// The plan's criteria by rounds of patches (swap/parallel/): the view's mesh read once into
-/// a soup, each patch's swaps made on the view as the rounds go.
+/// The plan's criteria by rounds of patches (swap/parallel/): the view's mesh read into a
+/// soup, each patch's swaps made on the view as the rounds go. A criterion the soup would be
+/// swapped whole for (its cells too long for the patches: PatchRounds::cuts) runs on the view
+/// itself, with the serial kernel, and the soup is read again after it.
 template <typename View>
 void run_in_patches(View& view, const SwapPlan& plan, const ProgressReport& progress, SwapRun& run) {
-  swap::ViewSoup<View> soup(view, view.faces_in_scope());
-  swap::PatchRounds rounds(soup.soup(), soup.next_id(), patch_settings(plan));
+  std::optional<swap::ViewSoup<View>> soup;
+  std::optional<swap::PatchRounds> rounds;
   for (swap::Criterion c : plan.criteria) {
     const auto step_start = std::chrono::steady_clock::now();
-    const swap::Swap3DResult r = rounds.swap_all(
-        settings_3d(plan, c), [&](const swap::SwapLog& log) { soup.make(log); },
-        [&](const swap::Swap3DResult& so_far) {
-          if (progress) progress(c, so_far.passes, so_far.swaps);
-        });
-    run.steps.push_back(step_of(c, r));
+    if (!soup) {
+      soup.emplace(view, view.faces_in_scope());
+      rounds.emplace(soup->soup(), soup->next_id(), patch_settings(plan));
+    }
+    if (rounds->cuts()) {
+      run.steps.push_back(step_of(c, rounds->swap_all(
+                                         settings_3d(plan, c), [&](const swap::SwapLog& log) { soup->make(log); },
+                                         [&](const swap::Swap3DResult& so_far) {
+                                           if (progress) progress(c, so_far.passes, so_far.swaps);
+                                         })));
+    } else {
+      rounds.reset();
+      soup.reset();
+      run.steps.push_back(swap_step_3d(view, plan, c, progress));
+    }
     run.steps.back().seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
   }
 }

@@ -12,6 +12,31 @@ std::uint32_t patch_blocks_per_axis(std::size_t cells, std::size_t cells_per_pat
   return static_cast<std::uint32_t>(std::clamp(n, 1.0, 256.0));
 }
 
+std::uint32_t blocks_cells_fit(const TetSoup& soup) {
+  if (soup.cell_count() == 0) return 1;
+  const PatchBox box = box_of(soup);
+  std::array<double, 3> side{};
+  for (int a = 0; a < 3; ++a) side[a] = box.hi[a] - box.lo[a];
+  // Each cell's longest extent, as a part of the box's side along that axis.
+  std::vector<float> extent(soup.cell_count());
+  for (std::size_t c = 0; c < soup.cell_count(); ++c) {
+    double most = 0;
+    for (int a = 0; a < 3; ++a) {
+      double lo = HUGE_VAL, hi = -HUGE_VAL;
+      for (std::uint32_t v : soup.cells[c]) {
+        lo = std::min(lo, soup.coords[v][a]);
+        hi = std::max(hi, soup.coords[v][a]);
+      }
+      if (side[a] > 0) most = std::max(most, (hi - lo) / side[a]);
+    }
+    extent[c] = static_cast<float>(most);
+  }
+  const auto p99 = extent.begin() + static_cast<std::ptrdiff_t>(extent.size() * 99 / 100);
+  std::nth_element(extent.begin(), p99, extent.end());
+  if (!(*p99 > 0)) return 1;
+  return static_cast<std::uint32_t>(std::clamp(1.0 / (kBlockPerCell * *p99), 1.0, 256.0));
+}
+
 int cut_quarters(std::size_t round) {
   constexpr int kQuarters[4] = {0, 2, 1, 3};
   return kQuarters[round % 4];

@@ -34,6 +34,13 @@ struct PatchCut {
 /// (0: one block).
 std::uint32_t patch_blocks_per_axis(std::size_t cells, std::size_t cells_per_patch);
 
+/// The most blocks along each axis for which a block is at least kBlockPerCell times as long
+/// as 99% of the soup's cells, on every axis (1 at the least). Where cells are long (a split
+/// cube's first cells span it), a seam lies beside most of them and would hold back nearly
+/// every swap for another round: such a soup is better swapped as one patch.
+inline constexpr double kBlockPerCell = 10;
+std::uint32_t blocks_cells_fit(const TetSoup& soup);
+
 /// The cells in play in a round whose faces with an `unsettled` vertex (by soup vertex) are
 /// to be tried, or every cell where `unsettled` is empty: those with two vertices next to an
 /// unsettled one (or unsettled). A try of face f reads f's cells and the cells around f's

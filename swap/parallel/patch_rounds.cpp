@@ -180,10 +180,15 @@ bool cuts_into_patches(std::size_t cells, const PatchSettings& patches) {
 PatchRounds::PatchRounds(TetSoup& soup, std::uint64_t next_id, const PatchSettings& patches)
     : soup_(soup), box_(box_of(soup)), next_id_(next_id), patches_(patches) {}
 
+std::uint32_t PatchRounds::blocks_per_axis() const {
+  const std::uint32_t n = patch_blocks_per_axis(soup_.cell_count(), patches_.cells_per_patch);
+  return n > 1 && patches_.fit_to_cells ? std::min(n, blocks_cells_fit(soup_)) : n;
+}
+
 Swap3DResult PatchRounds::swap_all(const Swap3DSettings& settings, const PatchSwaps& made,
                                    const std::function<void(const Swap3DResult&)>& progress) {
   Swap3DResult total;
-  const std::uint32_t n = patch_blocks_per_axis(soup_.cell_count(), patches_.cells_per_patch);
+  const std::uint32_t n = blocks_per_axis();
   std::vector<std::uint8_t> unsettled;  // empty: every face in scope (the first round)
   for (std::size_t round = 0;; ++round) {
     const bool whole = n == 1 || round >= patches_.max_cut_rounds;
@@ -196,7 +201,7 @@ Swap3DResult PatchRounds::swap_all(const Swap3DSettings& settings, const PatchSw
     std::swap(soup_, spare_);
     ++total.passes;
     if (progress) progress(total);
-    if (whole || unsettled.empty()) break;
+    if (unsettled.empty()) break;
   }
   return total;
 }

@@ -7,8 +7,9 @@
 // A patch leaves its seam faces alone; the next round cuts the box elsewhere, so that they lie
 // inside a patch there. After the first round only the faces that want another try are in
 // scope (TetPatch::emit_unsettled: a try read a seam, or a swap made a cell on one), and only
-// the cells they read are in play. The rounds end when none is left; if some still are after
-// max_cut_rounds, one last round swaps them as one patch (no seams). Then every face was
+// the cells they read are in play. The rounds end when none is left; after max_cut_rounds,
+// each round takes every cell in play as one patch (no cuts: its only seams are where the
+// cells in play end, which a round reaches past when a try read one). Then every face was
 // tried inside a patch, after its last change, and failed: what the serial kernel ends with.
 //
 // Deterministic: how the soup is cut depends on its cells and coordinates alone, a patch's
@@ -35,6 +36,9 @@ struct PatchSettings {
   /// The box is cut into blocks of about this many cells (0: one patch, the whole soup).
   std::size_t cells_per_patch = std::size_t{1} << 15;
   std::size_t max_cut_rounds = 8;
+  /// Fewer blocks where the soup's cells are long (patch_cut.hpp, blocks_cells_fit), else
+  /// cells_per_patch alone.
+  bool fit_to_cells = true;
 };
 
 /// Told each patch's swaps, in the order a mesh is to make them (the blocks' order, each
@@ -51,6 +55,10 @@ class PatchRounds {
   /// on (one past the largest name in it).
   PatchRounds(TetSoup& soup, std::uint64_t next_id, const PatchSettings& patches);
 
+  /// Whether the soup, as it is, is cut into more than one patch (else swap_all swaps it
+  /// whole, as one patch).
+  bool cuts() const { return blocks_per_axis() > 1; }
+
   /// One criterion's swap_all over the soup; the result so far goes to `progress` after
   /// each round. passes counts rounds.
   Swap3DResult swap_all(const Swap3DSettings& settings, const PatchSwaps& made,
@@ -59,6 +67,8 @@ class PatchRounds {
  private:
   struct Outcome;
   class Round;
+
+  std::uint32_t blocks_per_axis() const;
 
   TetSoup& soup_;
   PatchBox box_;

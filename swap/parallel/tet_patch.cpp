@@ -25,6 +25,8 @@ void TetPatch::load(const TetSoup& soup, std::span<const std::uint32_t> members,
   coords_.clear();
   cells_.clear();
   faces_.clear();
+  free_cells_.clear();
+  free_faces_.clear();
   log_ = {};
   add_vertices(soup, members, map);
   add_cells_and_faces(soup, members, map);
@@ -36,17 +38,17 @@ void TetPatch::load(const TetSoup& soup, std::span<const std::uint32_t> members,
   }
 }
 
-std::uint32_t& TetPatch::face_slot(const std::array<std::uint32_t, 3>& key) {
+TetPatch::FaceSlot& TetPatch::face_slot(const std::array<std::uint32_t, 3>& key) {
   const std::size_t mask = table_.size() - 1;
   const std::uint64_t h =
       (key[0] * 0x9E3779B97F4A7C15ull) ^ (key[1] * 0xC2B2AE3D27D4EB4Full) ^ (key[2] * 0x165667B19E3779F9ull);
   for (std::size_t i = (h >> 17) & mask;; i = (i + 1) & mask) {
-    FaceSlot& s = table_[i];
-    if (s.face == kNone) {
-      s.key = key;
-      return s.face;
+    TableEntry& e = table_[i];
+    if (e.face == kNone) {
+      e.key = key;
+      return e.face;
     }
-    if (s.key == key) return s.face;
+    if (e.key == key) return e.face;
   }
 }
 
@@ -66,24 +68,20 @@ void TetPatch::add_vertices(const TetSoup& soup, std::span<const std::uint32_t> 
 void TetPatch::add_cells_and_faces(const TetSoup& soup, std::span<const std::uint32_t> members, const VertexMap& map) {
   cells_.reserve(members.size() + members.size() / 4);
   faces_.reserve(2 * members.size() + members.size() / 2 + 16);
-  table_.assign(std::bit_ceil(4 * members.size() + 32), FaceSlot{{}, kNone});
+  table_.assign(std::bit_ceil(4 * members.size() + 32), TableEntry{{}, kNone});
   for (std::uint32_t m : members) {
-    const Cell c = static_cast<Cell>(cells_.size());
     PatchCell cell{};
     for (int i = 0; i < 4; ++i) cell.vertices[i] = map[soup.cells[m][i]];
     cell.region = soup.regions[m];
     cell.id = soup.ids[m];
     cell.live = true;
     for (int i = 0; i < 4; ++i) {
-      const auto key = sorted_face(cell.vertices, i);
-      std::uint32_t& f = face_slot(key);
-      if (f == kNone) f = add_face(key, soup.face_models[m][i]);
+      FaceSlot& f = face_slot(sorted_face(cell.vertices, i));
+      if (f == kNone) f = add_face(sorted_face(cell.vertices, i), soup.face_models[m][i]);
       cell.faces[i] = f;
     }
-    cells_.push_back(cell);
-    for (Face f : cell.faces) attach(f, c);
+    add_cell(cell);
   }
-  first_made_ = static_cast<Cell>(cells_.size());
 }
 
 // Seam faces get their own model.
@@ -98,12 +96,40 @@ void TetPatch::mark_seams() {
   seam_read_.assign(faces_.size(), 0);
 }
 
-TetPatch::Face TetPatch::add_face(const std::array<Vertex, 3>& sorted, Model model) {
-  faces_.push_back(PatchFace{sorted, {kNone, kNone}, model, model, 1});
-  return static_cast<Face>(faces_.size() - 1);
+TetPatch::FaceSlot TetPatch::add_face(const std::array<Vertex, 3>& sorted, Model model) {
+  if (free_faces_.empty()) {
+    faces_.push_back(PatchFace{sorted, {kNone, kNone}, model, model, 0, 1});
+    return static_cast<FaceSlot>(faces_.size() - 1);
+  }
+  const FaceSlot f = free_faces_.back();
+  free_faces_.pop_back();
+  PatchFace& face = faces_[f];
+  face = PatchFace{sorted, {kNone, kNone}, model, model, face.generation, 1};
+  return f;
 }
 
-void TetPatch::attach(Face f, Cell c) {
+void TetPatch::kill_face(FaceSlot f) {
+  faces_[f].live = 0;
+  ++faces_[f].generation;  // a Face kept from before names no live face now
+  free_faces_.push_back(f);
+}
+
+// Attached to its faces.
+TetPatch::Cell TetPatch::add_cell(const PatchCell& cell) {
+  Cell c;
+  if (free_cells_.empty()) {
+    c = static_cast<Cell>(cells_.size());
+    cells_.push_back(cell);
+  } else {
+    c = free_cells_.back();
+    free_cells_.pop_back();
+    cells_[c] = cell;
+  }
+  for (FaceSlot f : cell.faces) attach(f, c);
+  return c;
+}
+
+void TetPatch::attach(FaceSlot f, Cell c) {
   auto& side = faces_[f].cells;
   (side[0] == kNone ? side[0] : side[1]) = c;
 }
@@ -111,7 +137,8 @@ void TetPatch::attach(Face f, Cell c) {
 LargeVector<TetPatch::Face> TetPatch::faces_in_scope() const {
   LargeVector<Face> out;
   for (std::size_t f = 0; f < faces_.size(); ++f) {
-    if (faces_[f].live && in_scope(static_cast<Face>(f))) out.push_back(static_cast<Face>(f));
+    const Face named = name(static_cast<FaceSlot>(f));
+    if (faces_[f].live && in_scope(named)) out.push_back(named);
   }
   return out;
 }
@@ -127,7 +154,7 @@ std::vector<TetPatch::Cell> TetPatch::replace_cells(std::span<const Cell> old_ce
   inner_.clear();
   created_.clear();
   for (std::size_t k = 0; k < old_cells.size(); ++k) {
-    for (Face f : cells_[old_cells[k]].faces) {
+    for (FaceSlot f : cells_[old_cells[k]].faces) {
       const auto& side = faces_[f].cells;
       const Cell other = side[0] == old_cells[k] ? side[1] : side[0];
       const auto at = std::find(old_cells.begin(), old_cells.end(), other);
@@ -139,27 +166,28 @@ std::vector<TetPatch::Cell> TetPatch::replace_cells(std::span<const Cell> old_ce
     }
   }
   for (Cell c : old_cells) {
-    for (Face f : cells_[c].faces) {
+    for (FaceSlot f : cells_[c].faces) {
       auto& side = faces_[f].cells;
       if (side[0] == c) side[0] = side[1];
       side[1] = kNone;
     }
     cells_[c].live = false;
   }
-  for (Face f : inner_) faces_[f].live = 0;
+  free_cells_.insert(free_cells_.end(), old_cells.rbegin(), old_cells.rend());
+  for (FaceSlot f : inner_) kill_face(f);
   // The new cells' faces are the kept ones and those they make themselves (a cavity touches
   // no face outside it).
   std::vector<Cell> made;
   made.reserve(new_cells.size());
   for (const auto& vertices : new_cells) {
-    const Cell c = static_cast<Cell>(cells_.size());
-    PatchCell cell{vertices, {}, region, 0, true};
+    // Its place among the patch's new cells: log_swap has listed this swap's.
+    const std::uint64_t place = log_.new_cells.size() - new_cells.size() + made.size();
+    PatchCell cell{vertices, {}, region, true, SwapLog::kMadeInPatch | place};
     for (int i = 0; i < 4; ++i) {
       const auto key = sorted_face(vertices, i);
-      auto same = [&](Face f) { return faces_[f].vertices == key; };
-      auto found = std::find_if(kept_.begin(), kept_.end(), same);
-      Face f = kNone;
-      if (found != kept_.end()) {
+      auto same = [&](FaceSlot f) { return faces_[f].vertices == key; };
+      FaceSlot f = kNone;
+      if (auto found = std::find_if(kept_.begin(), kept_.end(), same); found != kept_.end()) {
         f = *found;
       } else if (auto mine = std::find_if(created_.begin(), created_.end(), same); mine != created_.end()) {
         f = *mine;
@@ -169,17 +197,15 @@ std::vector<TetPatch::Cell> TetPatch::replace_cells(std::span<const Cell> old_ce
       }
       cell.faces[i] = f;
     }
-    cells_.push_back(cell);
-    for (Face f : cell.faces) attach(f, c);
+    made.push_back(add_cell(cell));
     for (Vertex v : vertices) hot_[v] = 1;
-    made.push_back(c);
   }
-  for (Face f : created_) {
+  for (FaceSlot f : created_) {
     if (faces_[f].cells[1] == kNone) faces_[f].model = faces_[f].soup_model = new_boundary;
   }
   // Cavity faces left without a cell (a boundary reconfiguration replaced them) go too.
-  for (Face f : kept_) {
-    if (faces_[f].cells[0] == kNone) faces_[f].live = 0;
+  for (FaceSlot f : kept_) {
+    if (faces_[f].cells[0] == kNone) kill_face(f);
   }
   return made;
 }
@@ -189,7 +215,7 @@ void TetPatch::log_swap(std::span<const Cell> old_cells, std::span<const std::ar
   log_.swaps.push_back({static_cast<std::uint32_t>(log_.old_ids.size()), static_cast<std::uint32_t>(old_cells.size()),
                         static_cast<std::uint32_t>(log_.new_cells.size()), static_cast<std::uint32_t>(new_cells.size()),
                         new_boundary});
-  for (Cell c : old_cells) log_.old_ids.push_back(name_of(c));
+  for (Cell c : old_cells) log_.old_ids.push_back(cells_[c].id);
   for (const auto& v : new_cells) {
     log_.new_cells.push_back({soup_vertex_[v[0]], soup_vertex_[v[1]], soup_vertex_[v[2]], soup_vertex_[v[3]]});
   }
@@ -204,14 +230,15 @@ void TetPatch::emit_cells(TetSoup& out) const {
       vertices[i] = soup_vertex_[cell.vertices[i]];
       models[i] = faces_[cell.faces[i]].soup_model;
     }
-    out.push_back(vertices, cell.region, models, name_of(static_cast<Cell>(&cell - cells_.data())));
+    out.push_back(vertices, cell.region, models, cell.id);
   }
 }
 
 void TetPatch::emit_unsettled(std::vector<std::uint32_t>& out) const {
   std::vector<std::uint8_t> flagged(soup_vertex_.size(), 0);
-  for (std::size_t c = first_made_; c < cells_.size(); ++c) {
-    for (Vertex v : cells_[c].vertices) flagged[v] |= on_seam_[v];
+  for (const PatchCell& cell : cells_) {
+    if (!cell.live || !(cell.id & SwapLog::kMadeInPatch)) continue;
+    for (Vertex v : cell.vertices) flagged[v] |= on_seam_[v];
   }
   for (std::size_t f = 0; f < seam_read_.size(); ++f) {
     if (!seam_read_[f]) continue;

@@ -24,7 +24,9 @@
 // swap makes become hot, so that every face a swap may have changed the tries of is tried
 // again, as the serial kernel tries again what a swap touched.
 //
-// Ids are never reused (a dead cell or face stays dead).
+// Slots are reused, as a database's are: a dead cell's by the next cell made; a dead face's
+// by a later face, under a new generation, so that a Face kept from before names no live
+// face (is_live: false).
 #include <array>
 #include <cstdint>
 #include <span>
@@ -41,7 +43,7 @@ class TetPatch {
  public:
   using Vertex = std::uint32_t;
   using Cell = std::uint32_t;
-  using Face = std::uint32_t;
+  using Face = std::uint64_t;  // generation << 32 | slot
   using Model = std::int32_t;
   static constexpr std::uint32_t kNone = ~std::uint32_t{0};
 
@@ -60,22 +62,25 @@ class TetPatch {
   // ---- SwapView3D -------------------------------------------------------------------------
   LargeVector<Face> faces_in_scope() const;
   bool in_scope(Face f) const {
-    const auto& v = faces_[f].vertices;
+    const auto& v = face(f).vertices;
     return (hot_[v[0]] | hot_[v[1]] | hot_[v[2]]) != 0;
   }
-  bool is_live(Face f) const { return faces_[f].live != 0; }
+  bool is_live(Face f) const { return face(f).live != 0 && face(f).generation == (f >> 32); }
   std::array<Cell, 2> face_cells(Face f) const {
-    note_if_seam(f);
-    return faces_[f].cells;
+    note_if_seam(slot(f));
+    return face(f).cells;
   }
   bool is_cell(Cell c) const { return c != kNone; }
   std::array<Vertex, 4> cell_vertices(Cell c) const { return cells_[c].vertices; }
-  std::array<Face, 4> cell_faces(Cell c) const { return cells_[c].faces; }
+  std::array<Face, 4> cell_faces(Cell c) const {
+    const auto& f = cells_[c].faces;
+    return {name(f[0]), name(f[1]), name(f[2]), name(f[3])};
+  }
   std::array<double, 3> coords(Vertex v) const { return coords_[v]; }
   std::uint32_t input_order(Vertex v) const { return soup_vertex_[v]; }
   Model face_model(Face f) const {
-    note_if_seam(f);
-    return faces_[f].model;
+    note_if_seam(slot(f));
+    return face(f).model;
   }
   int model_dim(Model m) const { return m >= 0 ? (*model_dims_)[static_cast<std::size_t>(m)] : 2; }
   Model cell_region(Cell c) const { return cells_[c].region; }
@@ -84,12 +89,11 @@ class TetPatch {
   // Dense numbers and face vertices (swap_view_3d.hpp's optional concepts).
   std::size_t vertex_index(Vertex v) const { return v; }
   std::size_t cell_index(Cell c) const { return c; }
-  std::size_t face_index(Face f) const { return f; }
-  std::array<Vertex, 3> face_vertices(Face f) const { return faces_[f].vertices; }
+  std::size_t face_index(Face f) const { return slot(f); }
+  std::array<Vertex, 3> face_vertices(Face f) const { return face(f).vertices; }
 
   // ---- back to the soup -------------------------------------------------------------------
-  /// Appends the live cells to `out`, in the order of their ids (the members' first, in
-  /// their order, then those the swaps made, as made), named as in log().
+  /// Appends the live cells to `out`, in the order of their slots, named as in log().
   void emit_cells(TetSoup& out) const;
   /// The swaps made here, in order (swap_log.hpp: the cells they made named in the patch),
   /// handed over.
@@ -102,42 +106,49 @@ class TetPatch {
   std::size_t vertex_count() const { return soup_vertex_.size(); }
 
  private:
+  using FaceSlot = std::uint32_t;
   struct PatchCell {
     std::array<Vertex, 4> vertices;
-    std::array<Face, 4> faces;
+    std::array<FaceSlot, 4> faces;
     Model region;
-    std::uint64_t id;  // in the soup; a cell made here: none (see name_of)
     bool live;
+    std::uint64_t id;  // its soup id, or SwapLog::kMadeInPatch | its place among the new cells
   };
   struct PatchFace {
     std::array<Vertex, 3> vertices;  // sorted
     std::array<Cell, 2> cells;
     Model model;       // what the kernel sees (a seam's own negative model)
     Model soup_model;  // what the soup gets back
+    std::uint32_t generation;
     std::uint8_t live;
   };
+
+  static FaceSlot slot(Face f) { return static_cast<FaceSlot>(f); }
+  const PatchFace& face(Face f) const { return faces_[slot(f)]; }
+  Face name(FaceSlot f) const { return (Face{faces_[f].generation} << 32) | f; }
 
   void add_vertices(const TetSoup& soup, std::span<const std::uint32_t> members, VertexMap& map);
   void add_cells_and_faces(const TetSoup& soup, std::span<const std::uint32_t> members, const VertexMap& map);
   void mark_seams();
-  void note_if_seam(Face f) const {
+  void note_if_seam(FaceSlot f) const {
     if (faces_[f].model < 0) [[unlikely]] seam_read_[f] = 1;
   }
-  Face add_face(const std::array<Vertex, 3>& sorted, Model model);
-  std::uint64_t name_of(Cell c) const { return c < first_made_ ? cells_[c].id : SwapLog::kMadeInPatch | (c - first_made_); }
+  FaceSlot add_face(const std::array<Vertex, 3>& sorted, Model model);
+  void kill_face(FaceSlot f);
+  Cell add_cell(const PatchCell& cell);
   void log_swap(std::span<const Cell> old_cells, std::span<const std::array<Vertex, 4>> new_cells, Model new_boundary);
-  void attach(Face f, Cell c);
+  void attach(FaceSlot f, Cell c);
 
   // Faces by their sorted vertices while a patch loads: open addressing, linear probing, at
   // most half full.
-  struct FaceSlot {
+  struct TableEntry {
     std::array<std::uint32_t, 3> key;
-    std::uint32_t face;
+    FaceSlot face;
   };
-  std::uint32_t& face_slot(const std::array<std::uint32_t, 3>& key);
+  FaceSlot& face_slot(const std::array<std::uint32_t, 3>& key);
 
   const std::vector<int>* model_dims_ = nullptr;
-  std::vector<FaceSlot> table_;
+  std::vector<TableEntry> table_;
   std::vector<std::uint32_t> soup_vertex_;
   std::vector<std::array<double, 3>> coords_;
   std::vector<std::uint8_t> hot_;                 // by vertex
@@ -145,10 +156,11 @@ class TetPatch {
   mutable std::vector<std::uint8_t> seam_read_;   // by face: a seam face a try read
   std::vector<PatchCell> cells_;
   std::vector<PatchFace> faces_;
-  Cell first_made_ = 0;  // the cells from here on were made by swaps
+  std::vector<Cell> free_cells_;
+  std::vector<FaceSlot> free_faces_;
   SwapLog log_;
   // replace_cells' working lists
-  std::vector<Face> kept_, inner_, created_;
+  std::vector<FaceSlot> kept_, inner_, created_;
 };
 
 }  // namespace meshswap::swap

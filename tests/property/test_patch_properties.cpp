@@ -91,7 +91,7 @@ TEST_P(PatchProperties, AnyThreadsAnyWayGiveOneWholeMesh) {
   SCOPED_TRACE(describe(start));
   const MeshInvariants before = invariants_of(start);
   ASSERT_TRUE(before.problems.empty()) << before.problems.front();
-  ASSERT_TRUE(swap::cuts_into_patches(start.cell_count(), {1, kCellsPerPatch, 8})) << "one patch: tests nothing";
+  ASSERT_TRUE(swap::cuts_into_patches(start.cell_count(), {1, kCellsPerPatch, 8, false})) << "one patch: tests nothing";
 
   for (const auto& criteria : kPatchCriteria) {
     const cli::SwapPlan one = plan_for(c, criteria, start.cell_count(), 1);

@@ -37,6 +37,7 @@ RunRecord run(const io::MeshData& start, Criterion criterion, unsigned threads, 
   PatchSettings patches;
   patches.threads = threads;
   patches.cells_per_patch = 200;
+  patches.fit_to_cells = false;  // a small mesh's cells are long beside small patches
   EXPECT_TRUE(cuts_into_patches(soup.soup().cell_count(), patches));
   PatchRounds rounds(soup.soup(), soup.next_id(), patches);
   Swap3DSettings settings;
@@ -89,7 +90,7 @@ TEST(PatchRounds, AFailingUserMeasureStopsEveryThreadAndReachesTheCaller) {
   db::MeshDb mesh = db::from_mesh_data(start);
   db::NativeView3D view(mesh, mesh.sets().root(), std::nullopt);
   ViewSoup<db::NativeView3D> soup(view, view.faces_in_scope());
-  PatchRounds rounds(soup.soup(), soup.next_id(), {2, 200, 8});
+  PatchRounds rounds(soup.soup(), soup.next_id(), {2, 200, 8, false});
   // Fails on the first cell of the mesh's upper half: some patches run into it, others not.
   struct Failing : QualMeasure {
     double calc_quality(std::span<const std::array<double, 3>> cell) const override {
@@ -102,6 +103,28 @@ TEST(PatchRounds, AFailingUserMeasureStopsEveryThreadAndReachesTheCaller) {
   settings.choice = {Criterion::user, &failing};
   EXPECT_THROW(rounds.swap_all(settings, [&](const SwapLog& log) { soup.make(log); }), std::runtime_error);
   EXPECT_TRUE(mesh.is_valid()) << mesh.problems().front();
+}
+
+}  // namespace
+}  // namespace meshswap::swap
+
+namespace meshswap::swap {
+namespace {
+
+// A split cube's first cells span it: however many its cells, it is swapped as one patch; a
+// jittered grid's cells are all small, and its box is cut.
+TEST(PatchRounds, LongCellsKeepTheSoupWhole) {
+  for (bool grid : {false, true}) {
+    const io::MeshData start = grid ? gen::jittered_grid_cube(80000, 2) : gen::random_cube(40000, 2);
+    db::MeshDb mesh = db::from_mesh_data(start);
+    db::NativeView3D view(mesh, mesh.sets().root(), std::nullopt);
+    ViewSoup<db::NativeView3D> soup(view, view.faces_in_scope());
+    PatchSettings patches;
+    patches.cells_per_patch = 4096;
+    EXPECT_TRUE(cuts_into_patches(soup.soup().cell_count(), patches)) << "by count alone";
+    EXPECT_EQ(PatchRounds(soup.soup(), soup.next_id(), patches).cuts(), grid) << (grid ? "grid" : "split");
+    EXPECT_EQ(blocks_cells_fit(soup.soup()) > 1, grid);
+  }
 }
 
 }  // namespace
