@@ -5,7 +5,6 @@
 // they were (mesh_invariants.hpp); and the swap ended where the serial kernel finds nothing
 // left to swap (every face was tried inside a patch after its last change, and failed).
 #include <memory>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -17,6 +16,7 @@
 #include "mesh_invariants.hpp"
 #include "parallel/patch_rounds.hpp"
 #include "random_meshes.hpp"
+#include "random_plan.hpp"
 
 namespace meshswap::testing {
 namespace {
@@ -39,25 +39,12 @@ const std::vector<std::vector<Criterion>> kPatchCriteria = {{Criterion::delaunay
                                                             {Criterion::min_max_angle},
                                                             {Criterion::delaunay, Criterion::max_min_sine}};
 
-std::string criteria_name(const std::vector<Criterion>& list) {
-  std::string s;
-  for (Criterion c : list) s += (s.empty() ? "" : ",") + std::string(swap::criterion_name(c));
-  return s;
-}
-
 // Patches of ~150 cells: a few thousand cells make dozens of patches, and most faces lie
 // near a seam in some round.
 constexpr std::size_t kCellsPerPatch = 150;
 
 cli::SwapPlan plan_for(const Case& c, const std::vector<Criterion>& criteria, std::size_t cells, unsigned threads) {
-  std::mt19937_64 rng(c.seed * 104729 + 3);
-  cli::SwapPlan plan;
-  plan.criteria = criteria;
-  plan.recursion = rng() % 4 != 0;
-  plan.boundary_mutable = rng() % 2 == 0;
-  plan.edge_swapping = rng() % 5 != 0;
-  const int rings[] = {3, 5, 7, 10};
-  plan.max_edge_ring = rings[rng() % 4];
+  cli::SwapPlan plan = random_plan(c.seed * 104729 + 3, criteria);
   plan.cell_count = cells;
   plan.threads = threads;
   plan.cells_per_patch = kCellsPerPatch;
@@ -95,9 +82,7 @@ TEST_P(PatchProperties, AnyThreadsAnyWayGiveOneWholeMesh) {
 
   for (const auto& criteria : kPatchCriteria) {
     const cli::SwapPlan one = plan_for(c, criteria, start.cell_count(), 1);
-    SCOPED_TRACE(criteria_name(criteria) + (one.recursion ? "" : " no-recursion") +
-                 (one.boundary_mutable ? " boundary-mutable" : "") + " ring " + std::to_string(one.max_edge_ring) +
-                 (one.edge_swapping ? "" : " no-edge-swap"));
+    SCOPED_TRACE(plan_name(one));
     const Swapped first = swap_in_process(start, one, Linkage::native, CallPattern::block);
     for (const std::string& broken : swap_broke(before, invariants_of(first.mesh), !one.boundary_mutable)) {
       ADD_FAILURE() << broken;

@@ -6,7 +6,6 @@
 // is compared with itself before the swap (mesh_invariants.hpp).
 #include <memory>
 #include <ostream>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -17,6 +16,7 @@
 #include "linkage.hpp"
 #include "mesh_invariants.hpp"
 #include "random_meshes.hpp"
+#include "random_plan.hpp"
 
 namespace meshswap::testing {
 namespace {
@@ -58,24 +58,8 @@ std::string way_name(const Way& w) {
   return std::string(cli::linkage_name(w.linkage)) + "/" + cli::call_pattern_name(w.pattern);
 }
 
-std::string criteria_name(const std::vector<Criterion>& list) {
-  std::string s;
-  for (Criterion c : list) s += (s.empty() ? "" : ",") + std::string(swap::criterion_name(c));
-  return s;
-}
-
-/// The plan's options, drawn from the seed too (3D: boundary mutable or not, edge swaps and
-/// their largest ring; recursion or not).
 cli::SwapPlan plan_for(const Case& c, const std::vector<Criterion>& criteria) {
-  std::mt19937_64 rng(c.seed * 7919 + 1);
-  cli::SwapPlan plan;
-  plan.criteria = criteria;
-  plan.recursion = rng() % 4 != 0;
-  plan.boundary_mutable = rng() % 2 == 0;
-  plan.edge_swapping = rng() % 5 != 0;
-  const int rings[] = {3, 5, 7, 10};
-  plan.max_edge_ring = rings[rng() % 4];
-  return plan;
+  return random_plan(c.seed * 7919 + 1, criteria);
 }
 
 io::MeshData make_mesh(const Case& c) {
