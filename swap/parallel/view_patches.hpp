@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <map>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 #include "parallel/patch_rounds.hpp"
@@ -62,14 +63,28 @@ class ViewSoup {
   }
 
  private:
+  // Each cell once: by a flag per dense number where the view numbers cells, else a hash set.
   LargeVector<Cell> cells_of(const LargeVector<typename View::Face>& faces) const {
     LargeVector<Cell> out;
-    std::unordered_set<Cell> seen;
-    seen.reserve(faces.size() / 2 + 16);
-    for (auto f : faces) {
-      for (Cell c : view_.face_cells(f)) {
-        if (view_.is_cell(c) && seen.insert(c).second) out.push_back(c);
+    out.reserve(faces.size() / 2 + 16);
+    auto each_cell = [&](auto first_time) {
+      for (auto f : faces) {
+        for (Cell c : view_.face_cells(f)) {
+          if (view_.is_cell(c) && first_time(c)) out.push_back(c);
+        }
       }
+    };
+    if constexpr (DenselyNumbersCells<View>) {
+      std::vector<std::uint8_t> seen;
+      each_cell([&](Cell c) {
+        const std::size_t i = view_.cell_index(c);
+        if (i >= seen.size()) seen.resize(std::max(i + 1, 2 * seen.size()), 0);
+        return std::exchange(seen[i], std::uint8_t{1}) == 0;
+      });
+    } else {
+      std::unordered_set<Cell> seen;
+      seen.reserve(faces.size() / 2 + 16);
+      each_cell([&](Cell c) { return seen.insert(c).second; });
     }
     return out;
   }
