@@ -52,6 +52,8 @@ cli::SwapPlan plan_of(const ArraySwapOptions& o) {
   plan.edge_swapping = o.edge_swapping;
   plan.boundary_mutable = o.boundary_mutable;
   plan.max_edge_ring = o.max_edge_ring;
+  plan.threads = o.threads;
+  if (o.patch_cells > 0) plan.cells_per_patch = o.patch_cells;
   return plan;
 }
 
@@ -68,7 +70,9 @@ ArraySwapResult swap_arrays(int dim, std::vector<double> xyz, std::span<const st
   db::MeshDb db = db::from_mesh_data(io::checked_mesh(mesh_data(dim, std::move(xyz), cells, regions), kLabel, &read));
   const cli::MeshStats before = cli::compute_stats(db);
   const auto poll = options.poll;
-  const cli::SwapRun run = cli::run_swaps(db, plan_of(options), [poll](swap::Criterion, std::size_t, std::size_t) {
+  cli::SwapPlan plan = plan_of(options);
+  plan.cell_count = db.count(db.cell_type());
+  const cli::SwapRun run = cli::run_swaps(db, plan, [poll](swap::Criterion, std::size_t, std::size_t) {
     if (poll) poll();
   });
   const io::MeshData swapped = db::to_mesh_data(db);

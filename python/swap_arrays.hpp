@@ -19,6 +19,9 @@ struct ArraySwapOptions {
   bool edge_swapping = true;     // 3D
   bool boundary_mutable = false;  // 3D
   int max_edge_ring = 7;         // 3D
+  /// 3D: 0, the serial kernel; N > 0, rounds of patches on N threads (cli::SwapPlan).
+  unsigned threads = 0;
+  std::size_t patch_cells = 0;  // with threads: patches of about this many tets (0: the default)
   /// Called now and then during a long swap; may throw to stop it (nothing is returned then).
   std::function<void()> poll;
 };

@@ -31,7 +31,7 @@ class Result:
 
 
 def swap(points, cells, *, regions=None, criterion="delaunay", minimize=False, recursion=True,
-         edge_swap=True, boundary_mutable=False, max_edge_ring=7):
+         edge_swap=True, boundary_mutable=False, max_edge_ring=7, threads=None, patch_cells=None):
     """Swaps the mesh (points (n, 2) or (n, 3); cells (m, 3) or (m, 4)) until nothing improves it.
 
     criterion: "delaunay", "max-min-sine", "min-max-angle", a comma-separated list or a list of
@@ -42,6 +42,10 @@ def swap(points, cells, *, regions=None, criterion="delaunay", minimize=False, r
     interfaces between regions are kept (in 3D with boundary_mutable, coplanar boundary faces
     of one flat side may be reconnected). Inverted cells are re-oriented first and counted in
     report["reoriented_cells"].
+    threads: 3D, swap by rounds of patches on this many threads (`meshswap swap --threads`):
+    the same cells for any number; None, the serial kernel. patch_cells: the patches' size
+    (None: 32768 tets, fewer blocks where the cells are long). A callable measure is called
+    from every thread, one call at a time (it holds the GIL).
     """
     measure = None
     if callable(criterion):
@@ -51,7 +55,8 @@ def swap(points, cells, *, regions=None, criterion="delaunay", minimize=False, r
     regions = None if regions is None else numpy.asarray(regions, dtype=numpy.int64).ravel()
     out_cells, out_regions, report_json, reoriented = _meshswap.swap(
         numpy.asarray(points, dtype=numpy.float64), numpy.asarray(cells, dtype=numpy.int64), regions,
-        criterion, measure, minimize, recursion, edge_swap, boundary_mutable, max_edge_ring)
+        criterion, measure, minimize, recursion, edge_swap, boundary_mutable, max_edge_ring, threads,
+        patch_cells or 0)
     report = json.loads(report_json)
     report["reoriented_cells"] = reoriented
     return Result(out_cells, out_regions, report)

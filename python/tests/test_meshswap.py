@@ -66,6 +66,32 @@ def test_3d_gives_the_command_lines_cells(cube, tmp_path):
     assert result.report["quality_after"]["min_angle"] > result.report["quality_before"]["min_angle"]
 
 
+def test_threads_give_the_command_lines_cells_for_any_count(cube, tmp_path):
+    """A cube cut into small patches: the same cells as `meshswap swap --threads` for 1, 2
+    and 3 threads; a Python measure is obeyed on threads too; 0 threads is a ValueError."""
+    mesh = meshio.read(cube)
+    tets = cells_of(mesh, "tetra")
+    expected = command_line_swap(cube, tmp_path, "--criterion", "delaunay,max-min-sine", "--threads", "2",
+                                 "--patch-cells", "100")
+    for threads in (1, 2, 3):
+        result = meshswap.swap(mesh.points, tets, criterion="delaunay,max-min-sine", threads=threads, patch_cells=100)
+        assert numpy.array_equal(result.cells, cells_of(expected, "tetra")), threads
+    by_thread = meshswap.swap(mesh.points, tets, criterion=max_min_dihedral_sine, threads=2, patch_cells=100)
+    alone = meshswap.swap(mesh.points, tets, criterion=max_min_dihedral_sine, threads=1, patch_cells=100)
+    assert by_thread.report["swaps"] > 0
+    assert numpy.array_equal(by_thread.cells, alone.cells)
+    with pytest.raises(ValueError, match="threads"):
+        meshswap.swap(mesh.points, tets, threads=0)
+
+
+def max_min_dihedral_sine(cell):
+    """The smallest sine of the tet's six dihedral angles, in numpy, independently of the module."""
+    faces = [(1, 2, 3), (0, 3, 2), (0, 1, 3), (0, 2, 1)]
+    normals = [numpy.cross(cell[b] - cell[a], cell[c] - cell[a]) for a, b, c in faces]
+    normals = [n / numpy.linalg.norm(n) for n in normals]
+    return min(numpy.linalg.norm(numpy.cross(normals[i], normals[j])) for i in range(4) for j in range(i + 1, 4))
+
+
 def signed_volumes(points, tets):
     a, b, c, d = (points[tets[:, i]] for i in range(4))
     return numpy.einsum("ij,ij->i", numpy.cross(b - a, c - a), d - a) / 6
