@@ -192,7 +192,6 @@ int run_swap(int argc, char** argv) {
   std::cerr << describe_read_report(in, loaded.report);
   if (!format) format = default_output_format(out, loaded.report);
   target.dim = loaded.db.dim();
-  plan.cell_count = loaded.db.count(loaded.db.cell_type());
   if (*format != io::OutputFormat::by_extension) target.save_options = std::string("format=") + io::output_format_name(*format);
   const MeshStats before = compute_stats(loaded.db);
   SwapRun run;

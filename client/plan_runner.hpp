@@ -4,6 +4,7 @@
 // change sent (so a view's set-up — the block pattern's copy — counts as swapping time).
 #include <chrono>
 #include <optional>
+#include <utility>
 
 #include "swap2d/edge_swapper.hpp"
 #include "parallel/view_patches.hpp"
@@ -57,21 +58,26 @@ SwapStep swap_step_3d(View& view, const SwapPlan& plan, swap::Criterion c, const
   }));
 }
 
-/// The plan's criteria by rounds of patches (swap/parallel/): the view's mesh read into a
-/// soup, each patch's swaps made on the view as the rounds go. A criterion the soup would be
-/// swapped whole for (its cells too long for the patches: PatchRounds::cuts) runs on the view
-/// itself, with the serial kernel, and the soup is read again after it.
+/// The plan's 3D criteria with threads (plan.threads > 0): by rounds of patches
+/// (swap/parallel/), the view's mesh read into a soup, each patch's swaps made on the view as
+/// the rounds go. A criterion the mesh is not cut for (fewer cells than about two patches, or
+/// cells too long for them: PatchRounds::cuts) runs on the view itself, with the serial
+/// kernel, and the mesh is read again for the next one.
 template <typename View>
 void run_in_patches(View& view, const SwapPlan& plan, const ProgressReport& progress, SwapRun& run) {
+  const swap::PatchSettings patches = patch_settings(plan);
   std::optional<swap::ViewSoup<View>> soup;
   std::optional<swap::PatchRounds> rounds;
   for (swap::Criterion c : plan.criteria) {
     const auto step_start = std::chrono::steady_clock::now();
     if (!soup) {
-      soup.emplace(view, view.faces_in_scope());
-      rounds.emplace(soup->soup(), soup->next_id(), patch_settings(plan));
+      auto cells = swap::ViewSoup<View>::cells_of(view, view.faces_in_scope());
+      if (swap::cuts_into_patches(cells.size(), patches)) {
+        soup.emplace(view, std::move(cells));
+        rounds.emplace(soup->soup(), patches);
+      }
     }
-    if (rounds->cuts()) {
+    if (rounds && rounds->cuts()) {
       run.steps.push_back(step_of(c, rounds->swap_all(
                                          settings_3d(plan, c), [&](const swap::SwapLog& log) { soup->make(log); },
                                          [&](const swap::Swap3DResult& so_far) {
@@ -100,7 +106,7 @@ SwapRun run_plan_in(const SwapPlan& plan, Make make, const ProgressReport& progr
   const auto start = std::chrono::steady_clock::now();
   auto view = make();
   if constexpr (Dim == 3) {
-    if (plan.threads > 0 && swap::cuts_into_patches(plan.cell_count, patch_settings(plan))) {
+    if (plan.threads > 0) {
       run_in_patches(view, plan, progress, run);
       finish(view);
       run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -25,11 +25,10 @@ struct SwapPlan {
   /// 3D worst-first passes: blocks of about this many faces, in meshes of any size (0: one
   /// block); unset: Swap3DSettings' default (blocks only in large meshes).
   std::optional<std::size_t> faces_per_block;
-  /// 3D, with threads > 0: a mesh of this many cells that swap::PatchSettings cuts into
-  /// patches is swapped by rounds of patches (swap/parallel/patch_rounds.hpp) on `threads`
-  /// threads, the same output for any number of them. threads 0: one thread, the whole mesh
-  /// at once (the serial kernel's own order).
-  std::size_t cell_count = 0;
+  /// 3D, threads > 0: a mesh swap::PatchSettings cuts into patches is swapped by rounds of
+  /// patches (swap/parallel/patch_rounds.hpp) on `threads` threads, the same output for any
+  /// number of them. threads 0: one thread, the whole mesh at once (the serial kernel's own
+  /// order).
   unsigned threads = 0;
   std::optional<std::size_t> cells_per_patch;  // unset: PatchSettings' default
 };

@@ -70,9 +70,7 @@ ArraySwapResult swap_arrays(int dim, std::vector<double> xyz, std::span<const st
   db::MeshDb db = db::from_mesh_data(io::checked_mesh(mesh_data(dim, std::move(xyz), cells, regions), kLabel, &read));
   const cli::MeshStats before = cli::compute_stats(db);
   const auto poll = options.poll;
-  cli::SwapPlan plan = plan_of(options);
-  plan.cell_count = db.count(db.cell_type());
-  const cli::SwapRun run = cli::run_swaps(db, plan, [poll](swap::Criterion, std::size_t, std::size_t) {
+  const cli::SwapRun run = cli::run_swaps(db, plan_of(options), [poll](swap::Criterion, std::size_t, std::size_t) {
     if (poll) poll();
   });
   const io::MeshData swapped = db::to_mesh_data(db);

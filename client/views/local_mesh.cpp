@@ -1,5 +1,7 @@
 #include "views/local_mesh.hpp"
 
+#include "support/cavity_faces.hpp"
+
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -207,32 +209,14 @@ void LocalMesh::kill_facet(Local f) {
 
 LocalReplacement LocalMesh::replace(std::span<const Local> old_cells, std::span<const Local> new_cells,
                                     Local new_boundary) {
-  // A facet between two old cells lies inside the cavity and goes; any other facet of an old
-  // cell bounds it. (Told apart before any cell leaves its facets.)
+  // Inner facets go, kept ones bound the cavity (told apart before any cell leaves its facets).
   const Local region = cells_[old_cells[0]].region;
   const auto per = static_cast<std::size_t>(dim_ + 1);
-  kept_.clear();
-  inner_.clear();
-  for (std::size_t k = 0; k < old_cells.size(); ++k) {
-    const Local c = old_cells[k];
-    for (std::size_t i = 0; i < per; ++i) {
-      const Local f = cells_[c].facets[i];
-      const auto& side = facet_cells_[f];
-      const Local other = side[0] == c ? side[1] : side[0];
-      const auto at = std::find(old_cells.begin(), old_cells.end(), other);
-      if (at == old_cells.end()) {
-        kept_.push_back(f);
-      } else if (static_cast<std::size_t>(at - old_cells.begin()) < k) {
-        inner_.push_back(f);  // once, from its second cell
-      }
-    }
-  }
+  auto facets_of = [&](Local c) { return std::span(cells_[c].facets).first(per); };
+  swap::split_cavity_faces<Local, Local>(old_cells, facets_of, [&](Local f) -> auto& { return facet_cells_[f]; },
+                                         kept_, inner_);
   for (Local c : old_cells) {
-    for (std::size_t i = 0; i < per; ++i) {
-      auto& side = facet_cells_[cells_[c].facets[i]];  // the database's delete_cell_slot
-      if (side[0] == c) side[0] = side[1];
-      side[1] = kNoLocal;
-    }
+    for (Local f : facets_of(c)) swap::leave_face(facet_cells_[f], c, kNoLocal);  // the database's delete_cell_slot
   }
   free_cells_.insert(free_cells_.end(), old_cells.rbegin(), old_cells.rend());
   for (Local f : inner_) kill_facet(f);

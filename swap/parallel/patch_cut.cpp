@@ -12,9 +12,8 @@ std::uint32_t patch_blocks_per_axis(std::size_t cells, std::size_t cells_per_pat
   return static_cast<std::uint32_t>(std::clamp(n, 1.0, 256.0));
 }
 
-std::uint32_t blocks_cells_fit(const TetSoup& soup) {
+std::uint32_t blocks_cells_fit(const TetSoup& soup, const PatchBox& box) {
   if (soup.cell_count() == 0) return 1;
-  const PatchBox box = box_of(soup);
   std::array<double, 3> side{};
   for (int a = 0; a < 3; ++a) side[a] = box.hi[a] - box.lo[a];
   // Each cell's longest extent, as a part of the box's side along that axis.

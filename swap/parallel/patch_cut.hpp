@@ -30,16 +30,22 @@ struct PatchCut {
   }
 };
 
+/// The box of the soup's vertices (a swap moves none).
+struct PatchBox {
+  std::array<double, 3> lo, hi;
+};
+PatchBox box_of(const TetSoup& soup);
+
 /// Blocks along each axis for a soup of `cells` cells, blocks of about cells_per_patch
 /// (0: one block).
 std::uint32_t patch_blocks_per_axis(std::size_t cells, std::size_t cells_per_patch);
 
-/// The most blocks along each axis for which a block is at least kBlockPerCell times as long
-/// as 99% of the soup's cells, on every axis (1 at the least). Where cells are long (a split
+/// The most blocks along each axis of the soup's box for which a block is at least
+/// kBlockPerCell times as long as 99% of the soup's cells, on every axis (1 at the least). Where cells are long (a split
 /// cube's first cells span it), a seam lies beside most of them and would hold back nearly
 /// every swap for another round: such a soup is better swapped as one patch.
 inline constexpr double kBlockPerCell = 10;
-std::uint32_t blocks_cells_fit(const TetSoup& soup);
+std::uint32_t blocks_cells_fit(const TetSoup& soup, const PatchBox& box);
 
 /// The cells in play in a round whose faces with an `unsettled` vertex (by soup vertex) are
 /// to be tried, or every cell where `unsettled` is empty: those with two vertices next to an
@@ -47,12 +53,6 @@ std::uint32_t blocks_cells_fit(const TetSoup& soup);
 /// edges; f's vertices are next to its unsettled one, and each of those cells holds two of
 /// them. By cell; empty: all.
 std::vector<std::uint8_t> cells_in_play(const TetSoup& soup, std::span<const std::uint8_t> unsettled);
-
-/// The box of the soup's vertices (a swap moves none).
-struct PatchBox {
-  std::array<double, 3> lo, hi;
-};
-PatchBox box_of(const TetSoup& soup);
 
 /// The box cut into n blocks a side, the cuts moved by `quarters` quarters of a block (0 .. 3;
 /// n = 1, 0 quarters: one block, the whole box); each cell in play (all, where in_play is

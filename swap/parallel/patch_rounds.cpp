@@ -177,12 +177,18 @@ bool cuts_into_patches(std::size_t cells, const PatchSettings& patches) {
   return patch_blocks_per_axis(cells, patches.cells_per_patch) > 1;
 }
 
-PatchRounds::PatchRounds(TetSoup& soup, std::uint64_t next_id, const PatchSettings& patches)
-    : soup_(soup), box_(box_of(soup)), next_id_(next_id), patches_(patches) {}
+PatchRounds::PatchRounds(TetSoup& soup, const PatchSettings& patches)
+    : soup_(soup), box_(box_of(soup)), next_id_(soup.cell_count()), patches_(patches) {
+  spare_.coords = soup_.coords;
+  spare_.model_dims = soup_.model_dims;
+}
 
-std::uint32_t PatchRounds::blocks_per_axis() const {
-  const std::uint32_t n = patch_blocks_per_axis(soup_.cell_count(), patches_.cells_per_patch);
-  return n > 1 && patches_.fit_to_cells ? std::min(n, blocks_cells_fit(soup_)) : n;
+std::uint32_t PatchRounds::blocks_per_axis() {
+  if (!blocks_) {
+    const std::uint32_t n = patch_blocks_per_axis(soup_.cell_count(), patches_.cells_per_patch);
+    blocks_ = n > 1 && patches_.fit_to_cells ? std::min(n, blocks_cells_fit(soup_, box_)) : n;
+  }
+  return *blocks_;
 }
 
 Swap3DResult PatchRounds::swap_all(const Swap3DSettings& settings, const PatchSwaps& made,
@@ -195,14 +201,13 @@ Swap3DResult PatchRounds::swap_all(const Swap3DSettings& settings, const PatchSw
     const auto in_play = cells_in_play(soup_, unsettled);
     const PatchCut cut =
         whole ? cut_soup(soup_, box_, 1, 0, in_play) : cut_soup(soup_, box_, n, cut_quarters(round), in_play);
-    spare_.coords = soup_.coords;
-    spare_.model_dims = soup_.model_dims;
     unsettled = Round(soup_, cut, unsettled, settings).run(patches_.threads, spare_, next_id_, made, total);
     std::swap(soup_, spare_);
     ++total.passes;
     if (progress) progress(total);
     if (unsettled.empty()) break;
   }
+  blocks_.reset();  // the soup has changed
   return total;
 }
 

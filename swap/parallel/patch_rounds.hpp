@@ -23,6 +23,7 @@
 // soon as the patches before it are done, and swaps patches itself when none is ready.
 #include <cstddef>
 #include <functional>
+#include <optional>
 
 #include "parallel/patch_cut.hpp"
 #include "parallel/swap_log.hpp"
@@ -51,13 +52,13 @@ bool cuts_into_patches(std::size_t cells, const PatchSettings& patches);
 
 class PatchRounds {
  public:
-  /// Swaps `soup` in place, criterion after criterion; its new cells are named from next_id
-  /// on (one past the largest name in it).
-  PatchRounds(TetSoup& soup, std::uint64_t next_id, const PatchSettings& patches);
+  /// Swaps `soup` in place, criterion after criterion: a first soup, its cells named 0, 1,
+  /// 2 ... (tet_soup.hpp); the new cells are named on from there.
+  PatchRounds(TetSoup& soup, const PatchSettings& patches);
 
   /// Whether the soup, as it is, is cut into more than one patch (else swap_all swaps it
   /// whole, as one patch).
-  bool cuts() const { return blocks_per_axis() > 1; }
+  bool cuts() { return blocks_per_axis() > 1; }
 
   /// One criterion's swap_all over the soup; the result so far goes to `progress` after
   /// each round. passes counts rounds.
@@ -68,12 +69,15 @@ class PatchRounds {
   struct Outcome;
   class Round;
 
-  std::uint32_t blocks_per_axis() const;
+  /// The soup's blocks along each axis, found once for the soup as it is (every swap_all
+  /// changes it).
+  std::uint32_t blocks_per_axis();
 
   TetSoup& soup_;
   PatchBox box_;
   TetSoup spare_;  // the next round's soup, its memory kept between rounds
   std::uint64_t next_id_;
+  std::optional<std::uint32_t> blocks_;
   PatchSettings patches_;
 };
 

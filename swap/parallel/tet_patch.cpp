@@ -1,5 +1,7 @@
 #include "parallel/tet_patch.hpp"
 
+#include "support/cavity_faces.hpp"
+
 #include <algorithm>
 #include <bit>
 
@@ -146,31 +148,15 @@ LargeVector<TetPatch::Face> TetPatch::faces_in_scope() const {
 std::vector<TetPatch::Cell> TetPatch::replace_cells(std::span<const Cell> old_cells,
                                                     std::span<const std::array<Vertex, 4>> new_cells,
                                                     Model new_boundary) {
-  // A face between two old cells lies inside the cavity and goes; any other face of an old
-  // cell bounds it and stays (told apart before any cell leaves its faces).
+  // Inner faces go, kept ones bound the cavity (told apart before any cell leaves its faces).
   const Model region = cells_[old_cells[0]].region;
   log_swap(old_cells, new_cells, new_boundary);
-  kept_.clear();
-  inner_.clear();
   created_.clear();
-  for (std::size_t k = 0; k < old_cells.size(); ++k) {
-    for (FaceSlot f : cells_[old_cells[k]].faces) {
-      const auto& side = faces_[f].cells;
-      const Cell other = side[0] == old_cells[k] ? side[1] : side[0];
-      const auto at = std::find(old_cells.begin(), old_cells.end(), other);
-      if (at == old_cells.end()) {
-        kept_.push_back(f);
-      } else if (static_cast<std::size_t>(at - old_cells.begin()) < k) {
-        inner_.push_back(f);  // once, from its second cell
-      }
-    }
-  }
+  auto faces_of = [&](Cell c) -> const auto& { return cells_[c].faces; };
+  split_cavity_faces<Cell, FaceSlot>(old_cells, faces_of, [&](FaceSlot f) -> auto& { return faces_[f].cells; }, kept_,
+                                     inner_);
   for (Cell c : old_cells) {
-    for (FaceSlot f : cells_[c].faces) {
-      auto& side = faces_[f].cells;
-      if (side[0] == c) side[0] = side[1];
-      side[1] = kNone;
-    }
+    for (FaceSlot f : faces_of(c)) leave_face(faces_[f].cells, c, kNone);
     cells_[c].live = false;
   }
   free_cells_.insert(free_cells_.end(), old_cells.rbegin(), old_cells.rend());

@@ -103,7 +103,6 @@ class TetPatch {
   /// patch, or left out of this one, with cells here around one of its edges has that edge
   /// on a seam face here: both its ends on the seam.)
   void emit_unsettled(std::vector<std::uint32_t>& out) const;
-  std::size_t vertex_count() const { return soup_vertex_.size(); }
 
  private:
   using FaceSlot = std::uint32_t;

@@ -26,9 +26,12 @@ class ViewSoup {
   using Vertex = typename View::Vertex;
   using Model = typename View::Model;
 
-  /// The cells on the faces (the view's faces in scope: the whole mesh).
-  ViewSoup(View& view, const LargeVector<typename View::Face>& faces) : view_(view) {
-    const LargeVector<Cell> cells = sorted_by_vertex_tuple<4>(cells_of(faces), [&](Cell c) {
+  /// Each cell on the faces once (the view's faces in scope: the whole mesh).
+  static LargeVector<Cell> cells_of(const View& view, const LargeVector<typename View::Face>& faces);
+
+  /// The soup of these cells (cells_of the whole mesh).
+  ViewSoup(View& view, LargeVector<Cell> listed) : view_(view) {
+    const LargeVector<Cell> cells = sorted_by_vertex_tuple<4>(std::move(listed), [&](Cell c) {
       const auto v = view_.cell_vertices(c);
       return rising<4>({view_.input_order(v[0]), view_.input_order(v[1]), view_.input_order(v[2]),
                         view_.input_order(v[3])});
@@ -39,9 +42,8 @@ class ViewSoup {
     for (std::size_t k = 0; k < cells.size(); ++k) add_cell(cells[k]);
   }
 
+  /// The cells named 0, 1, 2 ... in its order.
   TetSoup& soup() { return soup_; }
-  /// One past the largest cell name given: the soup's cells are named 0, 1, 2 ...
-  std::uint64_t next_id() const { return soup_.cell_count(); }
 
   /// Makes a round's swaps on the view, in order.
   void make(const SwapLog& log) {
@@ -63,32 +65,6 @@ class ViewSoup {
   }
 
  private:
-  // Each cell once: by a flag per dense number where the view numbers cells, else a hash set.
-  LargeVector<Cell> cells_of(const LargeVector<typename View::Face>& faces) const {
-    LargeVector<Cell> out;
-    out.reserve(faces.size() / 2 + 16);
-    auto each_cell = [&](auto first_time) {
-      for (auto f : faces) {
-        for (Cell c : view_.face_cells(f)) {
-          if (view_.is_cell(c) && first_time(c)) out.push_back(c);
-        }
-      }
-    };
-    if constexpr (DenselyNumbersCells<View>) {
-      std::vector<std::uint8_t> seen;
-      each_cell([&](Cell c) {
-        const std::size_t i = view_.cell_index(c);
-        if (i >= seen.size()) seen.resize(std::max(i + 1, 2 * seen.size()), 0);
-        return std::exchange(seen[i], std::uint8_t{1}) == 0;
-      });
-    } else {
-      std::unordered_set<Cell> seen;
-      seen.reserve(faces.size() / 2 + 16);
-      each_cell([&](Cell c) { return seen.insert(c).second; });
-    }
-    return out;
-  }
-
   void name_vertices(const LargeVector<Cell>& cells) {
     std::uint32_t most = 0;
     for (Cell c : cells) {
@@ -140,5 +116,33 @@ class ViewSoup {
   LargeVector<Cell> cell_of_;         // by cell name (the dead ones' names too)
   TetSoup soup_;
 };
+
+// Each cell once: by a flag per dense number where the view numbers cells, else a hash set.
+template <SwapView3D View>
+LargeVector<typename View::Cell> ViewSoup<View>::cells_of(const View& view,
+                                                         const LargeVector<typename View::Face>& faces) {
+  LargeVector<Cell> out;
+  out.reserve(faces.size() / 2 + 16);
+  auto each_cell = [&](auto first_time) {
+    for (auto f : faces) {
+      for (Cell c : view.face_cells(f)) {
+        if (view.is_cell(c) && first_time(c)) out.push_back(c);
+      }
+    }
+  };
+  if constexpr (DenselyNumbersCells<View>) {
+    std::vector<std::uint8_t> seen;
+    each_cell([&](Cell c) {
+      const std::size_t i = view.cell_index(c);
+      if (i >= seen.size()) seen.resize(std::max(i + 1, 2 * seen.size()), 0);
+      return std::exchange(seen[i], std::uint8_t{1}) == 0;
+    });
+  } else {
+    std::unordered_set<Cell> seen;
+    seen.reserve(faces.size() / 2 + 16);
+    each_cell([&](Cell c) { return seen.insert(c).second; });
+  }
+  return out;
+}
 
 }  // namespace meshswap::swap

@@ -43,9 +43,8 @@ const std::vector<std::vector<Criterion>> kPatchCriteria = {{Criterion::delaunay
 // near a seam in some round.
 constexpr std::size_t kCellsPerPatch = 150;
 
-cli::SwapPlan plan_for(const Case& c, const std::vector<Criterion>& criteria, std::size_t cells, unsigned threads) {
+cli::SwapPlan plan_for(const Case& c, const std::vector<Criterion>& criteria, unsigned threads) {
   cli::SwapPlan plan = random_plan(c.seed * 104729 + 3, criteria);
-  plan.cell_count = cells;
   plan.threads = threads;
   plan.cells_per_patch = kCellsPerPatch;
   return plan;
@@ -81,7 +80,7 @@ TEST_P(PatchProperties, AnyThreadsAnyWayGiveOneWholeMesh) {
   ASSERT_TRUE(swap::cuts_into_patches(start.cell_count(), {1, kCellsPerPatch, 8, false})) << "one patch: tests nothing";
 
   for (const auto& criteria : kPatchCriteria) {
-    const cli::SwapPlan one = plan_for(c, criteria, start.cell_count(), 1);
+    const cli::SwapPlan one = plan_for(c, criteria, 1);
     SCOPED_TRACE(plan_name(one));
     const Swapped first = swap_in_process(start, one, Linkage::native, CallPattern::block);
     for (const std::string& broken : swap_broke(before, invariants_of(first.mesh), !one.boundary_mutable)) {
@@ -98,12 +97,12 @@ TEST_P(PatchProperties, AnyThreadsAnyWayGiveOneWholeMesh) {
 
     for (unsigned threads : {2u, 3u, 8u}) {
       SCOPED_TRACE(std::to_string(threads) + " threads");
-      expect_same_mesh(swap_in_process(start, plan_for(c, criteria, start.cell_count(), threads), Linkage::native,
+      expect_same_mesh(swap_in_process(start, plan_for(c, criteria, threads), Linkage::native,
                                        CallPattern::block)
                            .mesh,
                        first.mesh);
     }
-    const cli::SwapPlan two = plan_for(c, criteria, start.cell_count(), 2);
+    const cli::SwapPlan two = plan_for(c, criteria, 2);
     for (Linkage linkage : {Linkage::bypass, Linkage::glue}) {
       for (CallPattern pattern : {CallPattern::single, CallPattern::block}) {
         SCOPED_TRACE(std::string(cli::linkage_name(linkage)) + "/" + cli::call_pattern_name(pattern));

@@ -20,6 +20,8 @@
 namespace meshswap::swap {
 namespace {
 
+using Soup = ViewSoup<db::NativeView3D>;
+
 // Everything a run hands on and leaves, to compare runs by.
 struct RunRecord {
   std::vector<std::uint64_t> old_ids;
@@ -33,13 +35,13 @@ struct RunRecord {
 RunRecord run(const io::MeshData& start, Criterion criterion, unsigned threads, bool check_db) {
   db::MeshDb mesh = db::from_mesh_data(start);
   db::NativeView3D view(mesh, mesh.sets().root(), std::nullopt);
-  ViewSoup<db::NativeView3D> soup(view, view.faces_in_scope());
+  Soup soup(view, Soup::cells_of(view, view.faces_in_scope()));
   PatchSettings patches;
   patches.threads = threads;
   patches.cells_per_patch = 200;
   patches.fit_to_cells = false;  // a small mesh's cells are long beside small patches
   EXPECT_TRUE(cuts_into_patches(soup.soup().cell_count(), patches));
-  PatchRounds rounds(soup.soup(), soup.next_id(), patches);
+  PatchRounds rounds(soup.soup(), patches);
   Swap3DSettings settings;
   settings.choice = {criterion, nullptr};
   settings.boundary_mutable = true;
@@ -89,8 +91,8 @@ TEST(PatchRounds, AFailingUserMeasureStopsEveryThreadAndReachesTheCaller) {
   const io::MeshData start = gen::random_cube(1200, 7);
   db::MeshDb mesh = db::from_mesh_data(start);
   db::NativeView3D view(mesh, mesh.sets().root(), std::nullopt);
-  ViewSoup<db::NativeView3D> soup(view, view.faces_in_scope());
-  PatchRounds rounds(soup.soup(), soup.next_id(), {2, 200, 8, false});
+  Soup soup(view, Soup::cells_of(view, view.faces_in_scope()));
+  PatchRounds rounds(soup.soup(), {2, 200, 8, false});
   // Fails on the first cell of the mesh's upper half: some patches run into it, others not.
   struct Failing : QualMeasure {
     double calc_quality(std::span<const std::array<double, 3>> cell) const override {
@@ -111,6 +113,8 @@ TEST(PatchRounds, AFailingUserMeasureStopsEveryThreadAndReachesTheCaller) {
 namespace meshswap::swap {
 namespace {
 
+using Soup = ViewSoup<db::NativeView3D>;
+
 // A split cube's first cells span it: however many its cells, it is swapped as one patch; a
 // jittered grid's cells are all small, and its box is cut.
 TEST(PatchRounds, LongCellsKeepTheSoupWhole) {
@@ -118,12 +122,12 @@ TEST(PatchRounds, LongCellsKeepTheSoupWhole) {
     const io::MeshData start = grid ? gen::jittered_grid_cube(80000, 2) : gen::random_cube(40000, 2);
     db::MeshDb mesh = db::from_mesh_data(start);
     db::NativeView3D view(mesh, mesh.sets().root(), std::nullopt);
-    ViewSoup<db::NativeView3D> soup(view, view.faces_in_scope());
+    Soup soup(view, Soup::cells_of(view, view.faces_in_scope()));
     PatchSettings patches;
     patches.cells_per_patch = 4096;
     EXPECT_TRUE(cuts_into_patches(soup.soup().cell_count(), patches)) << "by count alone";
-    EXPECT_EQ(PatchRounds(soup.soup(), soup.next_id(), patches).cuts(), grid) << (grid ? "grid" : "split");
-    EXPECT_EQ(blocks_cells_fit(soup.soup()) > 1, grid);
+    EXPECT_EQ(PatchRounds(soup.soup(), patches).cuts(), grid) << (grid ? "grid" : "split");
+    EXPECT_EQ(blocks_cells_fit(soup.soup(), box_of(soup.soup())) > 1, grid);
   }
 }
 
