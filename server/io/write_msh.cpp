@@ -3,7 +3,12 @@
 // element_sets in order, so reading back by tag restores every order.
 //   $Nodes:    blocks nodes 1 nodes, then per block: dim tag 0 n, n tags, n lines "x y z"
 //   $Elements: blocks elements 1 elements, then per block: dim tag type n, n lines "tag v..."
+// gmsh's rule for a mesh with physical groups (Mesh.SaveAll = 0): an element on an entity of
+// no group is not written. We keep every cell and facet (the mesh and its classification),
+// and drop only such points and lines: in 4.1 a vertex's entity is in its node block, so
+// nothing is lost, and readers that want a group on every element block (meshio) read it.
 #include <map>
+#include <set>
 #include <utility>
 
 #include "io/writers.hpp"
@@ -31,12 +36,25 @@ struct ElementRef {
   std::size_t index;
 };
 
+/// The entities some physical group holds.
+std::set<ModelRef> grouped_entities(const MeshData& mesh) {
+  std::set<ModelRef> grouped;
+  for (const auto& g : mesh.physicals)
+    for (const int t : g.entity_tags) grouped.insert({g.dim, t});
+  return grouped;
+}
+
 void write_elements(const MeshData& mesh, OutputFile& out) {
   const auto sets = element_sets(mesh);
+  const auto grouped = grouped_entities(mesh);
+  const auto written = [&](const ElementSet& set, const ModelRef& ref) {
+    return set.dim >= mesh.dim - 1 || grouped.empty() || grouped.contains(ref);
+  };
   std::map<std::pair<ModelRef, int>, std::vector<ElementRef>> blocks;
   std::int64_t tag = 0;
   for (const auto& set : sets)
-    for (std::size_t i = 0; i < set.classes->size(); ++i) blocks[{(*set.classes)[i], set.type}].push_back({++tag, &set, i});
+    for (std::size_t i = 0; i < set.classes->size(); ++i)
+      if (written(set, (*set.classes)[i])) blocks[{(*set.classes)[i], set.type}].push_back({++tag, &set, i});
   out.put("$Elements\n").put(static_cast<std::int64_t>(blocks.size())).put(" ").put(tag).put(" 1 ").put(tag).put("\n");
   for (const auto& [key, elements] : blocks) {
     out.put(static_cast<std::int64_t>(key.first.dim)).put(" ").put(static_cast<std::int64_t>(key.first.tag)).put(" ")
@@ -55,10 +73,10 @@ void write_elements(const MeshData& mesh, OutputFile& out) {
 
 std::vector<ElementSet> element_sets(const MeshData& mesh) {
   const auto d = static_cast<std::size_t>(mesh.dim);
-  std::vector<ElementSet> sets{{mesh.dim == 3 ? 4 : 2, d + 1, &mesh.cells, &mesh.cell_class},
-                               {mesh.dim == 3 ? 2 : 1, d, &mesh.facets, &mesh.facet_class}};
+  std::vector<ElementSet> sets{{mesh.dim == 3 ? 4 : 2, mesh.dim, d + 1, &mesh.cells, &mesh.cell_class},
+                               {mesh.dim == 3 ? 2 : 1, mesh.dim - 1, d, &mesh.facets, &mesh.facet_class}};
   for (const auto& lower : mesh.lower)
-    sets.push_back({lower.dim == 0 ? 15 : 1, static_cast<std::size_t>(lower.dim + 1), &lower.vertices, &lower.classes});
+    sets.push_back({lower.dim == 0 ? 15 : 1, lower.dim, static_cast<std::size_t>(lower.dim + 1), &lower.vertices, &lower.classes});
   return sets;
 }
 
