@@ -11,6 +11,7 @@ add_library(meshswap_io STATIC
   vtk_input.cpp
   vtk_reader.cpp
   vtk_mesh.cpp
+  vtk_cell_types.cpp
   medit_structure.cpp
   gmsh_load.cpp
   gmsh_convert.cpp

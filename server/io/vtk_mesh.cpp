@@ -1,4 +1,5 @@
-// read_vtk: parse_vtk's content -> the mesh's cells and regions (see vtk_reader.hpp).
+// The content of a VTK file -> the mesh's cells and regions, by the rules of vtk_reader.hpp;
+// for the legacy reader (parse_vtk) and the XML one (vtu_reader.hpp) alike.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -61,12 +62,12 @@ std::string unusable_as_regions(const VtkContent& content, const std::vector<dou
 }
 
 /// The region tag of every cell of `type` from the most preferred usable array; empty if none.
-std::vector<int> region_tags(const VtkContent& content, int type, VtkMesh& out) {
+std::vector<int> region_tags(const VtkContent& content, int type, std::string_view cell_data, VtkMesh& out) {
   for (const auto name : kRegionArrayNames) {
     const auto it = content.region_arrays.find(name);
     if (it == content.region_arrays.end()) continue;
     if (const auto why = unusable_as_regions(content, it->second, type); !why.empty()) {
-      if (out.regions_ignored.empty()) out.regions_ignored = "CELL_DATA " + std::string(name) + " not used as regions: " + why;
+      if (out.regions_ignored.empty()) out.regions_ignored = std::string(cell_data) + " " + std::string(name) + " not used as regions: " + why;
       continue;
     }
     out.regions_from = name;
@@ -80,8 +81,7 @@ std::vector<int> region_tags(const VtkContent& content, int type, VtkMesh& out) 
 
 }  // namespace
 
-VtkMesh read_vtk(std::string_view bytes, const std::filesystem::path& file) {
-  const VtkContent content = parse_vtk(bytes, file);
+VtkMesh mesh_of_vtk_content(const VtkContent& content, const std::filesystem::path& file, std::string_view cell_data) {
   VtkMesh out;
   MeshData& mesh = out.mesh;
   mesh.dim = mesh_dimension(content, file);
@@ -91,7 +91,7 @@ VtkMesh read_vtk(std::string_view bytes, const std::filesystem::path& file) {
     if (content.types[c] == type)
       mesh.cells.insert(mesh.cells.end(), content.connectivity.begin() + content.offsets[c],
                         content.connectivity.begin() + content.offsets[c + 1]);
-  std::vector<int> tags = region_tags(content, type, out);
+  std::vector<int> tags = region_tags(content, type, cell_data, out);
   if (tags.empty()) tags.assign(mesh.cells.size() / static_cast<std::size_t>(mesh.dim + 1), 1);
   for (const int t : tags) mesh.cell_class.push_back({mesh.dim, t});
   std::sort(tags.begin(), tags.end());
@@ -100,6 +100,10 @@ VtkMesh read_vtk(std::string_view bytes, const std::filesystem::path& file) {
   // Every vertex on the first region until the classification is inferred (read_mesh).
   mesh.vertex_class.assign(mesh.vertex_count(), {mesh.dim, tags.front()});
   return out;
+}
+
+VtkMesh read_vtk(std::string_view bytes, const std::filesystem::path& file) {
+  return mesh_of_vtk_content(parse_vtk(bytes, file), file, "CELL_DATA");
 }
 
 }  // namespace meshswap::io::detail

@@ -4,37 +4,12 @@
 #include <string>
 
 #include "io/text_format.hpp"
+#include "io/vtk_cell_types.hpp"
 #include "io/vtk_content.hpp"
 #include "io/vtk_input.hpp"
 
 namespace meshswap::io::detail {
 namespace {
-
-/// The most points a cell may have (the largest fixed-size type: a 20-node hexahedron).
-constexpr std::int64_t kMaxCellPoints = 20;
-
-/// Points of the VTK cell types of fixed size (vertex, line, triangle, pixel, quad, tetra,
-/// voxel, hexahedron, wedge, pyramid, and the quadratic edge/triangle/quad/tetra/hexahedron);
-/// 0 for the others (poly-vertex, poly-line, strip, polygon: any size) and unknown types.
-int points_of_type(std::int64_t type) {
-  switch (type) {
-    case 1: return 1;
-    case 3: return 2;
-    case 5: return 3;
-    case 8: case 9: case 10: return 4;
-    case 11: case 12: return 8;
-    case 13: return 6;
-    case 14: return 5;
-    case 21: return 3;
-    case 22: return 6;
-    case 23: return 8;
-    case 24: return 10;
-    case 25: return 20;
-    default: return 0;
-  }
-}
-
-bool is_variable_size_type(std::int64_t type) { return type == 2 || type == 4 || type == 6 || type == 7; }
 
 /// The VTK type of a POLYDATA list's cell of `k` points.
 int polydata_type(std::string_view list, std::int64_t k) {
@@ -209,12 +184,7 @@ class VtkParser {
     for (std::int64_t i = 0; i < n; ++i) {
       const auto type = in_.integer(section, int32, i, 1);
       const auto k = out_.offsets[static_cast<std::size_t>(i + 1)] - out_.offsets[static_cast<std::size_t>(i)];
-      const int needed = points_of_type(type);
-      if (needed == 0 && !is_variable_size_type(type))
-        in_.fail("unsupported VTK cell type " + std::to_string(type) + " (cell " + std::to_string(i) + ")");
-      if (needed != 0 && needed != k)
-        in_.fail("cell " + std::to_string(i) + " has " + std::to_string(k) + " points but its VTK type " +
-                 std::to_string(type) + " needs " + std::to_string(needed));
+      if (const auto why = vtk_cell_problem(i, type, k); !why.empty()) in_.fail(why);
       out_.types.push_back(static_cast<int>(type));
     }
     in_.end_array(section);
@@ -344,9 +314,9 @@ class VtkParser {
   }
 
   std::int64_t cell_size(std::int64_t k, std::int64_t cell) {
-    if (k < 1 || k > kMaxCellPoints)
+    if (k < 1 || k > kMaxVtkCellPoints)
       in_.fail("cell " + std::to_string(cell) + " has " + std::to_string(k) + " points (1 to " +
-               std::to_string(kMaxCellPoints) + " are read)");
+               std::to_string(kMaxVtkCellPoints) + " are read)");
     return k;
   }
 
