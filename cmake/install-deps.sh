@@ -8,6 +8,7 @@ packages=(
   capnproto libcapnp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libgmsh-dev gmsh libcgal-dev
+  libexpat1-dev zlib1g-dev        # the .vtu reader: expat for its XML, zlib for its compressed arrays
   python3 python3-numpy python3-matplotlib python3-meshio   # meshio: the corpus test
   python3-dev pybind11-dev python3-pytest                   # the Python module (python/) and its tests
   valgrind time

@@ -1,4 +1,4 @@
-# server/io: mesh files <-> MeshData (reading through gmsh, writing with our own writers).
+# server/io: mesh files <-> MeshData (reading through gmsh or our own VTK readers, writing with our own writers).
 add_library(meshswap_io STATIC
   gmsh_session.cpp
   mesh_file_error.cpp
@@ -12,6 +12,11 @@ add_library(meshswap_io STATIC
   vtk_reader.cpp
   vtk_mesh.cpp
   vtk_cell_types.cpp
+  vtu_xml.cpp
+  vtu_bytes.cpp
+  vtu_binary.cpp
+  vtu_arrays.cpp
+  vtu_content.cpp
   medit_structure.cpp
   gmsh_load.cpp
   gmsh_convert.cpp
@@ -39,4 +44,7 @@ add_library(meshswap_io STATIC
   text_file.cpp
 )
 target_include_directories(meshswap_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(meshswap_io PUBLIC meshswap_geometry PRIVATE meshswap_gmsh meshswap_warnings)
+# expat: the .vtu reader's XML; zlib: its compressed arrays.
+find_package(EXPAT REQUIRED)
+find_package(ZLIB REQUIRED)
+target_link_libraries(meshswap_io PUBLIC meshswap_geometry PRIVATE meshswap_gmsh meshswap_warnings EXPAT::EXPAT ZLIB::ZLIB)

@@ -13,9 +13,9 @@ FileFormat format_of(const std::filesystem::path& file) {
   const auto ext = file.extension().string();
   if (ext == ".msh") return FileFormat::Msh;
   if (ext == ".vtk") return FileFormat::Vtk;
+  if (ext == ".vtu") return FileFormat::Vtu;
   if (ext == ".mesh") return FileFormat::Medit;
-  if (ext == ".vtu") throw MeshFileError(file, "meshswap writes .vtu files but does not read them (read .vtk, .msh or .mesh)");
-  throw MeshFileError(file, "unknown mesh file extension '" + ext + "' (expected .msh, .vtk or .mesh)");
+  throw MeshFileError(file, "unknown mesh file extension '" + ext + "' (expected .msh, .vtk, .vtu or .mesh)");
 }
 
 std::string read_file_bytes(const std::filesystem::path& file) {

@@ -5,9 +5,9 @@
 
 namespace meshswap::io::detail {
 
-enum class FileFormat { Msh, Vtk, Medit };
+enum class FileFormat { Msh, Vtk, Vtu, Medit };
 
-/// By extension: .msh, .vtk, .mesh (lower case); anything else is a MeshFileError naming it.
+/// By extension: .msh, .vtk, .vtu, .mesh (lower case); anything else is a MeshFileError naming it.
 FileFormat format_of(const std::filesystem::path& file);
 
 /// The whole file; MeshFileError if it does not exist, is not a regular file or cannot be read.

@@ -1,5 +1,5 @@
 // read_mesh: extension -> bytes -> structure check -> gmsh -> MeshData -> checks, orientation,
-// classification -> validate (.vtk: bytes -> our own reader -> MeshData -> the same checks).
+// classification -> validate (.vtk, .vtu: bytes -> our own reader -> MeshData -> the same checks).
 // Every failure is a MeshFileError; nothing partial is returned.
 #include <algorithm>
 #include <map>
@@ -15,6 +15,7 @@
 #include "io/text_scanner.hpp"
 #include "io/validate_steps.hpp"
 #include "io/vtk_reader.hpp"
+#include "io/vtu_reader.hpp"
 
 namespace meshswap::io {
 namespace {
@@ -28,7 +29,8 @@ void check_structure(FileFormat format, std::string_view bytes, const std::files
   };
   switch (format) {
     case FileFormat::Msh: return check_msh_structure(bytes, file, nodes_per_type);
-    case FileFormat::Vtk: return;  // read_vtk checks as it reads
+    case FileFormat::Vtk:
+    case FileFormat::Vtu: return;  // read_vtk and read_vtu check as they read
     case FileFormat::Medit: return check_medit_structure(bytes, file);
   }
 }
@@ -55,9 +57,9 @@ std::string msh_version(std::string_view bytes) {
   return std::string(in.token());
 }
 
-/// A .vtk file, read by our own reader (gmsh reads no VTK 5.x and no CELL_DATA).
-MeshData read_vtk_mesh(std::string_view bytes, const std::filesystem::path& file, ReadReport* report) {
-  VtkMesh vtk = read_vtk(bytes, file);
+/// A .vtk or .vtu file, read by our own readers (gmsh reads no VTK 5.x, no CELL_DATA and no .vtu).
+MeshData read_vtk_mesh(FileFormat format, std::string_view bytes, const std::filesystem::path& file, ReadReport* report) {
+  VtkMesh vtk = format == FileFormat::Vtu ? read_vtu(bytes, file) : read_vtk(bytes, file);
   ReadReport r;
   MeshData mesh = checked_mesh_data(std::move(vtk.mesh), file, &r);
   r.regions_from = std::move(vtk.regions_from);
@@ -98,7 +100,7 @@ MeshData detail::checked_mesh_data(MeshData mesh, const std::filesystem::path& f
 MeshData read_mesh(const std::filesystem::path& file, ReadReport* report) {
   const FileFormat format = format_of(file);
   const std::string bytes = read_file_bytes(file);
-  if (format == FileFormat::Vtk) return read_vtk_mesh(bytes, file, report);
+  if (format == FileFormat::Vtk || format == FileFormat::Vtu) return read_vtk_mesh(format, bytes, file, report);
   MeshData mesh;
   {
     const GmshSession session;

@@ -11,9 +11,12 @@ meshswap_test(test_server_io
   test_write_errors.cpp
   test_truncation.cpp
   test_vtk_reader.cpp
+  test_vtu_reader.cpp
   test_facet_copies.cpp
 )
-target_link_libraries(test_server_io PRIVATE meshswap_io meshswap_gmsh)
+# zlib: vtu_test_writer.hpp compresses the .vtu files the reader is tested on.
+find_package(ZLIB REQUIRED)
+target_link_libraries(test_server_io PRIVATE meshswap_io meshswap_gmsh ZLIB::ZLIB)
 
 # Counts that would allocate terabytes, read in a child process under a memory limit (and
 # with operator new watched, which is why this is an executable of its own).
