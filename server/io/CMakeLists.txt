@@ -8,6 +8,7 @@ add_library(meshswap_io STATIC
   msh_scanner.cpp
   msh_sections.cpp
   msh_model_sections.cpp
+  msh41_collector.cpp
   vtk_input.cpp
   vtk_reader.cpp
   vtk_mesh.cpp

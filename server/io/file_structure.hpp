@@ -11,7 +11,10 @@
 // the content. (.vtk files are not read by gmsh: vtk_reader.hpp checks them as it reads.)
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string_view>
+
+#include "io/gmsh_model.hpp"
 
 namespace meshswap::io::detail {
 
@@ -20,6 +23,10 @@ using NodesPerType = std::function<int(int)>;
 
 /// .msh 2.x or 4.1, ASCII or binary (either byte order).
 void check_msh_structure(std::string_view bytes, const std::filesystem::path& file, const NodesPerType& nodes_per_type);
+/// check_msh_structure, keeping what it reads: a 4.1 file's model as gmsh would give it, or
+/// nullopt where gmsh is to read the file (msh41_collector.hpp).
+std::optional<GmshModel> read_msh_structure(std::string_view bytes, const std::filesystem::path& file,
+                                            const NodesPerType& nodes_per_type);
 /// Medit .mesh (ASCII); rejects "Dimension 2", which gmsh 4.8 misreads.
 void check_medit_structure(std::string_view bytes, const std::filesystem::path& file);
 

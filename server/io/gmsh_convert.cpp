@@ -35,7 +35,11 @@ class NodeIndex {
   NodeIndex(const GmshModel& model, MeshData& mesh, const std::filesystem::path& file) : file_(file) {
     std::vector<std::size_t> order(model.node_tags.size());
     std::iota(order.begin(), order.end(), std::size_t{0});
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return model.node_tags[a] < model.node_tags[b]; });
+    if (!std::is_sorted(model.node_tags.begin(), model.node_tags.end()))
+      std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return model.node_tags[a] < model.node_tags[b]; });
+    mesh.xyz.reserve(3 * order.size());
+    mesh.vertex_class.reserve(order.size());
+    tags_.reserve(order.size());
     for (const auto i : order) {
       if (!tags_.empty() && tags_.back() == model.node_tags[i])
         throw MeshFileError(file, "node " + std::to_string(model.node_tags[i]) + " is defined twice");
@@ -43,9 +47,11 @@ class NodeIndex {
       mesh.xyz.insert(mesh.xyz.end(), &model.coords[3 * i], &model.coords[3 * i] + 3);
       mesh.vertex_class.push_back(model.node_entity[i]);
     }
+    dense_ = !tags_.empty() && tags_.back() - tags_.front() == tags_.size() - 1;
   }
 
   std::uint32_t operator()(std::size_t tag, std::size_t element) const {
+    if (dense_ && tag >= tags_.front() && tag <= tags_.back()) return static_cast<std::uint32_t>(tag - tags_.front());
     const auto it = std::lower_bound(tags_.begin(), tags_.end(), tag);
     if (it == tags_.end() || *it != tag)
       throw MeshFileError(file_, "element " + std::to_string(element) + " names node " + std::to_string(tag) +
@@ -54,7 +60,8 @@ class NodeIndex {
   }
 
  private:
-  std::vector<std::size_t> tags_;
+  std::vector<std::size_t> tags_;  ///< increasing, each once
+  bool dense_ = false;             ///< tags_ is tags_[0], +1, +2, ...: a tag's index is tag - tags_[0]
   const std::filesystem::path& file_;
 };
 
@@ -70,7 +77,8 @@ void gather(const GmshModel& model, int type, const NodeIndex& index, std::vecto
   for (const auto& b : model.blocks)
     if (b.type == type)
       for (std::size_t k = 0; k < b.tags.size(); ++k) all.push_back({b.tags[k], &b, k});
-  std::sort(all.begin(), all.end(), [](const Element& a, const Element& b) { return a.tag < b.tag; });
+  const auto by_tag = [](const Element& a, const Element& b) { return a.tag < b.tag; };
+  if (!std::is_sorted(all.begin(), all.end(), by_tag)) std::sort(all.begin(), all.end(), by_tag);
   for (const auto& e : all) {
     const std::size_t per = e.block->nodes.size() / e.block->tags.size();
     for (std::size_t j = 0; j < per; ++j) vertices.push_back(index(e.block->nodes[e.k * per + j], e.tag));

@@ -26,6 +26,13 @@ void check_msh_structure(std::string_view bytes, const std::filesystem::path& fi
   MshScanner(bytes, file, nodes_per_type).run();
 }
 
+std::optional<GmshModel> read_msh_structure(std::string_view bytes, const std::filesystem::path& file,
+                                            const NodesPerType& nodes_per_type) {
+  Msh41Collector collector;
+  MshScanner(bytes, file, nodes_per_type, &collector).run();
+  return collector.finish();
+}
+
 void MshScanner::run() {
   if (in_.token() != "$MeshFormat")
     fail("not a .msh file of version 2 or 4.1: it does not start with $MeshFormat");
@@ -48,6 +55,7 @@ void MshScanner::format_section() {
   if (version == "2" || version.starts_with("2.")) major_ = 2;
   else if (version == "4.1") major_ = 4;
   else fail("unsupported .msh version '" + excerpt(version) + "' (supported: 2.2 and 4.1)");
+  if (major_ != 4 && sink()) sink()->give_up();
   const auto file_type = ascii_int();
   if (file_type != 0 && file_type != 1) fail("unknown .msh file type " + std::to_string(file_type));
   if (ascii_int() != 8) fail("unsupported .msh data size (only 8 is supported)");
@@ -62,6 +70,7 @@ void MshScanner::format_section() {
 }
 
 void MshScanner::skip_section(std::string_view name) {
+  if (sink()) sink()->give_up();
   const std::string end = "$End" + std::string(name);
   if (!in_.skip_past(end)) fail("truncated: section $" + std::string(name) + " is not closed by " + end);
 }
@@ -120,6 +129,12 @@ std::int32_t MshScanner::bin_i32() {
 
 std::uint64_t MshScanner::bin_u64() {
   std::uint64_t v = 0;
+  if (!in_.read_raw(&v, sizeof v)) ends_inside();
+  return swap_ ? byte_swapped(v) : v;
+}
+
+double MshScanner::bin_f64() {
+  double v = 0;
   if (!in_.read_raw(&v, sizeof v)) ends_inside();
   return swap_ ? byte_swapped(v) : v;
 }

@@ -25,14 +25,17 @@
 #include <vector>
 
 #include "io/file_structure.hpp"
+#include "io/msh41_collector.hpp"
 #include "io/text_scanner.hpp"
 
 namespace meshswap::io::detail {
 
 class MshScanner {
  public:
-  MshScanner(std::string_view bytes, const std::filesystem::path& file, const NodesPerType& nodes_per_type)
-      : in_(bytes), file_(file), nodes_per_type_(nodes_per_type) {}
+  /// `collector`, if given, is handed a 4.1 file's content as it is checked.
+  MshScanner(std::string_view bytes, const std::filesystem::path& file, const NodesPerType& nodes_per_type,
+             Msh41Collector* collector = nullptr)
+      : in_(bytes), file_(file), nodes_per_type_(nodes_per_type), collector_(collector) {}
 
   void run();
 
@@ -45,6 +48,7 @@ class MshScanner {
   void elements_v2();
   void check_no_partitions_v2(std::int64_t element, std::uint64_t index, std::int64_t value) const;
   void nodes_v4();
+  void sort_node_tags();
   void elements_v4();
   void skip_section(std::string_view name);
   void enter(std::string_view section, const char* noun, std::uint64_t declared);
@@ -62,8 +66,11 @@ class MshScanner {
   std::int64_t tag_value();    ///< a 4.1 node/element tag: binary 8 bytes, or an ASCII token
   std::int64_t node_tag_v4();  ///< tag_value() of a 4.1 node, in the range gmsh 4.8 survives
   std::uint64_t v4_header(std::uint64_t& total);
+  void node_coordinates_v4(std::uint64_t n, std::uint64_t per_node);
+  Msh41Collector* sink() const { return collector_ && collector_->collecting() ? collector_ : nullptr; }
   std::int32_t bin_i32();
   std::uint64_t bin_u64();
+  double bin_f64();
   void bin_skip(std::uint64_t count, std::uint64_t size);
   std::uint64_t nodes_of(std::int64_t type) const;
 
@@ -82,6 +89,8 @@ class MshScanner {
   std::uint64_t declared_ = 0;
   std::uint64_t seen_ = 0;
   std::vector<std::int64_t> node_tags_;  ///< the $Nodes tags, sorted
+  bool dense_tags_ = false;              ///< node_tags_ is node_tags_[0], +1, +2, ... (no search needed)
+  Msh41Collector* collector_;
 };
 
 }  // namespace meshswap::io::detail

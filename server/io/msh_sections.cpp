@@ -23,12 +23,14 @@ void MshScanner::nodes_v2() {
       ascii_skip(3);
     }
   }
-  std::sort(node_tags_.begin(), node_tags_.end());
+  sort_node_tags();
   expect_end();
 }
 
 void MshScanner::check_node(std::int64_t element, std::int64_t node) const {
-  if (std::binary_search(node_tags_.begin(), node_tags_.end(), node)) return;
+  if (dense_tags_ ? node >= node_tags_.front() && node <= node_tags_.back()
+                  : std::binary_search(node_tags_.begin(), node_tags_.end(), node))
+    return;
   fail("element " + std::to_string(element) + " names node " + std::to_string(node) + ", which the file does not define");
 }
 
@@ -105,6 +107,40 @@ std::int64_t MshScanner::node_tag_v4() {
   return tag;
 }
 
+/// n nodes of per_node numbers each, x y z first: to the collector, or skipped.
+void MshScanner::node_coordinates_v4(std::uint64_t n, std::uint64_t per_node) {
+  if (!sink()) {
+    if (binary_) bin_skip(n, per_node * sizeof(double));
+    else ascii_skip(n * per_node);
+    return;
+  }
+  for (std::uint64_t i = 0; i < n; ++i)
+    for (std::uint64_t k = 0; k < per_node; ++k) {
+      if (binary_) {
+        const double x = bin_f64();
+        if (k < 3) sink()->coordinate(x);
+        continue;
+      }
+      const auto t = in_.token();
+      if (t.empty()) ends_inside();
+      if (t.front() == '$') section_short(t);
+      if (k >= 3) continue;
+      const auto x = parse_number(t);
+      if (!x) {  // gmsh is to read the file, and give its own message for it
+        sink()->give_up();
+        return ascii_skip((n - i) * per_node - k - 1);
+      }
+      sink()->coordinate(*x);
+    }
+}
+
+void MshScanner::sort_node_tags() {
+  if (!std::is_sorted(node_tags_.begin(), node_tags_.end())) std::sort(node_tags_.begin(), node_tags_.end());
+  dense_tags_ = !node_tags_.empty() &&
+                node_tags_.back() - node_tags_.front() == static_cast<std::int64_t>(node_tags_.size()) - 1 &&
+                std::adjacent_find(node_tags_.begin(), node_tags_.end()) == node_tags_.end();
+}
+
 void MshScanner::nodes_v4() {
   enter("Nodes", "entity blocks", 0);
   std::uint64_t total = 0;
@@ -113,17 +149,20 @@ void MshScanner::nodes_v4() {
   std::uint64_t held = 0;
   for (; seen_ < declared_; ++seen_) {
     const auto dim = dim_value();
-    int32_value();  // entity tag
+    const auto entity = int32_value();
     const auto parametric = int32_value();
     if (parametric != 0 && parametric != 1) fail("parametric flag " + std::to_string(parametric) + " in $Nodes");
     const auto n = size_value();
     const std::uint64_t per_node = 3 + (parametric == 1 && dim > 0 ? static_cast<std::uint64_t>(dim) : 0);
-    for (std::uint64_t i = 0; i < n; ++i) node_tags_.push_back(node_tag_v4());
-    if (binary_) bin_skip(n, per_node * sizeof(double));
-    else ascii_skip(n * per_node);
+    if (sink()) sink()->node_block(dim, entity);
+    for (std::uint64_t i = 0; i < n; ++i) {
+      node_tags_.push_back(node_tag_v4());
+      if (sink()) sink()->node_tag(node_tags_.back());
+    }
+    node_coordinates_v4(n, per_node);
     held += n;
   }
-  std::sort(node_tags_.begin(), node_tags_.end());
+  sort_node_tags();
   expect_end();
   enter("Nodes", "nodes", total);
   check_total(held);
@@ -135,13 +174,20 @@ void MshScanner::elements_v4() {
   declared_ = v4_header(total);
   std::uint64_t held = 0;
   for (; seen_ < declared_; ++seen_) {
-    dim_value();
-    int32_value();  // entity tag
-    const auto nodes = nodes_of(int32_value());
+    const auto dim = dim_value();
+    const auto entity = int32_value();
+    const auto type = int32_value();
+    const auto nodes = nodes_of(type);
     const auto n = size_value();
+    if (sink()) sink()->element_block(dim, entity, type);
     for (std::uint64_t e = 0; e < n; ++e) {
       const auto tag = tag_value();
-      for (auto k = nodes; k > 0; --k) check_node(tag, tag_value());
+      if (sink()) sink()->element_tag(tag);
+      for (auto k = nodes; k > 0; --k) {
+        const auto node = tag_value();
+        check_node(tag, node);
+        if (sink()) sink()->element_node(node);
+      }
     }
     held += n;
   }

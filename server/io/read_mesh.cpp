@@ -1,8 +1,10 @@
-// read_mesh: extension -> bytes -> structure check -> gmsh -> MeshData -> checks, orientation,
+// read_mesh: extension -> bytes -> structure check (.msh 4.1: and its content) -> gmsh where
+// needed -> MeshData -> checks, orientation,
 // classification -> validate (.vtk, .vtu: bytes -> our own reader -> MeshData -> the same checks).
 // Every failure is a MeshFileError; nothing partial is returned.
 #include <algorithm>
 #include <map>
+#include <optional>
 
 #include "io/cell_geometry.hpp"
 #include "io/facet_copies.hpp"
@@ -21,18 +23,21 @@ namespace meshswap::io {
 namespace {
 using namespace detail;
 
-void check_structure(FileFormat format, std::string_view bytes, const std::filesystem::path& file) {
+/// Checks the file's structure; returns a .msh 4.1 file's model when we can take it from the
+/// check (msh41_collector.hpp), nullopt when gmsh is to read the file.
+std::optional<GmshModel> check_structure(FileFormat format, std::string_view bytes, const std::filesystem::path& file) {
   std::map<int, int> cache;
   const NodesPerType nodes_per_type = [&cache](int type) {
     const auto it = cache.find(type);
     return it != cache.end() ? it->second : cache[type] = gmsh_nodes_per_type(type);
   };
   switch (format) {
-    case FileFormat::Msh: return check_msh_structure(bytes, file, nodes_per_type);
+    case FileFormat::Msh: return read_msh_structure(bytes, file, nodes_per_type);
     case FileFormat::Vtk:
-    case FileFormat::Vtu: return;  // read_vtk and read_vtu check as they read
-    case FileFormat::Medit: return check_medit_structure(bytes, file);
+    case FileFormat::Vtu: return std::nullopt;  // read_vtk and read_vtu check as they read
+    case FileFormat::Medit: check_medit_structure(bytes, file); return std::nullopt;
   }
+  return std::nullopt;
 }
 
 /// Flips every inverted cell; returns how many were flipped. Requires finite coordinates.
@@ -104,8 +109,8 @@ MeshData read_mesh(const std::filesystem::path& file, ReadReport* report) {
   MeshData mesh;
   {
     const GmshSession session;
-    check_structure(format, bytes, file);
-    mesh = to_mesh_data(load_with_gmsh(file), format, file);
+    auto model = check_structure(format, bytes, file);
+    mesh = to_mesh_data(model ? std::move(*model) : load_with_gmsh(file), format, file);
   }
   mesh = checked_mesh_data(std::move(mesh), file, report, format == FileFormat::Medit);
   if (report && format == FileFormat::Msh) report->msh_version = msh_version(bytes);

@@ -108,6 +108,28 @@ MeshData classified_square() {
   return m;
 }
 
+MeshData as_msh41_keeps_it(MeshData m) {
+  if (m.physicals.empty()) return m;
+  const auto grouped = [&](const ModelRef& ref) {
+    return std::any_of(m.physicals.begin(), m.physicals.end(), [&](const PhysicalGroup& g) {
+      return g.dim == ref.dim && std::find(g.entity_tags.begin(), g.entity_tags.end(), ref.tag) != g.entity_tags.end();
+    });
+  };
+  for (auto& lower : m.lower) {
+    LowerElements kept{lower.dim, {}, {}};
+    const auto per = static_cast<std::size_t>(lower.dim + 1);
+    for (std::size_t i = 0; i < lower.classes.size(); ++i)
+      if (grouped(lower.classes[i])) {
+        kept.classes.push_back(lower.classes[i]);
+        kept.vertices.insert(kept.vertices.end(), lower.vertices.begin() + static_cast<std::ptrdiff_t>(i * per),
+                             lower.vertices.begin() + static_cast<std::ptrdiff_t>((i + 1) * per));
+      }
+    lower = std::move(kept);
+  }
+  std::erase_if(m.lower, [](const LowerElements& l) { return l.classes.empty(); });
+  return m;
+}
+
 void expect_same_mesh(const MeshData& a, const MeshData& b) {
   EXPECT_EQ(a.dim, b.dim);
   ASSERT_EQ(a.xyz.size(), b.xyz.size());

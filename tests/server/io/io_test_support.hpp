@@ -46,6 +46,9 @@ MeshData classified_square();
 
 /// Every field equal, coordinates compared bit for bit.
 void expect_same_mesh(const MeshData& a, const MeshData& b);
+/// `m` as a .msh 4.1 file of ours gives it back: its points and lines on an entity of no
+/// physical group are gone when it has groups, and nothing else.
+MeshData as_msh41_keeps_it(MeshData m);
 
 /// `m` as msh 2.2 ASCII text, written here without any check (for files with faults):
 /// node tags 1..n, elements cells, facets, lower with tags "0 <entity tag>", numbered 1, 2, ...

@@ -144,7 +144,7 @@ TEST(IoGmshFiles, OurRewriteOfAGmshFileReadsBackTheSame) {
   make_box(dir);
   const MeshData m = read_mesh(dir / "box41b.msh");
   write_mesh(m, dir / "ours.msh");
-  test::expect_same_mesh(m, read_mesh(dir / "ours.msh"));
+  test::expect_same_mesh(test::as_msh41_keeps_it(m), read_mesh(dir / "ours.msh"));
 }
 
 TEST(IoGmshFiles, PlanarSurfaceMeshIs2D) {

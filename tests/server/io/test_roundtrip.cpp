@@ -37,37 +37,13 @@ MeshData classified_cube() {
   return m;
 }
 
-/// `m` as a .msh 4.1 file gives it back: its points and lines on an entity of no physical
-/// group are gone when it has groups (gmsh's rule), and nothing else.
-MeshData as_msh41_keeps_it(MeshData m) {
-  if (m.physicals.empty()) return m;
-  const auto grouped = [&](const ModelRef& ref) {
-    return std::any_of(m.physicals.begin(), m.physicals.end(), [&](const PhysicalGroup& g) {
-      return g.dim == ref.dim && std::find(g.entity_tags.begin(), g.entity_tags.end(), ref.tag) != g.entity_tags.end();
-    });
-  };
-  for (auto& lower : m.lower) {
-    LowerElements kept{lower.dim, {}, {}};
-    const auto per = static_cast<std::size_t>(lower.dim + 1);
-    for (std::size_t i = 0; i < lower.classes.size(); ++i)
-      if (grouped(lower.classes[i])) {
-        kept.classes.push_back(lower.classes[i]);
-        kept.vertices.insert(kept.vertices.end(), lower.vertices.begin() + static_cast<std::ptrdiff_t>(i * per),
-                             lower.vertices.begin() + static_cast<std::ptrdiff_t>((i + 1) * per));
-      }
-    lower = std::move(kept);
-  }
-  std::erase_if(m.lower, [](const LowerElements& l) { return l.classes.empty(); });
-  return m;
-}
-
 TEST(IoRoundTrip, MshSquareKeepsEverything) {
   test::ScratchDir dir;
   const MeshData square = test::classified_square();
   write_mesh(square, dir / "square.msh");
   ReadReport report;
   const MeshData back = read_mesh(dir / "square.msh", &report);
-  test::expect_same_mesh(as_msh41_keeps_it(square), back);
+  test::expect_same_mesh(test::as_msh41_keeps_it(square), back);
   EXPECT_EQ(report.reoriented_cells, 0u);
   EXPECT_FALSE(report.classification_inferred);
 }
@@ -94,7 +70,7 @@ TEST(IoRoundTrip, MshCubeKeepsEverythingBitExact) {
   const MeshData cube = classified_cube();
   write_mesh(cube, dir / "cube.msh");
   const MeshData back = read_mesh(dir / "cube.msh");
-  test::expect_same_mesh(as_msh41_keeps_it(cube), back);
+  test::expect_same_mesh(test::as_msh41_keeps_it(cube), back);
   EXPECT_TRUE(std::signbit(back.xyz[1])) << "-0 must stay -0";
   EXPECT_EQ(back.xyz[2], std::numeric_limits<double>::denorm_min());
   EXPECT_EQ(back.xyz[3 * 7], 1.0 / 3.0 + std::nextafter(1.0, 2.0));
