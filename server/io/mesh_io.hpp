@@ -1,6 +1,7 @@
 #pragma once
 // Mesh files <-> MeshData. Reading goes through gmsh (.msh 2.2/4.1 ASCII or binary, Medit
-// .mesh) or our own reader (legacy .vtk 2.0-5.1, vtk_reader.hpp); writing uses our own writers
+// .mesh) or our own readers (legacy .vtk 2.0-5.1, vtk_reader.hpp; VTK XML .vtu, ascii, binary
+// or appended, zlib or not, vtu_reader.hpp); writing uses our own writers
 // (.msh 4.1 and 2.2 ASCII, legacy ASCII .vtk, .vtu, Medit .mesh) because gmsh's writers print
 // coordinates with too few digits (%.16g) for bit-exact round trips; ours print the shortest
 // text that reads back to the same double.
@@ -12,8 +13,8 @@
 //   .mesh: the same element refs (cells, facets, 3D lines); vertex classification is
 //          re-derived by gmsh (lowest-dimensional element entity touching the vertex), points,
 //          model boundaries and physical groups are lost;
-//   .vtk : coordinates, cells and regions (CellEntityIds); the rest of the classification is
-//          inferred again on reading.
+//   .vtk, .vtu: coordinates, cells and regions (CellEntityIds); the rest of the classification
+//          is inferred again on reading.
 #include <cstddef>
 #include <filesystem>
 #include <optional>
@@ -27,7 +28,8 @@
 
 namespace meshswap::io {
 
-/// The cell data names a cell's region tag is looked for under (in a .vtk file's CELL_DATA;
+/// The cell data names a cell's region tag is looked for under (in a .vtk file's CELL_DATA, a
+/// .vtu file's CellData;
 /// by the Python module in a meshio mesh), most preferred first: ours and VTK's, then meshio's.
 inline constexpr std::string_view kRegionArrayNames[] = {"CellEntityIds", "gmsh:geometrical", "gmsh:physical",
                                                          "medit:ref"};
@@ -40,13 +42,13 @@ struct ReadReport {
   std::size_t inferred_model_faces = 0;  ///< model entities of dimension dim-1 made by the inference
   std::size_t regions = 0;               ///< model entities of dimension dim (regions) of the mesh read
   std::string msh_version;               ///< .msh: the file's version ("2.2", "4.1"); empty for other formats
-  std::string regions_from;              ///< .vtk: the CELL_DATA array the regions came from (empty: one region)
-  std::string regions_ignored;           ///< .vtk: why a CELL_DATA array of a region name was not used
+  std::string regions_from;              ///< .vtk, .vtu: the cell data array the regions came from (empty: one region)
+  std::string regions_ignored;           ///< .vtk, .vtu: why a cell data array of a region name was not used
   std::size_t merged_facet_copies = 0;   ///< .mesh: facets listed again (CGAL: once per side), dropped
   std::size_t interface_faces_from_pairs = 0;  ///< .mesh: model faces made for interfaces named by a pair of refs
 };
 
-/// Reads a mesh file, chosen by extension (.msh, .vtk, .mesh); the file's structure is checked
+/// Reads a mesh file, chosen by extension (.msh, .vtk, .vtu, .mesh); the file's structure is checked
 /// before gmsh sees it, so truncated or miscounted files are errors (see file_structure.hpp).
 /// Classification: a .msh or .mesh file's elementary entities are the model (ModelRef =
 /// gmsh's (dim, tag)), with names, boundaries and physical groups as gmsh reports them;
@@ -55,7 +57,7 @@ struct ReadReport {
 /// satisfies every invariant of mesh_data.hpp, or throws MeshFileError naming the file and
 /// the reason; never returns a partial mesh. Inverted cells are re-oriented (two vertices
 /// swapped) and counted in *report. A file that lists no facets (every .vtk) is classified by
-/// infer_boundary_classification. A .mesh file's facet listed more than once is one facet
+/// infer_boundary_classification (every .vtu too). A .mesh file's facet listed more than once is one facet
 /// (facet_copies.hpp: CGAL lists each twice); any other format's is an error. A file that
 /// lists some boundary facets but not all is an error. The result is in a canonical order: vertices, cells, facets and lower elements by
 /// the file's node/element tag (file order for .vtk/.mesh), lower elements points first then
@@ -76,7 +78,8 @@ MeshData mesh_from_gmsh_model(const std::string& label, ReadReport* report = nul
 MeshData checked_mesh(MeshData mesh, const std::string& label, ReadReport* report = nullptr);
 
 /// The formats written: by the file's extension (.msh: 4.1), or named (`--format`). .vtu
-/// (VTK XML, for ParaView: cells and their regions as CellEntityIds) is written, not read.
+/// (VTK XML, for ParaView: cells and their regions as CellEntityIds) is written in ascii and
+/// read back by read_mesh, as are the other VTK XML encodings.
 enum class OutputFormat { by_extension, msh41, msh22, vtk, vtu, medit };
 
 /// "msh41", "msh22", "vtk", "vtu", "mesh" (the command line's names); nullopt for another.

@@ -26,6 +26,15 @@ constexpr const char* kVtk =
 constexpr const char* kVtk51 =
     "# vtk DataFile Version 5.1\ntet\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 double\n0 0 0\n1 0 0\n0 1 0\n"
     "0 0 1\nCELLS 2 4\nOFFSETS vtktypeint64\n0 4\nCONNECTIVITY vtktypeint64\n0 1 2 3\nCELL_TYPES 1\n10\n";
+/// The unit tet as a .vtu (VTK XML), ascii, with POINTS and CELLS in place of its counts.
+constexpr const char* kVtu =
+    "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
+    "<UnstructuredGrid><Piece NumberOfPoints=\"POINTS\" NumberOfCells=\"CELLS\">\n<Points>\n"
+    "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 0 1 0 0 0 1</DataArray>\n"
+    "</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">0 1 2 3</DataArray>\n"
+    "<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">4</DataArray>\n"
+    "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">10</DataArray>\n</Cells>\n"
+    "</Piece></UnstructuredGrid>\n</VTKFile>\n";
 constexpr const char* kMedit =
     "MeshVersionFormatted 2\nDimension 3\nVertices\nVERTICES\n0 0 0 1\n1 0 0 1\n0 1 0 1\n0 0 1 1\n"
     "Tetrahedra\nTETS\n1 2 3 4 1\nEnd\n";
@@ -47,6 +56,9 @@ std::string msh22(const std::string& nodes = "4", const std::string& elements = 
 }
 std::string vtk(const std::string& points = "4", const std::string& cells = "1") {
   return replaced(kVtk, {{"POINTS double", points + " double"}, {"CELLS CELLS", "CELLS " + cells}});
+}
+std::string vtu(const std::string& points = "4", const std::string& cells = "1") {
+  return replaced(kVtu, {{"POINTS", points}, {"CELLS", cells}});
 }
 std::string medit(const std::string& vertices = "4", const std::string& tets = "1") {
   return replaced(kMedit, {{"VERTICES", vertices}, {"TETS", tets}});
@@ -121,6 +133,9 @@ const std::vector<BadInput>& bad_inputs() {
         {"EmptyMshFile", "empty.msh", std::string(), {"does not start with $MeshFormat"}},
         {"EmptyVtkFile", "empty.vtk", std::string(), {"not a legacy VTK file"}},
         {"EmptyMeditFile", "empty.mesh", std::string(), {"truncated", "End keyword"}},
+        {"EmptyVtuFile", "empty.vtu", std::string(), {"not well-formed XML"}},
+        {"RandomBytesVtu", "noise.vtu", random_bytes(4096, 4), {"not well-formed XML"}},
+        {"VtuOfAnotherType", "poly.vtu", replaced(vtu(), {{"\"UnstructuredGrid\"", "\"PolyData\""}}), {"of type 'PolyData'"}},
         {"RandomBytesMsh", "noise.msh", random_bytes(4096, 1), {"does not start with $MeshFormat"}},
         {"RandomBytesVtk", "noise.vtk", random_bytes(4096, 2), {"not a legacy VTK file"}},
         {"RandomBytesMedit", "noise.mesh", "MeshVersionFormatted 2\n" + random_bytes(4096, 3), {"Medit"}},
@@ -131,6 +146,8 @@ const std::vector<BadInput>& bad_inputs() {
         {"BinaryMsh22CutInElements", "cut.msh", bin.substr(0, bin.find("$EndElements") - 3), {"truncated", "$Elements"}},
         {"VtkCutInCells", "cut.vtk", vtk().substr(0, vtk().find("4 0 1 2 3") + 5), {"truncated", "CELLS"}},
         {"MeditWithoutEnd", "cut.mesh", medit().substr(0, medit().find("End")), {"truncated", "End keyword"}},
+        {"VtuCutInCells", "cut.vtu", vtu().substr(0, vtu().find("0 1 2 3") + 5), {"not well-formed XML"}},
+        {"VtuWithoutCells", "nocells.vtu", replaced(vtu(), {{"<Cells>", "<Cell>"}, {"</Cells>", "</Cell>"}}), {"has no <Cells>"}},
         // ---- wrong counts
         {"Msh22NodeCountAbove", "count.msh", msh22("5"), {"declares 5 nodes but holds only 4"}},
         {"Msh22NodeCountBelow", "count.msh", msh22("3"), {"$Nodes section holds more than it declares (3 nodes)"}},
@@ -138,6 +155,10 @@ const std::vector<BadInput>& bad_inputs() {
         {"VtkPointCountAbove", "count.vtk", vtk("5"), {"declares 5 points but holds only 4"}},
         {"VtkCellCountAbove", "count.vtk", vtk("4", "2"), {"truncated CELLS section", "declares 2 cells but holds only 1"}},
         {"MeditTetCountAbove", "count.mesh", medit("4", "2"), {"declares 2 entries but holds only 1"}},
+        {"VtuPointCountAbove", "count.vtu", vtu("5"), {"holds only 12 of the 15 values NumberOfPoints x 3 calls for"}},
+        {"VtuCellCountAbove", "count.vtu", vtu("4", "2"), {"'offsets'", "holds only 1 of the 2 values NumberOfCells calls for"}},
+        {"VtuOffsetsPastTheConnectivity", "offsets.vtu", replaced(vtu(), {{">4<", ">5<"}, {">10<", ">7<"}}),
+         {"'connectivity'", "holds only 4 of the 5 values the last offset calls for"}},
         // ---- counts that would allocate terabytes (each run is under a memory limit)
         {"Msh22NodeCountTera", "huge.msh", msh22("1000000000000"), {"declares 1000000000000 nodes but holds only 4"}},
         {"Msh22NodeCount2To63Minus1", "huge.msh", msh22("9223372036854775807"), {"declares 9223372036854775807 nodes"}},
@@ -149,6 +170,15 @@ const std::vector<BadInput>& bad_inputs() {
         {"VtkCellCountTera", "huge.vtk", vtk("4", "1000000000000"), {"declares 1000000000000 cells but holds only 1"}},
         {"MeditVertexCountTera", "huge.mesh", medit("1000000000000"), {"declares 1000000000000 entries"}},
         {"MeditTetCount2To63Minus1", "huge.mesh", medit("4", "9223372036854775807"), {"declares 9223372036854775807 entries"}},
+        {"VtuPointCountTera", "huge.vtu", vtu("1000000000000"), {"NumberOfPoints is 1000000000000, more than meshswap reads"}},
+        {"VtuCellCountTwoBillion", "huge.vtu", vtu("4", "2000000000"), {"holds only 1 of the 2000000000 values"}},
+        {"VtuBinaryHeaderOfFourGigabytes", "header.vtu",
+         replaced(vtu(), {{"format=\"ascii\">0 0 0 1 0 0 0 1 0 0 0 1", "format=\"binary\">+P///w=="}}),
+         {"holds 536870911 values, but NumberOfPoints x 3 calls for 12"}},
+        {"VtuZlibHeaderOfFourBillionBlocks", "blocks.vtu",
+         replaced(vtu(), {{"byte_order", "compressor=\"vtkZLibDataCompressor\" byte_order"},
+                          {"format=\"ascii\">0 0 0 1 0 0 0 1 0 0 0 1", "format=\"binary\">AChr7ggAAAAIAAAA"}}),
+         {"truncated: its zlib header declares 4000000000 blocks"}},
         // ---- faults on which gmsh 4.8 alone crashes or asks for gigabytes
         {"Msh41NodeTagBeyondInt", "tag.msh",
          "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 4 1 2147483648\n3 1 0 4\n1\n2\n3\n2147483648\n0 0 0\n1 0 0\n"
@@ -173,6 +203,24 @@ const std::vector<BadInput>& bad_inputs() {
         {"Msh22NodeOutOfRange", "index.msh", replaced(tet22, {{"1 2 3 4\n", "1 2 3 5\n"}}), {"element 1 names node 5, which the file does not define"}},
         {"VtkPointIndexOutOfRange", "index.vtk", replaced(vtk(), {{"4 0 1 2 3", "4 0 1 2 4"}}), {"cell 0 names point 4, but there are 4 points"}},
         {"VtkNegativePointIndex", "index.vtk", replaced(vtk(), {{"4 0 1 2 3", "4 0 1 -1 3"}}), {"cell 0 names point -1"}},
+        {"VtuInfiniteCoordinate", "inf.vtu", replaced(vtu(), {{"0 1 0 0 0 1<", "0 inf 0 0 0 1<"}}), {"non-finite coordinate"}},
+        {"VtuPointIndexOutOfRange", "index.vtu", replaced(vtu(), {{">0 1 2 3<", ">0 1 2 4<"}}), {"cell 0 names point 4, but there are 4 points"}},
+        {"VtuBadBase64", "base64.vtu", replaced(vtu(), {{"format=\"ascii\">0 1 2 3", "format=\"binary\">IAAAAA==AAAAAAAAAAABAAAAAAAA*AIAAAAAAAAAAwAAAAAAAAA="}}), {"bad base64"}},
+        {"VtuZlibStreamThatFails", "zlib.vtu",
+         replaced(vtu(), {{"byte_order", "compressor=\"vtkZLibDataCompressor\" byte_order"},
+                          {"format=\"ascii\">0 0 0 1 0 0 0 1 0 0 0 1", "format=\"binary\">AQAAAGAAAABgAAAACgAAAHh4eHh4eHh4eHg="}}),
+         {"block 0 of its zlib data", "zlib cannot decompress it"}},
+        {"VtuOffsetPastTheAppendedData", "appended.vtu",
+         replaced(vtu(), {{"format=\"ascii\">0 1 2 3</DataArray>", "format=\"appended\" offset=\"99\"/>"},
+                          {"</VTKFile>", "<AppendedData encoding=\"raw\">\n_\x01\x02\n</AppendedData>\n</VTKFile>"}}),
+         {"offset 99 is past the end of the appended data (3 bytes)"}},
+        {"VtuUnknownType", "type.vtu", replaced(vtu(), {{"Float64", "Float16"}}), {"unsupported type 'Float16'"}},
+        {"VtuUnknownFormat", "format.vtu", replaced(vtu(), {{"format=\"ascii\">0 1 2 3", "format=\"hex\">0 1 2 3"}}), {"unsupported format 'hex'"}},
+        {"VtuLz4", "lz4.vtu", replaced(vtu(), {{"byte_order", "compressor=\"vtkLZ4DataCompressor\" byte_order"}}),
+         {"compressed with vtkLZ4DataCompressor"}},
+        {"VtuTwoPieces", "pieces.vtu",
+         replaced(vtu(), {{"</UnstructuredGrid>", "<Piece NumberOfPoints=\"0\" NumberOfCells=\"0\"/></UnstructuredGrid>"}}),
+         {"2 <Piece> elements"}},
         // ---- meshes that are not meshes of ours
         {"DuplicateCells", "dup.msh", msh22_of(with({{1, 1, 1}}), {{4, 1, {1, 2, 3, 4}}, {4, 1, {2, 3, 4, 5}}, {4, 1, {4, 2, 1, 3}}}),
          {"cells 0 and 2 are duplicates"}},
@@ -197,6 +245,7 @@ const std::vector<BadInput>& bad_inputs() {
          {"unsupported element type: 11 (Tetrahedron 10)"}},
         {"TrianglesOffThePlane", "tilted.msh", msh22_of({{0, 0, 0}, {1, 0, 0.5}, {0, 1, 0}}, {{2, 1, {1, 2, 3}}}),
          {"2D meshes must lie in the plane z = 0"}},
+        {"VtuQuad", "quad.vtu", replaced(vtu(), {{">10<", ">9<"}}), {"unsupported element type", "Quadrilateral"}},
         {"VtkQuad", "quad.vtk",
          "# vtk DataFile Version 2.0\nq\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 double\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n"
          "CELLS 1 5\n4 0 1 2 3\nCELL_TYPES 1\n9\n",
@@ -289,7 +338,7 @@ TEST(BadInputCliFixtures, TheUnharmedFixturesAreGoodFiles) {
   TempDir dir;
   const std::vector<std::pair<std::string, std::string>> good{
       {"tet.msh", msh22()}, {"tet.vtk", vtk()}, {"tet.mesh", medit()}, {"binary.msh", binary_msh22()},
-      {"tet51.vtk", kVtk51},
+      {"tet51.vtk", kVtk51}, {"tet.vtu", vtu()},
       {"copies.mesh", replaced(medit(), {{"Tetrahedra", "Triangles\n8\n1 2 3 1\n3 2 1 1\n1 2 4 1\n4 2 1 1\n2 3 4 1\n"
                                                       "4 3 2 1\n1 3 4 1\n4 3 1 1\nTetrahedra"}})},
       {"two.msh", msh22_of({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}}, {{4, 1, {1, 2, 3, 4}}, {4, 1, {2, 3, 4, 5}}})},
