@@ -4,7 +4,9 @@
       reads SOURCE (a legacy VTK file with CellEntityIds region tags) and writes it in every
       format and encoding meshio writes that meshswap reads, under the region names a meshio
       user would give each format (gmsh:physical and gmsh:geometrical for .msh, medit:ref for
-      .mesh, the source's CellEntityIds for .vtk); prints the names written, one per line.
+      .mesh, the source's CellEntityIds for .vtk and .vtu); prints the names written, one per
+      line. .vtu: meshio's default (binary, zlib-compressed), binary uncompressed, and ascii
+      (whose coordinates meshio rounds to 12 significant digits).
       Not msh 4.1: from a mesh without gmsh:dim_tags (which only a .msh read gives) meshio 5
       writes no $Entities, and gmsh itself refuses the file ("Unknown entity"): see write-msh41.
   meshio_corpus.py write-msh41 SOURCE.msh OUTDIR
@@ -21,6 +23,7 @@ import sys
 
 import meshio
 import meshio.vtk
+import meshio.vtu
 import numpy
 
 REGION_NAMES = ("CellEntityIds", "gmsh:geometrical", "gmsh:physical", "medit:ref")
@@ -46,6 +49,9 @@ def write(source, outdir):
         "meshio-22-ascii.msh": lambda f: meshio.write(f, gmsh, file_format="gmsh22", binary=False),
         "meshio-22-binary.msh": lambda f: meshio.write(f, gmsh, file_format="gmsh22", binary=True),
         "meshio-ascii.mesh": lambda f: meshio.write(f, medit, file_format="medit"),
+        "meshio-zlib.vtu": lambda f: meshio.write(f, plain, file_format="vtu"),
+        "meshio-binary.vtu": lambda f: meshio.vtu.write(f, plain, binary=True, compression=None),
+        "meshio-ascii.vtu": lambda f: meshio.vtu.write(f, plain, binary=False),
     }
     for name, writer in files.items():
         writer(f"{outdir}/{name}")

@@ -104,7 +104,7 @@ TEST_F(Corpus, MeshioFilesReadSwapAndReadBackInMeshio) {
   std::vector<std::string> files;
   for (std::string name; names >> name;)
     if (name.starts_with("meshio-")) files.push_back(name);
-  ASSERT_EQ(files.size(), 7u) << made.out << made.err;
+  ASSERT_EQ(files.size(), 10u) << made.out << made.err;
 
   const io::MeshData reference = swapped(dir / "source.vtk", dir / "reference.msh");
   for (const auto& name : files) {
@@ -112,8 +112,14 @@ TEST_F(Corpus, MeshioFilesReadSwapAndReadBackInMeshio) {
     const auto file = dir / name;
     io::ReadReport report;
     const io::MeshData read = io::read_mesh(file, &report);
-    // meshio writes every point and cell as it read them, and the regions under its names.
-    EXPECT_EQ(read.xyz, read_source.xyz);
+    // meshio writes every point and cell as it read them, and the regions under its names;
+    // but its ascii .vtu holds 12 significant digits of each coordinate ("{:.11e}").
+    if (name == "meshio-ascii.vtu") {
+      ASSERT_EQ(read.xyz.size(), read_source.xyz.size());
+      for (std::size_t i = 0; i < read.xyz.size(); ++i) EXPECT_NEAR(read.xyz[i], read_source.xyz[i], 1e-11) << i;
+    } else {
+      EXPECT_EQ(read.xyz, read_source.xyz);
+    }
     EXPECT_EQ(read.cells, read_source.cells);
     EXPECT_EQ(read.cell_class, read_source.cell_class);
     // So the swap gives the same cells as from our own file; and meshio reads its result.
@@ -293,7 +299,10 @@ TEST_F(Corpus, EveryOutputFormatReadsBackInMeshioAndGmsh) {
       EXPECT_EQ(back.points, after.vertex_count());
       EXPECT_EQ(back.cells[source.dim == 3 ? "tetra" : "triangle"], after.cell_count());
       EXPECT_EQ(back.regions, region_tags(after));
-      if (ext == "vtu") continue;  // gmsh 4.8 reads no .vtu
+      if (ext == "vtu") {  // gmsh 4.8 reads no .vtu; we do
+        EXPECT_EQ(io::read_mesh(out).cells, after.cells);
+        continue;
+      }
       const auto by_gmsh = gmsh_cells_per_entity(out, source.dim);
       if (ext == "vtk") EXPECT_EQ(total(by_gmsh), after.cell_count());
       else EXPECT_EQ(by_gmsh, cells_per_region(after));
