@@ -21,3 +21,8 @@ add_dependencies(bench_calls meshswap-server)
 add_executable(bench_support bench_support.cpp)
 target_link_libraries(bench_support PRIVATE meshswap_swap meshswap_io CapnProto::kj benchmark::benchmark meshswap_warnings)
 set_target_properties(bench_support PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/client)
+
+# The whole run outside the swap, phase by phase (read, check, database, stats, write).
+add_executable(meshswap-read-phases read_phases.cpp)
+target_link_libraries(meshswap-read-phases PRIVATE meshswap_cli meshswap_warnings)
+set_target_properties(meshswap-read-phases PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/client)

@@ -27,8 +27,12 @@ std::string describe_key(const FacetKey& key, int dim) {
 
 FacetKey facet_key(std::span<const std::uint32_t> facet_vertices) {
   FacetKey key{kNoVertex, kNoVertex, kNoVertex};
-  std::copy(facet_vertices.begin(), facet_vertices.end(), key.begin());
-  std::sort(key.begin(), key.end());
+  for (std::size_t k = 0; k < facet_vertices.size(); ++k) key[k] = facet_vertices[k];
+  // Three compare-exchanges sort three values (a call of std::sort costs more than the sort).
+  const auto order = [&key](std::size_t i, std::size_t j) {
+    if (key[j] < key[i]) std::swap(key[i], key[j]);
+  };
+  order(0, 1), order(1, 2), order(0, 1);
   return key;
 }
 

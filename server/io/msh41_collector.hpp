@@ -47,6 +47,12 @@ class Msh41Collector {
   void entity_physical(int tag) { listed_.back().physicals.push_back(tag); }
   void entity_bounding(int tag) { listed_.back().bounding.push_back(tag < 0 ? -tag : tag); }
 
+  /// Room for `nodes` more nodes (a bound the caller has checked against the bytes left).
+  void expect_nodes(std::size_t nodes) {
+    model_.node_tags.reserve(model_.node_tags.size() + nodes);
+    model_.node_entity.reserve(model_.node_entity.size() + nodes);
+    model_.coords.reserve(model_.coords.size() + 3 * nodes);
+  }
   void node_block(int dim, int tag) { block_entity_ = ModelRef{dim, tag}; }
   void node_tag(std::int64_t tag) {
     model_.node_tags.push_back(static_cast<std::size_t>(tag));
@@ -54,7 +60,13 @@ class Msh41Collector {
   }
   void coordinate(double x) { model_.coords.push_back(x); }
 
-  void element_block(int dim, int tag, int type) { model_.blocks.push_back({type, ModelRef{dim, tag}, {}, {}}); }
+  /// A block of elements of `type`, room made for `expected` of `nodes` nodes each (a bound
+  /// the caller has checked against the bytes left).
+  void element_block(int dim, int tag, int type, std::size_t expected, std::size_t nodes) {
+    model_.blocks.push_back({type, ModelRef{dim, tag}, {}, {}});
+    model_.blocks.back().tags.reserve(expected);
+    model_.blocks.back().nodes.reserve(expected * nodes);
+  }
   void element_tag(std::int64_t tag) { model_.blocks.back().tags.push_back(static_cast<std::size_t>(tag)); }
   void element_node(std::int64_t tag) { model_.blocks.back().nodes.push_back(static_cast<std::size_t>(tag)); }
 

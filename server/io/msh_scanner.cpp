@@ -99,6 +99,7 @@ void MshScanner::check_total(std::uint64_t held) const {
 }
 
 std::int64_t MshScanner::ascii_int() {
+  if (const auto v = in_.plain_integer()) return *v;
   const auto t = in_.token();
   if (t.empty()) ends_inside();
   if (t.front() == '$') section_short(t);

@@ -146,6 +146,7 @@ void MshScanner::nodes_v4() {
   std::uint64_t total = 0;
   declared_ = v4_header(total);
   node_tags_.clear();
+  if (sink()) sink()->expect_nodes(std::min<std::uint64_t>(total, in_.remaining() / 8));  // >= 8 bytes a node
   std::uint64_t held = 0;
   for (; seen_ < declared_; ++seen_) {
     const auto dim = dim_value();
@@ -179,7 +180,9 @@ void MshScanner::elements_v4() {
     const auto type = int32_value();
     const auto nodes = nodes_of(type);
     const auto n = size_value();
-    if (sink()) sink()->element_block(dim, entity, type);
+    // An element takes at least 2 bytes per number in ASCII, 8 in binary: a bound on n to
+    // reserve for, whatever the file claims.
+    if (sink()) sink()->element_block(dim, entity, type, std::min<std::uint64_t>(n, in_.remaining() / (2 * (1 + nodes))), nodes);
     for (std::uint64_t e = 0; e < n; ++e) {
       const auto tag = tag_value();
       if (sink()) sink()->element_tag(tag);

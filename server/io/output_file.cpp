@@ -13,7 +13,6 @@
 
 namespace meshswap::io::detail {
 namespace {
-constexpr std::size_t kFlushAt = 1 << 20;
 std::atomic<unsigned> temp_counter{0};
 
 std::filesystem::path directory_of(const std::filesystem::path& target) {
@@ -29,7 +28,6 @@ OutputFile::OutputFile(const std::filesystem::path& target) : target_(target) {
     if (fd_ < 0 && errno != EEXIST) break;
   }
   if (fd_ < 0) fail("cannot create a file in directory '" + directory_of(target).string() + "'", errno);
-  buffer_.reserve(kFlushAt + 4096);
 }
 
 OutputFile::~OutputFile() {
@@ -37,33 +35,26 @@ OutputFile::~OutputFile() {
   if (!committed_) ::unlink(temp_.c_str());
 }
 
-OutputFile& OutputFile::put(std::string_view text) {
-  buffer_.append(text);
-  if (buffer_.size() >= kFlushAt) flush();
+OutputFile& OutputFile::put_long(std::string_view text) {
+  flush();
+  for (std::size_t at = 0; at < text.size(); at += kFlushAt) {
+    const auto part = text.substr(at, kFlushAt);
+    std::memcpy(buffer_.get(), part.data(), part.size());
+    used_ = part.size();
+    flush();
+  }
   return *this;
-}
-
-OutputFile& OutputFile::put(std::int64_t value) {
-  char text[24];
-  const auto end = std::to_chars(text, text + sizeof text, value).ptr;
-  return put(std::string_view(text, static_cast<std::size_t>(end - text)));
-}
-
-OutputFile& OutputFile::put_double(double value) {
-  char text[32];
-  const auto end = std::to_chars(text, text + sizeof text, value).ptr;
-  return put(std::string_view(text, static_cast<std::size_t>(end - text)));
 }
 
 void OutputFile::flush() {
   std::size_t done = 0;
-  while (done < buffer_.size()) {
-    const auto n = ::write(fd_, buffer_.data() + done, buffer_.size() - done);
+  while (done < used_) {
+    const auto n = ::write(fd_, buffer_.get() + done, used_ - done);
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) fail("cannot write '" + temp_.string() + "'", errno);
     done += static_cast<std::size_t>(n);
   }
-  buffer_.clear();
+  used_ = 0;
 }
 
 void OutputFile::commit() {

@@ -2,8 +2,11 @@
 // OutputFile: text written to a temporary file beside the target, renamed onto the target by
 // commit(); destroyed without commit (an error on the way), it removes the temporary, so a
 // failed write leaves no output file (internal to io/). Errors are MeshFileError(target, why).
+#include <charconv>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
 
@@ -16,21 +19,46 @@ class OutputFile {
   OutputFile(const OutputFile&) = delete;
   OutputFile& operator=(const OutputFile&) = delete;
 
-  OutputFile& put(std::string_view text);
-  OutputFile& put(std::int64_t value);
-  OutputFile& put_double(double value);  ///< shortest text that reads back to the same bits
+  // The puts are inline: a writer makes one per number, 10^8 of them for 10^7 tets.
+  OutputFile& put(std::string_view text) {
+    if (text.size() > kRoom) return put_long(text);
+    make_room();
+    std::memcpy(buffer_.get() + used_, text.data(), text.size());
+    used_ += text.size();
+    return *this;
+  }
+  OutputFile& put(std::int64_t value) {
+    make_room();
+    used_ = static_cast<std::size_t>(std::to_chars(buffer_.get() + used_, buffer_.get() + used_ + kRoom, value).ptr - buffer_.get());
+    return *this;
+  }
+  /// The shortest text that reads back to the same bits.
+  OutputFile& put_double(double value) {
+    make_room();
+    used_ = static_cast<std::size_t>(std::to_chars(buffer_.get() + used_, buffer_.get() + used_ + kRoom, value).ptr - buffer_.get());
+    return *this;
+  }
   void commit();
   /// Abandons the write: MeshFileError(target, reason).
   [[noreturn]] void refuse(const std::string& reason) const;
 
  private:
+  static constexpr std::size_t kFlushAt = std::size_t{1} << 20;
+  static constexpr std::size_t kRoom = 64;  ///< past kFlushAt: more than any number's text
+
+  /// Invariant after it: used_ + kRoom <= the buffer's size.
+  void make_room() {
+    if (used_ >= kFlushAt) flush();
+  }
+  OutputFile& put_long(std::string_view text);
   void flush();
   [[noreturn]] void fail(const std::string& what, int error) const;
 
   std::filesystem::path target_;
   std::filesystem::path temp_;
   int fd_ = -1;
-  std::string buffer_;
+  std::unique_ptr<char[]> buffer_ = std::make_unique_for_overwrite<char[]>(kFlushAt + kRoom);
+  std::size_t used_ = 0;  ///< bytes of buffer_ not yet written
   bool committed_ = false;
 };
 

@@ -7,10 +7,6 @@
 #include <string>
 
 namespace meshswap::io::detail {
-namespace {
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
-}  // namespace
-
 void TextScanner::skip_space() {
   while (pos_ < data_.size()) {
     if (is_space(data_[pos_])) {

@@ -17,6 +17,18 @@ class TextScanner {
   bool at_end();
   /// The next token, or empty at the end.
   std::string_view token();
+  /// The next token if it is 1 to 18 decimal digits (the common case of a count or a tag,
+  /// read without making a token); nullopt, and nothing consumed, otherwise.
+  std::optional<std::int64_t> plain_integer() {
+    skip_space();
+    std::size_t at = pos_;
+    std::int64_t value = 0;
+    while (at < data_.size() && at - pos_ < 18 && data_[at] >= '0' && data_[at] <= '9')
+      value = value * 10 + (data_[at++] - '0');
+    if (at == pos_ || (at < data_.size() && !is_space(data_[at]))) return std::nullopt;
+    pos_ = at;
+    return value;
+  }
   std::string_view peek();
   /// A "double-quoted" string on the current line (the quotes dropped); nullopt if none.
   std::optional<std::string_view> quoted();
@@ -35,6 +47,7 @@ class TextScanner {
   std::size_t line() const;
 
  private:
+  static bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
   void skip_space();
   std::string_view data_;
   std::size_t pos_ = 0;
