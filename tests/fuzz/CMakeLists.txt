@@ -1,5 +1,6 @@
 # tests/fuzz: libFuzzer targets (clang only), built when MESHSWAP_FUZZ is ON. See README.md.
 #   fuzz_msh_structure, fuzz_vtk_structure, fuzz_medit_structure   the structure checks on bytes
+#   fuzz_vtu_structure  the .vtu reader on bytes
 #   fuzz_read_mesh      the whole reader (structure check, gmsh, checks) on a temporary file
 #   fuzz_mesh_checks    the checks and classification read_mesh runs on what gmsh produced
 #   fuzz_mesh_dispatch  MeshSkeleton over DbMesh, fed calls built from the input
@@ -31,7 +32,9 @@ meshswap_fuzz_target(fuzz_vtk_structure fuzz_structure.cpp)
 target_compile_definitions(fuzz_vtk_structure PRIVATE MESHSWAP_FUZZ_FORMAT=1)
 meshswap_fuzz_target(fuzz_medit_structure fuzz_structure.cpp)
 target_compile_definitions(fuzz_medit_structure PRIVATE MESHSWAP_FUZZ_FORMAT=2)
-foreach(t fuzz_msh_structure fuzz_vtk_structure fuzz_medit_structure)
+meshswap_fuzz_target(fuzz_vtu_structure fuzz_structure.cpp)
+target_compile_definitions(fuzz_vtu_structure PRIVATE MESHSWAP_FUZZ_FORMAT=3)
+foreach(t fuzz_msh_structure fuzz_vtk_structure fuzz_medit_structure fuzz_vtu_structure)
   target_link_libraries(${t} PRIVATE meshswap_io meshswap_gmsh)
 endforeach()
 
@@ -54,4 +57,5 @@ target_link_libraries(fuzz_rpc_wire PRIVATE meshswap_fuzz_fixture)
 
 # Not a fuzz target: writes the seed corpora (run by hand; its output is committed).
 add_executable(fuzz_seeds fuzz_seeds.cpp)
-target_link_libraries(fuzz_seeds PRIVATE meshswap_fuzz_fixture meshswap_warnings)
+find_package(ZLIB REQUIRED)  # the .vtu seeds' zlib arrays (vtu_test_writer.hpp)
+target_link_libraries(fuzz_seeds PRIVATE meshswap_fuzz_fixture meshswap_warnings ZLIB::ZLIB)

@@ -1,7 +1,8 @@
 // The whole reader, as a user's file gets it (api::read_database: io::read_mesh — structure
 // check, gmsh, the checks and classification — then the database's own checks), on the
 // input written to a temporary file. gmsh chooses its reader by extension, so the extension
-// follows the content: "$MeshFormat..." is .msh, "# vtk..." .vtk, anything else .mesh.
+// follows the content: "$MeshFormat..." is .msh, "# vtk..." .vtk, "<?xml" or "<VTKFile" .vtu,
+// anything else .mesh.
 // The file lives in $TMPDIR (else /dev/shm, else /tmp) and is rewritten in place for every
 // input (one file per extension, truncated and written with write(2): no stdio buffer, no
 // unlink and create per input; the reader's own work is all that is left per input).
@@ -35,7 +36,7 @@ fs::path scratch_dir() {
 /// by exit() on every normal end).
 struct Scratch {
   fs::path dir = scratch_dir();
-  fs::path msh = dir / "input.msh", vtk = dir / "input.vtk", medit = dir / "input.mesh";
+  fs::path msh = dir / "input.msh", vtk = dir / "input.vtk", vtu = dir / "input.vtu", medit = dir / "input.mesh";
   ~Scratch() {
     std::error_code ec;
     fs::remove_all(dir, ec);
@@ -44,6 +45,7 @@ struct Scratch {
   const fs::path& file_for(std::string_view bytes) const {
     if (bytes.starts_with("$MeshFormat")) return msh;
     if (bytes.starts_with("# vtk")) return vtk;
+    if (bytes.starts_with("<?xml") || bytes.starts_with("<VTKFile")) return vtu;
     return medit;
   }
 };

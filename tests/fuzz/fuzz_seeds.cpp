@@ -3,7 +3,9 @@
 //   structure and read_mesh targets: small valid files (the fixtures' unit square and cube,
 //     a 2x1x1 box of cubes) as our writers write them (.msh 4.1, .vtk, .mesh) and as gmsh
 //     rewrites the .msh (4.1 binary, 2.2 ASCII and binary); for fuzz_vtk_structure also in
-//     VTK's 5.1 layout, ASCII and BINARY (the tests' writer of it, vtk51_writer.hpp)
+//     VTK's 5.1 layout, ASCII and BINARY (the tests' writer of it, vtk51_writer.hpp); our
+//     .vtu (ascii), and for fuzz_vtu_structure also binary with zlib, appended raw and
+//     appended base64 (the tests' writer of those, vtu_test_writer.hpp)
 //   fuzz_mesh_checks: those meshes in its byte encoding
 //   fuzz_mesh_dispatch, fuzz_rpc_wire: call sequences recorded against a fresh fixture mesh
 //     (so the handles in them are the ones a fresh mesh hands out)
@@ -28,6 +30,7 @@
 #include "io/mesh_io.hpp"
 #include "io/validate_steps.hpp"
 #include "../server/io/vtk51_writer.hpp"
+#include "../server/io/vtu_test_writer.hpp"
 
 namespace {
 namespace fs = std::filesystem;
@@ -125,19 +128,41 @@ void vtk51_seeds(const fs::path& out, const std::string& name, const io::MeshDat
                 io::test::vtk51_text(v, {binary, "vtktypeint64", true}));
 }
 
+/// `mesh` in the encodings of .vtu that our writer does not write: binary with zlib (meshio's
+/// default), appended raw with zlib (ParaView's), appended base64 with UInt64 headers.
+void vtu_seeds(const fs::path& out, const std::string& name, const io::MeshData& mesh) {
+  io::test::VtuTestContent c;
+  c.points.values = mesh.xyz;
+  const auto per = static_cast<std::size_t>(mesh.dim + 1);
+  for (std::size_t k = 0; k < mesh.cells.size(); ++k) c.connectivity.values.push_back(mesh.cells[k]);
+  for (std::size_t cell = 1; cell <= mesh.cell_count(); ++cell) c.offsets.values.push_back(static_cast<double>(cell * per));
+  c.types.values.assign(mesh.cell_count(), mesh.dim == 3 ? 10 : 5);
+  io::test::VtuTestArray regions{"CellEntityIds", "Int32", 1, {}};
+  for (const auto& r : mesh.cell_class) regions.values.push_back(r.tag);
+  c.cell_data.push_back(regions);
+  io::test::VtuTestLayout zlib, raw, base64;
+  zlib.format = "binary", zlib.zlib = true;
+  raw.format = "appended", raw.zlib = true;
+  base64.format = "appended", base64.appended_base64 = true, base64.uint64_header = true;
+  for (const auto& [variant, layout] : {std::pair{"-zlib", zlib}, std::pair{"-appended-raw", raw}, std::pair{"-appended-base64", base64}})
+    write_bytes(out / "fuzz_vtu_structure" / (name + variant + ".vtu"), io::test::vtu_test_text(c, layout));
+}
+
 void file_seeds(const fs::path& out) {
   const fs::path tmp = out / ".tmp";
   fs::create_directories(tmp);
   const std::vector<std::pair<std::string, io::MeshData>> meshes = {
       {"square", square()}, {"cube", box(1)}, {"box2", box(2)}};
   for (const auto& [name, mesh] : meshes) {
-    for (const char* ext : {".msh", ".vtk", ".mesh"}) {
+    for (const char* ext : {".msh", ".vtk", ".vtu", ".mesh"}) {
       if (std::string(ext) == ".mesh" && mesh.dim == 2) continue;  // Medit 2D is refused
       const fs::path file = tmp / (name + ext);
       io::write_mesh(mesh, file);
       const std::string bytes = read_bytes(file);
-      const std::string target = std::string(ext) == ".msh" ? "fuzz_msh_structure"
-                                 : std::string(ext) == ".vtk" ? "fuzz_vtk_structure" : "fuzz_medit_structure";
+      const std::string target = std::string(ext) == ".msh"   ? "fuzz_msh_structure"
+                                 : std::string(ext) == ".vtk" ? "fuzz_vtk_structure"
+                                 : std::string(ext) == ".vtu" ? "fuzz_vtu_structure"
+                                                              : "fuzz_medit_structure";
       write_bytes(out / target / (name + ext), bytes);
       write_bytes(out / "fuzz_read_mesh" / (name + ext), bytes);
       if (std::string(ext) != ".msh") continue;
@@ -151,6 +176,7 @@ void file_seeds(const fs::path& out) {
       }
     }
     vtk51_seeds(out, name, mesh);
+    vtu_seeds(out, name, mesh);
     write_bytes(out / "fuzz_mesh_checks" / name, checks_encoding(mesh, false));
     write_bytes(out / "fuzz_mesh_checks" / (name + "-facets"), checks_encoding(mesh, true));
   }

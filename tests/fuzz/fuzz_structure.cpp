@@ -1,6 +1,7 @@
 // The structure checks read_mesh runs on a file's bytes before gmsh sees them
-// (io/file_structure.hpp), and our own VTK reader (io/vtk_reader.hpp), on the input as the
-// whole file. MESHSWAP_FUZZ_FORMAT picks the check: 0 .msh, 1 .vtk, 2 .mesh. A MeshFileError is the expected answer to a bad file;
+// (io/file_structure.hpp), and our own VTK readers (io/vtk_reader.hpp, io/vtu_reader.hpp), on
+// the input as the whole file. MESHSWAP_FUZZ_FORMAT picks the check: 0 .msh, 1 .vtk, 2 .mesh,
+// 3 .vtu. A MeshFileError is the expected answer to a bad file;
 // anything else escaping (another exception, a crash, a sanitizer report) is a finding.
 #include <cstddef>
 #include <cstdint>
@@ -12,6 +13,7 @@
 #include "io/gmsh_session.hpp"
 #include "io/mesh_file_error.hpp"
 #include "io/vtk_reader.hpp"
+#include "io/vtu_reader.hpp"
 
 namespace {
 using namespace meshswap::io;
@@ -37,6 +39,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     detail::check_msh_structure(bytes, "fuzz.msh", nodes);
 #elif MESHSWAP_FUZZ_FORMAT == 1
     (void)detail::read_vtk(bytes, "fuzz.vtk");
+#elif MESHSWAP_FUZZ_FORMAT == 3
+    (void)detail::read_vtu(bytes, "fuzz.vtu");
 #else
     detail::check_medit_structure(bytes, "fuzz.mesh");
 #endif

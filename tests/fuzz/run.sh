@@ -22,7 +22,7 @@ out=${3:-$(mktemp -d "${TMPDIR:-/tmp}/meshswap-fuzz.XXXXXX")}
 mkdir -p "$out" || exit 2
 out=$(cd "$out" && pwd)
 
-all_targets="fuzz_msh_structure fuzz_vtk_structure fuzz_medit_structure fuzz_read_mesh fuzz_mesh_checks fuzz_mesh_dispatch fuzz_rpc_wire"
+all_targets="fuzz_msh_structure fuzz_vtk_structure fuzz_vtu_structure fuzz_medit_structure fuzz_read_mesh fuzz_mesh_checks fuzz_mesh_dispatch fuzz_rpc_wire"
 targets=${FUZZ_TARGETS:-$all_targets}
 
 # Largest input per target: the structure checks take small files; the whole reader takes
