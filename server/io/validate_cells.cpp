@@ -1,6 +1,8 @@
 // check_cells, check_facet_sharing, check_listed_facets.
 #include <algorithm>
 #include <array>
+#include <optional>
+#include <utility>
 #include <span>
 #include <string>
 #include <vector>
@@ -8,6 +10,7 @@
 #include "io/cell_facets.hpp"
 #include "io/cell_geometry.hpp"
 #include "io/key_order.hpp"
+#include "io/key_runs.hpp"
 #include "io/mesh_file_error.hpp"
 #include "io/text_format.hpp"
 #include "io/validate_steps.hpp"
@@ -36,26 +39,37 @@ void check_orientations(const MeshData& mesh, const std::filesystem::path& file)
   }
 }
 
-void check_duplicates(const MeshData& mesh, const std::filesystem::path& file) {
+/// A cell's vertices in increasing order (2D: the last one kNoVertex).
+std::array<std::uint32_t, 4> sorted_vertices(const MeshData& mesh, std::size_t c) {
+  std::array<std::uint32_t, 4> v{kNoVertex, kNoVertex, kNoVertex, kNoVertex};
+  std::ranges::copy(cell_span(mesh, c), v.begin());
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+// Two cells on one vertex set share every facet, so each such pair lies in a run of
+// cell_facets of one key: the runs are searched (linear: a run holds two cells in any mesh
+// fit to read), not every cell sorted. Reported: the least vertex set held twice and its two
+// least cells, as a sort of all cells by (vertices, cell) finds them.
+void check_duplicates(const MeshData& mesh, const std::vector<CellFacet>& cf, const std::filesystem::path& file) {
   struct Sorted {
     std::array<std::uint32_t, 4> v;
     std::size_t cell;
+    auto operator<=>(const Sorted&) const = default;
   };
-  std::vector<Sorted> all(mesh.cell_count());
-  for (std::size_t c = 0; c < all.size(); ++c) {
-    all[c] = {{kNoVertex, kNoVertex, kNoVertex, kNoVertex}, c};
-    std::ranges::copy(cell_span(mesh, c), all[c].v.begin());
-    std::sort(all[c].v.begin(), all[c].v.end());
-  }
-  std::sort(all.begin(), all.end(), [](const Sorted& a, const Sorted& b) {
-    return a.v != b.v ? a.v < b.v : a.cell < b.cell;
+  std::optional<std::pair<Sorted, std::size_t>> least;  // (vertex set and first cell, second cell)
+  std::vector<Sorted> run;
+  for_each_key_run(cf, [&](std::size_t first, std::size_t last) {
+    if (last - first < 2) return;
+    run.clear();
+    for (std::size_t i = first; i < last; ++i) run.push_back({sorted_vertices(mesh, cf[i].cell), cf[i].cell});
+    std::sort(run.begin(), run.end());
+    for (std::size_t i = 1; i < run.size(); ++i)
+      if (run[i].v == run[i - 1].v && (!least || run[i - 1] < least->first)) least = {{run[i - 1], run[i].cell}};
   });
-  for (std::size_t i = 1; i < all.size(); ++i) {
-    if (all[i].v != all[i - 1].v) continue;
-    throw MeshFileError(file, "cells " + std::to_string(all[i - 1].cell) + " and " +
-                                  std::to_string(all[i].cell) + " are duplicates (same vertices " +
-                                  join_indices(cell_span(mesh, all[i].cell)) + ")");
-  }
+  if (!least) return;
+  throw MeshFileError(file, "cells " + std::to_string(least->first.cell) + " and " + std::to_string(least->second) +
+                                " are duplicates (same vertices " + join_indices(cell_span(mesh, least->second)) + ")");
 }
 
 template <class Entry>
@@ -79,9 +93,9 @@ void check_listed_are_faces(const MeshData& mesh, const std::vector<ListedFacet>
 
 }  // namespace
 
-void check_cells(const MeshData& mesh, const std::filesystem::path& file) {
+void check_cells(const MeshData& mesh, const std::vector<CellFacet>& cell_facets, const std::filesystem::path& file) {
   check_orientations(mesh, file);
-  check_duplicates(mesh, file);
+  check_duplicates(mesh, cell_facets, file);
 }
 
 void check_facet_sharing(const std::vector<CellFacet>& cf, int dim, const std::filesystem::path& file) {

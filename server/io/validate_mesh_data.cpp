@@ -12,7 +12,7 @@ void detail::check_arrays(const MeshData& mesh, const std::filesystem::path& fil
 
 void detail::check_cell_structure(const MeshData& mesh, const std::vector<CellFacet>& cell_facets,
                                   const std::filesystem::path& file) {
-  check_cells(mesh, file);
+  check_cells(mesh, cell_facets, file);
   check_facet_sharing(cell_facets, mesh.dim, file);
 }
 

@@ -40,8 +40,9 @@ void check_shape(const MeshData& mesh, const std::filesystem::path& file);
 void check_vertex_indices(const MeshData& mesh, const std::filesystem::path& file);
 /// Finite coordinates; z = 0 in 2D.
 void check_coordinates(const MeshData& mesh, const std::filesystem::path& file);
-/// No flat cell, no inverted cell, no two cells on the same vertex set.
-void check_cells(const MeshData& mesh, const std::filesystem::path& file);
+/// No flat cell, no inverted cell, no two cells on the same vertex set (found among the
+/// cells of one facet in cell_facets_by_key(mesh)).
+void check_cells(const MeshData& mesh, const std::vector<CellFacet>& cell_facets, const std::filesystem::path& file);
 /// No facet on more than two cells.
 void check_facet_sharing(const std::vector<CellFacet>& cell_facets, int dim, const std::filesystem::path& file);
 /// Listed facets are faces of cells, listed once; every boundary/interface facet is listed.

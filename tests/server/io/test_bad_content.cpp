@@ -80,6 +80,15 @@ TEST_F(IoBadContent, DuplicateCells) {
   expect_read_error(save(m), {"cells 0 and 2 are duplicates"});
 }
 
+TEST_F(IoBadContent, DuplicateCellsNamedByTheLeastVertexSetAndItsTwoFirstCells) {
+  // Cells 0, 3, 4 on vertices {1 2 3 4}; cells 1 and 5 on {0 1 2 3}, the lesser set: its
+  // pair is named, though 0 and 3 come first in the file.
+  MeshData m = raw_mesh(3, {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1},
+                        {1, 2, 3, 4, 0, 1, 2, 3, 0, 0, 0, 0, 2, 1, 3, 4, 3, 1, 2, 4, 3, 1, 0, 2});
+  m.cells[8] = 1, m.cells[9] = 2, m.cells[10] = 4, m.cells[11] = 0;  // cell 2: {0 1 2 4}, once
+  expect_read_error(save(m), {"cells 1 and 5 are duplicates"});
+}
+
 TEST_F(IoBadContent, FacetOnThreeCells) {
   // Three tets on the triangle (0 1 2): apexes above, below and above again.
   MeshData m = raw_mesh(3, {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, -1, 0.2, 0.2, 2},
