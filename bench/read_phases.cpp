@@ -52,7 +52,7 @@ class Phase {
   std::clock_t cpu_ = std::clock();
 };
 
-io::MeshData parsed(const std::filesystem::path& file, const std::string& bytes) {
+io::MeshData parsed(const std::filesystem::path& file, std::string_view bytes) {
   using namespace io::detail;
   const auto size = static_cast<double>(bytes.size());
   const FileFormat format = format_of(file);
@@ -84,13 +84,13 @@ int main(int argc, char** argv) {
   }
   const std::filesystem::path file = argv[1];
   try {
-    std::string bytes;
+    std::optional<io::detail::FileBytes> bytes;
     {
       const Phase p("bytes");
-      bytes = io::detail::read_file_bytes(file);
+      bytes.emplace(io::detail::read_file_bytes(file));
     }
-    io::MeshData data = parsed(file, bytes);
-    bytes = {};
+    io::MeshData data = parsed(file, bytes->view());
+    bytes.reset();
     {
       const Phase p("checks");
       data = io::detail::checked_mesh_data(std::move(data), file, nullptr, file.extension() == ".mesh");

@@ -55,7 +55,7 @@ std::array<std::uint32_t, 3> cell_facet_vertices(const MeshData& mesh, std::size
 // its cost on a large mesh (each bucket holds the few facets whose smallest vertex is v,
 // ~20 in a tet mesh, and is sorted in cache). The keys are made twice (to count, then to
 // place) rather than stored in a second array of the same size.
-std::vector<CellFacet> cell_facets_by_key(const MeshData& mesh) {
+CellFacets cell_facets_by_key(const MeshData& mesh) {
   const std::size_t n = mesh.cell_count();
   const int facets = mesh.dim + 1;
   const auto for_each_facet = [&](auto fn) {
@@ -72,7 +72,7 @@ std::vector<CellFacet> cell_facets_by_key(const MeshData& mesh) {
     ++start[key[0] + 1];
   });
   for (std::size_t v = 1; v < start.size(); ++v) start[v] += start[v - 1];
-  std::vector<CellFacet> out(n * static_cast<std::size_t>(facets));
+  CellFacets out(n * static_cast<std::size_t>(facets));
   std::vector<std::size_t> next(start.begin(), start.end() - 1);
   for_each_facet([&](const FacetKey& key, std::size_t c, int f) {
     out[next[key[0]]++] = {key, static_cast<std::uint32_t>(c), f};

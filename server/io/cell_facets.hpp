@@ -19,6 +19,7 @@
 #include "io/key_runs.hpp"
 
 #include "io/mesh_data.hpp"
+#include "support/huge_pages.hpp"
 
 namespace meshswap::io::detail {
 
@@ -41,6 +42,8 @@ struct CellFacet {
   std::uint32_t cell;
   int local;
 };
+/// On huge pages once large: (dim+1) entries per cell, ~0.8 GB at 10^7 tets.
+using CellFacets = swap::LargeVector<CellFacet>;
 
 /// A facet the mesh lists (MeshData::facets), by its key.
 struct ListedFacet {
@@ -54,7 +57,7 @@ std::vector<ListedFacet> listed_facets_by_key(const MeshData& mesh);
 /// Every (cell, local facet), sorted by key then cell: the cells of one facet are adjacent.
 /// Requires valid vertex indices (a key whose smallest vertex is past the last throws
 /// std::out_of_range: a caller's bug).
-std::vector<CellFacet> cell_facets_by_key(const MeshData& mesh);
+CellFacets cell_facets_by_key(const MeshData& mesh);
 
 
 }  // namespace meshswap::io::detail

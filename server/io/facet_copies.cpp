@@ -13,7 +13,7 @@ namespace meshswap::io::detail {
 namespace {
 
 /// True if the facet `key` lies between two cells of different regions.
-bool is_interface(const MeshData& mesh, const std::vector<CellFacet>& cf, const FacetKey& key) {
+bool is_interface(const MeshData& mesh, const CellFacets& cf, const FacetKey& key) {
   const auto it = first_of_key(cf, key);
   if (it == cf.end() || it + 1 == cf.end() || !same_key((it + 1)->key, key)) return false;
   return mesh.cell_class[it->cell] != mesh.cell_class[(it + 1)->cell];
@@ -64,7 +64,7 @@ void drop_facets(MeshData& mesh, const std::vector<char>& keep) {
 
 }  // namespace
 
-FacetCopies merge_facet_copies(MeshData& mesh, const std::vector<CellFacet>& cell_facets,
+FacetCopies merge_facet_copies(MeshData& mesh, const CellFacets& cell_facets,
                                const std::filesystem::path& file) {
   const auto listed = listed_facets_by_key(mesh);
   FacetCopies out;

@@ -34,7 +34,7 @@ struct FacetCopies {
 };
 
 /// `cell_facets` is cell_facets_by_key(mesh); the cells must be valid (check_cell_structure).
-FacetCopies merge_facet_copies(MeshData& mesh, const std::vector<CellFacet>& cell_facets,
+FacetCopies merge_facet_copies(MeshData& mesh, const CellFacets& cell_facets,
                                const std::filesystem::path& file);
 
 }  // namespace meshswap::io::detail

@@ -65,25 +65,54 @@ class NodeIndex {
   const std::filesystem::path& file_;
 };
 
-/// The elements of one type from every block, ordered by element tag.
+/// The blocks of `type` in the order of their elements' tags, when each block's tags increase
+/// and the blocks' ranges do not interleave (as gmsh and we number elements); empty if not.
+std::vector<const GmshBlock*> blocks_in_tag_order(const GmshModel& model, int type) {
+  std::vector<const GmshBlock*> blocks;
+  for (const auto& b : model.blocks)
+    if (b.type == type && !b.tags.empty()) {
+      if (!std::is_sorted(b.tags.begin(), b.tags.end())) return {};
+      blocks.push_back(&b);
+    }
+  std::sort(blocks.begin(), blocks.end(), [](const GmshBlock* a, const GmshBlock* b) { return a->tags.front() < b->tags.front(); });
+  for (std::size_t i = 1; i < blocks.size(); ++i)
+    if (blocks[i - 1]->tags.back() >= blocks[i]->tags.front()) return {};
+  return blocks;
+}
+
+void append_element(const GmshBlock& block, std::size_t k, const NodeIndex& index, std::vector<std::uint32_t>& vertices,
+                    std::vector<ModelRef>& classes) {
+  const std::size_t per = block.nodes.size() / block.tags.size();
+  for (std::size_t j = 0; j < per; ++j) vertices.push_back(index(block.nodes[k * per + j], block.tags[k]));
+  classes.push_back(block.entity);
+}
+
+/// The elements of one type from every block, ordered by element tag: block by block where
+/// the blocks are runs of tags, else through one list of every element sorted by tag.
 void gather(const GmshModel& model, int type, const NodeIndex& index, std::vector<std::uint32_t>& vertices,
             std::vector<ModelRef>& classes) {
+  std::size_t count = 0, nodes = 0;
+  for (const auto& b : model.blocks)
+    if (b.type == type) count += b.tags.size(), nodes += b.nodes.size();
+  vertices.reserve(vertices.size() + nodes);
+  classes.reserve(classes.size() + count);
+  if (const auto blocks = blocks_in_tag_order(model, type); !blocks.empty()) {
+    for (const GmshBlock* b : blocks)
+      for (std::size_t k = 0; k < b->tags.size(); ++k) append_element(*b, k, index, vertices, classes);
+    return;
+  }
   struct Element {
     std::size_t tag;
     const GmshBlock* block;
     std::size_t k;
   };
   std::vector<Element> all;
+  all.reserve(count);
   for (const auto& b : model.blocks)
     if (b.type == type)
       for (std::size_t k = 0; k < b.tags.size(); ++k) all.push_back({b.tags[k], &b, k});
-  const auto by_tag = [](const Element& a, const Element& b) { return a.tag < b.tag; };
-  if (!std::is_sorted(all.begin(), all.end(), by_tag)) std::sort(all.begin(), all.end(), by_tag);
-  for (const auto& e : all) {
-    const std::size_t per = e.block->nodes.size() / e.block->tags.size();
-    for (std::size_t j = 0; j < per; ++j) vertices.push_back(index(e.block->nodes[e.k * per + j], e.tag));
-    classes.push_back(e.block->entity);
-  }
+  std::sort(all.begin(), all.end(), [](const Element& a, const Element& b) { return a.tag < b.tag; });
+  for (const auto& e : all) append_element(*e.block, e.k, index, vertices, classes);
 }
 
 void add_lower(const GmshModel& model, int type, int dim, const NodeIndex& index, MeshData& mesh) {

@@ -78,7 +78,8 @@ void copy_entity(GmshModel& out, int dim, int tag) {
   std::vector<std::vector<std::size_t>> element_tags, element_nodes;
   gmsh::model::mesh::getElements(types, element_tags, element_nodes, dim, tag);
   for (std::size_t k = 0; k < types.size(); ++k)
-    out.blocks.push_back({types[k], ref, std::move(element_tags[k]), std::move(element_nodes[k])});
+    out.blocks.push_back({types[k], ref, {element_tags[k].begin(), element_tags[k].end()},
+                          {element_nodes[k].begin(), element_nodes[k].end()}});
 
   ModelEntity entity{ref, "", {}};
   gmsh::model::getEntityName(dim, tag, entity.name);

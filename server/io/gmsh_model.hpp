@@ -8,6 +8,7 @@
 
 #include "io/file_access.hpp"
 #include "io/mesh_data.hpp"
+#include "support/huge_pages.hpp"
 
 namespace meshswap::io::detail {
 
@@ -15,14 +16,15 @@ namespace meshswap::io::detail {
 struct GmshBlock {
   int type = 0;
   ModelRef entity;
-  std::vector<std::size_t> tags;
-  std::vector<std::size_t> nodes;  ///< nodes per element x tags.size()
+  swap::LargeVector<std::size_t> tags;
+  swap::LargeVector<std::size_t> nodes;  ///< nodes per element x tags.size()
 };
 
+/// The large arrays on huge pages (a 10^7-tet file's model is ~0.5 GB).
 struct GmshModel {
-  std::vector<std::size_t> node_tags;
-  std::vector<double> coords;          ///< 3 per node
-  std::vector<ModelRef> node_entity;   ///< the entity each node is classified on
+  swap::LargeVector<std::size_t> node_tags;
+  swap::LargeVector<double> coords;          ///< 3 per node
+  swap::LargeVector<ModelRef> node_entity;   ///< the entity each node is classified on
   std::vector<GmshBlock> blocks;
   std::vector<ModelEntity> entities;   ///< with names and (unoriented) boundaries
   std::vector<PhysicalGroup> physicals;

@@ -112,7 +112,7 @@ void infer_boundary_classification(MeshData& mesh) {
   detail::infer_boundary_classification(mesh, cell_facets_by_key(mesh));
 }
 
-void detail::infer_boundary_classification(MeshData& mesh, const std::vector<CellFacet>& cell_facets) {
+void detail::infer_boundary_classification(MeshData& mesh, const CellFacets& cell_facets) {
   auto regions = normalize_regions(mesh);
   auto facets = collect_boundary_facets(mesh, cell_facets);
   group_faces(mesh, facets);

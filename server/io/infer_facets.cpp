@@ -63,7 +63,7 @@ std::vector<ModelEntity> normalize_regions(MeshData& mesh) {
   return regions;
 }
 
-InferredFacets collect_boundary_facets(const MeshData& mesh, const std::vector<CellFacet>& cf) {
+InferredFacets collect_boundary_facets(const MeshData& mesh, const CellFacets& cf) {
   std::vector<FacetSite> sites;
   for_each_key_run(cf, [&](std::size_t first, std::size_t last) {
     if (last - first == 1) {

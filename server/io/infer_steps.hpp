@@ -53,11 +53,11 @@ std::vector<ModelEntity> normalize_regions(MeshData& mesh);
 
 /// infer_boundary_classification, given cell_facets_by_key(mesh) (the reader has it already:
 /// inference reads the cells and leaves them as they are).
-void infer_boundary_classification(MeshData& mesh, const std::vector<CellFacet>& cell_facets);
+void infer_boundary_classification(MeshData& mesh, const CellFacets& cell_facets);
 
 /// The facets on one cell, or on two cells of different regions, in order of (cell, local
 /// facet); cell_facets is cell_facets_by_key(mesh).
-InferredFacets collect_boundary_facets(const MeshData& mesh, const std::vector<CellFacet>& cell_facets);
+InferredFacets collect_boundary_facets(const MeshData& mesh, const CellFacets& cell_facets);
 
 /// Fills facets.face: components across ridges of facets with equal sides and normals within
 /// kFlatnessToleranceDegrees.

@@ -1,5 +1,5 @@
 #pragma once
-// A vector sorted by a `key` member: finding a key, walking runs of equal keys (internal to io/).
+// A vector (any allocator) sorted by a `key` member: finding a key, walking runs of equal keys (internal to io/).
 #include <algorithm>
 #include <cstddef>
 #include <vector>
@@ -9,16 +9,16 @@
 namespace meshswap::io::detail {
 
 /// The first entry of `sorted` (by its .key) whose key is `key`, or sorted.end().
-template <class Entry, class Key>
-typename std::vector<Entry>::const_iterator first_of_key(const std::vector<Entry>& sorted, const Key& key) {
+template <class Sorted, class Key>
+typename Sorted::const_iterator first_of_key(const Sorted& sorted, const Key& key) {
   const auto it = std::lower_bound(sorted.begin(), sorted.end(), key,
-                                   [](const Entry& e, const Key& k) { return compare_keys(e.key, k) < 0; });
+                                   [](const typename Sorted::value_type& e, const Key& k) { return compare_keys(e.key, k) < 0; });
   return it != sorted.end() && same_key(it->key, key) ? it : sorted.end();
 }
 
 /// Calls f(first, last) for each maximal run [first, last) of equal .key in sorted.
-template <class Entry, class F>
-void for_each_key_run(const std::vector<Entry>& sorted, F&& f) {
+template <class Sorted, class F>
+void for_each_key_run(const Sorted& sorted, F&& f) {
   std::size_t i = 0;
   while (i < sorted.size()) {
     std::size_t j = i + 1;

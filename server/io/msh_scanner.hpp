@@ -88,7 +88,7 @@ class MshScanner {
   const char* noun_ = "";
   std::uint64_t declared_ = 0;
   std::uint64_t seen_ = 0;
-  std::vector<std::int64_t> node_tags_;  ///< the $Nodes tags, sorted
+  swap::LargeVector<std::int64_t> node_tags_;  ///< the $Nodes tags, sorted
   bool dense_tags_ = false;              ///< node_tags_ is node_tags_[0], +1, +2, ... (no search needed)
   Msh41Collector* collector_;
 };

@@ -104,7 +104,7 @@ MeshData detail::checked_mesh_data(MeshData mesh, const std::filesystem::path& f
 
 MeshData read_mesh(const std::filesystem::path& file, ReadReport* report) {
   const FileFormat format = format_of(file);
-  const std::string bytes = read_file_bytes(file);
+  const FileBytes bytes = read_file_bytes(file);
   if (format == FileFormat::Vtk || format == FileFormat::Vtu) return read_vtk_mesh(format, bytes, file, report);
   MeshData mesh;
   {

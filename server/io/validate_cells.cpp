@@ -51,7 +51,7 @@ std::array<std::uint32_t, 4> sorted_vertices(const MeshData& mesh, std::size_t c
 // cell_facets of one key: the runs are searched (linear: a run holds two cells in any mesh
 // fit to read), not every cell sorted. Reported: the least vertex set held twice and its two
 // least cells, as a sort of all cells by (vertices, cell) finds them.
-void check_duplicates(const MeshData& mesh, const std::vector<CellFacet>& cf, const std::filesystem::path& file) {
+void check_duplicates(const MeshData& mesh, const CellFacets& cf, const std::filesystem::path& file) {
   struct Sorted {
     std::array<std::uint32_t, 4> v;
     std::size_t cell;
@@ -72,13 +72,13 @@ void check_duplicates(const MeshData& mesh, const std::vector<CellFacet>& cf, co
                                 " are duplicates (same vertices " + join_indices(cell_span(mesh, least->second)) + ")");
 }
 
-template <class Entry>
-bool contains_key(const std::vector<Entry>& sorted, const FacetKey& key) {
+template <class Sorted>
+bool contains_key(const Sorted& sorted, const FacetKey& key) {
   return first_of_key(sorted, key) != sorted.end();
 }
 
 void check_listed_are_faces(const MeshData& mesh, const std::vector<ListedFacet>& listed,
-                            const std::vector<CellFacet>& cf, const std::filesystem::path& file) {
+                            const CellFacets& cf, const std::filesystem::path& file) {
   for (std::size_t i = 0; i < listed.size(); ++i) {
     const auto& l = listed[i];
     if (i > 0 && same_key(listed[i - 1].key, l.key))
@@ -93,12 +93,12 @@ void check_listed_are_faces(const MeshData& mesh, const std::vector<ListedFacet>
 
 }  // namespace
 
-void check_cells(const MeshData& mesh, const std::vector<CellFacet>& cell_facets, const std::filesystem::path& file) {
+void check_cells(const MeshData& mesh, const CellFacets& cell_facets, const std::filesystem::path& file) {
   check_orientations(mesh, file);
   check_duplicates(mesh, cell_facets, file);
 }
 
-void check_facet_sharing(const std::vector<CellFacet>& cf, int dim, const std::filesystem::path& file) {
+void check_facet_sharing(const CellFacets& cf, int dim, const std::filesystem::path& file) {
   for_each_key_run(cf, [&](std::size_t first, std::size_t last) {
     if (last - first <= 2) return;
     std::string cells;
@@ -109,7 +109,7 @@ void check_facet_sharing(const std::vector<CellFacet>& cf, int dim, const std::f
   });
 }
 
-void check_listed_facets(const MeshData& mesh, const std::vector<CellFacet>& cf, const std::filesystem::path& file) {
+void check_listed_facets(const MeshData& mesh, const CellFacets& cf, const std::filesystem::path& file) {
   const auto listed = listed_facets_by_key(mesh);
   check_listed_are_faces(mesh, listed, cf, file);
   for_each_key_run(cf, [&](std::size_t first, std::size_t last) {

@@ -28,10 +28,10 @@ MeshData checked_mesh_data(MeshData mesh, const std::filesystem::path& file, Rea
 void check_arrays(const MeshData& mesh, const std::filesystem::path& file);
 /// check_cells, check_facet_sharing: they read the cells and vertices alone. The facet
 /// checks take cell_facets_by_key(mesh), made once for both (it sorts every cell facet).
-void check_cell_structure(const MeshData& mesh, const std::vector<CellFacet>& cell_facets,
+void check_cell_structure(const MeshData& mesh, const CellFacets& cell_facets,
                           const std::filesystem::path& file);
 /// check_listed_facets, check_classification.
-void check_facets_and_classification(const MeshData& mesh, const std::vector<CellFacet>& cell_facets,
+void check_facets_and_classification(const MeshData& mesh, const CellFacets& cell_facets,
                                      const std::filesystem::path& file);
 
 /// dim, array sizes, at least one cell.
@@ -42,11 +42,11 @@ void check_vertex_indices(const MeshData& mesh, const std::filesystem::path& fil
 void check_coordinates(const MeshData& mesh, const std::filesystem::path& file);
 /// No flat cell, no inverted cell, no two cells on the same vertex set (found among the
 /// cells of one facet in cell_facets_by_key(mesh)).
-void check_cells(const MeshData& mesh, const std::vector<CellFacet>& cell_facets, const std::filesystem::path& file);
+void check_cells(const MeshData& mesh, const CellFacets& cell_facets, const std::filesystem::path& file);
 /// No facet on more than two cells.
-void check_facet_sharing(const std::vector<CellFacet>& cell_facets, int dim, const std::filesystem::path& file);
+void check_facet_sharing(const CellFacets& cell_facets, int dim, const std::filesystem::path& file);
 /// Listed facets are faces of cells, listed once; every boundary/interface facet is listed.
-void check_listed_facets(const MeshData& mesh, const std::vector<CellFacet>& cell_facets,
+void check_listed_facets(const MeshData& mesh, const CellFacets& cell_facets,
                          const std::filesystem::path& file);
 /// Every ModelRef names a model entry of the right dimension; model entries are unique.
 void check_classification(const MeshData& mesh, const std::filesystem::path& file);

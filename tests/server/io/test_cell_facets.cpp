@@ -43,7 +43,7 @@ std::vector<CellFacet> by_one_sort(const MeshData& mesh) {
   return out;
 }
 
-void expect_same(const std::vector<CellFacet>& got, const std::vector<CellFacet>& want) {
+void expect_same(const CellFacets& got, const std::vector<CellFacet>& want) {
   ASSERT_EQ(got.size(), want.size());
   for (std::size_t i = 0; i < got.size(); ++i) {
     ASSERT_EQ(got[i].key, want[i].key) << i;

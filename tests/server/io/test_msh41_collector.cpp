@@ -17,7 +17,7 @@ using namespace detail;
 
 std::optional<GmshModel> collected(const std::filesystem::path& file) {
   const GmshSession session;
-  const std::string bytes = read_file_bytes(file);
+  const FileBytes bytes = read_file_bytes(file);
   return read_msh_structure(bytes, file, gmsh_nodes_per_type);
 }
 
