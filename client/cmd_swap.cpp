@@ -30,6 +30,7 @@ constexpr const char* kSwapHelp = R"(usage: meshswap swap IN OUT [--criterion C[
                             [--block-faces N] [--threads N|all] [--patch-cells N]
                             [--linkage native|bypass|glue|remote] [--call-pattern single|block]
                             [--connect ADDRESS | --spawn-server] [--format F] [--db ours|cgal]
+                            [--stats basic|full]
 
 Swaps the mesh IN until no swap improves it and writes the result to OUT. Vertices never
 move; the boundary and the interfaces between model regions never change (in 3D, with
@@ -61,6 +62,8 @@ Prints the quality before and after (min/max angle, dihedral in 3D, 10-degree bi
   --format F             OUT's format: msh41, msh22 (OUT a .msh), vtk, vtu, mesh; default: a .msh
                          keeps a .msh input's version (2.x: msh22), else the extension's
                          (.msh: msh41)
+  --stats S              basic (default): the quality table's angles; full: also the
+                         non-Delaunay facets before and after (about as long again as basic)
   --report FILE.json     also write a JSON report: dim, cells_before, cells_after, swaps,
                          steps (criterion, passes, swaps, by_kind, seconds), swap_seconds, db, linkage,
                          call_pattern, quality_before, quality_after
@@ -133,6 +136,7 @@ int run_swap(int argc, char** argv) {
                                          {"threads", true},
                                          {"patch-cells", true},
                                          {"report", true},
+                                         {"stats", true},
                                          {"linkage", true},
                                          {"call-pattern", true},
                                          {"connect", true},
@@ -188,12 +192,13 @@ int run_swap(int argc, char** argv) {
     if (!format) throw UsageError("unknown format '" + *name + "' (" + io::output_format_names() + ")");
   }
   io::check_output_format(out, format.value_or(io::OutputFormat::by_extension));  // before any work
+  const quality::Statistics statistics = statistics_option(args);
   LoadedMesh loaded = load_mesh(in);
   std::cerr << describe_read_report(in, loaded.report);
   if (!format) format = default_output_format(out, loaded.report);
   target.dim = loaded.db.dim();
   if (*format != io::OutputFormat::by_extension) target.save_options = std::string("format=") + io::output_format_name(*format);
-  const MeshStats before = compute_stats(loaded.db);
+  const MeshStats before = compute_stats(loaded.db, statistics);
   SwapRun run;
   MeshStats after;
   if (in_cgal && *linkage != Linkage::remote) {
@@ -203,18 +208,18 @@ int run_swap(int argc, char** argv) {
                            : swap_in_cgal_through(data, in, *linkage, how, plan, terminal_progress());
     clear_progress();
     run = std::move(swapped.run);
-    after = compute_stats(db::from_mesh_data(swapped.swapped), swapped.swapped);
+    after = compute_stats(db::from_mesh_data(swapped.swapped), swapped.swapped, statistics);
     io::write_mesh(swapped.swapped, out, *format);
   } else if (*linkage == Linkage::remote) {
     run = run_remote(in, out, target, how, plan, terminal_progress());
     clear_progress();
-    after = compute_stats(load_mesh(out).db);
+    after = compute_stats(load_mesh(out).db, statistics);
   } else {
     auto mesh = std::make_shared<api::MeshInstance>(std::move(loaded.db));
     run = run_in_process(mesh, *linkage, how, plan, terminal_progress());
     clear_progress();
     const io::MeshData swapped = db::to_mesh_data(mesh->db());
-    after = compute_stats(mesh->db(), swapped);
+    after = compute_stats(mesh->db(), swapped, statistics);
     io::write_mesh(swapped, out, *format);
   }
   if (auto report = args.value("report")) {

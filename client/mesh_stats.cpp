@@ -8,9 +8,18 @@
 
 namespace meshswap::cli {
 
-MeshStats compute_stats(const db::MeshDb& mesh) { return compute_stats(mesh, db::to_mesh_data(mesh)); }
+quality::Statistics statistics_option(const ParsedArgs& args) {
+  const auto name = args.value("stats");
+  if (!name || *name == "basic") return quality::Statistics::basic;
+  if (*name == "full") return quality::Statistics::full;
+  throw UsageError("--stats must be basic or full, not '" + *name + "'");
+}
 
-MeshStats compute_stats(const db::MeshDb& mesh, const io::MeshData& flat) {
+MeshStats compute_stats(const db::MeshDb& mesh, quality::Statistics statistics) {
+  return compute_stats(mesh, db::to_mesh_data(mesh), statistics);
+}
+
+MeshStats compute_stats(const db::MeshDb& mesh, const io::MeshData& flat, quality::Statistics statistics) {
   MeshStats s;
   s.dim = mesh.dim();
   s.vertices = mesh.count(db::EntityType::vertex);
@@ -25,7 +34,7 @@ MeshStats compute_stats(const db::MeshDb& mesh, const io::MeshData& flat) {
     s.regions.push_back({e.ref, e.name, count});
   }
   for (const io::ModelEntity& e : mesh.model().entities()) s.model_faces += e.ref.dim == s.dim - 1;
-  s.quality = quality::summarize_quality(flat.dim, flat.xyz, flat.cells);
+  s.quality = quality::summarize_quality(flat.dim, flat.xyz, flat.cells, statistics);
   return s;
 }
 
@@ -53,7 +62,7 @@ void write_quality_json(JsonWriter& j, const quality::QualitySummary& q) {
   j.key("cells_min_below_10").value(std::uint64_t{q.cells_min_below_10});
   j.key("cells_max_above_160").value(std::uint64_t{q.cells_max_above_160});
   j.key("mean_min_sine").value(q.mean_min_sine);
-  j.key("non_delaunay_facets").value(std::uint64_t{q.non_delaunay_facets});
+  if (q.non_delaunay_facets) j.key("non_delaunay_facets").value(std::uint64_t{*q.non_delaunay_facets});
   j.end_object();
 }
 

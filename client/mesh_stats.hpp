@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_args.hpp"
 #include "db/mesh_db.hpp"
 #include "io/mesh_io.hpp"
 #include "quality/summary.hpp"
@@ -24,9 +25,14 @@ struct MeshStats {
   quality::QualitySummary quality{};
 };
 
-MeshStats compute_stats(const db::MeshDb& mesh);
+/// --stats basic|full (absent: basic); UsageError for another value.
+quality::Statistics statistics_option(const ParsedArgs& args);
+
+/// basic (the default): without the non-Delaunay facet count (see quality::Statistics).
+MeshStats compute_stats(const db::MeshDb& mesh, quality::Statistics statistics = quality::Statistics::basic);
 /// The same, given the mesh's flat arrays (db::to_mesh_data of it) when the caller has them.
-MeshStats compute_stats(const db::MeshDb& mesh, const io::MeshData& flat);
+MeshStats compute_stats(const db::MeshDb& mesh, const io::MeshData& flat,
+                        quality::Statistics statistics = quality::Statistics::basic);
 class JsonWriter;
 /// The quality figures as one JSON object (min_angle, max_angle, angle_bins, ...).
 void write_quality_json(JsonWriter& j, const quality::QualitySummary& q);

@@ -61,8 +61,9 @@ void check_signals() {
 
 py::tuple swap(const Points& points, const Indices& cells, std::optional<Indices> regions, const std::string& criteria,
                std::optional<py::function> measure, bool minimize, bool recursion, bool edge_swap, bool boundary_mutable,
-               int max_edge_ring, std::optional<unsigned> threads, std::size_t patch_cells) {
+               int max_edge_ring, std::optional<unsigned> threads, std::size_t patch_cells, const std::string& stats) {
   if (threads && *threads == 0) throw py::value_error("threads must be at least 1 (or None: the serial kernel)");
+  if (stats != "basic" && stats != "full") throw py::value_error("stats must be \"basic\" or \"full\", not \"" + stats + "\"");
   if (cells.ndim() != 2 || (cells.shape(1) != 3 && cells.shape(1) != 4))
     throw py::value_error("cells must be an (m, 3) array of triangles or an (m, 4) array of tetrahedra");
   if (regions && regions->ndim() != 1) throw py::value_error("regions must be a one-dimensional array, one per cell");
@@ -83,6 +84,7 @@ py::tuple swap(const Points& points, const Indices& cells, std::optional<Indices
   options.max_edge_ring = max_edge_ring;
   options.threads = threads.value_or(0);
   options.patch_cells = patch_cells;
+  options.statistics = stats == "full" ? quality::Statistics::full : quality::Statistics::basic;
   options.poll = check_signals;
   const std::span<const std::int64_t> cell_span(cells.data(), static_cast<std::size_t>(cells.size()));
   const std::span<const std::int64_t> region_span =
@@ -119,7 +121,7 @@ PYBIND11_MODULE(_meshswap, m) {
   m.attr("REGION_NAMES") = region_names;
   m.def("swap", &meshswap::python::swap, py::arg("points"), py::arg("cells"), py::arg("regions"), py::arg("criteria"),
         py::arg("measure"), py::arg("minimize"), py::arg("recursion"), py::arg("edge_swap"), py::arg("boundary_mutable"),
-        py::arg("max_edge_ring"), py::arg("threads"), py::arg("patch_cells"),
+        py::arg("max_edge_ring"), py::arg("threads"), py::arg("patch_cells"), py::arg("stats"),
         "swap(points, cells, regions, criteria, measure, minimize, recursion, edge_swap, boundary_mutable, "
-        "max_edge_ring, threads, patch_cells) -> (cells, regions, report_json, reoriented_cells)");
+        "max_edge_ring, threads, patch_cells, stats) -> (cells, regions, report_json, reoriented_cells)");
 }

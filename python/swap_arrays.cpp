@@ -68,13 +68,13 @@ ArraySwapResult swap_arrays(int dim, std::vector<double> xyz, std::span<const st
     throw io::MeshFileError(kLabel, std::to_string(regions.size()) + " regions for " + std::to_string(cells.size() / per) + " cells");
   io::ReadReport read;
   db::MeshDb db = db::from_mesh_data(io::checked_mesh(mesh_data(dim, std::move(xyz), cells, regions), kLabel, &read));
-  const cli::MeshStats before = cli::compute_stats(db);
+  const cli::MeshStats before = cli::compute_stats(db, options.statistics);
   const auto poll = options.poll;
   const cli::SwapRun run = cli::run_swaps(db, plan_of(options), [poll](swap::Criterion, std::size_t, std::size_t) {
     if (poll) poll();
   });
   const io::MeshData swapped = db::to_mesh_data(db);
-  const cli::MeshStats after = cli::compute_stats(db, swapped);
+  const cli::MeshStats after = cli::compute_stats(db, swapped, options.statistics);
   ArraySwapResult out;
   out.cells.assign(swapped.cells.begin(), swapped.cells.end());
   for (const auto& r : swapped.cell_class) out.regions.push_back(r.tag);

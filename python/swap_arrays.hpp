@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "criteria/criterion.hpp"
+#include "quality/summary.hpp"
 
 namespace meshswap::python {
 
@@ -22,6 +23,7 @@ struct ArraySwapOptions {
   /// 3D: 0, the serial kernel; N > 0, rounds of patches on N threads (cli::SwapPlan).
   unsigned threads = 0;
   std::size_t patch_cells = 0;  // with threads: patches of about this many tets (0: the default)
+  quality::Statistics statistics = quality::Statistics::basic;  // the report's quality (--stats)
   /// Called now and then during a long swap; may throw to stop it (nothing is returned then).
   std::function<void()> poll;
 };

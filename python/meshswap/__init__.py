@@ -31,7 +31,8 @@ class Result:
 
 
 def swap(points, cells, *, regions=None, criterion="delaunay", minimize=False, recursion=True,
-         edge_swap=True, boundary_mutable=False, max_edge_ring=7, threads=None, patch_cells=None):
+         edge_swap=True, boundary_mutable=False, max_edge_ring=7, threads=None, patch_cells=None,
+         stats="basic"):
     """Swaps the mesh (points (n, 2) or (n, 3); cells (m, 3) or (m, 4)) until nothing improves it.
 
     criterion: "delaunay", "max-min-sine", "min-max-angle", a comma-separated list or a list of
@@ -46,6 +47,8 @@ def swap(points, cells, *, regions=None, criterion="delaunay", minimize=False, r
     the same cells for any number; None, the serial kernel. patch_cells: the patches' size
     (None: 32768 tets, fewer blocks where the cells are long). A callable measure is called
     from every thread, one call at a time (it holds the GIL).
+    stats: "basic", the report's quality without the non-Delaunay facet count; "full", with it
+    (`meshswap swap --stats`).
     """
     measure = None
     if callable(criterion):
@@ -56,7 +59,7 @@ def swap(points, cells, *, regions=None, criterion="delaunay", minimize=False, r
     out_cells, out_regions, report_json, reoriented = _meshswap.swap(
         numpy.asarray(points, dtype=numpy.float64), numpy.asarray(cells, dtype=numpy.int64), regions,
         criterion, measure, minimize, recursion, edge_swap, boundary_mutable, max_edge_ring, threads,
-        patch_cells or 0)
+        patch_cells or 0, stats)
     report = json.loads(report_json)
     report["reoriented_cells"] = reoriented
     return Result(out_cells, out_regions, report)

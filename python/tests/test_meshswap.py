@@ -56,6 +56,18 @@ def test_2d_gives_the_command_lines_cells(hole, tmp_path, criterion):
     assert result.report["dim"] == 2
 
 
+def test_stats_full_adds_the_non_delaunay_count(hole):
+    mesh = meshio.read(hole)
+    points, cells = mesh.points[:, :2], cells_of(mesh, "triangle")
+    basic = meshswap.swap(points, cells)
+    assert "non_delaunay_facets" not in basic.report["quality_before"]
+    full = meshswap.swap(points, cells, stats="full")
+    assert full.report["quality_before"]["non_delaunay_facets"] > 0
+    assert full.report["quality_after"]["non_delaunay_facets"] == 0
+    with pytest.raises(ValueError, match="stats"):
+        meshswap.swap(points, cells, stats="fast")
+
+
 def test_3d_gives_the_command_lines_cells(cube, tmp_path):
     mesh = meshio.read(cube)
     result = meshswap.swap(mesh.points, cells_of(mesh, "tetra"), criterion=["delaunay", "max-min-sine"],

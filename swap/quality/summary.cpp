@@ -99,9 +99,10 @@ void tally_angles(int dim, const std::vector<double>& xyz, const std::vector<std
 }  // namespace
 
 QualitySummary summarize_quality(int dim, const std::vector<double>& xyz,
-                                 const std::vector<std::uint32_t>& cells) {
+                                 const std::vector<std::uint32_t>& cells, Statistics statistics) {
   QualitySummary s{};
-  s.non_delaunay_facets = count_non_delaunay_facets(dim, xyz, cells);  // checks the input
+  if (statistics == Statistics::full) s.non_delaunay_facets = count_non_delaunay_facets(dim, xyz, cells);  // checks the input
+  else check_flat_mesh(dim, xyz, cells);
   s.dim = dim;
   s.cells = cell_count(dim, cells);
   AngleTally tally(s);

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace meshswap::quality {
@@ -18,11 +19,16 @@ struct QualitySummary {
   std::size_t cells_min_below_10;          // cells whose smallest angle is < 10 degrees
   std::size_t cells_max_above_160;         // cells whose largest angle is > 160 degrees
   double mean_min_sine;                    // mean over cells of the min sine of its angles
-  std::size_t non_delaunay_facets;         // interior facets, each once (see delaunay.hpp)
+  std::optional<std::size_t> non_delaunay_facets;  // interior facets, each once (see delaunay.hpp);
+                                                   // counted by Statistics::full only
 };
 
-/// Throws std::invalid_argument as check_flat_mesh and interior_facets do.
+/// basic: the angles, one pass over the cells. full: also the non-Delaunay facets, which
+/// matches every facet with its neighbour and tests each interior one (about as long again).
+enum class Statistics { basic, full };
+
+/// Throws std::invalid_argument as check_flat_mesh does, and (full) as interior_facets does.
 QualitySummary summarize_quality(int dim, const std::vector<double>& xyz,
-                                 const std::vector<std::uint32_t>& cells);
+                                 const std::vector<std::uint32_t>& cells, Statistics statistics = Statistics::full);
 
 }  // namespace meshswap::quality

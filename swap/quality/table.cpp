@@ -68,7 +68,8 @@ std::string format_quality_table(const QualitySummary& before, const QualitySumm
   t.row(cells + " with min < 10 deg", [](S s) { return count_text(s.cells_min_below_10); });
   t.row(cells + " with max > 160 deg", [](S s) { return count_text(s.cells_max_above_160); });
   t.row("mean min sine", [](S s) { return fixed_text(s.mean_min_sine); });
-  t.row("non-Delaunay facets", [](S s) { return count_text(s.non_delaunay_facets); });
+  if (before.non_delaunay_facets && (!after || after->non_delaunay_facets))
+    t.row("non-Delaunay facets", [](S s) { return count_text(*s.non_delaunay_facets); });
   add_bins(t, angle);
   return t.text();
 }

@@ -57,12 +57,41 @@ TEST(Cli, GenerateThenStatsRandomCube) {
   const auto file = dir / "cube.msh";
   const CliResult g = run_cli("generate random-cube '" + file.string() + "' --points 200 --seed 7");
   ASSERT_EQ(g.exit_code, 0) << g.err;
-  const CliResult s = run_cli("stats '" + file.string() + "' --json");
+  const CliResult s = run_cli("stats '" + file.string() + "' --json --stats full");
   ASSERT_EQ(s.exit_code, 0) << s.err;
   EXPECT_EQ(json_number(s.out, "cells"), 6 + 3 * 200);
   EXPECT_EQ(json_number(s.out, "vertices"), 8 + 200);
   EXPECT_EQ(json_number(s.out, "model_faces"), 6);
   EXPECT_GT(json_number(s.out, "non_delaunay_facets"), 0);  // no swaps were made
+}
+
+TEST(Cli, TheNonDelaunayCountIsMadeOnlyWithStatsFull) {
+  TempDir dir;
+  const auto file = dir / "hole.msh", out = dir / "out.msh", report = dir / "r.json";
+  ASSERT_EQ(run_cli("generate hole '" + file.string() + "'").exit_code, 0);
+  for (const char* json : {"", " --json"}) {
+    const CliResult basic = run_cli("stats '" + file.string() + "'" + json);
+    ASSERT_EQ(basic.exit_code, 0) << basic.err;
+    EXPECT_EQ(basic.out.find("on-Delaunay"), std::string::npos) << basic.out;
+    EXPECT_EQ(basic.out.find("non_delaunay"), std::string::npos) << basic.out;
+    const CliResult full = run_cli("stats '" + file.string() + "' --stats full" + json);
+    ASSERT_EQ(full.exit_code, 0) << full.err;
+    EXPECT_NE(full.out.find(*json ? "non_delaunay_facets" : "non-Delaunay facets"), std::string::npos) << full.out;
+  }
+  const std::string swap = "swap '" + file.string() + "' '" + out.string() + "' --report '" + report.string() + "'";
+  const CliResult full = run_cli(swap + " --stats full");
+  ASSERT_EQ(full.exit_code, 0) << full.err;
+  EXPECT_NE(full.out.find("non-Delaunay facets"), std::string::npos) << full.out;
+  EXPECT_NE(slurp(report).find("non_delaunay_facets"), std::string::npos);
+  const CliResult basic = run_cli(swap);
+  ASSERT_EQ(basic.exit_code, 0) << basic.err;
+  EXPECT_EQ(basic.out.find("non-Delaunay"), std::string::npos) << basic.out;
+  EXPECT_EQ(slurp(report).find("non_delaunay_facets"), std::string::npos);
+  for (const std::string& command : {"stats '" + file.string() + "' --stats fast", swap + " --stats"}) {
+    const CliResult bad = run_cli(command);
+    EXPECT_EQ(bad.exit_code, 2) << command;
+    EXPECT_NE(bad.err.find("--stats"), std::string::npos) << bad.err;
+  }
 }
 
 TEST(Cli, GenerateIntoMissingDirectoryFailsWithoutOutput) {
@@ -93,7 +122,7 @@ TEST(Cli, GenerateGridLayoutThenStatsAndSwap) {
   const auto cube = dir / "grid.msh", out = dir / "out.msh", report = dir / "r.json";
   const CliResult g = run_cli("generate random-cube '" + cube.string() + "' --layout grid --points 1000 --seed 5");
   ASSERT_EQ(g.exit_code, 0) << g.err;
-  const CliResult s = run_cli("stats '" + cube.string() + "' --json");
+  const CliResult s = run_cli("stats '" + cube.string() + "' --json --stats full");
   ASSERT_EQ(s.exit_code, 0) << s.err;
   EXPECT_EQ(json_number(s.out, "cells"), 6 * 9 * 9 * 9);
   EXPECT_EQ(json_number(s.out, "vertices"), 10 * 10 * 10);
@@ -130,8 +159,8 @@ TEST(Cli, SwapRepairsThePoorHoleMeshAndReports) {
   const auto poor = dir / "hole.msh", good = dir / "good.msh", out = dir / "out.msh", report = dir / "r.json";
   ASSERT_EQ(run_cli("generate hole '" + poor.string() + "'").exit_code, 0);
   ASSERT_EQ(run_cli("generate hole '" + good.string() + "' --good").exit_code, 0);
-  const CliResult g = run_cli("stats '" + good.string() + "' --json");
-  const CliResult p = run_cli("stats '" + poor.string() + "' --json");
+  const CliResult g = run_cli("stats '" + good.string() + "' --json --stats full");
+  const CliResult p = run_cli("stats '" + poor.string() + "' --json --stats full");
   EXPECT_EQ(json_number(g.out, "non_delaunay_facets"), 0);  // gmsh's mesh is Delaunay
   EXPECT_GT(json_number(p.out, "non_delaunay_facets"), 100);  // the degraded one is far from it
   EXPECT_LT(json_number(p.out, "min_angle"), 1.0);
@@ -148,7 +177,7 @@ TEST(Cli, SwapRepairsThePoorHoleMeshAndReports) {
   EXPECT_NE(json.find("\"db\": \"ours\""), std::string::npos);
   EXPECT_EQ(json_number(json, "cells_before"), json_number(json, "cells_after"));
   EXPECT_GT(json_number(json, "swaps"), 100);
-  const CliResult after = run_cli("stats '" + out.string() + "' --json");
+  const CliResult after = run_cli("stats '" + out.string() + "' --json --stats=full");
   EXPECT_EQ(json_number(after.out, "non_delaunay_facets"), 0);
   EXPECT_GT(json_number(after.out, "min_angle"), 30.0);
 }
