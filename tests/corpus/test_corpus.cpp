@@ -310,6 +310,23 @@ TEST_F(Corpus, EveryOutputFormatReadsBackInMeshioAndGmsh) {
   }
 }
 
+TEST_F(Corpus, OurMsh41OfAMeshWithPhysicalGroupsReadsBackInMeshio) {
+  // `meshswap generate hole` groups its curves and its surface, not its corner points, whose
+  // elements our 4.1 files then leave out (gmsh's rule): meshio 5 reads a file only when
+  // every element block has a group. The generated file and its swap both read.
+  const auto hole = dir / "hole.msh", out = dir / "hole-swapped.msh";
+  ASSERT_EQ(run_cli("generate hole " + quoted(hole)).exit_code, 0);
+  const io::MeshData after = swapped(hole, out);
+  ASSERT_FALSE(after.physicals.empty());
+  for (const auto& file : {hole, out}) {
+    SCOPED_TRACE(file.filename().string());
+    MeshioView back = meshio_read(file);
+    EXPECT_EQ(back.points, after.vertex_count());
+    EXPECT_EQ(back.cells["triangle"], after.cell_count());
+    EXPECT_EQ(back.regions, region_tags(after));
+  }
+}
+
 // ---- CGAL
 
 TEST_F(Corpus, CgalTwoMaterialMeditReadsSwapsAndReadsBackInCgal) {
