@@ -18,6 +18,7 @@
 //              $PhysicalNames where it names (dim, p); a name without an entity makes no group;
 //   nodes:     tags, x y z (parametric coordinates dropped), the block's entity;
 //   blocks:    one per element block of the file, in file order.
+#include <climits>
 #include <cstddef>
 #include <cstdint>
 #include <map>
@@ -45,7 +46,10 @@ class Msh41Collector {
   void entities_seen() { entities_seen_ = true; }
   void entity(int dim, int tag) { listed_.push_back({ModelRef{dim, tag}, {}, {}}); }
   void entity_physical(int tag) { listed_.back().physicals.push_back(tag); }
-  void entity_bounding(int tag) { listed_.back().bounding.push_back(tag < 0 ? -tag : tag); }
+  void entity_bounding(int tag) {
+    if (tag == INT_MIN) return give_up();  // no magnitude as an int: gmsh is to say what it makes of it
+    listed_.back().bounding.push_back(tag < 0 ? -tag : tag);
+  }
 
   /// Room for `nodes` more nodes (a bound the caller has checked against the bytes left).
   void expect_nodes(std::size_t nodes) {

@@ -110,7 +110,13 @@ TEST(Msh41Collector, LeavesTheUnusualToGmsh) {
     ASSERT_NE(block, std::string::npos);
     t.replace(block, 6, "\n3 9 4 ");
   });
-  for (const auto& file : {other_section, no_entities, unlisted_entity}) {
+  const auto least_int_bound = edited_cube(dir, "least-int.msh", [](std::string& t) {
+    // The volume, last of $Entities: its last bounding surface becomes INT_MIN.
+    const auto end = t.find("\n$EndEntities");
+    const auto last = t.rfind(' ', end);
+    t.replace(last + 1, end - last - 1, "-2147483648");
+  });
+  for (const auto& file : {other_section, no_entities, unlisted_entity, least_int_bound}) {
     SCOPED_TRACE(file.filename().string());
     EXPECT_FALSE(collected(file).has_value());
   }
