@@ -23,6 +23,7 @@ add_library(meshswap_cli STATIC
   spawned_server.cpp
   swap_report.cpp
   swap_run.cpp
+  terminal_steps.cpp
 )
 target_include_directories(meshswap_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(meshswap_cli

@@ -5,6 +5,7 @@
 #include "commands.hpp"
 #include "mesh_loading.hpp"
 #include "mesh_stats.hpp"
+#include "terminal_steps.hpp"
 
 namespace meshswap::cli {
 namespace {
@@ -38,9 +39,13 @@ int run_stats(int argc, char** argv) {
   args.expect_positional(1, "FILE (see meshswap stats --help)");
   const std::string file = args.positional()[0];
   const quality::Statistics statistics = statistics_option(args);
+  show_step("reading " + file);
   LoadedMesh loaded = load_mesh(file);
+  clear_step();
   std::cerr << describe_read_report(file, loaded.report);
+  show_step("measuring " + file);
   const MeshStats stats = compute_stats(loaded.db, statistics);
+  clear_step();
   std::cout << (args.has("json") ? stats_json(file, stats, loaded.report) : stats_text(file, stats));
   return kOk;
 }

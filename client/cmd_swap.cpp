@@ -20,6 +20,7 @@
 #include "quality/table.hpp"
 #include "remote_run.hpp"
 #include "swap_report.hpp"
+#include "terminal_steps.hpp"
 #include "swap_run.hpp"
 
 namespace meshswap::cli {
@@ -98,12 +99,8 @@ ProgressReport terminal_progress() {
   const auto start = std::chrono::steady_clock::now();
   return [start](swap::Criterion c, std::size_t passes, std::size_t swaps) {
     if (std::chrono::steady_clock::now() - start < std::chrono::seconds(1)) return;
-    std::fprintf(stderr, "\r%s: pass %zu, %zu swaps   ", swap::criterion_name(c), passes + 1, swaps);
+    std::fprintf(stderr, "\r\033[K%s: pass %zu, %zu swaps", swap::criterion_name(c), passes + 1, swaps);
   };
-}
-
-void clear_progress() {
-  if (isatty(STDERR_FILENO)) std::fprintf(stderr, "\r\033[K");
 }
 
 /// The report is written after OUT: a report that surely cannot be written (its directory
@@ -193,11 +190,14 @@ int run_swap(int argc, char** argv) {
   }
   io::check_output_format(out, format.value_or(io::OutputFormat::by_extension));  // before any work
   const quality::Statistics statistics = statistics_option(args);
+  show_step("reading " + in);
   LoadedMesh loaded = load_mesh(in);
+  clear_step();
   std::cerr << describe_read_report(in, loaded.report);
   if (!format) format = default_output_format(out, loaded.report);
   target.dim = loaded.db.dim();
   if (*format != io::OutputFormat::by_extension) target.save_options = std::string("format=") + io::output_format_name(*format);
+  show_step("measuring " + in);
   const MeshStats before = compute_stats(loaded.db, statistics);
   SwapRun run;
   MeshStats after;
@@ -206,22 +206,28 @@ int run_swap(int argc, char** argv) {
     CgalSwap swapped = *linkage == Linkage::native
                            ? swap_in_cgal(data, in, plan, terminal_progress())
                            : swap_in_cgal_through(data, in, *linkage, how, plan, terminal_progress());
-    clear_progress();
+    clear_step();
     run = std::move(swapped.run);
+    show_step("measuring the result");
     after = compute_stats(db::from_mesh_data(swapped.swapped), swapped.swapped, statistics);
+    show_step("writing " + out);
     io::write_mesh(swapped.swapped, out, *format);
   } else if (*linkage == Linkage::remote) {
     run = run_remote(in, out, target, how, plan, terminal_progress());
-    clear_progress();
+    clear_step();
+    show_step("measuring " + out);
     after = compute_stats(load_mesh(out).db, statistics);
   } else {
     auto mesh = std::make_shared<api::MeshInstance>(std::move(loaded.db));
     run = run_in_process(mesh, *linkage, how, plan, terminal_progress());
-    clear_progress();
+    clear_step();
+    show_step("measuring the result");
     const io::MeshData swapped = db::to_mesh_data(mesh->db());
     after = compute_stats(mesh->db(), swapped, statistics);
+    show_step("writing " + out);
     io::write_mesh(swapped, out, *format);
   }
+  clear_step();
   if (auto report = args.value("report")) {
     const bool via_api = *linkage != Linkage::native;
     write_swap_report(*report, before, after, run, linkage_name(*linkage), via_api ? call_pattern_name(*pattern) : "",

@@ -5,6 +5,7 @@
 
 #include "cli_args.hpp"
 #include "commands.hpp"
+#include "terminal_steps.hpp"
 #include "db/error.hpp"
 #include "io/mesh_io.hpp"
 #include "remote_run.hpp"
@@ -43,13 +44,13 @@ int dispatch(int argc, char** argv) {
   throw UsageError("unknown command '" + command + "'");
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  meshswap::swap::use_huge_page_heap();
+/// The exception being handled, said on stderr (after the line of a step shown on the
+/// terminal is cleared); returns its exit code.
+int failed() {
   using namespace meshswap;
+  cli::clear_step();
   try {
-    return dispatch(argc, argv);
+    throw;
   } catch (const cli::UsageError& e) {
     std::cerr << "meshswap: " << e.what() << "\n";
     return cli::kUsage;
@@ -71,5 +72,16 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "meshswap: internal error: " << e.what() << "\n";
     return cli::kInternalError;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  meshswap::swap::use_huge_page_heap();
+  try {
+    return dispatch(argc, argv);
+  } catch (...) {
+    return failed();
   }
 }

@@ -94,6 +94,24 @@ TEST(Cli, TheNonDelaunayCountIsMadeOnlyWithStatsFull) {
   }
 }
 
+TEST(Cli, OnATerminalEachStepIsNamedAndItsLineClearedElseNothing) {
+  TempDir dir;
+  const auto in = dir / "hole.msh", out = dir / "out.msh";
+  ASSERT_EQ(run_cli("generate hole '" + in.string() + "'").exit_code, 0);
+  const std::string swap = "'" + std::string(MESHSWAP_BINARY) + "' swap '" + in.string() + "' '" + out.string() + "'";
+  // script(1) runs the command on a terminal of its own and copies what it shows.
+  const CliResult shown = run_shell("script -qec \"" + swap + "\" /dev/null");
+  ASSERT_EQ(shown.exit_code, 0) << shown.err;
+  for (const std::string& step : std::vector<std::string>{"reading " + in.string() + "...", "measuring the result...",
+                                                           "writing " + out.string() + "..."})
+    EXPECT_NE(shown.out.find("\r\033[K" + step), std::string::npos) << step << " in " << shown.out;
+  EXPECT_NE(shown.out.find("...\r\033[K" + in.string() + " -> "), std::string::npos) << "cleared before the result";
+  const CliResult piped = run_cli("swap '" + in.string() + "' '" + out.string() + "'");
+  ASSERT_EQ(piped.exit_code, 0) << piped.err;
+  EXPECT_EQ(piped.err.find("reading"), std::string::npos) << piped.err;
+  EXPECT_EQ(piped.err.find('\r'), std::string::npos) << piped.err;
+}
+
 TEST(Cli, GenerateIntoMissingDirectoryFailsWithoutOutput) {
   TempDir dir;
   const auto file = dir / "no" / "such" / "dir.msh";
