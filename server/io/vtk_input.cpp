@@ -1,8 +1,8 @@
 #include "io/vtk_input.hpp"
 
-#include <bit>
 #include <optional>
 
+#include "io/binary_numbers.hpp"
 #include "io/mesh_file_error.hpp"
 #include "io/text_format.hpp"
 
@@ -20,25 +20,8 @@ constexpr VtkType kTypes[] = {
     {"vtktypefloat64", 8, true, true},
 };
 
-/// The unsigned big-endian value of `bytes` bytes at `p`.
-std::uint64_t big_endian(const unsigned char* p, int bytes) {
-  std::uint64_t v = 0;
-  for (int k = 0; k < bytes; ++k) v = (v << 8) | p[k];
-  return v;
-}
-
-/// The signed value of a `bytes`-byte two's-complement pattern.
-std::int64_t sign_extend(std::uint64_t v, int bytes) {
-  if (bytes == 8) return static_cast<std::int64_t>(v);
-  const std::uint64_t sign = std::uint64_t{1} << (8 * bytes - 1);
-  return static_cast<std::int64_t>((v ^ sign) - sign);
-}
-
-double binary_real(const unsigned char* p, const VtkType& type) {
-  const std::uint64_t v = big_endian(p, type.bytes);
-  if (type.bytes == 4) return static_cast<double>(std::bit_cast<float>(static_cast<std::uint32_t>(v)));
-  return std::bit_cast<double>(v);
-}
+/// The bits of a binary legacy file's value at p (legacy VTK is big-endian).
+std::uint64_t bits_at(const unsigned char* p, const VtkType& type) { return unsigned_bits(p, type.bytes, true); }
 
 }  // namespace
 
@@ -79,9 +62,7 @@ void VtkInput::begin_array(const VtkSection& section, const VtkType& type, std::
 double VtkInput::real(const VtkSection& section, const VtkType& type, std::int64_t i, int per_item) {
   if (binary_) {
     const unsigned char* p = binary_value(section, type, i / per_item);
-    if (type.real) return binary_real(p, type);
-    const std::uint64_t v = big_endian(p, type.bytes);
-    return type.is_signed ? static_cast<double>(sign_extend(v, type.bytes)) : static_cast<double>(v);
+    return number_of_bits(bits_at(p, type), type.bytes, type.real, type.is_signed);
   }
   const auto t = ascii_value(section, i / per_item);
   const auto v = parse_number(t);
@@ -97,8 +78,8 @@ std::int64_t VtkInput::integer(const VtkSection& section, const VtkType& type, s
         return static_cast<std::int64_t>(v);
       fail(section.name + ": value " + std::to_string(i) + " is " + format_double(v) + ", not an integer");
     }
-    const std::uint64_t v = big_endian(binary_value(section, type, i / per_item), type.bytes);
-    return type.is_signed ? sign_extend(v, type.bytes) : static_cast<std::int64_t>(v & INT64_MAX);
+    const std::uint64_t v = bits_at(binary_value(section, type, i / per_item), type);
+    return type.is_signed ? sign_extended(v, type.bytes) : static_cast<std::int64_t>(v & INT64_MAX);
   }
   const auto t = ascii_value(section, i / per_item);
   const auto v = parse_integer(t);

@@ -2,10 +2,10 @@
 #include "io/vtu_arrays.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cstring>
 #include <type_traits>
 
+#include "io/binary_numbers.hpp"
 #include "io/text_format.hpp"
 #include "io/text_scanner.hpp"
 #include "io/vtu_bytes.hpp"
@@ -34,19 +34,12 @@ const VtuScalar& scalar_of(const VtuDataArray& array, const VtuArrayPlace& place
 
 /// One value's bits in the file's byte order -> a double (any type) or an integer (integer types).
 double real_at(const unsigned char* p, const VtuScalar& s, bool big_endian) {
-  const std::uint64_t v = vtu_unsigned(p, s.bytes, big_endian);
-  if (s.real) return s.bytes == 4 ? static_cast<double>(std::bit_cast<float>(static_cast<std::uint32_t>(v))) : std::bit_cast<double>(v);
-  if (!s.is_signed) return static_cast<double>(v);
-  const int unused = 64 - 8 * s.bytes;  // sign-extend from the value's top bit
-  return static_cast<double>(static_cast<std::int64_t>(v << unused) >> unused);
+  return number_of_bits(unsigned_bits(p, s.bytes, big_endian), s.bytes, s.real, s.is_signed);
 }
 
 std::int64_t integer_at(const unsigned char* p, const VtuScalar& s, bool big_endian, std::uint64_t i, const VtuArrayPlace& place) {
-  const std::uint64_t v = vtu_unsigned(p, s.bytes, big_endian);
-  if (s.is_signed) {
-    const int unused = 64 - 8 * s.bytes;
-    return static_cast<std::int64_t>(v << unused) >> unused;
-  }
+  const std::uint64_t v = unsigned_bits(p, s.bytes, big_endian);
+  if (s.is_signed) return sign_extended(v, s.bytes);
   if (v > static_cast<std::uint64_t>(INT64_MAX))
     place.fail("value " + std::to_string(i) + " is " + std::to_string(v) + ", beyond what meshswap reads (2^63 - 1)");
   return static_cast<std::int64_t>(v);

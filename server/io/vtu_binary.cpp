@@ -6,6 +6,7 @@
 #include <climits>
 #include <vector>
 
+#include "io/binary_numbers.hpp"
 #include "io/vtu_arrays.hpp"
 #include "io/vtu_bytes.hpp"
 
@@ -19,7 +20,7 @@ std::vector<std::uint64_t> header_values(VtuByteSource& source, const VtuEncodin
   std::vector<std::uint64_t> values;
   values.reserve(count);
   for (std::uint64_t k = 0; k < count; ++k)
-    values.push_back(vtu_unsigned(reinterpret_cast<const unsigned char*>(bytes.data() + k * width), encoding.header_bytes,
+    values.push_back(unsigned_bits(reinterpret_cast<const unsigned char*>(bytes.data() + k * width), encoding.header_bytes,
                                   encoding.big_endian));
   return values;
 }

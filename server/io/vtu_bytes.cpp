@@ -24,15 +24,6 @@ bool is_xml_space(char c) { return c == ' ' || c == '\n' || c == '\r' || c == '\
 
 void VtuArrayPlace::fail(const std::string& reason) const { throw MeshFileError(file, label + ": " + reason); }
 
-std::uint64_t vtu_unsigned(const unsigned char* p, int bytes, bool big_endian) {
-  std::uint64_t v = 0;
-  for (int k = 0; k < bytes; ++k) {
-    const int at = big_endian ? k : bytes - 1 - k;  // most significant byte first
-    v = v << 8 | p[at];
-  }
-  return v;
-}
-
 std::uint64_t VtuByteSource::bound() const {
   if (!base64_) return in_.size();
   return decoded_.size() + (in_.size() - pos_) / 4 * 3 + 2;

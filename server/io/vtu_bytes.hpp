@@ -44,9 +44,6 @@ class VtuByteSource {
   std::string decoded_;  ///< base64: the bytes decoded so far
 };
 
-/// An unsigned value of `bytes` bytes (1, 2, 4 or 8) at p, in the file's byte order.
-std::uint64_t vtu_unsigned(const unsigned char* p, int bytes, bool big_endian);
-
 /// The array's data: after an uncompressed header, a view into the source; after a zlib
 /// header, decompressed into `storage`. `check_size` is called with the data's byte count as
 /// the header declares it, before any of the data is read or decompressed (it throws if the
