@@ -5,6 +5,7 @@
 
 #include "io/gmsh_model.hpp"
 #include "io/mesh_file_error.hpp"
+#include "io/sorted_tags.hpp"
 
 namespace meshswap::io::detail {
 namespace {
@@ -41,27 +42,23 @@ class NodeIndex {
     mesh.vertex_class.reserve(order.size());
     tags_.reserve(order.size());
     for (const auto i : order) {
-      if (!tags_.empty() && tags_.back() == model.node_tags[i])
+      if (!tags_.tags().empty() && tags_.tags().back() == model.node_tags[i])
         throw MeshFileError(file, "node " + std::to_string(model.node_tags[i]) + " is defined twice");
       tags_.push_back(model.node_tags[i]);
       mesh.xyz.insert(mesh.xyz.end(), &model.coords[3 * i], &model.coords[3 * i] + 3);
       mesh.vertex_class.push_back(model.node_entity[i]);
     }
-    dense_ = !tags_.empty() && tags_.back() - tags_.front() == tags_.size() - 1;
+    tags_.seal();
   }
 
   std::uint32_t operator()(std::size_t tag, std::size_t element) const {
-    if (dense_ && tag >= tags_.front() && tag <= tags_.back()) return static_cast<std::uint32_t>(tag - tags_.front());
-    const auto it = std::lower_bound(tags_.begin(), tags_.end(), tag);
-    if (it == tags_.end() || *it != tag)
-      throw MeshFileError(file_, "element " + std::to_string(element) + " names node " + std::to_string(tag) +
-                                     ", which the file does not define");
-    return static_cast<std::uint32_t>(it - tags_.begin());
+    if (const auto place = tags_.place(tag)) return static_cast<std::uint32_t>(*place);
+    throw MeshFileError(file_, "element " + std::to_string(element) + " names node " + std::to_string(tag) +
+                                   ", which the file does not define");
   }
 
  private:
-  std::vector<std::size_t> tags_;  ///< increasing, each once
-  bool dense_ = false;             ///< tags_ is tags_[0], +1, +2, ...: a tag's index is tag - tags_[0]
+  SortedTags<std::size_t> tags_;  ///< each once: a vertex's index is its tag's place
   const std::filesystem::path& file_;
 };
 

@@ -26,6 +26,7 @@
 
 #include "io/file_structure.hpp"
 #include "io/msh41_collector.hpp"
+#include "io/sorted_tags.hpp"
 #include "io/text_scanner.hpp"
 
 namespace meshswap::io::detail {
@@ -48,7 +49,6 @@ class MshScanner {
   void elements_v2();
   void check_no_partitions_v2(std::int64_t element, std::uint64_t index, std::int64_t value) const;
   void nodes_v4();
-  void sort_node_tags();
   void elements_v4();
   void skip_section(std::string_view name);
   void enter(std::string_view section, const char* noun, std::uint64_t declared);
@@ -88,8 +88,7 @@ class MshScanner {
   const char* noun_ = "";
   std::uint64_t declared_ = 0;
   std::uint64_t seen_ = 0;
-  swap::LargeVector<std::int64_t> node_tags_;  ///< the $Nodes tags, sorted
-  bool dense_tags_ = false;              ///< node_tags_ is node_tags_[0], +1, +2, ... (no search needed)
+  SortedTags<std::int64_t> node_tags_;  ///< the $Nodes tags, sealed after $Nodes
   Msh41Collector* collector_;
 };
 

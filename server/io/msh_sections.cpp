@@ -23,14 +23,12 @@ void MshScanner::nodes_v2() {
       ascii_skip(3);
     }
   }
-  sort_node_tags();
+  node_tags_.seal();
   expect_end();
 }
 
 void MshScanner::check_node(std::int64_t element, std::int64_t node) const {
-  if (dense_tags_ ? node >= node_tags_.front() && node <= node_tags_.back()
-                  : std::binary_search(node_tags_.begin(), node_tags_.end(), node))
-    return;
+  if (node_tags_.place(node)) return;
   fail("element " + std::to_string(element) + " names node " + std::to_string(node) + ", which the file does not define");
 }
 
@@ -109,7 +107,8 @@ std::int64_t MshScanner::node_tag_v4() {
 
 /// n nodes of per_node numbers each, x y z first: to the collector, or skipped.
 void MshScanner::node_coordinates_v4(std::uint64_t n, std::uint64_t per_node) {
-  if (!sink()) {
+  Msh41Collector* const into = sink();
+  if (!into) {
     if (binary_) bin_skip(n, per_node * sizeof(double));
     else ascii_skip(n * per_node);
     return;
@@ -118,7 +117,7 @@ void MshScanner::node_coordinates_v4(std::uint64_t n, std::uint64_t per_node) {
     for (std::uint64_t k = 0; k < per_node; ++k) {
       if (binary_) {
         const double x = bin_f64();
-        if (k < 3) sink()->coordinate(x);
+        if (k < 3) into->coordinate(x);
         continue;
       }
       const auto t = in_.token();
@@ -127,18 +126,11 @@ void MshScanner::node_coordinates_v4(std::uint64_t n, std::uint64_t per_node) {
       if (k >= 3) continue;
       const auto x = parse_number(t);
       if (!x) {  // gmsh is to read the file, and give its own message for it
-        sink()->give_up();
+        into->give_up();
         return ascii_skip((n - i) * per_node - k - 1);
       }
-      sink()->coordinate(*x);
+      into->coordinate(*x);
     }
-}
-
-void MshScanner::sort_node_tags() {
-  if (!std::is_sorted(node_tags_.begin(), node_tags_.end())) std::sort(node_tags_.begin(), node_tags_.end());
-  dense_tags_ = !node_tags_.empty() &&
-                node_tags_.back() - node_tags_.front() == static_cast<std::int64_t>(node_tags_.size()) - 1 &&
-                std::adjacent_find(node_tags_.begin(), node_tags_.end()) == node_tags_.end();
 }
 
 void MshScanner::nodes_v4() {
@@ -155,15 +147,17 @@ void MshScanner::nodes_v4() {
     if (parametric != 0 && parametric != 1) fail("parametric flag " + std::to_string(parametric) + " in $Nodes");
     const auto n = size_value();
     const std::uint64_t per_node = 3 + (parametric == 1 && dim > 0 ? static_cast<std::uint64_t>(dim) : 0);
-    if (sink()) sink()->node_block(dim, entity);
+    Msh41Collector* const into = sink();  // the tags give it no cause to give up
+    if (into) into->node_block(dim, entity);
     for (std::uint64_t i = 0; i < n; ++i) {
-      node_tags_.push_back(node_tag_v4());
-      if (sink()) sink()->node_tag(node_tags_.back());
+      const std::int64_t tag = node_tag_v4();
+      node_tags_.push_back(tag);
+      if (into) into->node_tag(tag);
     }
     node_coordinates_v4(n, per_node);
     held += n;
   }
-  sort_node_tags();
+  node_tags_.seal();
   expect_end();
   enter("Nodes", "nodes", total);
   check_total(held);
@@ -182,14 +176,15 @@ void MshScanner::elements_v4() {
     const auto n = size_value();
     // An element takes at least 2 bytes per number in ASCII, 8 in binary: a bound on n to
     // reserve for, whatever the file claims.
-    if (sink()) sink()->element_block(dim, entity, type, std::min<std::uint64_t>(n, in_.remaining() / (2 * (1 + nodes))), nodes);
+    Msh41Collector* const into = sink();  // the elements give it no cause to give up
+    if (into) into->element_block(dim, entity, type, std::min<std::uint64_t>(n, in_.remaining() / (2 * (1 + nodes))), nodes);
     for (std::uint64_t e = 0; e < n; ++e) {
       const auto tag = tag_value();
-      if (sink()) sink()->element_tag(tag);
+      if (into) into->element_tag(tag);
       for (auto k = nodes; k > 0; --k) {
         const auto node = tag_value();
         check_node(tag, node);
-        if (sink()) sink()->element_node(node);
+        if (into) into->element_node(node);
       }
     }
     held += n;
