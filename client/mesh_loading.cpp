@@ -27,8 +27,8 @@ std::string describe_read_report(const std::filesystem::path& file, const io::Re
   if (!report.regions_ignored.empty()) out += file.string() + ": " + report.regions_ignored + "\n";
   if (report.classification_inferred) {
     const std::string regions = report.regions == 1 ? "one region" : std::to_string(report.regions) + " regions";
-    const std::string section = file.extension() == ".vtu" ? "CellData " : "CELL_DATA ";
-    const std::string from = report.regions_from.empty() ? "" : " (from " + section + report.regions_from + ")";
+    const std::string from =
+        report.regions_from.empty() ? "" : " (from " + report.regions_section + " " + report.regions_from + ")";
     out += file.string() + ": no facet classification in the file: " + regions + from +
            ", boundary and interfaces grouped into " + std::to_string(report.inferred_model_faces) + " flat model faces\n";
   }

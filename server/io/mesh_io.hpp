@@ -43,6 +43,7 @@ struct ReadReport {
   std::size_t regions = 0;               ///< model entities of dimension dim (regions) of the mesh read
   std::string msh_version;               ///< .msh: the file's version ("2.2", "4.1"); empty for other formats
   std::string regions_from;              ///< .vtk, .vtu: the cell data array the regions came from (empty: one region)
+  std::string regions_section;           ///< .vtk, .vtu: the section that array is in (CELL_DATA, CellData)
   std::string regions_ignored;           ///< .vtk, .vtu: why a cell data array of a region name was not used
   std::size_t merged_facet_copies = 0;   ///< .mesh: facets listed again (CGAL: once per side), dropped
   std::size_t interface_faces_from_pairs = 0;  ///< .mesh: model faces made for interfaces named by a pair of refs

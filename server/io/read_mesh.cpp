@@ -68,6 +68,7 @@ MeshData read_vtk_mesh(FileFormat format, std::string_view bytes, const std::fil
   ReadReport r;
   MeshData mesh = checked_mesh_data(std::move(vtk.mesh), file, &r);
   r.regions_from = std::move(vtk.regions_from);
+  r.regions_section = std::move(vtk.regions_section);
   r.regions_ignored = std::move(vtk.regions_ignored);
   if (report) *report = std::move(r);
   return mesh;

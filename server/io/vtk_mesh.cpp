@@ -71,6 +71,7 @@ std::vector<int> region_tags(const VtkContent& content, int type, std::string_vi
       continue;
     }
     out.regions_from = name;
+    out.regions_section = cell_data;
     std::vector<int> tags;
     for (std::size_t c = 0; c < content.cell_count(); ++c)
       if (content.types[c] == type) tags.push_back(static_cast<int>(it->second[c]));

@@ -33,6 +33,7 @@ namespace meshswap::io::detail {
 struct VtkMesh {
   MeshData mesh;                ///< vertices, cells, regions; no facets
   std::string regions_from;     ///< the CELL_DATA array the regions came from; empty: none
+  std::string regions_section;  ///< where that array is: "CELL_DATA" (.vtk), "CellData" (.vtu)
   std::string regions_ignored;  ///< why an array of a region name was not used; empty: none was
 };
 
