@@ -93,7 +93,8 @@ int main(int argc, char** argv) {
     bytes.reset();
     {
       const Phase p("checks");
-      data = io::detail::checked_mesh_data(std::move(data), file, nullptr, file.extension() == ".mesh");
+      const bool merge_copies = io::detail::format_of(file) == io::detail::FileFormat::Medit;  // as read_mesh does
+      data = io::detail::checked_mesh_data(std::move(data), file, nullptr, merge_copies);
     }
     std::optional<db::MeshDb> mesh;
     {

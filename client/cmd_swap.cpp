@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cstring>
 #include <filesystem>
-#include <cstdio>
 #include <iostream>
 #include <optional>
 
@@ -99,7 +98,8 @@ ProgressReport terminal_progress() {
   const auto start = std::chrono::steady_clock::now();
   return [start](swap::Criterion c, std::size_t passes, std::size_t swaps) {
     if (std::chrono::steady_clock::now() - start < std::chrono::seconds(1)) return;
-    std::fprintf(stderr, "\r\033[K%s: pass %zu, %zu swaps", swap::criterion_name(c), passes + 1, swaps);
+    show_status(std::string(swap::criterion_name(c)) + ": pass " + std::to_string(passes + 1) + ", " + std::to_string(swaps) +
+                " swaps");
   };
 }
 

@@ -2,6 +2,7 @@
 
 #include <map>
 
+#include "cli_args.hpp"
 #include "db/convert.hpp"
 #include "json_writer.hpp"
 #include "quality/table.hpp"

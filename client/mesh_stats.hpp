@@ -4,7 +4,6 @@
 #include <string>
 #include <vector>
 
-#include "cli_args.hpp"
 #include "db/mesh_db.hpp"
 #include "io/mesh_io.hpp"
 #include "quality/summary.hpp"
@@ -25,6 +24,7 @@ struct MeshStats {
   quality::QualitySummary quality{};
 };
 
+class ParsedArgs;
 /// --stats basic|full (absent: basic); UsageError for another value.
 quality::Statistics statistics_option(const ParsedArgs& args);
 

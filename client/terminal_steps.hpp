@@ -6,8 +6,10 @@
 
 namespace meshswap::cli {
 
-/// Shows `what` (a step just begun) in place of the line shown before.
+/// Shows `what` (a step just begun), followed by "...", in place of the line shown before.
 void show_step(const std::string& what);
+/// Shows `text` (how far a step has come) in place of the line shown before.
+void show_status(const std::string& text);
 /// Clears the line shown (nothing if none is or stderr is no terminal).
 void clear_step();
 
