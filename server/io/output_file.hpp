@@ -27,17 +27,9 @@ class OutputFile {
     used_ += text.size();
     return *this;
   }
-  OutputFile& put(std::int64_t value) {
-    make_room();
-    used_ = static_cast<std::size_t>(std::to_chars(buffer_.get() + used_, buffer_.get() + used_ + kRoom, value).ptr - buffer_.get());
-    return *this;
-  }
+  OutputFile& put(std::int64_t value) { return put_number(value); }
   /// The shortest text that reads back to the same bits.
-  OutputFile& put_double(double value) {
-    make_room();
-    used_ = static_cast<std::size_t>(std::to_chars(buffer_.get() + used_, buffer_.get() + used_ + kRoom, value).ptr - buffer_.get());
-    return *this;
-  }
+  OutputFile& put_double(double value) { return put_number(value); }
   void commit();
   /// Abandons the write: MeshFileError(target, reason).
   [[noreturn]] void refuse(const std::string& reason) const;
@@ -51,6 +43,12 @@ class OutputFile {
     if (used_ >= kFlushAt) flush();
   }
   OutputFile& put_long(std::string_view text);
+  template <class Number>
+  OutputFile& put_number(Number value) {
+    make_room();
+    used_ = static_cast<std::size_t>(std::to_chars(buffer_.get() + used_, buffer_.get() + used_ + kRoom, value).ptr - buffer_.get());
+    return *this;
+  }
   void flush();
   [[noreturn]] void fail(const std::string& what, int error) const;
 

@@ -48,7 +48,7 @@ void write_elements(const MeshData& mesh, OutputFile& out) {
   const auto sets = element_sets(mesh);
   const auto grouped = grouped_entities(mesh);
   const auto written = [&](const ElementSet& set, const ModelRef& ref) {
-    return set.dim >= mesh.dim - 1 || grouped.empty() || grouped.contains(ref);
+    return set.dim() >= mesh.dim - 1 || grouped.empty() || grouped.contains(ref);
   };
   std::map<std::pair<ModelRef, int>, std::vector<ElementRef>> blocks;
   std::int64_t tag = 0;
@@ -73,10 +73,10 @@ void write_elements(const MeshData& mesh, OutputFile& out) {
 
 std::vector<ElementSet> element_sets(const MeshData& mesh) {
   const auto d = static_cast<std::size_t>(mesh.dim);
-  std::vector<ElementSet> sets{{mesh.dim == 3 ? 4 : 2, mesh.dim, d + 1, &mesh.cells, &mesh.cell_class},
-                               {mesh.dim == 3 ? 2 : 1, mesh.dim - 1, d, &mesh.facets, &mesh.facet_class}};
+  std::vector<ElementSet> sets{{mesh.dim == 3 ? 4 : 2, d + 1, &mesh.cells, &mesh.cell_class},
+                               {mesh.dim == 3 ? 2 : 1, d, &mesh.facets, &mesh.facet_class}};
   for (const auto& lower : mesh.lower)
-    sets.push_back({lower.dim == 0 ? 15 : 1, lower.dim, static_cast<std::size_t>(lower.dim + 1), &lower.vertices, &lower.classes});
+    sets.push_back({lower.dim == 0 ? 15 : 1, static_cast<std::size_t>(lower.dim + 1), &lower.vertices, &lower.classes});
   return sets;
 }
 

@@ -28,10 +28,10 @@ void write_physical_names(const MeshData& mesh, OutputFile& out);
 /// A list of elements of one gmsh type, as MeshData stores them.
 struct ElementSet {
   int type;                                  ///< gmsh type: 15 point, 1 line, 2 triangle, 4 tet
-  int dim;                                   ///< the elements' dimension
   std::size_t nodes;                         ///< vertices per element
   const std::vector<std::uint32_t>* vertices;
   const std::vector<ModelRef>* classes;
+  int dim() const { return static_cast<int>(nodes) - 1; }  ///< the elements' (simplices')
 };
 
 /// Cells, facets, then the lower elements, in the order a .msh file numbers them (1, 2, ...).
