@@ -25,22 +25,25 @@ bool has_repeats(std::vector<int> tags) {
 
 }  // namespace
 
-bool Msh41Collector::entities_usable() const {
+/// The listed entities, or nullopt if one is listed twice.
+std::optional<std::set<ModelRef>> Msh41Collector::listed_once() const {
   std::set<ModelRef> refs;
+  for (const auto& e : listed_)
+    if (!refs.insert(e.ref).second) return std::nullopt;
+  return refs;
+}
+
+bool Msh41Collector::entities_usable(const std::set<ModelRef>& refs) const {
   for (const auto& e : listed_) {
-    if (!refs.insert(e.ref).second) return false;
     if (has_repeats(e.physicals)) return false;
     if (std::any_of(e.physicals.begin(), e.physicals.end(), [](int p) { return p < 1; })) return false;
-  }
-  for (const auto& e : listed_)
     for (const int b : e.bounding)
       if (!refs.contains({e.ref.dim - 1, b})) return false;
+  }
   return true;
 }
 
-bool Msh41Collector::blocks_usable() const {
-  std::set<ModelRef> refs;
-  for (const auto& e : listed_) refs.insert(e.ref);
+bool Msh41Collector::blocks_usable(const std::set<ModelRef>& refs) const {
   for (const auto& b : model_.blocks)
     if (type_dimension(b.type) != b.entity.dim || !refs.contains(b.entity)) return false;
   for (std::size_t i = 0; i < model_.node_entity.size(); ++i)
@@ -62,7 +65,9 @@ void Msh41Collector::build_model() {
 }
 
 std::optional<GmshModel> Msh41Collector::finish() {
-  if (!usable_ || !entities_seen_ || !entities_usable() || !blocks_usable()) return std::nullopt;
+  if (!usable_ || !entities_seen_) return std::nullopt;
+  const auto refs = listed_once();
+  if (!refs || !entities_usable(*refs) || !blocks_usable(*refs)) return std::nullopt;
   build_model();
   return std::move(model_);
 }

@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -83,8 +84,9 @@ class Msh41Collector {
     std::vector<int> physicals;
     std::vector<int> bounding;
   };
-  bool entities_usable() const;
-  bool blocks_usable() const;
+  std::optional<std::set<ModelRef>> listed_once() const;
+  bool entities_usable(const std::set<ModelRef>& listed) const;
+  bool blocks_usable(const std::set<ModelRef>& listed) const;
   void build_model();
 
   bool usable_ = true;
