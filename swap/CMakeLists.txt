@@ -26,6 +26,7 @@ add_library(meshswap_swap STATIC
   swap3d/face_shape.cpp
   swap3d/tet_measure.cpp
   swap3d/edge_ring.cpp
+  swap3d/face_removal.cpp
   swap3d/ring_dp.cpp
   swap3d/ring_tables.cpp
   swap3d/ring_triangle.cpp

@@ -50,7 +50,7 @@ struct RingChoice {
 
 /// table: every triangulation of the N-gon scored from the 2·C(N, 3) candidate tets, each
 /// evaluated once (the paper's Table I); N in [3, 7].
-/// dynamic_programming: Klincsek's O(N^3) max-min over sub-polygons; N in [3, 16].
+/// dynamic_programming: Klincsek's O(N^3) max-min over sub-polygons; N in [3, 33].
 enum class RingMethod { table, dynamic_programming };
 
 /// The valid triangulation (every new tet strictly positive, exact orient3d) that maximizes

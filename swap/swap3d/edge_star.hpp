@@ -16,9 +16,9 @@
 
 namespace meshswap::swap {
 
-/// The longest ring ever walked: past 16 ring vertices nothing is ever swapped (17: an open
-/// ring of a boundary edge in 16 tets).
-inline constexpr std::size_t kMaxStarRing = 17;
+/// The longest ring ever walked: past 32 ring vertices nothing is ever swapped (33: an open
+/// ring of a boundary edge in 32 tets).
+inline constexpr std::size_t kMaxStarRing = 33;
 
 template <typename Vertex, typename Cell, typename Face>
 struct EdgeStar {

@@ -90,18 +90,18 @@ std::optional<double> max_min_worst(int n, TriangleCache& tri) {
 struct LexChoice {
   bool feasible = false;
   int apex = -1;          // k of the triangle (i, k, j)
-  std::uint32_t fan = 0;  // bit v set: r_v is joined to r_i
+  std::uint64_t fan = 0;  // bit v set: r_v is joined to r_i
 };
 
-bool precedes(std::uint32_t fan, std::uint32_t other) {
-  const std::uint32_t diff = fan ^ other;
+bool precedes(std::uint64_t fan, std::uint64_t other) {
+  const std::uint64_t diff = fan ^ other;
   return (fan & diff & (~diff + 1)) != 0;  // the lowest differing bit is fan's
 }
 
 /// Phase 2 over all sub-polygons; the triangles it reads were all evaluated in phase 1.
 PairGrid<LexChoice> lex_smallest(int n, TriangleCache& tri, double optimum) {
   PairGrid<LexChoice> lex(n);
-  for (int i = 0; i + 1 < n; ++i) lex(i, i + 1) = {true, -1, std::uint32_t{1} << (i + 1)};
+  for (int i = 0; i + 1 < n; ++i) lex(i, i + 1) = {true, -1, std::uint64_t{1} << (i + 1)};
   for (int len = 2; len < n; ++len) {
     for (int i = 0, j = len; j < n; ++i, ++j) {
       LexChoice& here = lex(i, j);
@@ -109,7 +109,7 @@ PairGrid<LexChoice> lex_smallest(int n, TriangleCache& tri, double optimum) {
         if (!lex(i, k).feasible || !lex(k, j).feasible) continue;
         const auto t = tri(i, k, j);
         if (!t || *t < optimum) continue;
-        const std::uint32_t fan = lex(i, k).fan | (std::uint32_t{1} << j);
+        const std::uint64_t fan = lex(i, k).fan | (std::uint64_t{1} << j);
         if (!here.feasible || precedes(fan, here.fan)) here = {true, k, fan};
       }
     }

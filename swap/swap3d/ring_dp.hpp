@@ -8,7 +8,7 @@
 
 namespace meshswap::swap {
 
-inline constexpr int kMaxDpRing = 16;
+inline constexpr int kMaxDpRing = 33;  // an open ring of 32 tets (edge_star.hpp's kMaxStarRing)
 
 /// best_ring_triangulation's dynamic_programming method. Precondition: 3 <= N <= kMaxDpRing.
 std::optional<RingChoice> best_by_dynamic_programming(const RingProblem& p);

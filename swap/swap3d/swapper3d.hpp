@@ -45,6 +45,7 @@
 #include <vector>
 
 #include "geometry/predicates.hpp"
+#include "quality/angles.hpp"
 #include "swap3d/block_grid.hpp"
 #include "swap3d/edge_ring.hpp"
 #include "support/edge_memo.hpp"
@@ -54,6 +55,7 @@
 #include "support/touch_clock.hpp"
 #include "support/vertex_tuple_order.hpp"
 #include "swap3d/edge_walk.hpp"
+#include "swap3d/sandwich_walk.hpp"
 #include "swap3d/swap_view_3d.hpp"
 #include "swap3d/tet_measure.hpp"
 #include "swap3d/worst_first_queue.hpp"
@@ -65,7 +67,14 @@ struct Swap3DSettings {
   bool recursion = true;
   bool edge_swapping = true;    // setEdgeSwapping
   bool boundary_mutable = false;  // setBdryMutable
-  int max_edge_ring = 7;          // edge swaps of at most this many tets (3..16)
+  int max_edge_ring = 7;          // edge swaps of at most this many tets (3..32)
+  /// Quality criteria with recursion: once the face passes find nothing, the bad tets are
+  /// attacked (Stellar's order), worst first, each by the best of its six edges' swaps and its
+  /// four faces' multi-face removals. Bad: a dihedral angle whose sine is below
+  /// attack_below_sine (0.4: under 23.6 or over 156.4 degrees), whatever the criterion.
+  bool attack_worst = true;
+  double attack_below_sine = 0.4;
+  int attack_edge_ring = 32;      // the attack's edge swaps: at most this many tets
   std::size_t max_passes = 1000;  // safety bound; reaching it is reported
   /// Pass over what cannot have changed since it was last tried (TouchClock, EdgeMemo): the
   /// same swaps in the same order, sooner. Off only to check that claim.
@@ -90,7 +99,7 @@ struct Swap3DResult {
 };
 
 /// What a swap was; with the number of old tets it names the report's kind and counts flips.
-enum class SwapKind { two_three, three_two, two_two, four_four, edge, boundary_edge };
+enum class SwapKind { two_three, three_two, two_two, four_four, edge, boundary_edge, multi_face };
 
 /// "2-3", "3-2", "2-2", "4-4", "edge-N", "bdry-edge-N" (N: the old tets).
 inline std::string kind_name(SwapKind kind, std::size_t old_tets) {
@@ -101,6 +110,7 @@ inline std::string kind_name(SwapKind kind, std::size_t old_tets) {
     case SwapKind::four_four: return "4-4";
     case SwapKind::edge: return "edge-" + std::to_string(old_tets);
     case SwapKind::boundary_edge: return "bdry-edge-" + std::to_string(old_tets);
+    case SwapKind::multi_face: return "multi-face-" + std::to_string(old_tets / 2);
   }
   return "?";
 }
@@ -109,6 +119,7 @@ inline std::string kind_name(SwapKind kind, std::size_t old_tets) {
 inline std::size_t flips_of(SwapKind kind, std::size_t old_tets) {
   if (kind == SwapKind::edge) return old_tets - 2;
   if (kind == SwapKind::boundary_edge) return old_tets - 1;
+  if (kind == SwapKind::multi_face) return old_tets / 2;  // an edge swap of a ring of M + 2, backwards
   return 1;
 }
 
@@ -127,8 +138,8 @@ class SwapKindCounts {
   }
 
  private:
-  static constexpr std::size_t kMaxOldTets = 17;  // an edge swap has at most 16 tets
-  std::array<std::array<std::size_t, kMaxOldTets + 1>, 6> counts_{};
+  static constexpr std::size_t kMaxOldTets = 64;  // an edge swap has at most 32 tets, a multi-face removal 32
+  std::array<std::array<std::size_t, kMaxOldTets + 1>, 7> counts_{};
 };
 
 template <SwapView3D View>
@@ -148,6 +159,7 @@ class Swapper3D {
         clock_(VertexIndexOf{&view}),
         last_failure_(0, FaceIndexOf{&view}),
         born_(0, CellIndexOf{&view}),
+        attack_failed_(0, CellIndexOf{&view}),
         start_order_(0, FaceIndexOf{&view}),
         held_(0, FaceIndexOf{&view}),
         wants_(0, FaceIndexOf{&view}) {}
@@ -172,6 +184,11 @@ class Swapper3D {
       }
       ++result_.passes;
       if (progress) progress(result_);
+      if (result_.swaps == before && attacks()) {
+        attack_worst_tets();
+        ++result_.passes;
+        if (progress) progress(result_);
+      }
       if (result_.swaps == before) break;
       if (result_.passes >= settings_.max_passes) {
         result_.pass_limit_hit = true;
@@ -921,7 +938,31 @@ class Swapper3D {
 
   std::size_t try_ring_swap_now(const Star& star, SwapKind kind, Model boundary) {
     const int n = static_cast<int>(star.ring.size());
-    if (n < 3 || static_cast<int>(star.cells.size()) > settings_.max_edge_ring || n > 16) return 0;
+    if (n < 3 || static_cast<int>(star.cells.size()) > settings_.max_edge_ring) return 0;
+    const auto found = ring_candidate(star, kind, boundary);
+    return found ? apply_candidate(*found) : 0;
+  }
+
+  // A swap found and not yet made: old tets, new ones, and the worst new quality (which
+  // beats the old tets' worst).
+  static constexpr std::size_t kMaxRemovedFaces = 16;
+  static constexpr std::size_t kMaxCavity = std::max(kMaxStarRing, 2 * kMaxRemovedFaces);
+  struct Candidate {
+    FixedVector<Cell, kMaxCavity> old;
+    RingTets<Vertex> next;
+    SwapKind kind;
+    Model boundary;
+    double worst;
+  };
+  std::size_t apply_candidate(const Candidate& c) {
+    return apply(std::span<const Cell>(c.old), std::span<const std::array<Vertex, 4>>(c.next), c.kind, c.boundary,
+                 NewTets::known_positive, c.worst);
+  }
+
+  // The best triangulation of the star's ring (edge_ring.hpp), if it improves.
+  std::optional<Candidate> ring_candidate(const Star& star, SwapKind kind, Model boundary) {
+    const int n = static_cast<int>(star.ring.size());
+    if (n < 3) return std::nullopt;
     FixedVector<Point, kMaxStarRing> ring;
     for (Vertex x : star.ring) ring.push_back(at(x));
     const CriterionChoice choice = settings_.choice;
@@ -932,10 +973,12 @@ class Swapper3D {
     const auto best = best_ring_triangulation(at(star.s), at(star.n), ring, quality,
                                               n <= 7 ? RingMethod::table : RingMethod::dynamic_programming,
                                               improvement_threshold(worst_of_cells(star.cells)));
-    if (!best) return 0;
+    if (!best) return std::nullopt;
     // best_ring_triangulation made every new tet strictly positive, and beat the old worst.
-    return apply(star.cells, ring_tets(star.s, star.n, std::span<const Vertex>(star.ring), best->triangles), kind,
-                 boundary, NewTets::known_positive, best->worst);
+    Candidate out{{}, ring_tets(star.s, star.n, std::span<const Vertex>(star.ring), best->triangles), kind, boundary,
+                  best->worst};
+    for (Cell c : star.cells) out.old.push_back(c);
+    return out;
   }
 
   double worst_of_cells(std::span<const Cell> cells) {
@@ -1000,6 +1043,7 @@ class Swapper3D {
       }
     }
     kinds_.count(kind, old.size());
+    last_made_ = made;
     ++result_.swaps;
     result_.flips += flips_of(kind, old.size());
   }
@@ -1038,8 +1082,165 @@ class Swapper3D {
     return static_cast<std::size_t>(longest);
   }
 
+  // ---- the worst tets, attacked (Stellar's order) --------------------------------------------
+  // Once the face passes find nothing, each tet below attack_below is attacked, worst first
+  // (ties by its vertices' input places): of the swaps of its six edges (rings of up to
+  // attack_edge_ring tets; boundary edges when the boundary is mutable) and the multi-face
+  // removals of its four faces (sandwich_walk.hpp), the one whose worst new tet is best is
+  // made, if it beats the old tets' worst. Its new tets below the bound join the queue. Edges
+  // and faces are taken in the order of the tet's vertices' input places and the first of
+  // equal choices wins, so what is done depends on the mesh alone.
+  bool attacks() const {
+    return settings_.attack_worst && settings_.recursion && settings_.edge_swapping && !is_delaunay_criterion();
+  }
+
+  using TetKey = std::array<std::uint32_t, 4>;  // a tet's vertices' input places, ascending
+  struct Attack {
+    double quality;
+    TetKey key;
+    Face face;  // a face of the tet, to find it by
+    bool operator>(const Attack& o) const { return quality != o.quality ? quality > o.quality : key > o.key; }
+  };
+
+  TetKey key_of(Cell c) const {
+    TetKey k{};
+    const auto v = view_.cell_vertices(c);
+    for (std::size_t i = 0; i < 4; ++i) k[i] = view_.input_order(v[i]);
+    std::sort(k.begin(), k.end());
+    return k;
+  }
+
+  void attack_worst_tets() {
+    touched_complete_ = false;  // the next pass must not hold faces by touched_, which misses the attack's
+    std::vector<Attack> heap;
+    for (Face f : view_.faces_in_scope()) {
+      for (Cell c : view_.face_cells(f)) {
+        if (view_.is_cell(c) && is_bad(c)) heap.push_back({quality_of(c), key_of(c), f});
+      }
+    }
+    std::sort(heap.begin(), heap.end(), std::greater<>());  // worst last; a tet's entries side by side
+    heap.erase(std::unique(heap.begin(), heap.end(), [](const Attack& a, const Attack& b) { return a.key == b.key; }),
+               heap.end());
+    std::make_heap(heap.begin(), heap.end(), std::greater<>());
+    while (!heap.empty()) {
+      std::pop_heap(heap.begin(), heap.end(), std::greater<>());
+      const Attack a = heap.back();
+      heap.pop_back();
+      const auto c = tet_of(a);
+      if (!c || attack_known_to_fail(*c)) continue;
+      const auto best = best_attack(*c);
+      if (!best || !apply_candidate(*best)) {
+        if (settings_.skip_unchanged) attack_failed_.set(*c, clock_.now());
+        continue;
+      }
+      pending_.clear();
+      for (Cell made : last_made_) {
+        if (is_bad(made)) {
+          heap.push_back({quality_of(made), key_of(made), view_.cell_faces(made)[0]});
+          std::push_heap(heap.begin(), heap.end(), std::greater<>());
+        }
+      }
+    }
+  }
+
+  // Whether the tet's attack failed before and all it reads is as it was then. It reads tets
+  // around its edges and tets holding its vertices or its neighbours' fourth vertices (the
+  // sandwiches' u and w), and any swap changing one touches that vertex (TouchClock). A
+  // failure is the tet's own if the tet was born by then (its id may be another's since).
+  bool attack_known_to_fail(Cell c) const {
+    const Tick failed = attack_failed_.get(c);
+    if (failed == 0 || born_.get(c) > failed) return false;
+    for (Vertex x : view_.cell_vertices(c)) {
+      if (clock_.touched_after(x, failed)) return false;
+    }
+    for (Face f : view_.cell_faces(c)) {
+      const auto sides = view_.face_cells(f);
+      const Cell other = sides[0] == c ? sides[1] : sides[0];
+      if (!view_.is_cell(other)) continue;
+      for (Vertex x : view_.cell_vertices(other)) {
+        if (clock_.touched_after(x, failed)) return false;
+      }
+    }
+    return true;
+  }
+
+  bool is_bad(Cell c) {
+    if (settings_.choice.criterion == Criterion::max_min_sine) return quality_of(c) < settings_.attack_below_sine;
+    const auto v = view_.cell_vertices(c);
+    const Point a = at(v[0]), b = at(v[1]), d = at(v[2]), e = at(v[3]);
+    return quality::tet_min_sine(a.data(), b.data(), d.data(), e.data()) < settings_.attack_below_sine;
+  }
+
+  // The entry's tet, if it still lives: a tet of its face with its vertices.
+  std::optional<Cell> tet_of(const Attack& a) const {
+    if (!view_.is_live(a.face)) return std::nullopt;
+    for (Cell c : view_.face_cells(a.face)) {
+      if (view_.is_cell(c) && key_of(c) == a.key) return c;
+    }
+    return std::nullopt;
+  }
+
+  std::optional<Candidate> best_attack(Cell c) {
+    const auto cv = view_.cell_vertices(c);
+    const auto faces = view_.cell_faces(c);
+    std::array<Vertex, 4> v = cv;
+    std::sort(v.begin(), v.end(), [&](Vertex x, Vertex y) { return view_.input_order(x) < view_.input_order(y); });
+    std::optional<Candidate> best;
+    const auto keep = [&](std::optional<Candidate> found) {
+      if (found && (!best || found->worst > best->worst)) best = found;
+    };
+    for (std::size_t i = 0; i < 4; ++i) {
+      for (std::size_t j = i + 1; j < 4; ++j) keep(edge_attack(v[i], v[j], c));
+    }
+    for (std::size_t k = 0; k < 4; ++k) keep(face_attack(faces[static_cast<std::size_t>(index_in(cv, v[k]))]));
+    return best;
+  }
+
+  std::optional<Candidate> edge_attack(Vertex s, Vertex n, Cell c) {
+    const int most = std::clamp(settings_.attack_edge_ring, 3, static_cast<int>(kMaxStarRing) - 1);
+    const auto star = edge_star(view_, s, n, c, static_cast<std::size_t>(most + 1));
+    if (!star || static_cast<int>(star->cells.size()) > most) return std::nullopt;
+    const std::size_t tets = star->cells.size();
+    if (star->closed) {
+      if (!uniform(*star)) return std::nullopt;
+      return ring_candidate(*star, tets == 3 ? SwapKind::three_two : SwapKind::edge, {});
+    }
+    if (!boundary_edge_swaps() || tets < 2) return std::nullopt;
+    const auto boundary = reconnectable_boundary(*star);
+    if (!boundary) return std::nullopt;
+    return ring_candidate(*star, tets == 2 ? SwapKind::two_two : SwapKind::boundary_edge, *boundary);
+  }
+
+  std::optional<Candidate> face_attack(Face f) {
+    const auto sandwich = sandwich_of(view_, f, kMaxRemovedFaces);
+    if (!sandwich) return std::nullopt;
+    std::vector<Point> points;
+    points.reserve(sandwich->vertices.size());
+    for (Vertex x : sandwich->vertices) points.push_back(at(x));
+    const Point u = at(sandwich->u), w = at(sandwich->w);
+    const CriterionChoice choice = settings_.choice;
+    const TetQuality quality = [choice](const Point& a, const Point& b, const Point& c, const Point& d) {
+      return tet_quality(choice, a, b, c, d);
+    };
+    // The root's two tets are among those removed: beating them beats the old tets' worst.
+    const FaceRemovalProblem problem{u, w, points, sandwich->tree, quality,
+                                     improvement_threshold(worst_of(sandwich->cells[0]))};
+    const auto best = best_face_removal(problem);
+    if (!best) return std::nullopt;
+    Candidate out{{}, {}, best->faces.size() == 1 ? SwapKind::two_three : SwapKind::multi_face, Model{}, best->worst};
+    for (int i : best->faces) {
+      for (Cell old : sandwich->cells[static_cast<std::size_t>(i)]) out.old.push_back(old);
+    }
+    for (const auto& e : best->edges) {
+      out.next.push_back({sandwich->w, sandwich->u, sandwich->vertices[static_cast<std::size_t>(e[0])],
+                          sandwich->vertices[static_cast<std::size_t>(e[1])]});
+    }
+    return out;
+  }
+
   View& view_;
   Swap3DSettings settings_;
+  std::vector<Cell> last_made_;  // the last swap's new tets
   std::vector<Face> pending_;
   EntityValues<Cell, double, CellIndexOf> quality_;  // quality_of's memory, live tets only (NaN: not known)
   Swap3DResult result_;
@@ -1051,6 +1252,7 @@ class Swapper3D {
   // The tick each live tet was made at (0: before the first). A gone tet's stays until its
   // id is reused, and record() sets it then: only live tets' are read.
   EntityValues<Cell, Tick, CellIndexOf> born_;
+  EntityValues<Cell, Tick, CellIndexOf> attack_failed_;  // when each tet's attack last failed (0: never)
   bool decided_by_its_tets_ = false;  // try_face_now's failure was decided by its face's two tets
   // Holding back (start_pass): each starting face's place in the pass's start list, which
   // are held back, the pass's queue while it holds some, and the tick the pass started at.

@@ -122,11 +122,19 @@ TEST_F(Corpus, MeshioFilesReadSwapAndReadBackInMeshio) {
     }
     EXPECT_EQ(read.cells, read_source.cells);
     EXPECT_EQ(read.cell_class, read_source.cell_class);
-    // So the swap gives the same cells as from our own file; and meshio reads its result.
+    // So the swap gives the same cells as from our own file of the same points (for the ascii
+    // .vtu, its rounded ones: the quality criteria's choices follow every digit); and meshio
+    // reads its result.
     const std::string ext = file.extension().string();
     const io::MeshData after = swapped(file, dir / ("out-" + name));
-    EXPECT_EQ(after.cells, reference.cells);
-    EXPECT_EQ(after.cell_class, reference.cell_class);
+    io::MeshData same_points;
+    if (name == "meshio-ascii.vtu") {
+      io::write_mesh(read, dir / "rounded.vtk");
+      same_points = swapped(dir / "rounded.vtk", dir / "rounded-out.msh");
+    }
+    const io::MeshData& expected = name == "meshio-ascii.vtu" ? same_points : reference;
+    EXPECT_EQ(after.cells, expected.cells);
+    EXPECT_EQ(after.cell_class, expected.cell_class);
     MeshioView back = meshio_read(dir / ("out-" + name));
     EXPECT_EQ(back.points, after.vertex_count());
     EXPECT_EQ(back.cells["tetra"], after.cell_count());

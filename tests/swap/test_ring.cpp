@@ -281,7 +281,7 @@ TEST(RingTables, CanonicalShapesUpToRotationAndReflection) {
 }
 
 TEST(RingConvention, NewTetsOfAConvexRingArePositive) {
-  for (int n = 3; n <= 16; ++n) {
+  for (int n = 3; n <= 33; ++n) {
     const Ring g = regular_ring(n);
     ASSERT_TRUE(old_tets_positive(g));
     for (int i = 0; i < n; ++i)
@@ -357,7 +357,7 @@ void random_triangulation(std::mt19937_64& rng, int i, int j, Triangulation& out
 TEST(RingChoice, DpOnLargeRingsIsSoundAndBeatsRandomTriangulations) {
   std::mt19937_64 rng(1611);
   int found = 0;
-  for (int n = 11; n <= 16; ++n) {
+  for (int n = 11; n <= 33; ++n) {
     for (int trial = 0; trial < 60; ++trial) {
       // Milder heights than random_ring's: large rings stay valid often enough.
       Ring g = random_ring(rng, n);
@@ -384,7 +384,7 @@ TEST(RingChoice, DpOnLargeRingsIsSoundAndBeatsRandomTriangulations) {
 
 TEST(RingChoice, InvalidRingsGiveNullopt) {
   // Every ring vertex above n: each upper tet (r_i, r_j, r_k, n) is negative.
-  for (int n = 3; n <= 16; ++n) {
+  for (int n = 3; n <= 33; ++n) {
     Ring g = regular_ring(n);
     for (auto& p : g.r) p[2] = 2.0;
     ASSERT_TRUE(old_tets_positive(g));
@@ -398,7 +398,7 @@ TEST(RingChoice, InvalidRingsGiveNullopt) {
 }
 
 TEST(RingChoice, EachCandidateTetIsEvaluatedOnce) {
-  for (int n = 3; n <= 16; ++n) {
+  for (int n = 3; n <= 33; ++n) {
     const Ring g = regular_ring(n);
     const int all = static_cast<int>(2 * choose3(n));
     if (n <= 7) {
@@ -454,7 +454,7 @@ TEST(RingChoice, MustBeatGivesTheSameChoiceOrNone) {
 TEST(RingChoice, ArgumentsOutsideTheMethodsRangeThrow) {
   const TetQuality q = min_sine;
   EXPECT_THROW(solve(regular_ring(8), q, RingMethod::table), std::invalid_argument);
-  EXPECT_THROW(solve(regular_ring(17), q, RingMethod::dynamic_programming), std::invalid_argument);
+  EXPECT_THROW(solve(regular_ring(34), q, RingMethod::dynamic_programming), std::invalid_argument);
   const Ring two{{0, 0, -1}, {0, 0, 1}, {{1, 0, 0}, {-1, 0, 0}}};
   EXPECT_THROW(solve(two, q, RingMethod::table), std::invalid_argument);
   EXPECT_THROW(solve(two, q, RingMethod::dynamic_programming), std::invalid_argument);
