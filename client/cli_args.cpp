@@ -1,6 +1,7 @@
 #include "cli_args.hpp"
 
 #include <charconv>
+#include <sstream>
 
 namespace meshswap::cli {
 
@@ -54,6 +55,23 @@ std::uint64_t ParsedArgs::number(const std::string& name, std::uint64_t fallback
     throw UsageError("--" + name + " must be between " + std::to_string(min) + " and " + std::to_string(max));
   }
   return n;
+}
+
+std::optional<double> ParsedArgs::real_between(const std::string& name, double low, double high) const {
+  auto text = value(name);
+  if (!text) return std::nullopt;
+  double x = 0;
+  const char* end = text->data() + text->size();
+  auto [ptr, ec] = std::from_chars(text->data(), end, x);
+  if (ec != std::errc() || ptr != end || text->empty()) {
+    throw UsageError("--" + name + " needs a number, got '" + *text + "'");
+  }
+  if (!(x > low && x < high)) {
+    std::ostringstream range;
+    range << "--" << name << " must be above " << low << " and below " << high;
+    throw UsageError(range.str());
+  }
+  return x;
 }
 
 void ParsedArgs::expect_positional(std::size_t n, const std::string& what) const {

@@ -32,6 +32,8 @@ class ParsedArgs {
   std::optional<std::string> value(const std::string& name) const;
   /// The option's value as an unsigned integer in [min, max], or fallback when absent.
   std::uint64_t number(const std::string& name, std::uint64_t fallback, std::uint64_t min, std::uint64_t max) const;
+  /// The option's value as a real number strictly between low and high, if given.
+  std::optional<double> real_between(const std::string& name, double low, double high) const;
   /// Throws UsageError unless there are exactly n positional arguments.
   void expect_positional(std::size_t n, const std::string& what) const;
 

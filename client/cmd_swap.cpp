@@ -27,6 +27,7 @@ namespace {
 
 constexpr const char* kSwapHelp = R"(usage: meshswap swap IN OUT [--criterion C[,C...]] [--no-recursion] [--report FILE.json]
                             [--no-edge-swap] [--boundary-mutable] [--max-edge-ring N]
+                            [--no-attack] [--only-worse-than DEG] [--time-limit SECONDS]
                             [--block-faces N] [--threads N|all] [--patch-cells N]
                             [--linkage native|bypass|glue|remote] [--call-pattern single|block]
                             [--connect ADDRESS | --spawn-server] [--format F] [--db ours|cgal]
@@ -35,7 +36,11 @@ constexpr const char* kSwapHelp = R"(usage: meshswap swap IN OUT [--criterion C[
 Swaps the mesh IN until no swap improves it and writes the result to OUT. Vertices never
 move; the boundary and the interfaces between model regions never change (in 3D, with
 --boundary-mutable, coplanar boundary faces of one model face may be reconnected). 2D: edge
-swaps. 3D: face swaps 2-3, 3-2, 2-2, 4-4 and edge swaps (N tets around an edge -> 2N-4).
+swaps. 3D: face swaps 2-3, 3-2, 2-2, 4-4 and edge swaps (N tets around an edge -> 2N-4);
+with the quality criteria, once those find nothing, the bad tets (a dihedral under 23.6 or
+over 156.4 degrees) are attacked worst first, each by the best of its six edges' swaps and
+its four faces' multi-face removals (the M faces sandwiched between two vertices -> M + 2
+tets around the edge joining them), and the face passes run again, until nothing improves.
 Prints the quality before and after (min/max angle, dihedral in 3D, 10-degree bins).
 
   --criterion C[,C...]   delaunay (default), max-min-sine, min-max-angle; a list runs in order
@@ -43,7 +48,18 @@ Prints the quality before and after (min/max angle, dihedral in 3D, 10-degree bi
                          re-checking the four edges around each swap at once
   --no-edge-swap         3D: face swaps only
   --boundary-mutable     3D: allow 2-2 swaps of coplanar boundary faces on one model face
-  --max-edge-ring N      3D: edge swaps of at most N tets around the edge (3..16, default 7)
+  --max-edge-ring N      3D: edge swaps of at most N tets around the edge (3..32, default 32)
+  --no-attack            3D: the face passes only (the paper's swaps): no attack on the bad
+                         tets, no multi-face removal
+  --only-worse-than DEG  3D: work only around tets with a dihedral angle under DEG or over
+                         180 - DEG degrees (0 < DEG < 90): a face is tried only if one of its
+                         tets is such, and the attack takes such tets; the rest stays as it is
+  --time-limit SECONDS   3D: stop swapping after SECONDS (from the swap's start), between two
+                         swaps: the mesh written is whole and as improved as it got; the
+                         output then says "stopped at the time limit" (and the report
+                         time_limit_hit) and depends on the machine's speed. Each
+                         quality-criterion swap improves the worst tet it replaces; a stop
+                         inside a delaunay step may leave worse angles than the input had
   --block-faces N        3D quality criteria (not delaunay): work next to the worst tet of one
                          block of about N faces at a time, block after block, rather than of
                          the whole mesh (0: the whole mesh); default: blocks of 8192 faces in
@@ -129,6 +145,9 @@ int run_swap(int argc, char** argv) {
                                          {"no-edge-swap", false},
                                          {"boundary-mutable", false},
                                          {"max-edge-ring", true},
+                                         {"no-attack", false},
+                                         {"only-worse-than", true},
+                                         {"time-limit", true},
                                          {"block-faces", true},
                                          {"threads", true},
                                          {"patch-cells", true},
@@ -153,7 +172,10 @@ int run_swap(int argc, char** argv) {
   plan.recursion = !args.has("no-recursion");
   plan.edge_swapping = !args.has("no-edge-swap");
   plan.boundary_mutable = args.has("boundary-mutable");
-  plan.max_edge_ring = static_cast<int>(args.number("max-edge-ring", 7, 3, 16));
+  plan.max_edge_ring = static_cast<int>(args.number("max-edge-ring", 32, 3, 32));
+  plan.attack_worst = !args.has("no-attack");
+  plan.only_worse_than_deg = args.real_between("only-worse-than", 0.0, 90.0);
+  const std::optional<double> time_limit = args.real_between("time-limit", 0.0, 1e9);
   if (args.has("block-faces")) plan.faces_per_block = args.number("block-faces", 0, 0, std::uint64_t{1} << 40);
   if (auto threads = args.value("threads")) {
     plan.threads = *threads == "all" ? available_cores() : static_cast<unsigned>(args.number("threads", 1, 1, 1024));
@@ -199,6 +221,10 @@ int run_swap(int argc, char** argv) {
   if (*format != io::OutputFormat::by_extension) target.save_options = std::string("format=") + io::output_format_name(*format);
   show_step("measuring " + in);
   const MeshStats before = compute_stats(loaded.db, statistics);
+  if (time_limit) {
+    plan.deadline = std::chrono::steady_clock::now() +
+                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(*time_limit));
+  }
   SwapRun run;
   MeshStats after;
   if (in_cgal && *linkage != Linkage::remote) {
@@ -241,6 +267,7 @@ int run_swap(int argc, char** argv) {
     std::cout << "; " << swap::criterion_name(s.criterion) << " " << s.swaps << " in " << s.passes << " passes";
     for (const auto& [kind, n] : s.by_kind) std::cout << " " << kind << ":" << n;
     if (s.pass_limit_hit) std::cout << " (stopped at the pass limit)";
+    if (s.deadline_hit) std::cout << " (stopped at the time limit)";
   }
   std::cout << "\n" << quality::format_quality_table(before.quality, &after.quality);
   return kOk;

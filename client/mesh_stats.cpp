@@ -63,6 +63,16 @@ void write_quality_json(JsonWriter& j, const quality::QualitySummary& q) {
   j.key("cells_min_below_10").value(std::uint64_t{q.cells_min_below_10});
   j.key("cells_max_above_160").value(std::uint64_t{q.cells_max_above_160});
   j.key("mean_min_sine").value(q.mean_min_sine);
+  j.key("cells_min_below").begin_object();
+  for (std::size_t i = 0; i < quality::kSmallAngleCounts.size(); ++i) {
+    j.key(std::to_string(static_cast<int>(quality::kSmallAngleCounts[i]))).value(std::uint64_t{q.cells_min_below[i]});
+  }
+  j.end_object();
+  j.key("cells_max_above").begin_object();
+  for (std::size_t i = 0; i < quality::kLargeAngleCounts.size(); ++i) {
+    j.key(std::to_string(static_cast<int>(quality::kLargeAngleCounts[i]))).value(std::uint64_t{q.cells_max_above[i]});
+  }
+  j.end_object();
   if (q.non_delaunay_facets) j.key("non_delaunay_facets").value(std::uint64_t{*q.non_delaunay_facets});
   j.end_object();
 }

@@ -3,6 +3,8 @@
 // swap_all in turn on one view, and the run is timed from the view's making to the last
 // change sent (so a view's set-up — the block pattern's copy — counts as swapping time).
 #include <chrono>
+#include <cmath>
+#include <numbers>
 #include <optional>
 #include <utility>
 
@@ -29,6 +31,9 @@ inline swap::Swap3DSettings settings_3d(const SwapPlan& plan, swap::Criterion c)
   settings.edge_swapping = plan.edge_swapping;
   settings.boundary_mutable = plan.boundary_mutable;
   settings.max_edge_ring = plan.max_edge_ring;
+  settings.attack_worst = plan.attack_worst;
+  if (plan.only_worse_than_deg) settings.only_below_sine = std::sin(*plan.only_worse_than_deg * std::numbers::pi / 180.0);
+  settings.deadline = plan.deadline;
   if (plan.faces_per_block) {
     settings.faces_per_block = *plan.faces_per_block;
     settings.blocked_from_faces = 0;
@@ -47,8 +52,11 @@ inline swap::PatchSettings patch_settings(const SwapPlan& plan) {
 }
 
 inline SwapStep step_of(swap::Criterion c, const swap::Swap3DResult& r) {
-  return {c, r.passes, r.swaps, r.flips, r.by_kind, r.pass_limit_hit};
+  return {c, r.passes, r.swaps, r.flips, r.by_kind, r.pass_limit_hit, r.deadline_hit};
 }
+
+/// Whether the run's last step stopped at the plan's deadline: the steps after it are not run.
+inline bool stopped_at_deadline(const SwapRun& run) { return !run.steps.empty() && run.steps.back().deadline_hit; }
 
 template <typename View>
 SwapStep swap_step_3d(View& view, const SwapPlan& plan, swap::Criterion c, const ProgressReport& progress) {
@@ -69,6 +77,7 @@ void run_in_patches(View& view, const SwapPlan& plan, const ProgressReport& prog
   std::optional<swap::ViewSoup<View>> soup;
   std::optional<swap::PatchRounds> rounds;
   for (swap::Criterion c : plan.criteria) {
+    if (stopped_at_deadline(run)) break;
     const auto step_start = std::chrono::steady_clock::now();
     if (!soup) {
       auto cells = swap::ViewSoup<View>::cells_of(view, view.faces_in_scope());
@@ -114,6 +123,7 @@ SwapRun run_plan_in(const SwapPlan& plan, Make make, const ProgressReport& progr
     }
   }
   for (swap::Criterion c : plan.criteria) {
+    if (stopped_at_deadline(run)) break;
     const auto step_start = std::chrono::steady_clock::now();
     if constexpr (Dim == 2) {
       run.steps.push_back(swap_step_2d(view, plan, c, progress));

@@ -23,6 +23,7 @@ std::string swap_report_json(const MeshStats& before, const MeshStats& after, co
     for (const auto& [kind, n] : s.by_kind) j.key(kind).value(std::uint64_t{n});
     j.end_object();
     j.key("pass_limit_hit").value(s.pass_limit_hit);
+    j.key("time_limit_hit").value(s.deadline_hit);
     j.key("seconds").value(s.seconds);
     j.end_object();
   }

@@ -2,6 +2,7 @@
 // Running a list of swap criteria over a whole mesh, on the embedded database's own view (the
 // native linkage) or through the IDL's interfaces (bypass, glue, remote: views/api_views.hpp),
 // timing the swapping alone.
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -21,7 +22,11 @@ struct SwapPlan {
   const swap::QualMeasure* user = nullptr;  // for Criterion::user
   bool edge_swapping = true;                // 3D
   bool boundary_mutable = false;            // 3D
-  int max_edge_ring = 7;                    // 3D
+  int max_edge_ring = 32;                   // 3D
+  bool attack_worst = true;                 // 3D quality criteria: attack the worst tets (Swap3DSettings)
+  std::optional<double> only_worse_than_deg;  // 3D: work only around tets with a dihedral under it (or over 180 - it)
+  /// 3D: stop swapping when this time has come (each swap whole), the steps after it not run.
+  std::optional<std::chrono::steady_clock::time_point> deadline;
   /// 3D worst-first passes: blocks of about this many faces, in meshes of any size (0: one
   /// block); unset: Swap3DSettings' default (blocks only in large meshes).
   std::optional<std::size_t> faces_per_block;
@@ -43,6 +48,7 @@ struct SwapStep {
   std::size_t flips = 0;  // 3D: swaps as elementary face flips (swap3d/swapper3d.hpp); 2D: = swaps
   std::map<std::string, std::size_t> by_kind;  // 3D: "2-3", "3-2", "2-2", "4-4", "edge-N"
   bool pass_limit_hit = false;
+  bool deadline_hit = false;  // stopped at the plan's deadline
   double seconds = 0;  // this step's swap_all (the view's making and the last sends are the run's)
 };
 

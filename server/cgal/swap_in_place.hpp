@@ -47,6 +47,7 @@ swap::Swap3DResult swap_in_place(C3t3& c3t3, std::initializer_list<swap::Criteri
     total.passes += r.passes;
     for (const auto& [kind, n] : r.by_kind) total.by_kind[kind] += n;
     total.pass_limit_hit = total.pass_limit_hit || r.pass_limit_hit;
+    total.deadline_hit = total.deadline_hit || r.deadline_hit;
   }
   return total;
 }

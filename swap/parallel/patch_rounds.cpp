@@ -1,5 +1,6 @@
 #include "parallel/patch_rounds.hpp"
 
+#include <chrono>
 #include <algorithm>
 #include <atomic>
 #include <exception>
@@ -18,6 +19,7 @@ void add_result(Swap3DResult& total, const Swap3DResult& part) {
   total.swaps += part.swaps;
   total.flips += part.flips;
   total.pass_limit_hit = total.pass_limit_hit || part.pass_limit_hit;
+  total.deadline_hit = total.deadline_hit || part.deadline_hit;
   for (const auto& [kind, n] : part.by_kind) total.by_kind[kind] += n;
 }
 
@@ -206,6 +208,10 @@ Swap3DResult PatchRounds::swap_all(const Swap3DSettings& settings, const PatchSw
     ++total.passes;
     if (progress) progress(total);
     if (unsettled.empty()) break;
+    if (settings.deadline && std::chrono::steady_clock::now() >= *settings.deadline) {
+      total.deadline_hit = true;  // the soup is whole between rounds
+      break;
+    }
   }
   blocks_.reset();  // the soup has changed
   return total;

@@ -9,6 +9,11 @@
 
 namespace meshswap::quality {
 
+/// The angles users count cells by (in degrees): a cell's smallest under each of the first,
+/// its largest over each of the second.
+inline constexpr std::array<double, 4> kSmallAngleCounts{5, 10, 20, 30};
+inline constexpr std::array<double, 3> kLargeAngleCounts{150, 160, 170};
+
 /// "Angles" are the 3 angles of each triangle (2D) or the 6 dihedrals of each tet (3D).
 /// For a mesh without cells, every field but dim is 0.
 struct QualitySummary {
@@ -16,8 +21,10 @@ struct QualitySummary {
   std::size_t cells;
   double min_angle_deg, max_angle_deg;  // over all angles
   std::array<std::size_t, 18> angle_bins;  // bin k: [10k, 10k + 10) degrees; bin 17 holds 180
-  std::size_t cells_min_below_10;          // cells whose smallest angle is < 10 degrees
-  std::size_t cells_max_above_160;         // cells whose largest angle is > 160 degrees
+  std::size_t cells_min_below_10;          // cells whose smallest angle is < 10 degrees (= cells_min_below[1])
+  std::size_t cells_max_above_160;         // cells whose largest angle is > 160 degrees (= cells_max_above[1])
+  std::array<std::size_t, 4> cells_min_below;  // cells whose smallest angle is < kSmallAngleCounts[i]
+  std::array<std::size_t, 3> cells_max_above;  // cells whose largest angle is > kLargeAngleCounts[i]
   double mean_min_sine;                    // mean over cells of the min sine of its angles
   std::optional<std::size_t> non_delaunay_facets;  // interior facets, each once (see delaunay.hpp);
                                                    // counted by Statistics::full only

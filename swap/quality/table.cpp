@@ -65,8 +65,14 @@ std::string format_quality_table(const QualitySummary& before, const QualitySumm
   t.row(cells, [](S s) { return count_text(s.cells); });
   t.row("min " + angle + " (deg)", [](S s) { return fixed_text(s.min_angle_deg); });
   t.row("max " + angle + " (deg)", [](S s) { return fixed_text(s.max_angle_deg); });
-  t.row(cells + " with min < 10 deg", [](S s) { return count_text(s.cells_min_below_10); });
-  t.row(cells + " with max > 160 deg", [](S s) { return count_text(s.cells_max_above_160); });
+  for (std::size_t i = 0; i < kSmallAngleCounts.size(); ++i) {
+    t.row(cells + " with min < " + std::to_string(static_cast<int>(kSmallAngleCounts[i])) + " deg",
+          [i](S s) { return count_text(s.cells_min_below[i]); });
+  }
+  for (std::size_t i = 0; i < kLargeAngleCounts.size(); ++i) {
+    t.row(cells + " with max > " + std::to_string(static_cast<int>(kLargeAngleCounts[i])) + " deg",
+          [i](S s) { return count_text(s.cells_max_above[i]); });
+  }
   t.row("mean min sine", [](S s) { return fixed_text(s.mean_min_sine); });
   if (before.non_delaunay_facets && (!after || after->non_delaunay_facets))
     t.row("non-Delaunay facets", [](S s) { return count_text(*s.non_delaunay_facets); });

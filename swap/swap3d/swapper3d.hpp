@@ -30,6 +30,7 @@
 // wanting a swap); which swaps happen, and in which order, never depends on that
 // (test_swap3d_skipping.cpp).
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <functional>
@@ -67,14 +68,19 @@ struct Swap3DSettings {
   bool recursion = true;
   bool edge_swapping = true;    // setEdgeSwapping
   bool boundary_mutable = false;  // setBdryMutable
-  int max_edge_ring = 7;          // edge swaps of at most this many tets (3..32)
+  int max_edge_ring = 32;         // edge swaps of at most this many tets (3..32)
   /// Quality criteria with recursion: once the face passes find nothing, the bad tets are
   /// attacked (Stellar's order), worst first, each by the best of its six edges' swaps and its
   /// four faces' multi-face removals. Bad: a dihedral angle whose sine is below
   /// attack_below_sine (0.4: under 23.6 or over 156.4 degrees), whatever the criterion.
   bool attack_worst = true;
   double attack_below_sine = 0.4;
-  int attack_edge_ring = 32;      // the attack's edge swaps: at most this many tets
+  /// Work only around bad tets: a face is tried only if a tet of it has a dihedral angle whose
+  /// sine is below this (and the attack's bound is this); unset: every face.
+  std::optional<double> only_below_sine;
+  /// Stop when this time has come, between two swaps (the mesh whole, each swap made or not);
+  /// reported as deadline_hit. What is done by then depends on the machine's speed.
+  std::optional<std::chrono::steady_clock::time_point> deadline;
   std::size_t max_passes = 1000;  // safety bound; reaching it is reported
   /// Pass over what cannot have changed since it was last tried (TouchClock, EdgeMemo): the
   /// same swaps in the same order, sooner. Off only to check that claim.
@@ -96,6 +102,7 @@ struct Swap3DResult {
   std::size_t passes = 0;
   std::map<std::string, std::size_t> by_kind;  // "2-3", "3-2", "2-2", "4-4", "edge-N", "bdry-edge-N"
   bool pass_limit_hit = false;
+  bool deadline_hit = false;
 };
 
 /// What a swap was; with the number of old tets it names the report's kind and counts flips.
@@ -184,12 +191,12 @@ class Swapper3D {
       }
       ++result_.passes;
       if (progress) progress(result_);
-      if (result_.swaps == before && attacks()) {
+      if (result_.swaps == before && attacks() && !past_deadline()) {
         attack_worst_tets();
         ++result_.passes;
         if (progress) progress(result_);
       }
-      if (result_.swaps == before) break;
+      if (result_.swaps == before || past_deadline()) break;
       if (result_.passes >= settings_.max_passes) {
         result_.pass_limit_hit = true;
         break;
@@ -208,6 +215,16 @@ class Swapper3D {
   std::size_t faces_left_wanting() const { return wanting_; }
 
  private:
+  // Whether the deadline has passed; noted in the result when it has. Asked between swaps, at
+  // most once every kDeadlineChecks tries (a clock read is ~20 ns, a try ~200).
+  static constexpr std::uint32_t kDeadlineChecks = 64;
+  bool past_deadline() {
+    if (!settings_.deadline) return false;
+    if (!result_.deadline_hit && std::chrono::steady_clock::now() >= *settings_.deadline) result_.deadline_hit = true;
+    return result_.deadline_hit;
+  }
+  bool deadline_due() { return settings_.deadline && ++deadline_countdown_ % kDeadlineChecks == 0 && past_deadline(); }
+
   using Star = EdgeStar<Vertex, Cell, Face>;
 
   // The view's dense numbering of vertices and of cells, where it has one (swap_view_3d.hpp).
@@ -250,6 +267,7 @@ class Swapper3D {
     make_memo_room(faces.size());
     if (tracks_gone()) gone_ = {};  // (false unless NamesFacesByVertices)
     for (Face f : faces) {
+      if (deadline_due()) break;
       if ((!only_wanting || wants_.get(f)) && !tried_since_listed(f) && !gone_since_listed(f)) swap(f);
       if (progress && ++visited % kProgressFaces == 0) progress(result_);
     }
@@ -306,6 +324,7 @@ class Swapper3D {
     std::size_t visited = 0;
     push_ticks_.clear();
     while (!queue.empty()) {
+      if (deadline_due()) break;
       prefetch_ahead(queue);
       const auto entry = queue.pop();
       const Face f = entry.face;
@@ -636,7 +655,18 @@ class Swapper3D {
   std::size_t try_face(Face f) { return worth_trying(f) ? attempt(f) : 0; }
 
   // Live, in scope, and not unchanged since it last failed.
-  bool worth_trying(Face f) const { return view_.is_live(f) && view_.in_scope(f) && !unchanged_since_last_try(f); }
+  bool worth_trying(Face f) {
+    return view_.is_live(f) && view_.in_scope(f) && !unchanged_since_last_try(f) && next_to_a_bad_tet(f);
+  }
+
+  // With only_below_sine, whether a tet of the face is bad; otherwise true.
+  bool next_to_a_bad_tet(Face f) {
+    if (!settings_.only_below_sine) return true;
+    for (Cell c : view_.face_cells(f)) {
+      if (view_.is_cell(c) && min_sine_below(c, *settings_.only_below_sine)) return true;
+    }
+    return false;
+  }
 
   // Tries f (worth_trying) and remembers a failure, and whether f's two tets alone decided it.
   std::size_t attempt(Face f) {
@@ -1122,7 +1152,7 @@ class Swapper3D {
     heap.erase(std::unique(heap.begin(), heap.end(), [](const Attack& a, const Attack& b) { return a.key == b.key; }),
                heap.end());
     std::make_heap(heap.begin(), heap.end(), std::greater<>());
-    while (!heap.empty()) {
+    while (!heap.empty() && !deadline_due()) {
       std::pop_heap(heap.begin(), heap.end(), std::greater<>());
       const Attack a = heap.back();
       heap.pop_back();
@@ -1164,11 +1194,14 @@ class Swapper3D {
     return true;
   }
 
-  bool is_bad(Cell c) {
-    if (settings_.choice.criterion == Criterion::max_min_sine) return quality_of(c) < settings_.attack_below_sine;
+  bool is_bad(Cell c) { return min_sine_below(c, settings_.only_below_sine.value_or(settings_.attack_below_sine)); }
+
+  // Whether a dihedral angle of the tet has a sine below `bound`.
+  bool min_sine_below(Cell c, double bound) {
+    if (settings_.choice.criterion == Criterion::max_min_sine) return quality_of(c) < bound;
     const auto v = view_.cell_vertices(c);
     const Point a = at(v[0]), b = at(v[1]), d = at(v[2]), e = at(v[3]);
-    return quality::tet_min_sine(a.data(), b.data(), d.data(), e.data()) < settings_.attack_below_sine;
+    return quality::tet_min_sine(a.data(), b.data(), d.data(), e.data()) < bound;
   }
 
   // The entry's tet, if it still lives: a tet of its face with its vertices.
@@ -1197,7 +1230,7 @@ class Swapper3D {
   }
 
   std::optional<Candidate> edge_attack(Vertex s, Vertex n, Cell c) {
-    const int most = std::clamp(settings_.attack_edge_ring, 3, static_cast<int>(kMaxStarRing) - 1);
+    const int most = std::clamp(settings_.max_edge_ring, 3, static_cast<int>(kMaxStarRing) - 1);
     const auto star = edge_star(view_, s, n, c, static_cast<std::size_t>(most + 1));
     if (!star || static_cast<int>(star->cells.size()) > most) return std::nullopt;
     const std::size_t tets = star->cells.size();
@@ -1241,6 +1274,7 @@ class Swapper3D {
   View& view_;
   Swap3DSettings settings_;
   std::vector<Cell> last_made_;  // the last swap's new tets
+  std::uint32_t deadline_countdown_ = 0;  // deadline_due's count of tries
   std::vector<Face> pending_;
   EntityValues<Cell, double, CellIndexOf> quality_;  // quality_of's memory, live tets only (NaN: not known)
   Swap3DResult result_;

@@ -1,6 +1,9 @@
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <regex>
+#include <set>
 
 #include <gtest/gtest.h>
 
@@ -217,7 +220,12 @@ TEST(Cli, SwapMistakesAreUsageOrInputErrorsWithoutOutput) {
   ASSERT_EQ(run_cli("generate random-cube '" + cube.string() + "' --points 20").exit_code, 0);
   EXPECT_EQ(run_cli("swap '" + cube.string() + "' '" + out.string() + "' --criterion fastest").exit_code, 2);
   EXPECT_EQ(run_cli("swap '" + cube.string() + "'").exit_code, 2);
-  EXPECT_EQ(run_cli("swap '" + cube.string() + "' '" + out.string() + "' --max-edge-ring 17").exit_code, 2);
+  for (const char* bad : {"--max-edge-ring 33", "--max-edge-ring 2", "--only-worse-than 0", "--only-worse-than 90",
+                          "--only-worse-than ten", "--time-limit 0", "--time-limit -1", "--time-limit 1s"}) {
+    const CliResult r = run_cli("swap '" + cube.string() + "' '" + out.string() + "' " + bad);
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_NE(r.err.find(std::string(bad).substr(0, std::string(bad).find(' '))), std::string::npos) << bad << r.err;
+  }
   EXPECT_EQ(run_cli("swap '" + (dir / "missing.msh").string() + "' '" + out.string() + "'").exit_code, 3);
   const std::string text = slurp(cube);
   const auto cut = dir / "cut.msh";
@@ -256,6 +264,80 @@ TEST(Cli, StatsOfRand1MatchesIndependentFigures) {
   EXPECT_EQ(json_number(s.out, "cells_min_below_10"), 724);
   EXPECT_EQ(json_number(s.out, "cells_max_above_160"), 654);
   EXPECT_NEAR(json_number(s.out, "mean_min_sine"), 0.391, 1e-3);
+  // The counts by angle, from the same independent computation. 52 tets have their smallest
+  // dihedral at 30 degrees to within 1e-4 (a structured part of the mesh): either side of 30
+  // by rounding.
+  EXPECT_EQ(json_number(s.out, "5"), 212);
+  EXPECT_EQ(json_number(s.out, "10"), 724);
+  EXPECT_EQ(json_number(s.out, "20"), 2233);
+  EXPECT_NEAR(json_number(s.out, "30"), 3550, 52);
+  EXPECT_EQ(json_number(s.out, "150"), 1358);
+  EXPECT_EQ(json_number(s.out, "160"), 654);
+  EXPECT_EQ(json_number(s.out, "170"), 161);
+}
+
+/// --time-limit: a swap stopped at the limit says so, exits 0 and writes a whole mesh (read
+/// back and checked by stats), improved where each swap improves (max-min-sine alone: the
+/// mesh's smallest dihedral sine, that of its smallest or its largest angle, never falls).
+TEST(Cli, ATimeLimitStopsWithAWholeImprovedMesh) {
+  TempDir dir;
+  const auto cube = dir / "cube.msh", out = dir / "out.msh", report = dir / "r.json";
+  ASSERT_EQ(run_cli("generate random-cube '" + cube.string() + "' --points 20000").exit_code, 0);
+  const CliResult s = run_cli("swap '" + cube.string() + "' '" + out.string() +
+                              "' --criterion max-min-sine --time-limit 0.01 --report '" + report.string() + "'");
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  EXPECT_NE(s.out.find("(stopped at the time limit)"), std::string::npos) << s.out;
+  EXPECT_NE(slurp(report).find("\"time_limit_hit\": true"), std::string::npos);
+  const CliResult before = run_cli("stats '" + cube.string() + "' --json");
+  const CliResult after = run_cli("stats '" + out.string() + "' --json");
+  ASSERT_EQ(after.exit_code, 0) << after.err;
+  const auto worst_sine = [](const std::string& json) {
+    constexpr double kRadiansPerDegree = 3.14159265358979323846 / 180;
+    return std::min(std::sin(json_number(json, "min_angle") * kRadiansPerDegree),
+                    std::sin(json_number(json, "max_angle") * kRadiansPerDegree));
+  };
+  EXPECT_GT(worst_sine(after.out), worst_sine(before.out));
+  const CliResult free = run_cli("swap '" + cube.string() + "' '" + out.string() + "' --criterion max-min-sine");
+  EXPECT_EQ(free.out.find("time limit"), std::string::npos);
+}
+
+/// The tets of a file, each as its sorted vertex numbers (the file's .vtk cells).
+std::set<std::array<std::uint32_t, 4>> tets_of(const std::filesystem::path& file) {
+  const io::MeshData d = io::read_mesh(file);
+  std::set<std::array<std::uint32_t, 4>> out;
+  for (std::size_t c = 0; c < d.cell_count(); ++c) {
+    std::array<std::uint32_t, 4> t{d.cells[4 * c], d.cells[4 * c + 1], d.cells[4 * c + 2], d.cells[4 * c + 3]};
+    std::sort(t.begin(), t.end());
+    out.insert(t);
+  }
+  return out;
+}
+
+std::size_t kept(const std::set<std::array<std::uint32_t, 4>>& before, const std::set<std::array<std::uint32_t, 4>>& after) {
+  std::size_t n = 0;
+  for (const auto& t : before) n += after.count(t);
+  return n;
+}
+
+/// --only-worse-than: the work stays around the bad tets. Most of the input's tets are kept
+/// (where the whole swap replaces many more), and the count of tets under the angle falls.
+/// The input: the Delaunay mesh of random points, a few percent of its tets under 10 degrees.
+TEST(Cli, OnlyWorseThanLeavesMostOfTheMeshAsItWas) {
+  TempDir dir;
+  const auto split = dir / "split.vtk", cube = dir / "cube.vtk", focused = dir / "focused.vtk",
+             whole = dir / "whole.vtk";
+  ASSERT_EQ(run_cli("generate random-cube '" + split.string() + "' --points 3000").exit_code, 0);
+  ASSERT_EQ(run_cli("swap '" + split.string() + "' '" + cube.string() + "' --criterion delaunay").exit_code, 0);
+  ASSERT_EQ(run_cli("swap '" + cube.string() + "' '" + focused.string() +
+                    "' --criterion max-min-sine --only-worse-than 10").exit_code, 0);
+  ASSERT_EQ(run_cli("swap '" + cube.string() + "' '" + whole.string() + "' --criterion max-min-sine").exit_code, 0);
+  const auto start = tets_of(cube);
+  const std::size_t kept_focused = kept(start, tets_of(focused)), kept_whole = kept(start, tets_of(whole));
+  EXPECT_GT(kept_focused, start.size() / 2);
+  EXPECT_LT(kept_whole, kept_focused);
+  const CliResult before = run_cli("stats '" + cube.string() + "' --json");
+  const CliResult after = run_cli("stats '" + focused.string() + "' --json");
+  EXPECT_LT(json_number(after.out, "10"), json_number(before.out, "10"));
 }
 
 }  // namespace

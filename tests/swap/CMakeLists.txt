@@ -23,6 +23,9 @@ target_link_libraries(test_swap2d PRIVATE meshswap_swap meshswap_db CGAL::CGAL)
 # The edge swap's choice of ring triangulation: table and dynamic programming.
 meshswap_test(test_ring test_ring.cpp)
 target_link_libraries(test_ring PRIVATE meshswap_swap)
+# Multi-face removal's choice, against a brute force.
+meshswap_test(test_face_removal test_face_removal.cpp)
+target_link_libraries(test_face_removal PRIVATE meshswap_swap)
 
 meshswap_test(test_swap3d test_swap3d.cpp test_swap3d_kinds.cpp test_swap3d_skipping.cpp test_worst_first_queue.cpp
   test_worst_first_blocks.cpp)

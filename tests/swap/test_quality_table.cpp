@@ -34,7 +34,7 @@ std::vector<std::string> lines(const std::string& text) {
 TEST(QualityTable, OneSummaryIsOneColumn) {
   const std::string text = format_quality_table(sample(5104, 77), nullptr);
   const auto rows = lines(text);
-  EXPECT_EQ(rows.size(), 7u + 1 + 18);  // 7 figures, the histogram's title, 18 bins
+  EXPECT_EQ(rows.size(), 12u + 1 + 18);  // 12 figures (7 counts by angle), the histogram's title, 18 bins
   EXPECT_NE(text.find("min dihedral (deg)"), std::string::npos);
   EXPECT_NE(text.find("0.3224"), std::string::npos);
   EXPECT_NE(text.find("178.9667"), std::string::npos);
@@ -47,7 +47,7 @@ TEST(QualityTable, TwoSummariesSitSideBySide) {
   const QualitySummary before = sample(5104, 77), after = sample(5900, 0);
   const std::string text = format_quality_table(before, &after);
   const auto rows = lines(text);
-  ASSERT_EQ(rows.size(), 1u + 7 + 1 + 18);
+  ASSERT_EQ(rows.size(), 1u + 12 + 1 + 18);
   EXPECT_NE(rows[0].find("before"), std::string::npos);
   EXPECT_NE(rows[0].find("after"), std::string::npos);
   EXPECT_NE(rows[1].find("5104"), std::string::npos);

@@ -95,6 +95,36 @@ TEST(Swap3D, ValidAfterEverySwapOnASmallCube) {
   }
 }
 
+/// The worst tets' attack (multi-face removal, rings past the face passes' usual 7) on a
+/// mesh checked whole after every swap; it leaves fewer bad tets than the face passes alone.
+TEST(Swap3D, AttacksAreValidAfterEverySwapAndLeaveFewerBadTets) {
+  const io::MeshData start = two_region_cube(500, 9);
+  const auto run = [&](bool attack) {
+    MeshDb db = db::from_mesh_data(start);
+    ValidatingView3D view(db, db.sets().root(), std::nullopt);
+    swap::Swap3DSettings settings;
+    settings.choice = {Criterion::max_min_sine, nullptr};
+    settings.boundary_mutable = true;
+    settings.attack_worst = attack;
+    const auto r = swap::Swapper3D<ValidatingView3D>(view, settings).swap_all();
+    const io::MeshData end = db::to_mesh_data(db);
+    expect_same_volumes(region_volumes(start), region_volumes(end));
+    const auto q = quality::summarize_quality(3, end.xyz, end.cells);
+    return std::pair{r, q.cells_min_below[2] + q.cells_max_above[0]};  // under 20 or over 150 degrees
+  };
+  const auto [attacked, bad_attacked] = run(true);
+  const auto [plain, bad_plain] = run(false);
+  std::size_t multi_face = 0, large_ring = 0;
+  for (const auto& [kind, n] : attacked.by_kind) {
+    if (kind.starts_with("multi-face-")) multi_face += n;
+    if (kind.starts_with("edge-") && std::stoi(kind.substr(5)) > 7) large_ring += n;
+  }
+  EXPECT_GT(multi_face, 0u);
+  EXPECT_GT(large_ring, 0u);
+  for (const auto& [kind, n] : plain.by_kind) EXPECT_FALSE(kind.starts_with("multi-face-")) << kind;
+  EXPECT_LT(bad_attacked, bad_plain);
+}
+
 TEST(Swap3D, RegionsInterfacesAndBoundaryStay) {
   const io::MeshData start = two_region_cube(600, 5);
   ASSERT_TRUE(db::from_mesh_data(start).is_valid()) << db::from_mesh_data(start).problems().front();
