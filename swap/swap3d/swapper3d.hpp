@@ -1073,7 +1073,10 @@ class Swapper3D {
       }
     }
     kinds_.count(kind, old.size());
-    last_made_ = made;
+    if (attacking_) {  // made_ keeps live tets only: an id of a gone tet may come back as another
+      std::erase_if(made_, [&](Cell c) { return std::find(old.begin(), old.end(), c) != old.end(); });
+      made_.insert(made_.end(), made.begin(), made.end());
+    }
     ++result_.swaps;
     result_.flips += flips_of(kind, old.size());
   }
@@ -1159,16 +1162,20 @@ class Swapper3D {
       const auto c = tet_of(a);
       if (!c || attack_known_to_fail(*c)) continue;
       const auto best = best_attack(*c);
-      if (!best || !apply_candidate(*best)) {
+      made_.clear();
+      attacking_ = true;
+      const bool swapped = best && apply_candidate(*best);
+      if (swapped) drain_pending();  // the faces of the new tets, tried as the recursion does
+      attacking_ = false;
+      pending_.clear();
+      if (!swapped) {
         if (settings_.skip_unchanged) attack_failed_.set(*c, clock_.now());
         continue;
       }
-      pending_.clear();
-      for (Cell made : last_made_) {
-        if (is_bad(made)) {
-          heap.push_back({quality_of(made), key_of(made), view_.cell_faces(made)[0]});
-          std::push_heap(heap.begin(), heap.end(), std::greater<>());
-        }
+      for (Cell made : made_) {  // the new tets still here; the bad ones join the queue
+        if (!is_bad(made)) continue;
+        heap.push_back({quality_of(made), key_of(made), view_.cell_faces(made)[0]});
+        std::push_heap(heap.begin(), heap.end(), std::greater<>());
       }
     }
   }
@@ -1229,7 +1236,18 @@ class Swapper3D {
     return best;
   }
 
+  // The edge's best swap, if it improves. Its failure is remembered as try_ring_swap's is (the
+  // same outcome: it depends on the star alone), so an edge whose ends are untouched since is
+  // not walked again.
   std::optional<Candidate> edge_attack(Vertex s, Vertex n, Cell c) {
+    const Tick failed = edge_failure(ring_failures_, s, n);
+    if (failed > 0 && ends_untouched_since(s, n, failed)) return std::nullopt;
+    auto found = edge_attack_now(s, n, c);
+    if (!found && settings_.skip_unchanged) remember_failure(ring_failures_, s, n);
+    return found;
+  }
+
+  std::optional<Candidate> edge_attack_now(Vertex s, Vertex n, Cell c) {
     const int most = std::clamp(settings_.max_edge_ring, 3, static_cast<int>(kMaxStarRing) - 1);
     const auto star = edge_star(view_, s, n, c, static_cast<std::size_t>(most + 1));
     if (!star || static_cast<int>(star->cells.size()) > most) return std::nullopt;
@@ -1255,15 +1273,17 @@ class Swapper3D {
     const TetQuality quality = [choice](const Point& a, const Point& b, const Point& c, const Point& d) {
       return tet_quality(choice, a, b, c, d);
     };
-    // The root's two tets are among those removed: beating them beats the old tets' worst.
-    const FaceRemovalProblem problem{u, w, points, sandwich->tree, quality,
-                                     improvement_threshold(worst_of(sandwich->cells[0]))};
+    // No choice can beat less than the worst tet of the tree; the one made must beat its own.
+    double tree_worst = std::numeric_limits<double>::infinity();
+    for (const auto& cells : sandwich->cells) tree_worst = std::min(tree_worst, worst_of(cells));
+    const FaceRemovalProblem problem{u, w, points, sandwich->tree, quality, improvement_threshold(tree_worst)};
     const auto best = best_face_removal(problem);
     if (!best) return std::nullopt;
     Candidate out{{}, {}, best->faces.size() == 1 ? SwapKind::two_three : SwapKind::multi_face, Model{}, best->worst};
     for (int i : best->faces) {
       for (Cell old : sandwich->cells[static_cast<std::size_t>(i)]) out.old.push_back(old);
     }
+    if (!improves(worst_of_cells(std::span<const Cell>(out.old)), best->worst)) return std::nullopt;
     for (const auto& e : best->edges) {
       out.next.push_back({sandwich->w, sandwich->u, sandwich->vertices[static_cast<std::size_t>(e[0])],
                           sandwich->vertices[static_cast<std::size_t>(e[1])]});
@@ -1273,7 +1293,9 @@ class Swapper3D {
 
   View& view_;
   Swap3DSettings settings_;
-  std::vector<Cell> last_made_;  // the last swap's new tets
+  // The attack's new tets still live: those of its swap and of the recursion after it (attacking_).
+  std::vector<Cell> made_;
+  bool attacking_ = false;
   std::uint32_t deadline_countdown_ = 0;  // deadline_due's count of tries
   std::vector<Face> pending_;
   EntityValues<Cell, double, CellIndexOf> quality_;  // quality_of's memory, live tets only (NaN: not known)
