@@ -167,6 +167,7 @@ class Swapper3D {
         last_failure_(0, FaceIndexOf{&view}),
         born_(0, CellIndexOf{&view}),
         attack_failed_(0, CellIndexOf{&view}),
+        removal_failed_(0, FaceIndexOf{&view}),
         start_order_(0, FaceIndexOf{&view}),
         held_(0, FaceIndexOf{&view}),
         wants_(0, FaceIndexOf{&view}) {}
@@ -1262,7 +1263,30 @@ class Swapper3D {
     return ring_candidate(*star, tets == 2 ? SwapKind::two_two : SwapKind::boundary_edge, *boundary);
   }
 
+  // The face's best multi-face removal, if it improves. All it reads are tets holding u or w
+  // (sandwich_walk.hpp), so its failure stands while neither is touched and the face's tets
+  // were born by then (a face made since has a newer one).
   std::optional<Candidate> face_attack(Face f) {
+    const Tick failed = settings_.skip_unchanged ? removal_failed_.get(f) : 0;
+    if (failed > 0 && face_removal_unchanged(f, failed)) return std::nullopt;
+    auto found = face_attack_now(f);
+    if (!found && settings_.skip_unchanged) removal_failed_.set(f, clock_.now());
+    return found;
+  }
+
+  bool face_removal_unchanged(Face f, Tick failed) const {
+    const auto cells = view_.face_cells(f);
+    for (std::size_t side = 0; side < 2; ++side) {
+      const Cell c = cells[side];
+      if (!view_.is_cell(c)) return true;  // on the boundary: nothing to remove, then as now
+      if (born_.get(c) > failed) return false;
+      const Vertex apex = view_.cell_vertices(c)[static_cast<std::size_t>(index_in(view_.cell_faces(c), f))];
+      if (clock_.touched_after(apex, failed)) return false;
+    }
+    return true;
+  }
+
+  std::optional<Candidate> face_attack_now(Face f) {
     const auto sandwich = sandwich_of(view_, f, kMaxRemovedFaces);
     if (!sandwich) return std::nullopt;
     std::vector<Point> points;
@@ -1309,6 +1333,7 @@ class Swapper3D {
   // id is reused, and record() sets it then: only live tets' are read.
   EntityValues<Cell, Tick, CellIndexOf> born_;
   EntityValues<Cell, Tick, CellIndexOf> attack_failed_;  // when each tet's attack last failed (0: never)
+  EntityValues<Face, Tick, FaceIndexOf> removal_failed_;  // when each face's multi-face removal last failed
   bool decided_by_its_tets_ = false;  // try_face_now's failure was decided by its face's two tets
   // Holding back (start_pass): each starting face's place in the pass's start list, which
   // are held back, the pass's queue while it holds some, and the tick the pass started at.
