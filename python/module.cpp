@@ -61,8 +61,13 @@ void check_signals() {
 
 py::tuple swap(const Points& points, const Indices& cells, std::optional<Indices> regions, const std::string& criteria,
                std::optional<py::function> measure, bool minimize, bool recursion, bool edge_swap, bool boundary_mutable,
-               int max_edge_ring, std::optional<unsigned> threads, std::size_t patch_cells, const std::string& stats) {
+               int max_edge_ring, bool attack, std::optional<double> only_worse_than, std::optional<double> time_limit,
+               std::optional<unsigned> threads, std::size_t patch_cells, const std::string& stats) {
   if (threads && *threads == 0) throw py::value_error("threads must be at least 1 (or None: the serial kernel)");
+  if (max_edge_ring < 3 || max_edge_ring > 32) throw py::value_error("max_edge_ring must be between 3 and 32");
+  if (only_worse_than && !(*only_worse_than > 0 && *only_worse_than < 90))
+    throw py::value_error("only_worse_than must be above 0 and below 90 (degrees)");
+  if (time_limit && !(*time_limit > 0)) throw py::value_error("time_limit must be above 0 (seconds)");
   if (stats != "basic" && stats != "full") throw py::value_error("stats must be \"basic\" or \"full\", not \"" + stats + "\"");
   if (cells.ndim() != 2 || (cells.shape(1) != 3 && cells.shape(1) != 4))
     throw py::value_error("cells must be an (m, 3) array of triangles or an (m, 4) array of tetrahedra");
@@ -82,6 +87,9 @@ py::tuple swap(const Points& points, const Indices& cells, std::optional<Indices
   options.edge_swapping = edge_swap;
   options.boundary_mutable = boundary_mutable;
   options.max_edge_ring = max_edge_ring;
+  options.attack = attack;
+  options.only_worse_than_deg = only_worse_than;
+  options.time_limit_seconds = time_limit;
   options.threads = threads.value_or(0);
   options.patch_cells = patch_cells;
   options.statistics = stats == "full" ? quality::Statistics::full : quality::Statistics::basic;
@@ -121,7 +129,9 @@ PYBIND11_MODULE(_meshswap, m) {
   m.attr("REGION_NAMES") = region_names;
   m.def("swap", &meshswap::python::swap, py::arg("points"), py::arg("cells"), py::arg("regions"), py::arg("criteria"),
         py::arg("measure"), py::arg("minimize"), py::arg("recursion"), py::arg("edge_swap"), py::arg("boundary_mutable"),
-        py::arg("max_edge_ring"), py::arg("threads"), py::arg("patch_cells"), py::arg("stats"),
+        py::arg("max_edge_ring"), py::arg("attack"), py::arg("only_worse_than"), py::arg("time_limit"),
+        py::arg("threads"), py::arg("patch_cells"), py::arg("stats"),
         "swap(points, cells, regions, criteria, measure, minimize, recursion, edge_swap, boundary_mutable, "
-        "max_edge_ring, threads, patch_cells, stats) -> (cells, regions, report_json, reoriented_cells)");
+        "max_edge_ring, attack, only_worse_than, time_limit, threads, patch_cells, stats) -> "
+        "(cells, regions, report_json, reoriented_cells)");
 }

@@ -31,8 +31,8 @@ class Result:
 
 
 def swap(points, cells, *, regions=None, criterion="delaunay", minimize=False, recursion=True,
-         edge_swap=True, boundary_mutable=False, max_edge_ring=7, threads=None, patch_cells=None,
-         stats="basic"):
+         edge_swap=True, boundary_mutable=False, max_edge_ring=32, attack=True, only_worse_than=None,
+         time_limit=None, threads=None, patch_cells=None, stats="basic"):
     """Swaps the mesh (points (n, 2) or (n, 3); cells (m, 3) or (m, 4)) until nothing improves it.
 
     criterion: "delaunay", "max-min-sine", "min-max-angle", a comma-separated list or a list of
@@ -43,6 +43,12 @@ def swap(points, cells, *, regions=None, criterion="delaunay", minimize=False, r
     interfaces between regions are kept (in 3D with boundary_mutable, coplanar boundary faces
     of one flat side may be reconnected). Inverted cells are re-oriented first and counted in
     report["reoriented_cells"].
+    max_edge_ring: 3D, edge swaps of at most this many tets (3..32). attack: 3D quality
+    criteria, once the face passes find nothing, attack the bad tets (a dihedral under 23.6 or
+    over 156.4 degrees) by edge swaps and multi-face removal (False: `--no-attack`).
+    only_worse_than: 3D, degrees; work only around tets with a dihedral under it or over 180
+    minus it (`--only-worse-than`). time_limit: 3D, seconds; stop swapping then, the cells whole
+    (report["steps"][i]["time_limit_hit"]; `--time-limit`).
     threads: 3D, swap by rounds of patches on this many threads (`meshswap swap --threads`):
     the same cells for any number; None, the serial kernel. patch_cells: the patches' size
     (None: 32768 tets, fewer blocks where the cells are long). A callable measure is called
@@ -58,8 +64,8 @@ def swap(points, cells, *, regions=None, criterion="delaunay", minimize=False, r
     regions = None if regions is None else numpy.asarray(regions, dtype=numpy.int64).ravel()
     out_cells, out_regions, report_json, reoriented = _meshswap.swap(
         numpy.asarray(points, dtype=numpy.float64), numpy.asarray(cells, dtype=numpy.int64), regions,
-        criterion, measure, minimize, recursion, edge_swap, boundary_mutable, max_edge_ring, threads,
-        patch_cells or 0, stats)
+        criterion, measure, minimize, recursion, edge_swap, boundary_mutable, max_edge_ring, attack,
+        only_worse_than, time_limit, threads, patch_cells or 0, stats)
     report = json.loads(report_json)
     report["reoriented_cells"] = reoriented
     return Result(out_cells, out_regions, report)

@@ -88,12 +88,57 @@ def test_threads_give_the_command_lines_cells_for_any_count(cube, tmp_path):
     for threads in (1, 2, 3):
         result = meshswap.swap(mesh.points, tets, criterion="delaunay,max-min-sine", threads=threads, patch_cells=100)
         assert numpy.array_equal(result.cells, cells_of(expected, "tetra")), threads
-    by_thread = meshswap.swap(mesh.points, tets, criterion=max_min_dihedral_sine, threads=2, patch_cells=100)
-    alone = meshswap.swap(mesh.points, tets, criterion=max_min_dihedral_sine, threads=1, patch_cells=100)
+    # A measure in Python costs ~10-100 us a call, and the attack on the bad tets calls it for
+    # every tet it considers: a smaller cube and a measure of few numpy calls.
+    small_path = tmp_path / "small.vtk"
+    run("generate", "random-cube", str(small_path), "--points", "120", "--seed", "5")
+    small = meshio.read(small_path)
+    small_tets = cells_of(small, "tetra")
+    by_thread = meshswap.swap(small.points, small_tets, criterion=volume_length_quality, threads=2, patch_cells=100)
+    alone = meshswap.swap(small.points, small_tets, criterion=volume_length_quality, threads=1, patch_cells=100)
     assert by_thread.report["swaps"] > 0
     assert numpy.array_equal(by_thread.cells, alone.cells)
     with pytest.raises(ValueError, match="threads"):
         meshswap.swap(mesh.points, tets, threads=0)
+
+
+def test_attack_options_give_the_command_lines_cells(cube, tmp_path):
+    """attack=False, only_worse_than and max_edge_ring as `--no-attack`, `--only-worse-than`
+    and `--max-edge-ring`; out-of-range values are ValueErrors naming the option."""
+    mesh = meshio.read(cube)
+    tets = cells_of(mesh, "tetra")
+    for kwargs, flags in (({"attack": False}, ["--no-attack"]),
+                          ({"only_worse_than": 15.0}, ["--only-worse-than", "15"]),
+                          ({"max_edge_ring": 5}, ["--max-edge-ring", "5"])):
+        result = meshswap.swap(mesh.points, tets, criterion="max-min-sine", **kwargs)
+        expected = command_line_swap(cube, tmp_path, "--criterion", "max-min-sine", *flags)
+        assert numpy.array_equal(result.cells, cells_of(expected, "tetra")), kwargs
+    kinds = meshswap.swap(mesh.points, tets, criterion="max-min-sine", attack=False).report["steps"][0]["by_kind"]
+    assert not any(kind.startswith("multi-face") for kind in kinds)
+    for kwargs, name in (({"only_worse_than": 90}, "only_worse_than"), ({"time_limit": 0}, "time_limit"),
+                         ({"max_edge_ring": 33}, "max_edge_ring")):
+        with pytest.raises(ValueError, match=name):
+            meshswap.swap(mesh.points, tets, criterion="max-min-sine", **kwargs)
+
+
+def test_a_time_limit_stops_with_whole_cells(tmp_path):
+    """A swap stopped at its time limit says so in its report; its cells are positive and fill
+    the volume the input did."""
+    path = tmp_path / "big.vtk"
+    run("generate", "random-cube", str(path), "--points", "20000")
+    mesh = meshio.read(path)
+    tets = cells_of(mesh, "tetra")
+    result = meshswap.swap(mesh.points, tets, criterion="max-min-sine", time_limit=0.01)
+    assert result.report["steps"][0]["time_limit_hit"]
+    volumes = signed_volumes(mesh.points, result.cells)
+    assert (volumes > 0).all()
+    assert volumes.sum() == pytest.approx(signed_volumes(mesh.points, tets).sum(), rel=1e-12)
+
+
+def volume_length_quality(cell):
+    """The tet's volume over its squared edge lengths' sum to the power 3/2 (0 for a flat tet)."""
+    edges = cell[[1, 2, 3, 2, 3, 3]] - cell[[0, 0, 0, 1, 1, 2]]
+    return numpy.dot(numpy.cross(edges[0], edges[1]), edges[2]) / (edges * edges).sum() ** 1.5
 
 
 def max_min_dihedral_sine(cell):
