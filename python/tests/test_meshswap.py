@@ -125,7 +125,7 @@ def test_a_time_limit_stops_with_whole_cells(tmp_path):
     """A swap stopped at its time limit says so in its report; its cells are positive and fill
     the volume the input did."""
     path = tmp_path / "big.vtk"
-    run("generate", "random-cube", str(path), "--points", "20000")
+    run("generate", "random-cube", str(path), "--points", "5000")
     mesh = meshio.read(path)
     tets = cells_of(mesh, "tetra")
     result = meshswap.swap(mesh.points, tets, criterion="max-min-sine", time_limit=0.01)

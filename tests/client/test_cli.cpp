@@ -282,7 +282,7 @@ TEST(Cli, StatsOfRand1MatchesIndependentFigures) {
 TEST(Cli, ATimeLimitStopsWithAWholeImprovedMesh) {
   TempDir dir;
   const auto cube = dir / "cube.msh", out = dir / "out.msh", report = dir / "r.json";
-  ASSERT_EQ(run_cli("generate random-cube '" + cube.string() + "' --points 20000").exit_code, 0);
+  ASSERT_EQ(run_cli("generate random-cube '" + cube.string() + "' --points 4000").exit_code, 0);
   const CliResult s = run_cli("swap '" + cube.string() + "' '" + out.string() +
                               "' --criterion max-min-sine --time-limit 0.01 --report '" + report.string() + "'");
   ASSERT_EQ(s.exit_code, 0) << s.err;

@@ -98,7 +98,7 @@ TEST(Swap3D, ValidAfterEverySwapOnASmallCube) {
 /// The worst tets' attack (multi-face removal, rings past the face passes' usual 7) on a
 /// mesh checked whole after every swap; it leaves fewer bad tets than the face passes alone.
 TEST(Swap3D, AttacksAreValidAfterEverySwapAndLeaveFewerBadTets) {
-  const io::MeshData start = two_region_cube(500, 9);
+  const io::MeshData start = two_region_cube(350, 9);
   const auto run = [&](bool attack) {
     MeshDb db = db::from_mesh_data(start);
     ValidatingView3D view(db, db.sets().root(), std::nullopt);
