@@ -29,6 +29,12 @@
 // until a swap touches them; a Delaunay sweep after the first tries only the faces left
 // wanting a swap); which swaps happen, and in which order, never depends on that
 // (test_swap3d_skipping.cpp).
+//
+// With the quality criteria and recursion, once the face passes find nothing, the bad tets
+// are attacked (see "the worst tets, attacked" below): each by the best of its six edges' swaps
+// (rings of up to max_edge_ring tets) and its four faces' multi-face removals
+// (sandwich_walk.hpp, face_removal.hpp); then the face passes run again, until neither finds
+// anything.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
