@@ -18,6 +18,12 @@ typename V::Face face_opposite(const V& view, typename V::Cell c, typename V::Ve
   return view.cell_faces(c)[static_cast<std::size_t>(index_in(view.cell_vertices(c), x))];
 }
 
+/// The vertex of cell c opposite its face f.
+template <SwapView3D V>
+typename V::Vertex vertex_opposite(const V& view, typename V::Cell c, typename V::Face f) {
+  return view.cell_vertices(c)[static_cast<std::size_t>(index_in(view.cell_faces(c), f))];
+}
+
 template <SwapView3D V>
 typename V::Cell across(const V& view, typename V::Face f, typename V::Cell c) {
   const auto cells = view.face_cells(f);

@@ -87,13 +87,14 @@ class FaceRemovalSearch {
   std::vector<std::array<EdgeChoice, 3>> choice_;
 };
 
-// G's boundary, k = |G| + 2 edges, passes each of its vertices once.
+// G's boundary (|G| + 2 edges, as for any set of faces connected across edges without a
+// cycle) passes each of its vertices once.
 bool boundary_is_simple(const FaceRemovalChoice& c) {
   std::vector<int> starts;
   starts.reserve(c.edges.size());
   for (const auto& e : c.edges) starts.push_back(e[0]);
   std::sort(starts.begin(), starts.end());
-  return std::adjacent_find(starts.begin(), starts.end()) == starts.end() && c.edges.size() == c.faces.size() + 2;
+  return std::adjacent_find(starts.begin(), starts.end()) == starts.end();
 }
 
 }  // namespace

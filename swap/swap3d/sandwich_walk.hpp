@@ -50,7 +50,8 @@ class SandwichWalk {
     const auto sides = view_.face_cells(f);
     if (!view_.is_cell(sides[0]) || !view_.is_cell(sides[1]) || !removable(f)) return std::nullopt;
     if (!(view_.cell_region(sides[0]) == view_.cell_region(sides[1]))) return std::nullopt;
-    const Vertex a = apex(sides[0], f), b = apex(sides[1], f);
+    const Vertex a = walk_detail::vertex_opposite(view_, sides[0], f);
+    const Vertex b = walk_detail::vertex_opposite(view_, sides[1], f);
     const bool a_is_u = view_.input_order(a) < view_.input_order(b);
     const Cell above = a_is_u ? sides[0] : sides[1], below = a_is_u ? sides[1] : sides[0];
     out_.u = a_is_u ? a : b;
@@ -62,11 +63,6 @@ class SandwichWalk {
   }
 
  private:
-  // The face's opposite vertex in cell c.
-  Vertex apex(Cell c, Face f) const {
-    return view_.cell_vertices(c)[static_cast<std::size_t>(index_in(view_.cell_faces(c), f))];
-  }
-
   // The face of `above` opposite u, ordered so that (t_0, t_1, t_2, u) is positive.
   std::array<Vertex, 3> base_of(Cell above, Vertex u) const {
     const auto cv = view_.cell_vertices(above);

@@ -44,6 +44,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <queue>
 #include <span>
 #include <string>
 #include <type_traits>
@@ -106,7 +107,7 @@ struct Swap3DResult {
   /// This is how the paper's and the reference tool's swap counts add up (see the README).
   std::size_t flips = 0;
   std::size_t passes = 0;
-  std::map<std::string, std::size_t> by_kind;  // "2-3", "3-2", "2-2", "4-4", "edge-N", "bdry-edge-N"
+  std::map<std::string, std::size_t> by_kind;  // "2-3", "3-2", "2-2", "4-4", "edge-N", "bdry-edge-N", "multi-face-M"
   bool pass_limit_hit = false;
   bool deadline_hit = false;
 };
@@ -114,7 +115,8 @@ struct Swap3DResult {
 /// What a swap was; with the number of old tets it names the report's kind and counts flips.
 enum class SwapKind { two_three, three_two, two_two, four_four, edge, boundary_edge, multi_face };
 
-/// "2-3", "3-2", "2-2", "4-4", "edge-N", "bdry-edge-N" (N: the old tets).
+/// "2-3", "3-2", "2-2", "4-4", "edge-N", "bdry-edge-N" (N: the old tets), "multi-face-M" (M: the
+/// faces removed, half the old tets).
 inline std::string kind_name(SwapKind kind, std::size_t old_tets) {
   switch (kind) {
     case SwapKind::two_three: return "2-3";
@@ -974,8 +976,7 @@ class Swapper3D {
   }
 
   std::size_t try_ring_swap_now(const Star& star, SwapKind kind, Model boundary) {
-    const int n = static_cast<int>(star.ring.size());
-    if (n < 3 || static_cast<int>(star.cells.size()) > settings_.max_edge_ring) return 0;
+    if (static_cast<int>(star.cells.size()) > settings_.max_edge_ring) return 0;
     const auto found = ring_candidate(star, kind, boundary);
     return found ? apply_candidate(*found) : 0;
   }
@@ -1002,12 +1003,8 @@ class Swapper3D {
     if (n < 3) return std::nullopt;
     FixedVector<Point, kMaxStarRing> ring;
     for (Vertex x : star.ring) ring.push_back(at(x));
-    const CriterionChoice choice = settings_.choice;
-    const TetQuality quality = [choice](const Point& a, const Point& b, const Point& c, const Point& d) {
-      return tet_quality(choice, a, b, c, d);
-    };
     // Only a triangulation that improves on the old tets is of use: the answer, if any, does.
-    const auto best = best_ring_triangulation(at(star.s), at(star.n), ring, quality,
+    const auto best = best_ring_triangulation(at(star.s), at(star.n), ring, quality_function(),
                                               n <= 7 ? RingMethod::table : RingMethod::dynamic_programming,
                                               improvement_threshold(worst_of_cells(star.cells)));
     if (!best) return std::nullopt;
@@ -1016,6 +1013,14 @@ class Swapper3D {
                   best->worst};
     for (Cell c : star.cells) out.old.push_back(c);
     return out;
+  }
+
+  // The criterion's tet quality, for the searches over configurations (edge_ring.hpp,
+  // face_removal.hpp).
+  TetQuality quality_function() const {
+    return [choice = settings_.choice](const Point& a, const Point& b, const Point& c, const Point& d) {
+      return tet_quality(choice, a, b, c, d);
+    };
   }
 
   double worst_of_cells(std::span<const Cell> cells) {
@@ -1123,9 +1128,9 @@ class Swapper3D {
   }
 
   // ---- the worst tets, attacked (Stellar's order) --------------------------------------------
-  // Once the face passes find nothing, each tet below attack_below is attacked, worst first
-  // (ties by its vertices' input places): of the swaps of its six edges (rings of up to
-  // attack_edge_ring tets; boundary edges when the boundary is mutable) and the multi-face
+  // Once the face passes find nothing, each bad tet (is_bad) is attacked, worst first (ties by
+  // its vertices' input places): of the swaps of its six edges (rings of up to max_edge_ring
+  // tets; boundary edges when the boundary is mutable) and the multi-face
   // removals of its four faces (sandwich_walk.hpp), the one whose worst new tet is best is
   // made, if it beats the old tets' worst. Its new tets below the bound join the queue. Edges
   // and faces are taken in the order of the tet's vertices' input places and the first of
@@ -1152,20 +1157,19 @@ class Swapper3D {
 
   void attack_worst_tets() {
     touched_complete_ = false;  // the next pass must not hold faces by touched_, which misses the attack's
-    std::vector<Attack> heap;
+    std::vector<Attack> bad;
     for (Face f : view_.faces_in_scope()) {
       for (Cell c : view_.face_cells(f)) {
-        if (view_.is_cell(c) && is_bad(c)) heap.push_back({quality_of(c), key_of(c), f});
+        if (view_.is_cell(c) && is_bad(c)) bad.push_back({quality_of(c), key_of(c), f});
       }
     }
-    std::sort(heap.begin(), heap.end(), std::greater<>());  // worst last; a tet's entries side by side
-    heap.erase(std::unique(heap.begin(), heap.end(), [](const Attack& a, const Attack& b) { return a.key == b.key; }),
-               heap.end());
-    std::make_heap(heap.begin(), heap.end(), std::greater<>());
-    while (!heap.empty() && !deadline_due()) {
-      std::pop_heap(heap.begin(), heap.end(), std::greater<>());
-      const Attack a = heap.back();
-      heap.pop_back();
+    std::sort(bad.begin(), bad.end(), std::greater<>());  // a tet's entries side by side
+    bad.erase(std::unique(bad.begin(), bad.end(), [](const Attack& a, const Attack& b) { return a.key == b.key; }),
+              bad.end());
+    std::priority_queue<Attack, std::vector<Attack>, std::greater<>> queue(std::greater<>(), std::move(bad));
+    while (!queue.empty() && !deadline_due()) {
+      const Attack a = queue.top();
+      queue.pop();
       const auto c = tet_of(a);
       if (!c || attack_known_to_fail(*c)) continue;
       const auto best = best_attack(*c);
@@ -1180,9 +1184,7 @@ class Swapper3D {
         continue;
       }
       for (Cell made : made_) {  // the new tets still here; the bad ones join the queue
-        if (!is_bad(made)) continue;
-        heap.push_back({quality_of(made), key_of(made), view_.cell_faces(made)[0]});
-        std::push_heap(heap.begin(), heap.end(), std::greater<>());
+        if (is_bad(made)) queue.push({quality_of(made), key_of(made), view_.cell_faces(made)[0]});
       }
     }
   }
@@ -1198,8 +1200,7 @@ class Swapper3D {
       if (clock_.touched_after(x, failed)) return false;
     }
     for (Face f : view_.cell_faces(c)) {
-      const auto sides = view_.face_cells(f);
-      const Cell other = sides[0] == c ? sides[1] : sides[0];
+      const Cell other = walk_detail::across(view_, f, c);
       if (!view_.is_cell(other)) continue;
       for (Vertex x : view_.cell_vertices(other)) {
         if (clock_.touched_after(x, failed)) return false;
@@ -1255,9 +1256,8 @@ class Swapper3D {
   }
 
   std::optional<Candidate> edge_attack_now(Vertex s, Vertex n, Cell c) {
-    const int most = std::clamp(settings_.max_edge_ring, 3, static_cast<int>(kMaxStarRing) - 1);
-    const auto star = edge_star(view_, s, n, c, static_cast<std::size_t>(most + 1));
-    if (!star || static_cast<int>(star->cells.size()) > most) return std::nullopt;
+    const auto star = star_of(s, n, c);
+    if (!star || static_cast<int>(star->cells.size()) > settings_.max_edge_ring) return std::nullopt;
     const std::size_t tets = star->cells.size();
     if (star->closed) {
       if (!uniform(*star)) return std::nullopt;
@@ -1286,8 +1286,7 @@ class Swapper3D {
       const Cell c = cells[side];
       if (!view_.is_cell(c)) return true;  // on the boundary: nothing to remove, then as now
       if (born_.get(c) > failed) return false;
-      const Vertex apex = view_.cell_vertices(c)[static_cast<std::size_t>(index_in(view_.cell_faces(c), f))];
-      if (clock_.touched_after(apex, failed)) return false;
+      if (clock_.touched_after(walk_detail::vertex_opposite(view_, c, f), failed)) return false;
     }
     return true;
   }
@@ -1299,10 +1298,7 @@ class Swapper3D {
     points.reserve(sandwich->vertices.size());
     for (Vertex x : sandwich->vertices) points.push_back(at(x));
     const Point u = at(sandwich->u), w = at(sandwich->w);
-    const CriterionChoice choice = settings_.choice;
-    const TetQuality quality = [choice](const Point& a, const Point& b, const Point& c, const Point& d) {
-      return tet_quality(choice, a, b, c, d);
-    };
+    const TetQuality quality = quality_function();
     // No choice can beat less than the worst tet of the tree; the one made must beat its own.
     double tree_worst = std::numeric_limits<double>::infinity();
     for (const auto& cells : sandwich->cells) tree_worst = std::min(tree_worst, worst_of(cells));
