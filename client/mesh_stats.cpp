@@ -60,8 +60,8 @@ void write_quality_json(JsonWriter& j, const quality::QualitySummary& q) {
   j.key("angle_bins").begin_array();
   for (std::size_t n : q.angle_bins) j.value(std::uint64_t{n});
   j.end_array();
-  j.key("cells_min_below_10").value(std::uint64_t{q.cells_min_below_10});
-  j.key("cells_max_above_160").value(std::uint64_t{q.cells_max_above_160});
+  j.key("cells_min_below_10").value(std::uint64_t{q.cells_min_below_10()});
+  j.key("cells_max_above_160").value(std::uint64_t{q.cells_max_above_160()});
   j.key("mean_min_sine").value(q.mean_min_sine);
   j.key("cells_min_below").begin_object();
   for (std::size_t i = 0; i < quality::kSmallAngleCounts.size(); ++i) {

@@ -105,10 +105,10 @@ int main(int argc, char** argv) {
   };
   row("min dihedral (deg)", before.min_angle_deg, after_swap.min_angle_deg, after_exude.min_angle_deg, "%12.2f ");
   row("max dihedral (deg)", before.max_angle_deg, after_swap.max_angle_deg, after_exude.max_angle_deg, "%12.2f ");
-  row("tets under 10 deg", double(before.cells_min_below_10), double(after_swap.cells_min_below_10),
-      double(after_exude.cells_min_below_10), "%12.0f ");
-  row("tets over 160 deg", double(before.cells_max_above_160), double(after_swap.cells_max_above_160),
-      double(after_exude.cells_max_above_160), "%12.0f ");
+  row("tets under 10 deg", double(before.cells_min_below_10()), double(after_swap.cells_min_below_10()),
+      double(after_exude.cells_min_below_10()), "%12.0f ");
+  row("tets over 160 deg", double(before.cells_max_above_160()), double(after_swap.cells_max_above_160()),
+      double(after_exude.cells_max_above_160()), "%12.0f ");
   row("mean min sine", before.mean_min_sine, after_swap.mean_min_sine, after_exude.mean_min_sine, "%12.4f ");
   row("seconds", 0.0, swap_seconds, exude_seconds, "%12.3f ");
   if (!valid(swapped) || !valid(exuded)) return std::fprintf(stderr, "cgal_swap_c3t3: a complex is not valid\n"), 1;

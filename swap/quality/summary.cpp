@@ -72,8 +72,6 @@ class AngleTally {
   void add_extremes(double lo, double hi, double min_sine) {
     s_.min_angle_deg = std::min(s_.min_angle_deg, lo);
     s_.max_angle_deg = std::max(s_.max_angle_deg, hi);
-    s_.cells_min_below_10 += lo < 10.0;
-    s_.cells_max_above_160 += hi > 160.0;
     for (std::size_t i = 0; i < kSmallAngleCounts.size(); ++i) s_.cells_min_below[i] += lo < kSmallAngleCounts[i];
     for (std::size_t i = 0; i < kLargeAngleCounts.size(); ++i) s_.cells_max_above[i] += hi > kLargeAngleCounts[i];
     sum_min_sine_ += min_sine;

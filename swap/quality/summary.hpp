@@ -21,14 +21,17 @@ struct QualitySummary {
   std::size_t cells;
   double min_angle_deg, max_angle_deg;  // over all angles
   std::array<std::size_t, 18> angle_bins;  // bin k: [10k, 10k + 10) degrees; bin 17 holds 180
-  std::size_t cells_min_below_10;          // cells whose smallest angle is < 10 degrees (= cells_min_below[1])
-  std::size_t cells_max_above_160;         // cells whose largest angle is > 160 degrees (= cells_max_above[1])
   std::array<std::size_t, 4> cells_min_below;  // cells whose smallest angle is < kSmallAngleCounts[i]
   std::array<std::size_t, 3> cells_max_above;  // cells whose largest angle is > kLargeAngleCounts[i]
   double mean_min_sine;                    // mean over cells of the min sine of its angles
   std::optional<std::size_t> non_delaunay_facets;  // interior facets, each once (see delaunay.hpp);
                                                    // counted by Statistics::full only
+
+  /// The counts users quote most: cells with an angle under 10 degrees, over 160.
+  std::size_t cells_min_below_10() const { return cells_min_below[1]; }
+  std::size_t cells_max_above_160() const { return cells_max_above[1]; }
 };
+static_assert(kSmallAngleCounts[1] == 10 && kLargeAngleCounts[1] == 160);
 
 /// basic: the angles, one pass over the cells. full: also the non-Delaunay facets, which
 /// matches every facet with its neighbour and tests each interior one (about as long again).

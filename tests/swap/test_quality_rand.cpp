@@ -68,8 +68,8 @@ TEST(QualityRand1, MatchesIndependentFigures) {
   EXPECT_EQ(s.cells, 5104u);
   EXPECT_NEAR(s.min_angle_deg, 0.3224, 1e-3);
   EXPECT_NEAR(s.max_angle_deg, 178.9667, 1e-3);
-  EXPECT_EQ(s.cells_min_below_10, 724u);
-  EXPECT_EQ(s.cells_max_above_160, 654u);
+  EXPECT_EQ(s.cells_min_below_10(), 724u);
+  EXPECT_EQ(s.cells_max_above_160(), 654u);
   EXPECT_NEAR(s.mean_min_sine, 0.391, 1e-3);
   EXPECT_EQ(std::accumulate(s.angle_bins.begin(), s.angle_bins.end(), std::size_t{0}), 6u * 5104);
 }
@@ -104,8 +104,8 @@ TEST(QualityRand2, MatchesIndependentFigures) {
   const QualitySummary s = summarize_quality(3, m->xyz, m->cells);
   EXPECT_NEAR(s.min_angle_deg, 0.1019, 1e-3);
   EXPECT_NEAR(s.max_angle_deg, 179.8353, 1e-3);
-  EXPECT_EQ(s.cells_min_below_10, 6124u);
-  EXPECT_EQ(s.cells_max_above_160, 5674u);
+  EXPECT_EQ(s.cells_min_below_10(), 6124u);
+  EXPECT_EQ(s.cells_max_above_160(), 5674u);
   EXPECT_NEAR(s.mean_min_sine, 0.328, 1e-3);
 }
 

@@ -31,7 +31,7 @@ TEST(QualitySummary, EquilateralPairBinsAllSixAnglesAt60) {
   EXPECT_NEAR(s.min_angle_deg, 60.0, 1e-12);
   EXPECT_NEAR(s.max_angle_deg, 60.0, 1e-12);
   EXPECT_NEAR(s.mean_min_sine, h, 1e-15);
-  EXPECT_EQ(s.cells_min_below_10, 0u);
+  EXPECT_EQ(s.cells_min_below_10(), 0u);
   EXPECT_EQ(s.non_delaunay_facets, 0u);
 }
 
@@ -77,8 +77,8 @@ TEST(QualitySummary, CubeIn5Tets) {
 TEST(QualitySummary, NearlyFlatTetIsCountedAsBadBothWays) {
   FlatMesh m{3, {0, 0, 0, 1, 0, 0, 0, 1, 0, 0.3, 0.3, 1e-9}, {0, 1, 2, 3}};
   const QualitySummary s = summarize(m);
-  EXPECT_EQ(s.cells_min_below_10, 1u);
-  EXPECT_EQ(s.cells_max_above_160, 1u);
+  EXPECT_EQ(s.cells_min_below_10(), 1u);
+  EXPECT_EQ(s.cells_max_above_160(), 1u);
   EXPECT_EQ(s.angle_bins[0], 3u);
   EXPECT_EQ(s.angle_bins[17], 3u);
   EXPECT_LT(s.mean_min_sine, 1e-8);

@@ -17,8 +17,8 @@ QualitySummary sample(std::size_t cells, std::size_t non_delaunay) {
   s.max_angle_deg = 178.9667;
   s.angle_bins[0] = 1234;
   s.angle_bins[17] = 5;
-  s.cells_min_below_10 = 724;
-  s.cells_max_above_160 = 654;
+  s.cells_min_below[1] = 724;
+  s.cells_max_above[1] = 654;
   s.mean_min_sine = 0.391;
   s.non_delaunay_facets = non_delaunay;
   return s;

@@ -188,8 +188,8 @@ TEST(Swap3D, Rand1ReachesTheReferenceQuality) {
   const io::MeshData end = db::to_mesh_data(db);
   const quality::QualitySummary q = quality::summarize_quality(3, end.xyz, end.cells);
   // The reference tool's output (../shared/data/README.md): 101, 98, 0.552.
-  EXPECT_LE(q.cells_min_below_10, 101u);
-  EXPECT_LE(q.cells_max_above_160, 98u);
+  EXPECT_LE(q.cells_min_below_10(), 101u);
+  EXPECT_LE(q.cells_max_above_160(), 98u);
   EXPECT_GE(q.mean_min_sine, 0.552);
   EXPECT_EQ(end.vertex_count(), start.vertex_count());
   expect_same_volumes(region_volumes(start), region_volumes(end));
@@ -213,8 +213,8 @@ TEST(Swap3D, Rand2ReachesTheReferenceQuality) {
   expect_same_volumes(face_areas(start), face_areas(end));
   const quality::QualitySummary after = quality::summarize_quality(3, end.xyz, end.cells);
   // The reference tool's output (../shared/data/README.md): 381, 330, 0.556.
-  EXPECT_LE(after.cells_min_below_10, 381u);
-  EXPECT_LE(after.cells_max_above_160, 330u);
+  EXPECT_LE(after.cells_min_below_10(), 381u);
+  EXPECT_LE(after.cells_max_above_160(), 330u);
   EXPECT_GE(after.mean_min_sine, 0.556);
 }
 
