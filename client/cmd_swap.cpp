@@ -175,7 +175,7 @@ int run_swap(int argc, char** argv) {
   plan.max_edge_ring = static_cast<int>(args.number("max-edge-ring", 32, 3, 32));
   plan.attack_worst = !args.has("no-attack");
   plan.only_worse_than_deg = args.real_between("only-worse-than", 0.0, 90.0);
-  const std::optional<double> time_limit = args.real_between("time-limit", 0.0, 1e9);
+  plan.time_limit_seconds = args.real_between("time-limit", 0.0, 1e9);
   if (args.has("block-faces")) plan.faces_per_block = args.number("block-faces", 0, 0, std::uint64_t{1} << 40);
   if (auto threads = args.value("threads")) {
     plan.threads = *threads == "all" ? available_cores() : static_cast<unsigned>(args.number("threads", 1, 1, 1024));
@@ -221,10 +221,6 @@ int run_swap(int argc, char** argv) {
   if (*format != io::OutputFormat::by_extension) target.save_options = std::string("format=") + io::output_format_name(*format);
   show_step("measuring " + in);
   const MeshStats before = compute_stats(loaded.db, statistics);
-  if (time_limit) {
-    plan.deadline = std::chrono::steady_clock::now() +
-                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(*time_limit));
-  }
   SwapRun run;
   MeshStats after;
   if (in_cgal && *linkage != Linkage::remote) {

@@ -24,7 +24,15 @@ SwapStep swap_step_2d(View& view, const SwapPlan& plan, swap::Criterion c, const
   return {c, r.passes, r.swaps, r.swaps, {}, false};
 }
 
-inline swap::Swap3DSettings settings_3d(const SwapPlan& plan, swap::Criterion c) {
+/// When a run started at `start` must stop (plan.time_limit_seconds), if it must.
+using Deadline = std::optional<std::chrono::steady_clock::time_point>;
+inline Deadline deadline_of(const SwapPlan& plan, std::chrono::steady_clock::time_point start) {
+  if (!plan.time_limit_seconds) return std::nullopt;
+  return start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                     std::chrono::duration<double>(*plan.time_limit_seconds));
+}
+
+inline swap::Swap3DSettings settings_3d(const SwapPlan& plan, swap::Criterion c, Deadline deadline = std::nullopt) {
   swap::Swap3DSettings settings;
   settings.choice = {c, plan.user};
   settings.recursion = plan.recursion;
@@ -33,7 +41,7 @@ inline swap::Swap3DSettings settings_3d(const SwapPlan& plan, swap::Criterion c)
   settings.max_edge_ring = plan.max_edge_ring;
   settings.attack_worst = plan.attack_worst;
   if (plan.only_worse_than_deg) settings.only_below_sine = std::sin(*plan.only_worse_than_deg * std::numbers::pi / 180.0);
-  settings.deadline = plan.deadline;
+  settings.deadline = deadline;
   if (plan.faces_per_block) {
     settings.faces_per_block = *plan.faces_per_block;
     settings.blocked_from_faces = 0;
@@ -59,8 +67,9 @@ inline SwapStep step_of(swap::Criterion c, const swap::Swap3DResult& r) {
 inline bool stopped_at_deadline(const SwapRun& run) { return !run.steps.empty() && run.steps.back().deadline_hit; }
 
 template <typename View>
-SwapStep swap_step_3d(View& view, const SwapPlan& plan, swap::Criterion c, const ProgressReport& progress) {
-  swap::Swapper3D<View> swapper(view, settings_3d(plan, c));
+SwapStep swap_step_3d(View& view, const SwapPlan& plan, swap::Criterion c, Deadline deadline,
+                      const ProgressReport& progress) {
+  swap::Swapper3D<View> swapper(view, settings_3d(plan, c, deadline));
   return step_of(c, swapper.swap_all([&](const swap::Swap3DResult& so_far) {
     if (progress) progress(c, so_far.passes, so_far.swaps);
   }));
@@ -72,7 +81,7 @@ SwapStep swap_step_3d(View& view, const SwapPlan& plan, swap::Criterion c, const
 /// cells too long for them: PatchRounds::cuts) runs on the view itself, with the serial
 /// kernel, and the mesh is read again for the next one.
 template <typename View>
-void run_in_patches(View& view, const SwapPlan& plan, const ProgressReport& progress, SwapRun& run) {
+void run_in_patches(View& view, const SwapPlan& plan, Deadline deadline, const ProgressReport& progress, SwapRun& run) {
   const swap::PatchSettings patches = patch_settings(plan);
   std::optional<swap::ViewSoup<View>> soup;
   std::optional<swap::PatchRounds> rounds;
@@ -88,14 +97,14 @@ void run_in_patches(View& view, const SwapPlan& plan, const ProgressReport& prog
     }
     if (rounds && rounds->cuts()) {
       run.steps.push_back(step_of(c, rounds->swap_all(
-                                         settings_3d(plan, c), [&](const swap::SwapLog& log) { soup->make(log); },
+                                         settings_3d(plan, c, deadline), [&](const swap::SwapLog& log) { soup->make(log); },
                                          [&](const swap::Swap3DResult& so_far) {
                                            if (progress) progress(c, so_far.passes, so_far.swaps);
                                          })));
     } else {
       rounds.reset();
       soup.reset();
-      run.steps.push_back(swap_step_3d(view, plan, c, progress));
+      run.steps.push_back(swap_step_3d(view, plan, c, deadline, progress));
     }
     run.steps.back().seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
   }
@@ -113,10 +122,11 @@ template <int Dim, typename Make>
 SwapRun run_plan_in(const SwapPlan& plan, Make make, const ProgressReport& progress) {
   SwapRun run;
   const auto start = std::chrono::steady_clock::now();
+  const Deadline deadline = deadline_of(plan, start);
   auto view = make();
   if constexpr (Dim == 3) {
     if (plan.threads > 0) {
-      run_in_patches(view, plan, progress, run);
+      run_in_patches(view, plan, deadline, progress, run);
       finish(view);
       run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       return run;
@@ -128,7 +138,7 @@ SwapRun run_plan_in(const SwapPlan& plan, Make make, const ProgressReport& progr
     if constexpr (Dim == 2) {
       run.steps.push_back(swap_step_2d(view, plan, c, progress));
     } else {
-      run.steps.push_back(swap_step_3d(view, plan, c, progress));
+      run.steps.push_back(swap_step_3d(view, plan, c, deadline, progress));
     }
     run.steps.back().seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
   }

@@ -2,7 +2,6 @@
 // Running a list of swap criteria over a whole mesh, on the embedded database's own view (the
 // native linkage) or through the IDL's interfaces (bypass, glue, remote: views/api_views.hpp),
 // timing the swapping alone.
-#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -25,8 +24,9 @@ struct SwapPlan {
   int max_edge_ring = 32;                   // 3D
   bool attack_worst = true;                 // 3D quality criteria: attack the worst tets (Swap3DSettings)
   std::optional<double> only_worse_than_deg;  // 3D: work only around tets with a dihedral under it (or over 180 - it)
-  /// 3D: stop swapping when this time has come (each swap whole), the steps after it not run.
-  std::optional<std::chrono::steady_clock::time_point> deadline;
+  /// 3D: stop swapping this long after the run starts (each swap whole), the steps after it
+  /// not run.
+  std::optional<double> time_limit_seconds;
   /// 3D worst-first passes: blocks of about this many faces, in meshes of any size (0: one
   /// block); unset: Swap3DSettings' default (blocks only in large meshes).
   std::optional<std::size_t> faces_per_block;

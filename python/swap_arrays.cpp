@@ -1,6 +1,5 @@
 #include "swap_arrays.hpp"
 
-#include <chrono>
 #include <set>
 #include <utility>
 
@@ -55,10 +54,7 @@ cli::SwapPlan plan_of(const ArraySwapOptions& o) {
   plan.max_edge_ring = o.max_edge_ring;
   plan.attack_worst = o.attack;
   plan.only_worse_than_deg = o.only_worse_than_deg;
-  if (o.time_limit_seconds) {  // from now: the swap starts next
-    plan.deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                           std::chrono::duration<double>(*o.time_limit_seconds));
-  }
+  plan.time_limit_seconds = o.time_limit_seconds;
   plan.threads = o.threads;
   if (o.patch_cells > 0) plan.cells_per_patch = o.patch_cells;
   return plan;

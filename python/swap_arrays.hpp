@@ -23,7 +23,7 @@ struct ArraySwapOptions {
   int max_edge_ring = 32;        // 3D
   bool attack = true;            // 3D quality criteria: attack the bad tets (cli::SwapPlan::attack_worst)
   std::optional<double> only_worse_than_deg;  // 3D (cli::SwapPlan)
-  std::optional<double> time_limit_seconds;   // 3D: the swap stops after this long (cli::SwapPlan::deadline)
+  std::optional<double> time_limit_seconds;   // 3D: the swap stops after this long (cli::SwapPlan)
   /// 3D: 0, the serial kernel; N > 0, rounds of patches on N threads (cli::SwapPlan).
   unsigned threads = 0;
   std::size_t patch_cells = 0;  // with threads: patches of about this many tets (0: the default)
