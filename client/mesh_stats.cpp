@@ -1,5 +1,6 @@
 #include "mesh_stats.hpp"
 
+#include <array>
 #include <map>
 
 #include "cli_args.hpp"
@@ -52,6 +53,19 @@ std::string stats_text(const std::string& title, const MeshStats& s) {
   return out + quality::format_quality_table(s.quality, nullptr);
 }
 
+namespace {
+
+/// {"5": n, "10": n, ...}: each count under the name of its angle.
+template <std::size_t N>
+void write_counts_by_angle(JsonWriter& j, const char* key, const std::array<double, N>& angles,
+                           const std::array<std::size_t, N>& counts) {
+  j.key(key).begin_object();
+  for (std::size_t i = 0; i < N; ++i) j.key(std::to_string(static_cast<int>(angles[i]))).value(std::uint64_t{counts[i]});
+  j.end_object();
+}
+
+}  // namespace
+
 void write_quality_json(JsonWriter& j, const quality::QualitySummary& q) {
   j.begin_object();
   j.key("cells").value(std::uint64_t{q.cells});
@@ -63,16 +77,8 @@ void write_quality_json(JsonWriter& j, const quality::QualitySummary& q) {
   j.key("cells_min_below_10").value(std::uint64_t{q.cells_min_below_10()});
   j.key("cells_max_above_160").value(std::uint64_t{q.cells_max_above_160()});
   j.key("mean_min_sine").value(q.mean_min_sine);
-  j.key("cells_min_below").begin_object();
-  for (std::size_t i = 0; i < quality::kSmallAngleCounts.size(); ++i) {
-    j.key(std::to_string(static_cast<int>(quality::kSmallAngleCounts[i]))).value(std::uint64_t{q.cells_min_below[i]});
-  }
-  j.end_object();
-  j.key("cells_max_above").begin_object();
-  for (std::size_t i = 0; i < quality::kLargeAngleCounts.size(); ++i) {
-    j.key(std::to_string(static_cast<int>(quality::kLargeAngleCounts[i]))).value(std::uint64_t{q.cells_max_above[i]});
-  }
-  j.end_object();
+  write_counts_by_angle(j, "cells_min_below", quality::kSmallAngleCounts, q.cells_min_below);
+  write_counts_by_angle(j, "cells_max_above", quality::kLargeAngleCounts, q.cells_max_above);
   if (q.non_delaunay_facets) j.key("non_delaunay_facets").value(std::uint64_t{*q.non_delaunay_facets});
   j.end_object();
 }

@@ -1,8 +1,8 @@
 #include "parallel/patch_rounds.hpp"
 
-#include <chrono>
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <exception>
 #include <memory>
 #include <thread>

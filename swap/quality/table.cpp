@@ -65,14 +65,14 @@ std::string format_quality_table(const QualitySummary& before, const QualitySumm
   t.row(cells, [](S s) { return count_text(s.cells); });
   t.row("min " + angle + " (deg)", [](S s) { return fixed_text(s.min_angle_deg); });
   t.row("max " + angle + " (deg)", [](S s) { return fixed_text(s.max_angle_deg); });
-  for (std::size_t i = 0; i < kSmallAngleCounts.size(); ++i) {
-    t.row(cells + " with min < " + std::to_string(static_cast<int>(kSmallAngleCounts[i])) + " deg",
-          [i](S s) { return count_text(s.cells_min_below[i]); });
-  }
-  for (std::size_t i = 0; i < kLargeAngleCounts.size(); ++i) {
-    t.row(cells + " with max > " + std::to_string(static_cast<int>(kLargeAngleCounts[i])) + " deg",
-          [i](S s) { return count_text(s.cells_max_above[i]); });
-  }
+  const auto counts_by_angle = [&](const char* which, const auto& angles, auto counts) {
+    for (std::size_t i = 0; i < angles.size(); ++i) {
+      t.row(cells + " with " + which + std::to_string(static_cast<int>(angles[i])) + " deg",
+            [i, counts](S s) { return count_text((s.*counts)[i]); });
+    }
+  };
+  counts_by_angle("min < ", kSmallAngleCounts, &QualitySummary::cells_min_below);
+  counts_by_angle("max > ", kLargeAngleCounts, &QualitySummary::cells_max_above);
   t.row("mean min sine", [](S s) { return fixed_text(s.mean_min_sine); });
   if (before.non_delaunay_facets && (!after || after->non_delaunay_facets))
     t.row("non-Delaunay facets", [](S s) { return count_text(*s.non_delaunay_facets); });
