@@ -172,7 +172,7 @@ int run_swap(int argc, char** argv) {
   plan.recursion = !args.has("no-recursion");
   plan.edge_swapping = !args.has("no-edge-swap");
   plan.boundary_mutable = args.has("boundary-mutable");
-  plan.max_edge_ring = static_cast<int>(args.number("max-edge-ring", 32, 3, 32));
+  plan.max_edge_ring = static_cast<int>(args.number("max-edge-ring", swap::kMaxEdgeRing, 3, swap::kMaxEdgeRing));
   plan.attack_worst = !args.has("no-attack");
   plan.only_worse_than_deg = args.real_between("only-worse-than", 0.0, 90.0);
   plan.time_limit_seconds = args.real_between("time-limit", 0.0, 1e9);

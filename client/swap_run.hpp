@@ -11,6 +11,7 @@
 
 #include "criteria/criterion.hpp"
 #include "db/mesh_db.hpp"
+#include "swap3d/edge_star.hpp"
 #include "views/api_mesh.hpp"
 
 namespace meshswap::cli {
@@ -21,7 +22,7 @@ struct SwapPlan {
   const swap::QualMeasure* user = nullptr;  // for Criterion::user
   bool edge_swapping = true;                // 3D
   bool boundary_mutable = false;            // 3D
-  int max_edge_ring = 32;                   // 3D
+  int max_edge_ring = swap::kMaxEdgeRing;   // 3D
   bool attack_worst = true;                 // 3D quality criteria: attack the worst tets (Swap3DSettings)
   std::optional<double> only_worse_than_deg;  // 3D: work only around tets with a dihedral under it (or over 180 - it)
   /// 3D: stop swapping this long after the run starts (each swap whole), the steps after it

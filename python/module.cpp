@@ -64,7 +64,8 @@ py::tuple swap(const Points& points, const Indices& cells, std::optional<Indices
                int max_edge_ring, bool attack, std::optional<double> only_worse_than, std::optional<double> time_limit,
                std::optional<unsigned> threads, std::size_t patch_cells, const std::string& stats) {
   if (threads && *threads == 0) throw py::value_error("threads must be at least 1 (or None: the serial kernel)");
-  if (max_edge_ring < 3 || max_edge_ring > 32) throw py::value_error("max_edge_ring must be between 3 and 32");
+  if (max_edge_ring < 3 || max_edge_ring > swap::kMaxEdgeRing)
+    throw py::value_error("max_edge_ring must be between 3 and " + std::to_string(swap::kMaxEdgeRing));
   if (only_worse_than && !(*only_worse_than > 0 && *only_worse_than < 90))
     throw py::value_error("only_worse_than must be above 0 and below 90 (degrees)");
   if (time_limit && !(*time_limit > 0)) throw py::value_error("time_limit must be above 0 (seconds)");

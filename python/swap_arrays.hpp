@@ -11,6 +11,7 @@
 
 #include "criteria/criterion.hpp"
 #include "quality/summary.hpp"
+#include "swap3d/edge_star.hpp"
 
 namespace meshswap::python {
 
@@ -20,7 +21,7 @@ struct ArraySwapOptions {
   bool recursion = true;
   bool edge_swapping = true;     // 3D
   bool boundary_mutable = false;  // 3D
-  int max_edge_ring = 32;        // 3D
+  int max_edge_ring = swap::kMaxEdgeRing;  // 3D
   bool attack = true;            // 3D quality criteria: attack the bad tets (cli::SwapPlan::attack_worst)
   std::optional<double> only_worse_than_deg;  // 3D (cli::SwapPlan)
   std::optional<double> time_limit_seconds;   // 3D: the swap stops after this long (cli::SwapPlan)

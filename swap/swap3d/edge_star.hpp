@@ -19,6 +19,8 @@ namespace meshswap::swap {
 /// The longest ring ever walked: past 32 ring vertices nothing is ever swapped (33: an open
 /// ring of a boundary edge in 32 tets).
 inline constexpr std::size_t kMaxStarRing = 33;
+/// The most tets an edge swap may replace (--max-edge-ring's largest value and default).
+inline constexpr int kMaxEdgeRing = static_cast<int>(kMaxStarRing) - 1;
 
 template <typename Vertex, typename Cell, typename Face>
 struct EdgeStar {

@@ -75,7 +75,7 @@ struct Swap3DSettings {
   bool recursion = true;
   bool edge_swapping = true;    // setEdgeSwapping
   bool boundary_mutable = false;  // setBdryMutable
-  int max_edge_ring = 32;         // edge swaps of at most this many tets (3..32)
+  int max_edge_ring = kMaxEdgeRing;  // edge swaps of at most this many tets (3..kMaxEdgeRing)
   /// Quality criteria with recursion: once the face passes find nothing, the bad tets are
   /// attacked (Stellar's order), worst first, each by the best of its six edges' swaps and its
   /// four faces' multi-face removals. Bad: a dihedral angle whose sine is below
