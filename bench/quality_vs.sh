@@ -66,13 +66,12 @@ else
   echo "gmsh not found: the CAD meshes skipped" >&2
 fi
 
-# row MESH TOOL TIME FILE [INPUT_FILE]: one table row from `meshswap stats --json FILE`,
-# and a note when the output's vertices or regions differ from the input's.
+# row MESH TOOL TIME FILE [INPUT_JSON]: one table row from `meshswap stats --json FILE`,
+# and a note when the output's vertices or regions differ from the input's (its stats JSON).
 row() {
-  local json ref=""
+  local json
   json=$("$meshswap" stats "$4" --json 2>> "$out/logs/stats.log")
-  [[ $# -ge 5 ]] && ref=$("$meshswap" stats "$5" --json 2> /dev/null)
-  "$py" - "$1" "$2" "$3" "$json" "$ref" <<'EOF'
+  "$py" - "$1" "$2" "$3" "$json" "${5:-}" <<'EOF'
 import json, sys
 mesh, tool, time, js, ref = sys.argv[1:]
 d = json.loads(js); q = d["quality"]
@@ -96,9 +95,26 @@ timed() {
   /usr/bin/time -f %e -o "$tf" "$@" > "$log" 2>&1
 }
 
+# through_tetgen_files TOOL KEY CONVERT_OPTS -- CMD...: the input (in, name, input_json of
+# the loop below) written as KEY/NAME.node/.ele in OUT, CMD run there on it (it writes
+# NAME.1.node/.ele), the result read back as NAME-KEY.vtk and put in the table as TOOL.
+through_tetgen_files() {
+  local tool=$1 key=$2 opts=$3; shift 4
+  local dir=$out/$key
+  # shellcheck disable=SC2086
+  "${convert[@]}" to-tetgen "$in" "$dir/$name" $opts
+  rm -f "$dir/$name".1.*
+  if (cd "$dir" && timed "$out/logs/$name-$key.log" "$out/logs/$name-$key.time" "$@"); then
+    "${convert[@]}" from-tetgen "$dir/$name.1" "$out/$name-$key.vtk"
+    rows+=("$(row "$name" "$tool" "$(cat "$out/logs/$name-$key.time")" "$out/$name-$key.vtk" "$input_json" \
+      2>> "$out/logs/notes")")
+  else rows+=("| $name | $tool | failed (logs/$name-$key.log) | | | | | | |"); fi
+}
+
 rows=()
 for in in "${inputs[@]}"; do
   name=$(basename "${in%.*}")
+  input_json=$("$meshswap" stats "$in" --json 2> /dev/null)
   rows+=("$(row "$name" input "—" "$in")")
 
   # meshswap: Delaunay, then max-min sine, boundary mutable.
@@ -106,33 +122,18 @@ for in in "${inputs[@]}"; do
   if timed "$out/logs/$name-meshswap.log" "$out/logs/$name-meshswap.time" \
       "$meshswap" swap "$in" "$res" --criterion delaunay,max-min-sine --boundary-mutable \
       "${meshswap_opts[@]}"; then
-    rows+=("$(row "$name" meshswap "$(cat "$out/logs/$name-meshswap.time")" "$res" "$in" \
+    rows+=("$(row "$name" meshswap "$(cat "$out/logs/$name-meshswap.time")" "$res" "$input_json" \
       2>> "$out/logs/notes")")
   else rows+=("| $name | meshswap | failed (logs/$name-meshswap.log) | | | | | | |"); fi
 
-  # Stellar, swaps only: reads NAME.node/.ele, writes NAME.1.node/.ele.
+  # Stellar, swaps only.
   if [[ -n $stellar ]]; then
-    "${convert[@]}" to-tetgen "$in" "$out/stellar/$name"
-    rm -f "$out/stellar/$name".1.*
-    if (cd "$out/stellar" && timed "$out/logs/$name-stellar.log" \
-        "$out/logs/$name-stellar.time" "$stellar" -s "$here/stellar-swaps-only.cfg" "$name"); then
-      "${convert[@]}" from-tetgen "$out/stellar/$name.1" "$out/$name-stellar.vtk"
-      rows+=("$(row "$name" "Stellar swaps" "$(cat "$out/logs/$name-stellar.time")" \
-        "$out/$name-stellar.vtk" "$in" 2>> "$out/logs/notes")")
-    else rows+=("| $name | Stellar swaps | failed (logs/$name-stellar.log) | | | | | | |"); fi
+    through_tetgen_files "Stellar swaps" stellar "" -- "$stellar" -s "$here/stellar-swaps-only.cfg" "$name"
   fi
-
   # TetGen: reconstruct (-r) NAME.node/.ele/.face (boundary and interface facets kept, -Y),
-  # no Steiner points (-S0), flips only (-O9/1); writes NAME.1.node/.ele.
+  # no Steiner points (-S0), flips only (-O9/1).
   if [[ -n $tetgen ]]; then
-    "${convert[@]}" to-tetgen "$in" "$out/tetgen/$name" --faces
-    rm -f "$out/tetgen/$name".1.*
-    if (cd "$out/tetgen" && timed "$out/logs/$name-tetgen.log" "$out/logs/$name-tetgen.time" \
-        "$tetgen" -rqYS0O9/1 "$name.ele"); then
-      "${convert[@]}" from-tetgen "$out/tetgen/$name.1" "$out/$name-tetgen.vtk"
-      rows+=("$(row "$name" "TetGen -rqYS0O9/1" "$(cat "$out/logs/$name-tetgen.time")" \
-        "$out/$name-tetgen.vtk" "$in" 2>> "$out/logs/notes")")
-    else rows+=("| $name | TetGen -rqYS0O9/1 | failed (logs/$name-tetgen.log) | | | | | | |"); fi
+    through_tetgen_files "TetGen -rqYS0O9/1" tetgen --faces -- "$tetgen" -rqYS0O9/1 "$name.ele"
   fi
 done
 
