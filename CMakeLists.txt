@@ -26,6 +26,9 @@ add_subdirectory(swap)
 add_subdirectory(generated)
 add_subdirectory(server)
 add_subdirectory(client)
+if(MESHSWAP_MPI)
+  add_subdirectory(mpi)
+endif()
 add_subdirectory(examples)
 # The Python module (python/); not in the sanitized build (an instrumented module would need
 # the sanitizer's runtime preloaded into the interpreter).

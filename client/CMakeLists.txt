@@ -14,6 +14,7 @@ add_library(meshswap_cli STATIC
   cmd_generate.cpp
   cmd_stats.cpp
   cmd_swap.cpp
+  failure.cpp
   degrade.cpp
   json_writer.cpp
   linkage.cpp
@@ -21,6 +22,7 @@ add_library(meshswap_cli STATIC
   mesh_stats.cpp
   remote_run.cpp
   spawned_server.cpp
+  swap_options.cpp
   swap_report.cpp
   swap_run.cpp
   terminal_steps.cpp

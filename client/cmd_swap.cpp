@@ -18,6 +18,7 @@
 #include "mesh_stats.hpp"
 #include "quality/table.hpp"
 #include "remote_run.hpp"
+#include "swap_options.hpp"
 #include "swap_report.hpp"
 #include "terminal_steps.hpp"
 #include "swap_run.hpp"
@@ -130,57 +131,28 @@ void check_report_path(const std::filesystem::path& file) {
     throw io::MeshFileError(file, "cannot create a file in directory '" + dir.string() + "': " + std::strerror(errno));
 }
 
-/// OUT's format when --format is not given: a .msh keeps the version of a .msh input (2.x in,
-/// 2.2 out: what older tools and meshio read best), else the extension's (.msh: 4.1).
-io::OutputFormat default_output_format(const std::filesystem::path& out, const io::ReadReport& read) {
-  if (out.extension() == ".msh" && read.msh_version.starts_with("2")) return io::OutputFormat::msh22;
-  return io::OutputFormat::by_extension;
-}
-
 }  // namespace
 
 int run_swap(int argc, char** argv) {
-  ParsedArgs args(argc, argv, 2, {{"criterion", true},
-                                         {"no-recursion", false},
-                                         {"no-edge-swap", false},
-                                         {"boundary-mutable", false},
-                                         {"max-edge-ring", true},
-                                         {"no-attack", false},
-                                         {"only-worse-than", true},
-                                         {"time-limit", true},
-                                         {"block-faces", true},
-                                         {"threads", true},
-                                         {"patch-cells", true},
-                                         {"report", true},
-                                         {"stats", true},
-                                         {"linkage", true},
-                                         {"call-pattern", true},
-                                         {"connect", true},
-                                         {"spawn-server", false},
-                                         {"count-calls", false},
-                                         {"format", true},
-                                         {"db", true},
-                                         {"help", false}});
+  std::vector<OptionSpec> options = swap_plan_options();
+  options.insert(options.end(), {{"report", true},
+                                 {"stats", true},
+                                 {"linkage", true},
+                                 {"call-pattern", true},
+                                 {"connect", true},
+                                 {"spawn-server", false},
+                                 {"count-calls", false},
+                                 {"format", true},
+                                 {"db", true},
+                                 {"help", false}});
+  ParsedArgs args(argc, argv, 2, options);
   if (args.has("help")) {
     std::cout << kSwapHelp;
     return kOk;
   }
   args.expect_positional(2, "IN and OUT (see meshswap swap --help)");
   const std::string in = args.positional()[0], out = args.positional()[1];
-  SwapPlan plan;
-  plan.criteria = parse_criteria(args.value("criterion").value_or("delaunay"));
-  plan.recursion = !args.has("no-recursion");
-  plan.edge_swapping = !args.has("no-edge-swap");
-  plan.boundary_mutable = args.has("boundary-mutable");
-  plan.max_edge_ring = static_cast<int>(args.number("max-edge-ring", swap::kMaxEdgeRing, 3, swap::kMaxEdgeRing));
-  plan.attack_worst = !args.has("no-attack");
-  plan.only_worse_than_deg = args.real_between("only-worse-than", 0.0, 90.0);
-  plan.time_limit_seconds = args.real_between("time-limit", 0.0, 1e9);
-  if (args.has("block-faces")) plan.faces_per_block = args.number("block-faces", 0, 0, std::uint64_t{1} << 40);
-  if (auto threads = args.value("threads")) {
-    plan.threads = *threads == "all" ? available_cores() : static_cast<unsigned>(args.number("threads", 1, 1, 1024));
-  }
-  if (args.has("patch-cells")) plan.cells_per_patch = args.number("patch-cells", 0, 0, std::uint64_t{1} << 40);
+  const SwapPlan plan = swap_plan_of(args);
 
   const auto linkage = parse_linkage(args.value("linkage").value_or("native"));
   if (!linkage) throw UsageError("unknown linkage '" + *args.value("linkage") + "' (native, bypass, glue, remote)");

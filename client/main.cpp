@@ -5,11 +5,7 @@
 
 #include "cli_args.hpp"
 #include "commands.hpp"
-#include "terminal_steps.hpp"
-#include "db/error.hpp"
-#include "io/mesh_io.hpp"
-#include "remote_run.hpp"
-#include "runtime/api_error.hpp"
+#include "failure.hpp"
 #include "support/huge_page_heap.hpp"
 
 namespace {
@@ -44,37 +40,6 @@ int dispatch(int argc, char** argv) {
   throw UsageError("unknown command '" + command + "'");
 }
 
-/// The exception being handled, said on stderr (after the line of a step shown on the
-/// terminal is cleared); returns its exit code.
-int failed() {
-  using namespace meshswap;
-  cli::clear_step();
-  try {
-    throw;
-  } catch (const cli::UsageError& e) {
-    std::cerr << "meshswap: " << e.what() << "\n";
-    return cli::kUsage;
-  } catch (const io::MeshFileError& e) {
-    std::cerr << "meshswap: " << e.what() << "\n";
-    return cli::kBadInput;
-  } catch (const db::DbError& e) {
-    std::cerr << "meshswap: " << e.what() << "\n";
-    return cli::kBadInput;
-  } catch (const glue::ApiError& e) {  // the mesh server refused a call (a bad file, say)
-    std::cerr << "meshswap: " << e.what() << "\n";
-    return cli::kBadInput;
-  } catch (const glue::PeerGone& e) {
-    std::cerr << "meshswap: the mesh server went away: " << e.what() << "\n";
-    return cli::kServerGone;
-  } catch (const cli::ServerUnreachable& e) {
-    std::cerr << "meshswap: " << e.what() << "\n";
-    return cli::kServerGone;
-  } catch (const std::exception& e) {
-    std::cerr << "meshswap: internal error: " << e.what() << "\n";
-    return cli::kInternalError;
-  }
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -82,6 +47,6 @@ int main(int argc, char** argv) {
   try {
     return dispatch(argc, argv);
   } catch (...) {
-    return failed();
+    return meshswap::cli::exit_code_of_failure("meshswap");
   }
 }

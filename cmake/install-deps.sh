@@ -11,6 +11,7 @@ packages=(
   libexpat1-dev zlib1g-dev        # the .vtu reader: expat for its XML, zlib for its compressed arrays
   python3 python3-numpy python3-matplotlib python3-meshio   # meshio: the corpus test
   python3-dev pybind11-dev python3-pytest                   # the Python module (python/) and its tests
+  libopenmpi-dev openmpi-bin libtrilinos-zoltan-dev         # meshswap-mpi (mpi/): Open MPI, Zoltan
   valgrind time
   clang libclang-rt-14-dev llvm   # the sanitized build (preset sanitize): clang, its sanitizer and
                                   # libFuzzer runtimes, llvm-symbolizer for readable reports

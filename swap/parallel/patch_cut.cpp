@@ -12,11 +12,9 @@ std::uint32_t patch_blocks_per_axis(std::size_t cells, std::size_t cells_per_pat
   return static_cast<std::uint32_t>(std::clamp(n, 1.0, 256.0));
 }
 
-std::uint32_t blocks_cells_fit(const TetSoup& soup, const PatchBox& box) {
-  if (soup.cell_count() == 0) return 1;
+std::vector<float> cell_extents(const TetSoup& soup, const PatchBox& box) {
   std::array<double, 3> side{};
   for (int a = 0; a < 3; ++a) side[a] = box.hi[a] - box.lo[a];
-  // Each cell's longest extent, as a part of the box's side along that axis.
   std::vector<float> extent(soup.cell_count());
   for (std::size_t c = 0; c < soup.cell_count(); ++c) {
     double most = 0;
@@ -30,10 +28,20 @@ std::uint32_t blocks_cells_fit(const TetSoup& soup, const PatchBox& box) {
     }
     extent[c] = static_cast<float>(most);
   }
+  return extent;
+}
+
+std::uint32_t blocks_for_extent(float p99) {
+  if (!(p99 > 0)) return 1;
+  return static_cast<std::uint32_t>(std::clamp(1.0 / (kBlockPerCell * p99), 1.0, 256.0));
+}
+
+std::uint32_t blocks_cells_fit(const TetSoup& soup, const PatchBox& box) {
+  if (soup.cell_count() == 0) return 1;
+  std::vector<float> extent = cell_extents(soup, box);
   const auto p99 = extent.begin() + static_cast<std::ptrdiff_t>(extent.size() * 99 / 100);
   std::nth_element(extent.begin(), p99, extent.end());
-  if (!(*p99 > 0)) return 1;
-  return static_cast<std::uint32_t>(std::clamp(1.0 / (kBlockPerCell * *p99), 1.0, 256.0));
+  return blocks_for_extent(*p99);
 }
 
 int cut_quarters(std::size_t round) {

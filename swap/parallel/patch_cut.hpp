@@ -46,6 +46,11 @@ std::uint32_t patch_blocks_per_axis(std::size_t cells, std::size_t cells_per_pat
 /// every swap for another round: such a soup is better swapped as one patch.
 inline constexpr double kBlockPerCell = 10;
 std::uint32_t blocks_cells_fit(const TetSoup& soup, const PatchBox& box);
+/// blocks_cells_fit's two halves, for a soup held in parts: each cell's longest extent along
+/// an axis, as a part of the box's side along it; and the blocks for the 99th percentile of
+/// the whole soup's extents (the element at place size * 99 / 100 in rising order).
+std::vector<float> cell_extents(const TetSoup& soup, const PatchBox& box);
+std::uint32_t blocks_for_extent(float p99);
 
 /// The cells in play in a round whose faces with an `unsettled` vertex (by soup vertex) are
 /// to be tried, or every cell where `unsettled` is empty: those with two vertices next to an

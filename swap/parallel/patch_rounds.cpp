@@ -175,6 +175,13 @@ class PatchRounds::Round {
   bool any_unsettled_ = false;
 };
 
+std::vector<std::uint8_t> PatchRounds::swap_round(const TetSoup& soup, const PatchCut& cut,
+                                                  std::span<const std::uint8_t> unsettled,
+                                                  const Swap3DSettings& settings, unsigned threads, TetSoup& next,
+                                                  std::uint64_t& next_id, const PatchSwaps& made, Swap3DResult& total) {
+  return Round(soup, cut, unsettled, settings).run(threads, next, next_id, made, total);
+}
+
 bool cuts_into_patches(std::size_t cells, const PatchSettings& patches) {
   return patch_blocks_per_axis(cells, patches.cells_per_patch) > 1;
 }
@@ -203,7 +210,7 @@ Swap3DResult PatchRounds::swap_all(const Swap3DSettings& settings, const PatchSw
     const auto in_play = cells_in_play(soup_, unsettled);
     const PatchCut cut =
         whole ? cut_soup(soup_, box_, 1, 0, in_play) : cut_soup(soup_, box_, n, cut_quarters(round), in_play);
-    unsettled = Round(soup_, cut, unsettled, settings).run(patches_.threads, spare_, next_id_, made, total);
+    unsettled = swap_round(soup_, cut, unsettled, settings, patches_.threads, spare_, next_id_, made, total);
     std::swap(soup_, spare_);
     ++total.passes;
     if (progress) progress(total);

@@ -22,8 +22,11 @@
 // scheduler adds would be used. The caller's thread hands each patch's swaps on, in order, as
 // soon as the patches before it are done, and swaps patches itself when none is ready.
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <optional>
+#include <span>
+#include <vector>
 
 #include "parallel/patch_cut.hpp"
 #include "parallel/swap_log.hpp"
@@ -64,6 +67,17 @@ class PatchRounds {
   /// each round. passes counts rounds.
   Swap3DResult swap_all(const Swap3DSettings& settings, const PatchSwaps& made,
                         const std::function<void(const Swap3DResult&)>& progress = {});
+
+  /// One round over `soup` as `cut` cuts it (its blocks' cells in play, the rest left alone):
+  /// every block swapped as a patch on `threads` threads, the faces with an `unsettled` vertex
+  /// in scope (all where it is empty). The next soup goes to `next`: the cells left alone,
+  /// then each block's; the cells made are named from next_id on, and the swaps go to `made`
+  /// in the blocks' order. Returns the vertices to try again (by soup vertex; empty: none).
+  /// swap_all's rounds, and a distributed swap's on each rank's part.
+  static std::vector<std::uint8_t> swap_round(const TetSoup& soup, const PatchCut& cut,
+                                              std::span<const std::uint8_t> unsettled,
+                                              const Swap3DSettings& settings, unsigned threads, TetSoup& next,
+                                              std::uint64_t& next_id, const PatchSwaps& made, Swap3DResult& total);
 
  private:
   struct Outcome;

@@ -1,0 +1,35 @@
+#pragma once
+// A tetrahedral MeshData (io/mesh_data.hpp) as the distributed swap's soup, and back: rank 0
+// reads the file into one, cuts its cells loose as the soup, and after the swap puts the
+// cells every rank gathered back into it to write.
+//
+//   soup model m   = models[m]: the regions and the model faces the mesh's cells and facets
+//                    are classified on (model_dims: 3 or 2)
+//   soup vertex v  = the mesh's vertex v (its place in the file: the kernel's order)
+//   cell face i    = opposite vertex i: its listed facet's model face, else the cell's region
+#include <array>
+#include <vector>
+
+#include "cell_record.hpp"
+#include "io/mesh_data.hpp"
+#include "parallel/tet_soup.hpp"
+
+namespace meshswap::mpi {
+
+struct MeshSoup {
+  std::vector<std::array<double, 3>> coords;  // the soup's coordinates (soup.coords views them)
+  std::vector<io::ModelRef> models;          // by soup model
+  swap::TetSoup soup;                        // the cells named 0, 1, 2 ... in the mesh's order
+};
+
+/// The soup of `mesh` (3D, valid). The mesh's cells and their classes are moved into the soup:
+/// the mesh keeps its vertices, facets, model and the rest, for mesh_with_cells.
+MeshSoup soup_of_mesh(io::MeshData& mesh);
+
+/// `mesh` (soup_of_mesh's remainder) with `cells` as its cells, in the rising order of their
+/// vertex tuples (the same file for the same cells, however they were gathered), and its
+/// facets read from the cells' face models: the ones it listed that are still there, in its
+/// order and vertex order, then the new ones, each once, as its first cell's face (outward).
+io::MeshData mesh_with_cells(io::MeshData mesh, std::vector<CellRecord> cells, const std::vector<io::ModelRef>& models);
+
+}  // namespace meshswap::mpi

@@ -1,0 +1,133 @@
+#include "mpi_swap.hpp"
+
+#include <chrono>
+#include <iostream>
+#include <string>
+
+#include "cell_record.hpp"
+#include "commands.hpp"
+#include "distributed_rounds.hpp"
+#include "failure.hpp"
+#include "mesh_loading.hpp"
+#include "mesh_soup.hpp"
+#include "mpi_comm.hpp"
+#include "plan_runner.hpp"
+#include "quality/table.hpp"
+#include "swap_options.hpp"
+
+namespace meshswap::mpi {
+
+namespace {
+
+constexpr int kRoot = 0;
+
+// What rank 0 holds from reading to writing: the mesh without its cells, the soup's models,
+// the quality before, OUT's format.
+struct RootState {
+  io::MeshData rest;
+  std::vector<io::ModelRef> models;
+  quality::QualitySummary before{};
+  io::OutputFormat format = io::OutputFormat::by_extension;
+};
+
+// Rank 0: reads IN into its soup. Every rank then holds the soup's coordinates, models'
+// dimensions and box, and rank 0 the cells; the others an empty part.
+struct Distributed {
+  std::vector<std::array<double, 3>> coords;
+  swap::TetSoup part;
+  swap::PatchBox box{};
+};
+
+void read_on_root(const MpiSwapJob& job, RootState& root, Distributed& d) {
+  io::check_output_format(job.out, job.format.value_or(io::OutputFormat::by_extension));  // before any work
+  io::ReadReport report;
+  io::MeshData mesh = io::read_mesh(job.in, &report);
+  std::cerr << cli::describe_read_report(job.in, report);
+  if (mesh.dim != 3) {
+    throw io::MeshFileError(job.in, "meshswap-mpi swaps tetrahedral meshes and this one is 2D (meshswap swap swaps it)");
+  }
+  root.format = job.format.value_or(cli::default_output_format(job.out, report));
+  root.before = quality::summarize_quality(3, mesh.xyz, mesh.cells, job.statistics);
+  MeshSoup soup = soup_of_mesh(mesh);
+  root.rest = std::move(mesh);
+  root.models = std::move(soup.models);
+  d.coords = std::move(soup.coords);
+  d.part = std::move(soup.soup);
+  d.part.coords = d.coords;
+  d.box = swap::box_of(d.part);
+}
+
+void share_coordinates(MPI_Comm comm, Distributed& d) {
+  broadcast(d.coords, kRoot, comm);
+  d.part.coords = d.coords;
+  broadcast(d.part.model_dims, kRoot, comm);
+  broadcast_bytes(&d.box, sizeof d.box, kRoot, comm);
+}
+
+cli::SwapRun swap_everywhere(MPI_Comm comm, const cli::SwapPlan& plan, Distributed& d, std::size_t& rounds) {
+  check(MPI_Barrier(comm), "MPI_Barrier");
+  cli::SwapRun run;
+  const auto start = std::chrono::steady_clock::now();
+  const cli::Deadline deadline = cli::deadline_of(plan, start);
+  DistributedRounds distributed(comm, d.part, d.box, cli::patch_settings(plan));
+  for (swap::Criterion c : plan.criteria) {
+    if (cli::stopped_at_deadline(run)) break;
+    const auto step_start = std::chrono::steady_clock::now();
+    run.steps.push_back(cli::step_of(c, distributed.swap_all(cli::settings_3d(plan, c, deadline))));
+    run.steps.back().seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
+  }
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  rounds = distributed.rounds();
+  return run;
+}
+
+std::vector<CellRecord> records_of(const swap::TetSoup& part) {
+  std::vector<CellRecord> records(part.cell_count());
+  for (std::size_t c = 0; c < records.size(); ++c) records[c] = record_of(part, c);
+  return records;
+}
+
+void write_on_root(const MpiSwapJob& job, RootState& root, std::vector<CellRecord> cells, const cli::SwapRun& run,
+                   int ranks, std::size_t rounds) {
+  const io::MeshData swapped = mesh_with_cells(std::move(root.rest), std::move(cells), root.models);
+  io::validate_mesh_data(swapped, job.out);
+  const quality::QualitySummary after = quality::summarize_quality(3, swapped.xyz, swapped.cells, job.statistics);
+  io::write_mesh(swapped, job.out, root.format);
+  std::cout << job.in.string() << " -> " << job.out.string() << ": " << run.swaps() << " swaps";
+  if (run.flips() != run.swaps()) std::cout << " (" << run.flips() << " as face flips)";
+  std::cout << " in " << run.seconds << " s on " << ranks << " ranks, " << rounds << " rounds";
+  for (const cli::SwapStep& s : run.steps) {
+    std::cout << "; " << swap::criterion_name(s.criterion) << " " << s.swaps << " in " << s.passes << " rounds";
+    for (const auto& [kind, n] : s.by_kind) std::cout << " " << kind << ":" << n;
+    if (s.deadline_hit) std::cout << " (stopped at the time limit)";
+  }
+  std::cout << "\n" << quality::format_quality_table(root.before, &after);
+}
+
+}  // namespace
+
+int run_mpi_swap(MPI_Comm comm, const MpiSwapJob& job) {
+  const int rank = rank_of(comm);
+  RootState root;
+  Distributed d;
+  std::int32_t code = cli::kOk;
+  if (rank == kRoot) {
+    try {
+      read_on_root(job, root, d);
+    } catch (...) {
+      code = cli::exit_code_of_failure("meshswap-mpi");
+    }
+  }
+  check(MPI_Bcast(&code, 1, MPI_INT32_T, kRoot, comm), "MPI_Bcast");
+  if (code != cli::kOk) return code;
+  share_coordinates(comm, d);
+
+  std::size_t rounds = 0;
+  const cli::SwapRun run = swap_everywhere(comm, job.plan, d, rounds);
+  std::vector<CellRecord> cells = gather_to(records_of(d.part), kRoot, comm);
+  d.part = {};
+  if (rank == kRoot) write_on_root(job, root, std::move(cells), run, size_of(comm), rounds);
+  return cli::kOk;
+}
+
+}  // namespace meshswap::mpi

@@ -1,0 +1,30 @@
+#pragma once
+// meshswap-mpi swap on more than one rank: rank 0 reads IN and cuts its cells loose as a soup
+// (mesh_soup.hpp), every rank gets the coordinates, the plan's criteria run one after the other
+// by DistributedRounds (the first round scatters the cells from rank 0 to their blocks'
+// ranks), and rank 0 gathers the cells, checks the mesh and writes OUT (a temporary file
+// renamed into place: a run that fails leaves no OUT).
+#include <mpi.h>
+
+#include <filesystem>
+#include <optional>
+
+#include "io/mesh_io.hpp"
+#include "quality/summary.hpp"
+#include "swap_run.hpp"
+
+namespace meshswap::mpi {
+
+struct MpiSwapJob {
+  std::filesystem::path in, out;
+  cli::SwapPlan plan;
+  std::optional<io::OutputFormat> format;  // unset: as meshswap swap chooses
+  quality::Statistics statistics = quality::Statistics::basic;
+};
+
+/// Runs the job on every rank of `comm` (collective); rank 0 prints what meshswap swap prints.
+/// Returns the exit code. An error rank 0 finds before the swap (a bad IN, an OUT it cannot
+/// write) is said once by rank 0, and every rank returns its code; an error later throws.
+int run_mpi_swap(MPI_Comm comm, const MpiSwapJob& job);
+
+}  // namespace meshswap::mpi
