@@ -120,17 +120,6 @@ ProgressReport terminal_progress() {
   };
 }
 
-/// The report is written after OUT: a report that surely cannot be written (its directory
-/// missing or not writable, or the path a directory) is refused before any work, so that a
-/// failed swap never leaves OUT replaced.
-void check_report_path(const std::filesystem::path& file) {
-  const std::filesystem::path dir = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
-  std::error_code ec;
-  if (std::filesystem::is_directory(file, ec)) throw io::MeshFileError(file, "cannot write the report: it is a directory");
-  if (::access(dir.c_str(), W_OK) != 0)
-    throw io::MeshFileError(file, "cannot create a file in directory '" + dir.string() + "': " + std::strerror(errno));
-}
-
 }  // namespace
 
 int run_swap(int argc, char** argv) {

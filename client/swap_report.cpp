@@ -1,5 +1,11 @@
 #include "swap_report.hpp"
 
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "io/mesh_file_error.hpp"
 #include "io/text_file.hpp"
 #include "json_writer.hpp"
 
@@ -51,6 +57,14 @@ std::string swap_report_json(const MeshStats& before, const MeshStats& after, co
 void write_swap_report(const std::string& file, const MeshStats& before, const MeshStats& after, const SwapRun& run,
                        const std::string& linkage, const std::string& call_pattern, const std::string& db) {
   io::write_text_file(file, swap_report_json(before, after, run, linkage, call_pattern, db));
+}
+
+void check_report_path(const std::filesystem::path& file) {
+  const std::filesystem::path dir = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) throw io::MeshFileError(file, "cannot write the report: it is a directory");
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw io::MeshFileError(file, "cannot create a file in directory '" + dir.string() + "': " + std::strerror(errno));
 }
 
 }  // namespace meshswap::cli

@@ -81,22 +81,19 @@ std::uint32_t DistributedRounds::blocks_per_axis() {
 }
 
 // cells_in_play (patch_cut.hpp) over the whole soup: a vertex is next to an unsettled one on
-// some rank's cell, so the marks are OR-ed over the ranks before the cells are counted.
-std::vector<std::uint8_t> DistributedRounds::in_play(const std::vector<std::uint8_t>& unsettled) const {
+// some rank's cell, so the marks are OR-ed over the ranks before the cells are counted. The
+// whole rounds keep `reached` as the threaded rounds do (every rank the same).
+std::vector<std::uint8_t> DistributedRounds::in_play(const std::vector<std::uint8_t>& unsettled,
+                                                     std::vector<std::uint8_t>* reached) const {
   if (unsettled.empty()) return {};
-  std::vector<std::uint8_t> near(unsettled);
-  for (const auto& cell : part_.cells) {
-    if (unsettled[cell[0]] | unsettled[cell[1]] | unsettled[cell[2]] | unsettled[cell[3]]) {
-      for (std::uint32_t v : cell) near[v] = 1;
-    }
-  }
+  std::vector<std::uint8_t> near = swap::near_unsettled(part_, unsettled);
   all_reduce(near, MPI_MAX, comm_);
-  std::vector<std::uint8_t> play(part_.cell_count());
-  for (std::size_t c = 0; c < part_.cell_count(); ++c) {
-    const auto& cell = part_.cells[c];
-    play[c] = near[cell[0]] + near[cell[1]] + near[cell[2]] + near[cell[3]] >= 2;
+  if (reached) {
+    if (reached->empty()) reached->assign(near.size(), 0);
+    for (std::size_t v = 0; v < near.size(); ++v) near[v] |= (*reached)[v];
+    *reached = near;
   }
-  return play;
+  return swap::cells_near(part_, near);
 }
 
 // The rank of each block: rank 0 for the one block of a whole round, else HSFC over the
@@ -113,10 +110,12 @@ std::vector<int> DistributedRounds::owners_of(const swap::PatchCut& cut, std::ui
 
 std::vector<std::uint8_t> DistributedRounds::round(std::uint32_t n, int quarters,
                                                    const std::vector<std::uint8_t>& unsettled,
-                                                   const swap::Swap3DSettings& settings, swap::Swap3DResult& total) {
+                                                   const swap::Swap3DSettings& settings, swap::Swap3DResult& total,
+                                                   std::uint64_t& in_play_cells, std::vector<std::uint8_t>* reached) {
   // Where each cell of the round goes: its block's rank, if in play; else it stays.
-  const std::vector<std::uint8_t> play = in_play(unsettled);
+  const std::vector<std::uint8_t> play = in_play(unsettled, reached);
   const swap::PatchCut cut = swap::cut_soup(part_, box_, n, quarters, play);
+  in_play_cells = all_reduce<std::uint64_t>(cut.members.size(), MPI_SUM, comm_);
   const std::vector<int> owners = owners_of(cut, n, quarters);
   std::vector<int> destination(part_.cell_count(), rank_);
   for (std::size_t b = 0; b < cut.count(); ++b) {
@@ -150,17 +149,26 @@ std::vector<std::uint8_t> DistributedRounds::round(std::uint32_t n, int quarters
   return again;
 }
 
-swap::Swap3DResult DistributedRounds::swap_all(const swap::Swap3DSettings& settings) {
+swap::Swap3DResult DistributedRounds::swap_all(const swap::Swap3DSettings& settings,
+                                               const std::function<void(const RoundFacts&)>& progress) {
   swap::Swap3DResult mine;
   const std::uint32_t n = blocks_per_axis();
   std::vector<std::uint8_t> unsettled;  // empty: every face in scope (the first round)
+  std::vector<std::uint8_t> reached;    // the whole rounds' vertices near an unsettled one, so far
   std::size_t passes = 0;
   bool deadline_hit = false;
   for (std::size_t r = 0;; ++r) {
+    const auto start = std::chrono::steady_clock::now();
     const bool whole = n == 1 || r >= patches_.max_cut_rounds;
-    unsettled = whole ? round(1, 0, unsettled, settings, mine) : round(n, swap::cut_quarters(r), unsettled, settings, mine);
+    std::uint64_t in_play_cells = 0;
+    unsettled = whole ? round(1, 0, unsettled, settings, mine, in_play_cells, &reached)
+                      : round(n, swap::cut_quarters(r), unsettled, settings, mine, in_play_cells, nullptr);
     ++passes;
     ++rounds_;
+    if (progress) {
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      progress({r, whole, in_play_cells, all_reduce<std::uint64_t>(mine.swaps, MPI_SUM, comm_), seconds});
+    }
     if (unsettled.empty()) break;
     const bool late = settings.deadline && std::chrono::steady_clock::now() >= *settings.deadline;
     if (all_reduce<std::uint32_t>(late ? 1 : 0, MPI_MAX, comm_) != 0) {

@@ -23,11 +23,21 @@
 #include <mpi.h>
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 
 #include "parallel/patch_rounds.hpp"
 
 namespace meshswap::mpi {
+
+/// What one round did, for a progress line (on every rank).
+struct RoundFacts {
+  std::size_t round = 0;       // of this swap_all, from 0
+  bool whole = false;          // the cells in play as one patch, on rank 0
+  std::uint64_t in_play = 0;   // cells, over the ranks
+  std::uint64_t swaps = 0;     // so far in this swap_all, over the ranks
+  double seconds = 0;          // the round's
+};
 
 class DistributedRounds {
  public:
@@ -37,16 +47,18 @@ class DistributedRounds {
 
   /// One criterion over the whole soup; the result is the sum over the ranks (on every rank),
   /// passes the rounds. Collective.
-  swap::Swap3DResult swap_all(const swap::Swap3DSettings& settings);
+  swap::Swap3DResult swap_all(const swap::Swap3DSettings& settings,
+                              const std::function<void(const RoundFacts&)>& progress = {});
 
   /// The rounds run so far, by every swap_all.
   std::size_t rounds() const { return rounds_; }
 
  private:
   std::uint32_t blocks_per_axis();
-  std::vector<std::uint8_t> in_play(const std::vector<std::uint8_t>& unsettled) const;
+  std::vector<std::uint8_t> in_play(const std::vector<std::uint8_t>& unsettled, std::vector<std::uint8_t>* reached) const;
   std::vector<std::uint8_t> round(std::uint32_t n, int quarters, const std::vector<std::uint8_t>& unsettled,
-                                  const swap::Swap3DSettings& settings, swap::Swap3DResult& total);
+                                  const swap::Swap3DSettings& settings, swap::Swap3DResult& total,
+                                  std::uint64_t& in_play_cells, std::vector<std::uint8_t>* reached);
   std::vector<int> owners_of(const swap::PatchCut& cut, std::uint32_t n, int quarters) const;
 
   MPI_Comm comm_;

@@ -22,7 +22,8 @@ constexpr const char* kHelp = R"(usage: mpirun -np P meshswap-mpi swap IN OUT [-
                             [--no-edge-swap] [--boundary-mutable] [--max-edge-ring N]
                             [--no-attack] [--only-worse-than DEG] [--time-limit SECONDS]
                             [--block-faces N] [--threads N|all] [--patch-cells N]
-                            [--format F] [--stats basic|full]
+                            [--format F] [--stats basic|full] [--report FILE.json]
+                            [--progress]
 
 meshswap swap on P ranks of an MPI job: the same swaps, options and output as
 `meshswap swap IN OUT --threads N` with the same patches (see meshswap swap --help).
@@ -34,6 +35,9 @@ the boundary included) is left to try. Rank 0 then gathers the cells and writes 
 cells in the order of their vertices: the same file for any P > 1. With P = 1 it is
 `meshswap swap` itself (every option of it, the same file byte for byte).
 
+--progress: a line on stderr for each round (tets in play, swaps so far, seconds).
+--report: meshswap swap's JSON report, its linkage "mpi".
+
 Open MPI as root needs mpirun --allow-run-as-root; more ranks than cores need --oversubscribe.
 
 exit codes: 0 ok, 1 internal error or a rank lost, 2 usage, 3 bad input
@@ -43,7 +47,7 @@ using namespace meshswap;
 
 cli::ParsedArgs parse(int argc, char** argv) {
   std::vector<cli::OptionSpec> options = cli::swap_plan_options();
-  options.insert(options.end(), {{"format", true}, {"stats", true}, {"help", false}});
+  options.insert(options.end(), {{"format", true}, {"stats", true}, {"report", true}, {"progress", false}, {"help", false}});
   return cli::ParsedArgs(argc, argv, 2, options);
 }
 
@@ -58,6 +62,8 @@ mpi::MpiSwapJob job_of(const cli::ParsedArgs& args) {
     if (!job.format) throw cli::UsageError("unknown format '" + *name + "' (" + io::output_format_names() + ")");
   }
   job.statistics = cli::statistics_option(args);
+  if (auto report = args.value("report")) job.report = *report;
+  job.progress = args.has("progress");
   return job;
 }
 

@@ -14,6 +14,7 @@
 #include "plan_runner.hpp"
 #include "quality/table.hpp"
 #include "swap_options.hpp"
+#include "swap_report.hpp"
 
 namespace meshswap::mpi {
 
@@ -26,7 +27,7 @@ constexpr int kRoot = 0;
 struct RootState {
   io::MeshData rest;
   std::vector<io::ModelRef> models;
-  quality::QualitySummary before{};
+  cli::MeshStats before{};
   io::OutputFormat format = io::OutputFormat::by_extension;
 };
 
@@ -38,8 +39,20 @@ struct Distributed {
   swap::PatchBox box{};
 };
 
+// The counts and quality of a report (regions and model faces are not counted).
+cli::MeshStats stats_of(const io::MeshData& mesh, quality::Statistics statistics) {
+  cli::MeshStats s;
+  s.dim = mesh.dim;
+  s.vertices = mesh.vertex_count();
+  s.facets = mesh.facet_count();
+  s.cells = mesh.cell_count();
+  s.quality = quality::summarize_quality(mesh.dim, mesh.xyz, mesh.cells, statistics);
+  return s;
+}
+
 void read_on_root(const MpiSwapJob& job, RootState& root, Distributed& d) {
   io::check_output_format(job.out, job.format.value_or(io::OutputFormat::by_extension));  // before any work
+  if (job.report) cli::check_report_path(*job.report);
   io::ReadReport report;
   io::MeshData mesh = io::read_mesh(job.in, &report);
   std::cerr << cli::describe_read_report(job.in, report);
@@ -47,7 +60,7 @@ void read_on_root(const MpiSwapJob& job, RootState& root, Distributed& d) {
     throw io::MeshFileError(job.in, "meshswap-mpi swaps tetrahedral meshes and this one is 2D (meshswap swap swaps it)");
   }
   root.format = job.format.value_or(cli::default_output_format(job.out, report));
-  root.before = quality::summarize_quality(3, mesh.xyz, mesh.cells, job.statistics);
+  root.before = stats_of(mesh, job.statistics);
   MeshSoup soup = soup_of_mesh(mesh);
   root.rest = std::move(mesh);
   root.models = std::move(soup.models);
@@ -64,7 +77,9 @@ void share_coordinates(MPI_Comm comm, Distributed& d) {
   broadcast_bytes(&d.box, sizeof d.box, kRoot, comm);
 }
 
-cli::SwapRun swap_everywhere(MPI_Comm comm, const cli::SwapPlan& plan, Distributed& d, std::size_t& rounds) {
+cli::SwapRun swap_everywhere(MPI_Comm comm, const MpiSwapJob& job, Distributed& d, std::size_t& rounds) {
+  const cli::SwapPlan& plan = job.plan;
+  const bool speaks = job.progress && rank_of(comm) == kRoot;
   check(MPI_Barrier(comm), "MPI_Barrier");
   cli::SwapRun run;
   const auto start = std::chrono::steady_clock::now();
@@ -73,7 +88,12 @@ cli::SwapRun swap_everywhere(MPI_Comm comm, const cli::SwapPlan& plan, Distribut
   for (swap::Criterion c : plan.criteria) {
     if (cli::stopped_at_deadline(run)) break;
     const auto step_start = std::chrono::steady_clock::now();
-    run.steps.push_back(cli::step_of(c, distributed.swap_all(cli::settings_3d(plan, c, deadline))));
+    auto said = [&](const RoundFacts& f) {
+      if (!speaks) return;
+      std::cerr << swap::criterion_name(c) << ": round " << f.round + 1 << (f.whole ? " (whole)" : "") << ", "
+                << f.in_play << " tets in play, " << f.swaps << " swaps so far, " << f.seconds << " s\n";
+    };
+    run.steps.push_back(cli::step_of(c, distributed.swap_all(cli::settings_3d(plan, c, deadline), said)));
     run.steps.back().seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
   }
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -91,8 +111,9 @@ void write_on_root(const MpiSwapJob& job, RootState& root, std::vector<CellRecor
                    int ranks, std::size_t rounds) {
   const io::MeshData swapped = mesh_with_cells(std::move(root.rest), std::move(cells), root.models);
   io::validate_mesh_data(swapped, job.out);
-  const quality::QualitySummary after = quality::summarize_quality(3, swapped.xyz, swapped.cells, job.statistics);
+  const cli::MeshStats after = stats_of(swapped, job.statistics);
   io::write_mesh(swapped, job.out, root.format);
+  if (job.report) cli::write_swap_report(job.report->string(), root.before, after, run, "mpi", "", "soup");
   std::cout << job.in.string() << " -> " << job.out.string() << ": " << run.swaps() << " swaps";
   if (run.flips() != run.swaps()) std::cout << " (" << run.flips() << " as face flips)";
   std::cout << " in " << run.seconds << " s on " << ranks << " ranks, " << rounds << " rounds";
@@ -101,7 +122,7 @@ void write_on_root(const MpiSwapJob& job, RootState& root, std::vector<CellRecor
     for (const auto& [kind, n] : s.by_kind) std::cout << " " << kind << ":" << n;
     if (s.deadline_hit) std::cout << " (stopped at the time limit)";
   }
-  std::cout << "\n" << quality::format_quality_table(root.before, &after);
+  std::cout << "\n" << quality::format_quality_table(root.before.quality, &after.quality);
 }
 
 }  // namespace
@@ -123,7 +144,7 @@ int run_mpi_swap(MPI_Comm comm, const MpiSwapJob& job) {
   share_coordinates(comm, d);
 
   std::size_t rounds = 0;
-  const cli::SwapRun run = swap_everywhere(comm, job.plan, d, rounds);
+  const cli::SwapRun run = swap_everywhere(comm, job, d, rounds);
   std::vector<CellRecord> cells = gather_to(records_of(d.part), kRoot, comm);
   d.part = {};
   if (rank == kRoot) write_on_root(job, root, std::move(cells), run, size_of(comm), rounds);

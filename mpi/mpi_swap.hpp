@@ -20,6 +20,8 @@ struct MpiSwapJob {
   cli::SwapPlan plan;
   std::optional<io::OutputFormat> format;  // unset: as meshswap swap chooses
   quality::Statistics statistics = quality::Statistics::basic;
+  std::optional<std::filesystem::path> report;
+  bool progress = false;  // a line on stderr for each round (rank 0)  // meshswap swap's JSON report (linkage "mpi")
 };
 
 /// Runs the job on every rank of `comm` (collective); rank 0 prints what meshswap swap prints.

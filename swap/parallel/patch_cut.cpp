@@ -49,20 +49,35 @@ int cut_quarters(std::size_t round) {
   return kQuarters[round % 4];
 }
 
-std::vector<std::uint8_t> cells_in_play(const TetSoup& soup, std::span<const std::uint8_t> unsettled) {
-  if (unsettled.empty()) return {};
+std::vector<std::uint8_t> near_unsettled(const TetSoup& soup, std::span<const std::uint8_t> unsettled,
+                                         std::vector<std::uint8_t>* reached) {
   std::vector<std::uint8_t> near(unsettled.begin(), unsettled.end());
   for (const auto& cell : soup.cells) {
     if (unsettled[cell[0]] | unsettled[cell[1]] | unsettled[cell[2]] | unsettled[cell[3]]) {
       for (std::uint32_t v : cell) near[v] = 1;
     }
   }
+  if (reached) {
+    if (reached->empty()) reached->assign(near.size(), 0);
+    for (std::size_t v = 0; v < near.size(); ++v) near[v] |= (*reached)[v];
+    *reached = near;
+  }
+  return near;
+}
+
+std::vector<std::uint8_t> cells_near(const TetSoup& soup, std::span<const std::uint8_t> near) {
   std::vector<std::uint8_t> in_play(soup.cell_count());
   for (std::size_t c = 0; c < soup.cell_count(); ++c) {
     const auto& cell = soup.cells[c];
     in_play[c] = near[cell[0]] + near[cell[1]] + near[cell[2]] + near[cell[3]] >= 2;
   }
   return in_play;
+}
+
+std::vector<std::uint8_t> cells_in_play(const TetSoup& soup, std::span<const std::uint8_t> unsettled,
+                                        std::vector<std::uint8_t>* reached) {
+  if (unsettled.empty()) return {};
+  return cells_near(soup, near_unsettled(soup, unsettled, reached));
 }
 
 PatchBox box_of(const TetSoup& soup) {

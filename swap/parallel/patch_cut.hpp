@@ -57,7 +57,20 @@ std::uint32_t blocks_for_extent(float p99);
 /// unsettled one (or unsettled). A try of face f reads f's cells and the cells around f's
 /// edges; f's vertices are next to its unsettled one, and each of those cells holds two of
 /// them. By cell; empty: all.
-std::vector<std::uint8_t> cells_in_play(const TetSoup& soup, std::span<const std::uint8_t> unsettled);
+///
+/// `reached`, where given (by soup vertex; empty at first), is OR-ed with this round's
+/// vertices next to an unsettled one and counts as theirs. The whole rounds keep it from round
+/// to round, so that their cells in play only grow: a try that reads past them (the attack on
+/// a bad tet reads cells two and more away from its faces) finds them grown the next time,
+/// until it reads no seam, and the rounds end.
+std::vector<std::uint8_t> cells_in_play(const TetSoup& soup, std::span<const std::uint8_t> unsettled,
+                                        std::vector<std::uint8_t>* reached = nullptr);
+/// The vertices next to an unsettled one (or unsettled), OR-ed with *reached and kept there
+/// where it is given: cells_in_play's first half.
+std::vector<std::uint8_t> near_unsettled(const TetSoup& soup, std::span<const std::uint8_t> unsettled,
+                                         std::vector<std::uint8_t>* reached = nullptr);
+/// The cells with two vertices `near`: cells_in_play's second half.
+std::vector<std::uint8_t> cells_near(const TetSoup& soup, std::span<const std::uint8_t> near);
 
 /// The box cut into n blocks a side, the cuts moved by `quarters` quarters of a block (0 .. 3;
 /// n = 1, 0 quarters: one block, the whole box); each cell in play (all, where in_play is

@@ -205,9 +205,10 @@ Swap3DResult PatchRounds::swap_all(const Swap3DSettings& settings, const PatchSw
   Swap3DResult total;
   const std::uint32_t n = blocks_per_axis();
   std::vector<std::uint8_t> unsettled;  // empty: every face in scope (the first round)
+  std::vector<std::uint8_t> reached;    // the whole rounds' vertices near an unsettled one, so far
   for (std::size_t round = 0;; ++round) {
     const bool whole = n == 1 || round >= patches_.max_cut_rounds;
-    const auto in_play = cells_in_play(soup_, unsettled);
+    const auto in_play = cells_in_play(soup_, unsettled, whole ? &reached : nullptr);
     const PatchCut cut =
         whole ? cut_soup(soup_, box_, 1, 0, in_play) : cut_soup(soup_, box_, n, cut_quarters(round), in_play);
     unsettled = swap_round(soup_, cut, unsettled, settings, patches_.threads, spare_, next_id_, made, total);

@@ -1,0 +1,97 @@
+#!/usr/bin/env bash
+# meshswap-mpi against the serial run, side by side: each mesh swapped (Delaunay then max-min
+# sine) by meshswap-mpi on 1 rank (meshswap swap itself), by meshswap swap --threads 2 (the
+# same cells as any P > 1), and by meshswap-mpi on 2 ranks (and 4, oversubscribed, with
+# FOUR=1), the ways interleaved RUNS times. Per way: the median swap time (the report's
+# swap_seconds), the whole job's median wall and CPU time (user + system of every rank,
+# /usr/bin/time around mpirun), each rank's largest peak memory; then the ratios to P = 1,
+# and the quality after (tets under 10 and over 160 degrees, mean minimum sine). The P = 2
+# output is compared with the threaded run's cells, every run.
+#
+#   bench/mpi.sh BUILD_DIR OUT_DIR [RUNS]          (RUNS: default 1)
+#
+# Meshes: random-cube grid of ~10^6 tets (180,000 points), split of ~10^6 (333,000 points);
+# DATA_DIR=folder adds Rand2 (rand2.vtk); BIG=1 adds the grid of ~10^7 tets (1,800,000
+# points: minutes a run, ~4 GB for P = 1).
+set -euo pipefail
+[ $# -ge 2 ] || { echo "usage: $0 BUILD_DIR OUT_DIR [RUNS]" >&2; exit 2; }
+build=$(cd "$1" && pwd)
+meshswap=$build/client/meshswap
+mpi=$build/mpi/meshswap-mpi
+mkdir -p "$2"
+out=$(cd "$2" && pwd)
+runs=${3:-1}
+mpirun=(mpirun --oversubscribe)
+if [ "$(id -u)" = 0 ]; then mpirun+=(--allow-run-as-root); fi
+
+meshes=()
+"$meshswap" generate random-cube "$out/grid1m.msh" --points 180000 --layout grid >/dev/null
+meshes+=("$out/grid1m.msh")
+"$meshswap" generate random-cube "$out/split1m.msh" --points 333000 --layout split >/dev/null
+meshes+=("$out/split1m.msh")
+if [ -n "${DATA_DIR:-}" ]; then meshes+=("$(cd "$DATA_DIR" && pwd)/rand2.vtk"); fi
+if [ "${BIG:-0}" = 1 ]; then
+  "$meshswap" generate random-cube "$out/grid10m.msh" --points 1800000 --layout grid >/dev/null
+  meshes+=("$out/grid10m.msh")
+fi
+ways=(mpi-1 threads-2 mpi-2)
+if [ "${FOUR:-0}" = 1 ]; then ways+=(mpi-4); fi
+
+# One way's run: the job under /usr/bin/time, each rank under its own (OMPI_COMM_WORLD_RANK).
+run_way() {  # way mesh name r
+  local way=$1 mesh=$2 name=$3 r=$4 base="$out/$3-$1-$4"
+  local plan=(--criterion delaunay,max-min-sine --report "$base.json")
+  rm -f "$base".rank*
+  case $way in
+    threads-2)
+      /usr/bin/time -f '%e %U %S %M' -o "$base.time" "$meshswap" swap "$mesh" "$out/$name-$way.msh" "${plan[@]}" \
+        --threads 2 >/dev/null 2>&1
+      cp "$base.time" "$base.rank0" ;;
+    mpi-*)
+      /usr/bin/time -f '%e %U %S %M' -o "$base.time" "${mpirun[@]}" -np "${way#mpi-}" \
+        sh -c '/usr/bin/time -f "%e %U %S %M" -o "$0.rank$OMPI_COMM_WORLD_RANK" "$@"' "$base" \
+        "$mpi" swap "$mesh" "$out/$name-$way.msh" "${plan[@]}" >/dev/null 2>&1 ;;
+  esac
+}
+
+for mesh in "${meshes[@]}"; do
+  name=$(basename "${mesh%.*}")
+  for ((r = 1; r <= runs; r++)); do
+    for way in "${ways[@]}"; do run_way "$way" "$mesh" "$name" "$r"; done
+  done
+  python3 - "$out" "$name" "$runs" "${ways[@]}" <<'PY'
+import glob, json, statistics, sys
+import meshio, numpy as np
+out, name, runs, ways = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4:]
+def tets(file):
+    m = meshio.read(file)
+    t = np.sort(np.concatenate([c.data for c in m.cells if c.type == "tetra"]), axis=1)
+    return t[np.lexsort(t.T[::-1])]
+row = {}
+for w in ways:
+    swap, wall, cpu, peaks = [], [], [], []
+    for r in range(1, runs + 1):
+        rep = json.load(open(f"{out}/{name}-{w}-{r}.json"))
+        e, u, s, m = open(f"{out}/{name}-{w}-{r}.time").read().split()[-4:]
+        swap.append(rep["swap_seconds"]); wall.append(float(e)); cpu.append(float(u) + float(s))
+        peaks.append([int(open(f).read().split()[-1]) for f in sorted(glob.glob(f"{out}/{name}-{w}-{r}.rank*"))])
+    q = rep["quality_after"]
+    rank_peaks = [max(p[k] for p in peaks) / 1024 for k in range(len(peaks[0]))]
+    row[w] = dict(swap=statistics.median(swap), wall=statistics.median(wall), cpu=statistics.median(cpu),
+                  peaks=rank_peaks, tets=rep["cells_before"],
+                  q=(q["cells_min_below_10"], q["cells_max_above_160"], q["mean_min_sine"]))
+print(f"\n{name}: {row[ways[0]]['tets']} tets, {runs} runs interleaved (medians)")
+print(f"{'way':>10} {'swap s':>8} {'wall s':>8} {'CPU s':>8} {'peak MiB per rank':>20} {'<10deg':>7} {'>160deg':>8} {'min sine':>9}")
+for w in ways:
+    x = row[w]
+    peaks = "/".join(f"{p:.0f}" for p in x["peaks"])
+    print(f"{w:>10} {x['swap']:>8.2f} {x['wall']:>8.2f} {x['cpu']:>8.2f} {peaks:>20} {x['q'][0]:>7} {x['q'][1]:>8} {x['q'][2]:>9.5f}")
+one = row["mpi-1"]
+for w in ways[1:]:
+    x = row[w]
+    print(f"{w}: swap time P=1/{w} {one['swap'] / x['swap']:.2f}, whole run wall {one['wall'] / x['wall']:.2f}, "
+          f"largest rank peak / P=1 peak {max(x['peaks']) / one['peaks'][0]:.2f}")
+same = np.array_equal(tets(f"{out}/{name}-threads-2.msh"), tets(f"{out}/{name}-mpi-2.msh"))
+print(f"mpi-2 cells {'==' if same else 'DIFFER from'} threads-2 cells")
+PY
+done
