@@ -21,6 +21,7 @@ mpi=$build/mpi/meshswap-mpi
 mkdir -p "$2"
 out=$(cd "$2" && pwd)
 runs=${3:-1}
+python=${PYTHON:-/usr/bin/python3}  # Debian's, with numpy and meshio
 mpirun=(mpirun --oversubscribe)
 if [ "$(id -u)" = 0 ]; then mpirun+=(--allow-run-as-root); fi
 
@@ -59,7 +60,7 @@ for mesh in "${meshes[@]}"; do
   for ((r = 1; r <= runs; r++)); do
     for way in "${ways[@]}"; do run_way "$way" "$mesh" "$name" "$r"; done
   done
-  python3 - "$out" "$name" "$runs" "${ways[@]}" <<'PY'
+  "$python" - "$out" "$name" "$runs" "${ways[@]}" <<'PY'
 import glob, json, statistics, sys
 import meshio, numpy as np
 out, name, runs, ways = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4:]

@@ -25,10 +25,11 @@ constexpr const char* kHelp = R"(usage: mpirun -np P meshswap-mpi swap IN OUT [-
                             [--format F] [--stats basic|full] [--report FILE.json]
                             [--progress]
 
-meshswap swap on P ranks of an MPI job: the same swaps, options and output as
-`meshswap swap IN OUT --threads N` with the same patches (see meshswap swap --help).
+meshswap swap on P ranks of an MPI job: the same swaps, options and output cells as
+`meshswap swap IN OUT --threads N` with the same --patch-cells (see meshswap swap --help).
 Rank 0 reads IN; each round cuts the mesh's box into blocks of about --patch-cells tets
-(default 32768), Zoltan's HSFC gives each block to a rank, the blocks' cells move there
+(default: about 16 blocks a thread of each rank, 32768 to 262144 tets each, larger than
+meshswap swap's 32768), Zoltan's HSFC gives each block to a rank, the blocks' cells move there
 (Zoltan_Migrate) and every rank swaps its blocks as patches, on --threads threads of its own;
 the blocks' seams move from round to round until no face anywhere (the ranks' interfaces and
 the boundary included) is left to try. Rank 0 then gathers the cells and writes OUT, its

@@ -1,5 +1,6 @@
 #include "mpi_swap.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <string>
@@ -21,6 +22,8 @@ namespace meshswap::mpi {
 namespace {
 
 constexpr int kRoot = 0;
+constexpr std::uint64_t kLeastCellsPerPatch = std::uint64_t{1} << 15;
+constexpr std::uint64_t kMostCellsPerPatch = std::uint64_t{1} << 18;
 
 // What rank 0 holds from reading to writing: the mesh without its cells, the soup's models,
 // the quality before, OUT's format.
@@ -77,6 +80,20 @@ void share_coordinates(MPI_Comm comm, Distributed& d) {
   broadcast_bytes(&d.box, sizeof d.box, kRoot, comm);
 }
 
+// Patches of --patch-cells tets where it is given; else larger than the threaded swap's for a
+// large mesh: about 16 blocks a thread of each rank, of 32,768 tets at the least and 262,144 at
+// the most. The fewer the blocks, the fewer the seams whose tets the rounds after the first try
+// again: on the ~10^7-tet grid and 2 ranks, 262,144 swaps 1.3 times as fast as 32,768.
+swap::PatchSettings patch_settings(MPI_Comm comm, const cli::SwapPlan& plan, const swap::TetSoup& part) {
+  swap::PatchSettings patches = cli::patch_settings(plan);
+  const std::uint64_t cells = all_reduce<std::uint64_t>(part.cell_count(), MPI_SUM, comm);
+  if (!plan.cells_per_patch) {
+    const std::uint64_t blocks = 16 * static_cast<std::uint64_t>(size_of(comm)) * std::max(plan.threads, 1u);
+    patches.cells_per_patch = std::clamp<std::uint64_t>(cells / blocks, kLeastCellsPerPatch, kMostCellsPerPatch);
+  }
+  return patches;
+}
+
 cli::SwapRun swap_everywhere(MPI_Comm comm, const MpiSwapJob& job, Distributed& d, std::size_t& rounds) {
   const cli::SwapPlan& plan = job.plan;
   const bool speaks = job.progress && rank_of(comm) == kRoot;
@@ -84,7 +101,7 @@ cli::SwapRun swap_everywhere(MPI_Comm comm, const MpiSwapJob& job, Distributed& 
   cli::SwapRun run;
   const auto start = std::chrono::steady_clock::now();
   const cli::Deadline deadline = cli::deadline_of(plan, start);
-  DistributedRounds distributed(comm, d.part, d.box, cli::patch_settings(plan));
+  DistributedRounds distributed(comm, d.part, d.box, patch_settings(comm, plan, d.part));
   for (swap::Criterion c : plan.criteria) {
     if (cli::stopped_at_deadline(run)) break;
     const auto step_start = std::chrono::steady_clock::now();

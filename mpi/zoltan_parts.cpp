@@ -137,6 +137,9 @@ std::vector<int> block_owners(MPI_Comm comm, const std::vector<std::array<double
   Zoltan_LB_Free_Part(&export_gids, &export_lids, &export_procs, &export_parts);
   check_zoltan(code, "Zoltan_LB_Partition (HSFC over the blocks)");
   all_reduce(owner, MPI_MAX, comm);
+  for (std::size_t b = 0; b < owner.size(); ++b) {  // a block Zoltan left where it was shown
+    if (owner[b] < 0 && weights[b] > 0) owner[b] = static_cast<std::int32_t>(b % static_cast<std::size_t>(ranks));
+  }
   return {owner.begin(), owner.end()};
 }
 
@@ -163,16 +166,24 @@ void migrate_cells(MPI_Comm comm, swap::TetSoup& part, const std::vector<int>& d
   check_zoltan(Zoltan_Migrate(zz.get(), -1, nullptr, nullptr, nullptr, nullptr, static_cast<int>(procs.size()),
                               gids.data(), lids.data(), procs.data(), parts.data()),
                "Zoltan_Migrate (the cells to their blocks' ranks)");
-  // The part: the cells that stayed, in their order, then the arrivals.
-  swap::TetSoup kept;
-  kept.coords = part.coords;
-  kept.model_dims = part.model_dims;
-  kept.reserve(part.cell_count() - procs.size() + moves.arrived.cell_count());
+  // The part: the cells that stayed, moved down in place, in their order; then the arrivals.
+  std::size_t kept = 0;
   for (std::size_t c = 0; c < part.cell_count(); ++c) {
-    if (destination[c] == me) push_record(kept, record_of(part, c));
+    if (destination[c] != me) continue;
+    if (kept != c) {
+      part.cells[kept] = part.cells[c];
+      part.regions[kept] = part.regions[c];
+      part.face_models[kept] = part.face_models[c];
+      part.ids[kept] = part.ids[c];
+    }
+    ++kept;
   }
-  for (std::size_t c = 0; c < moves.arrived.cell_count(); ++c) push_record(kept, record_of(moves.arrived, c));
-  part = std::move(kept);
+  part.cells.resize(kept);
+  part.regions.resize(kept);
+  part.face_models.resize(kept);
+  part.ids.resize(kept);
+  part.reserve(kept + moves.arrived.cell_count());
+  for (std::size_t c = 0; c < moves.arrived.cell_count(); ++c) push_record(part, record_of(moves.arrived, c));
 }
 
 }  // namespace meshswap::mpi

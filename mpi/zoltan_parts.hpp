@@ -37,8 +37,8 @@ std::vector<int> block_owners(MPI_Comm comm, const std::vector<std::array<double
                               const std::vector<double>& weights);
 
 /// Moves each cell c of this rank's part to rank destination[c] (this rank's: it stays), by
-/// Zoltan_Migrate. The part becomes the cells that stayed, in their order, then the cells
-/// received, in the order Zoltan unpacks them.
+/// Zoltan_Migrate. The part becomes the cells that stayed, in their order (moved down in
+/// place), then the cells received, in the order Zoltan unpacks them.
 void migrate_cells(MPI_Comm comm, swap::TetSoup& part, const std::vector<int>& destination);
 
 }  // namespace meshswap::mpi
