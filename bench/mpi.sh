@@ -25,16 +25,8 @@ python=${PYTHON:-/usr/bin/python3}  # Debian's, with numpy and meshio
 mpirun=(mpirun --oversubscribe)
 if [ "$(id -u)" = 0 ]; then mpirun+=(--allow-run-as-root); fi
 
-meshes=()
-"$meshswap" generate random-cube "$out/grid1m.msh" --points 180000 --layout grid >/dev/null
-meshes+=("$out/grid1m.msh")
-"$meshswap" generate random-cube "$out/split1m.msh" --points 333000 --layout split >/dev/null
-meshes+=("$out/split1m.msh")
-if [ -n "${DATA_DIR:-}" ]; then meshes+=("$(cd "$DATA_DIR" && pwd)/rand2.vtk"); fi
-if [ "${BIG:-0}" = 1 ]; then
-  "$meshswap" generate random-cube "$out/grid10m.msh" --points 1800000 --layout grid >/dev/null
-  meshes+=("$out/grid10m.msh")
-fi
+# shellcheck source=side_by_side_meshes.sh
+source "$(dirname "$0")/side_by_side_meshes.sh"
 ways=(mpi-1 threads-2 mpi-2)
 if [ "${FOUR:-0}" = 1 ]; then ways+=(mpi-4); fi
 
