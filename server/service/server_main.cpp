@@ -21,6 +21,7 @@
 #include "api/mesh_file.hpp"
 #include "cgal/cgal_idl.hpp"
 #include "db/error.hpp"
+#include "io/gmsh_session.hpp"
 #include "service/address.hpp"
 #include "service/mesh_service.hpp"
 #include "support/huge_page_heap.hpp"
@@ -96,6 +97,11 @@ std::shared_ptr<meshswap::api::MeshInstance> load_shared(const std::optional<std
 
 int serve(const Options& options) {
   using namespace meshswap;
+  // gmsh stays initialized while the server runs. Each client's file is read in a session of
+  // its own, and a session that initialized gmsh and finalized it again would cost the server
+  // ~7 KiB a client for good (gmsh's own start leaks, and glibc's setenv keeps every string
+  // gmsh sets). The sessions nested in this one clear gmsh's models as they end.
+  const io::GmshSession gmsh_while_serving;
   const service::Address address = service::parse_address(options.listen);
   auto shared = load_shared(options.mesh);
   if (address.kind == service::Address::Kind::unix_socket) service::clear_stale_socket(address.path);

@@ -12,6 +12,7 @@
 
 #include <capnp/ez-rpc.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <random>
@@ -206,7 +207,14 @@ TEST(Faults, AHundredClientsInARowLeaveTheServersMemoryFlat) {
   ASSERT_EQ(run_cli("generate hole '" + in.string() + "'").exit_code, 0);
   ASSERT_EQ(run_cli("swap '" + in.string() + "' '" + native.string() + "'").exit_code, 0);
   const std::string expected = slurp(native);
+  // The server with glibc's own malloc settings: its huge-page heap (huge_page_heap.hpp) keeps
+  // what is freed for reuse, and its resident size drifts up as that reuse touches more of
+  // it, whether or not anything leaks. With the defaults the resident size follows what is
+  // live: flat to ~0.1 MiB over 300 clients, and up ~0.45 MiB over these 90 with gmsh started
+  // again for each client (~5 KiB a client, gmsh's own leak; the server now keeps it started).
+  setenv("MESHSWAP_MALLOC_DEFAULTS", "1", 1);
   Server server(dir, "unix:" + (dir / "server.sock").string());
+  unsetenv("MESHSWAP_MALLOC_DEFAULTS");
   ASSERT_TRUE(server.listening()) << server.said;
   const long at_start = server.rss_kib();
   std::map<int, long> rss;
@@ -227,8 +235,8 @@ TEST(Faults, AHundredClientsInARowLeaveTheServersMemoryFlat) {
   const long growth = rss[100] - rss[10];
   RecordProperty("rss_kib_after_10", static_cast<int>(rss[10]));
   RecordProperty("rss_kib_after_100", static_cast<int>(rss[100]));
-  // The bound: 4 MiB over 90 clients (under 46 KiB a client, less than one Hole mesh's arrays).
-  EXPECT_LT(growth, 4 * 1024) << "the server grew by " << growth << " KiB from client 10 to client 100";
+  // The bound: 256 KiB over 90 clients (under 3 KiB a client).
+  EXPECT_LT(growth, 256) << "the server grew by " << growth << " KiB from client 10 to client 100";
   EXPECT_TRUE(server.child->running());
 }
 
