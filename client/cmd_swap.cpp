@@ -217,16 +217,7 @@ int run_swap(int argc, char** argv) {
                       db_name);
   }
 
-  std::cout << in << " -> " << out << ": " << run.swaps() << " swaps";
-  if (run.flips() != run.swaps()) std::cout << " (" << run.flips() << " as face flips)";
-  std::cout << " in " << run.seconds << " s";
-  for (const SwapStep& s : run.steps) {
-    std::cout << "; " << swap::criterion_name(s.criterion) << " " << s.swaps << " in " << s.passes << " passes";
-    for (const auto& [kind, n] : s.by_kind) std::cout << " " << kind << ":" << n;
-    if (s.pass_limit_hit) std::cout << " (stopped at the pass limit)";
-    if (s.deadline_hit) std::cout << " (stopped at the time limit)";
-  }
-  std::cout << "\n" << quality::format_quality_table(before.quality, &after.quality);
+  std::cout << swap_summary(in, out, run) << "\n" << quality::format_quality_table(before.quality, &after.quality);
   return kOk;
 }
 

@@ -66,6 +66,18 @@ inline SwapStep step_of(swap::Criterion c, const swap::Swap3DResult& r) {
 /// Whether the run's last step stopped at the plan's deadline: the steps after it are not run.
 inline bool stopped_at_deadline(const SwapRun& run) { return !run.steps.empty() && run.steps.back().deadline_hit; }
 
+/// Each criterion of the plan in turn, step(c) swapping it, each step timed, until one stops
+/// at the plan's deadline (the steps after it are not run).
+template <typename Step>
+void run_steps(const SwapPlan& plan, SwapRun& run, Step step) {
+  for (swap::Criterion c : plan.criteria) {
+    if (stopped_at_deadline(run)) break;
+    const auto step_start = std::chrono::steady_clock::now();
+    run.steps.push_back(step(c));
+    run.steps.back().seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
+  }
+}
+
 template <typename View>
 SwapStep swap_step_3d(View& view, const SwapPlan& plan, swap::Criterion c, Deadline deadline,
                       const ProgressReport& progress) {
@@ -85,9 +97,7 @@ void run_in_patches(View& view, const SwapPlan& plan, Deadline deadline, const P
   const swap::PatchSettings patches = patch_settings(plan);
   std::optional<swap::ViewSoup<View>> soup;
   std::optional<swap::PatchRounds> rounds;
-  for (swap::Criterion c : plan.criteria) {
-    if (stopped_at_deadline(run)) break;
-    const auto step_start = std::chrono::steady_clock::now();
+  run_steps(plan, run, [&](swap::Criterion c) {
     if (!soup) {
       auto cells = swap::ViewSoup<View>::cells_of(view, view.faces_in_scope());
       if (swap::cuts_into_patches(cells.size(), patches)) {
@@ -96,18 +106,16 @@ void run_in_patches(View& view, const SwapPlan& plan, Deadline deadline, const P
       }
     }
     if (rounds && rounds->cuts()) {
-      run.steps.push_back(step_of(c, rounds->swap_all(
-                                         settings_3d(plan, c, deadline), [&](const swap::SwapLog& log) { soup->make(log); },
-                                         [&](const swap::Swap3DResult& so_far) {
-                                           if (progress) progress(c, so_far.passes, so_far.swaps);
-                                         })));
-    } else {
-      rounds.reset();
-      soup.reset();
-      run.steps.push_back(swap_step_3d(view, plan, c, deadline, progress));
+      return step_of(c, rounds->swap_all(
+                            settings_3d(plan, c, deadline), [&](const swap::SwapLog& log) { soup->make(log); },
+                            [&](const swap::Swap3DResult& so_far) {
+                              if (progress) progress(c, so_far.passes, so_far.swaps);
+                            }));
     }
-    run.steps.back().seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
-  }
+    rounds.reset();
+    soup.reset();
+    return swap_step_3d(view, plan, c, deadline, progress);
+  });
 }
 
 /// A view that queues its changes sends them before the step ends.
@@ -132,16 +140,13 @@ SwapRun run_plan_in(const SwapPlan& plan, Make make, const ProgressReport& progr
       return run;
     }
   }
-  for (swap::Criterion c : plan.criteria) {
-    if (stopped_at_deadline(run)) break;
-    const auto step_start = std::chrono::steady_clock::now();
+  run_steps(plan, run, [&](swap::Criterion c) {
     if constexpr (Dim == 2) {
-      run.steps.push_back(swap_step_2d(view, plan, c, progress));
+      return swap_step_2d(view, plan, c, progress);
     } else {
-      run.steps.push_back(swap_step_3d(view, plan, c, deadline, progress));
+      return swap_step_3d(view, plan, c, deadline, progress);
     }
-    run.steps.back().seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
-  }
+  });
   finish(view);
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;

@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <sstream>
 
 #include "io/mesh_file_error.hpp"
 #include "io/text_file.hpp"
@@ -57,6 +58,21 @@ std::string swap_report_json(const MeshStats& before, const MeshStats& after, co
 void write_swap_report(const std::string& file, const MeshStats& before, const MeshStats& after, const SwapRun& run,
                        const std::string& linkage, const std::string& call_pattern, const std::string& db) {
   io::write_text_file(file, swap_report_json(before, after, run, linkage, call_pattern, db));
+}
+
+std::string swap_summary(const std::string& in, const std::string& out, const SwapRun& run, const std::string& where,
+                         const std::string& passes) {
+  std::ostringstream line;
+  line << in << " -> " << out << ": " << run.swaps() << " swaps";
+  if (run.flips() != run.swaps()) line << " (" << run.flips() << " as face flips)";
+  line << " in " << run.seconds << " s" << where;
+  for (const SwapStep& s : run.steps) {
+    line << "; " << swap::criterion_name(s.criterion) << " " << s.swaps << " in " << s.passes << " " << passes;
+    for (const auto& [kind, n] : s.by_kind) line << " " << kind << ":" << n;
+    if (s.pass_limit_hit) line << " (stopped at the pass limit)";
+    if (s.deadline_hit) line << " (stopped at the time limit)";
+  }
+  return line.str();
 }
 
 void check_report_path(const std::filesystem::path& file) {

@@ -88,11 +88,7 @@ std::vector<std::uint8_t> DistributedRounds::in_play(const std::vector<std::uint
   if (unsettled.empty()) return {};
   std::vector<std::uint8_t> near = swap::near_unsettled(part_, unsettled);
   all_reduce(near, MPI_MAX, comm_);
-  if (reached) {
-    if (reached->empty()) reached->assign(near.size(), 0);
-    for (std::size_t v = 0; v < near.size(); ++v) near[v] |= (*reached)[v];
-    *reached = near;
-  }
+  swap::keep_reached(near, reached);
   return swap::cells_near(part_, near);
 }
 
@@ -186,7 +182,6 @@ swap::Swap3DResult sum_over_ranks(const swap::Swap3DResult& mine, MPI_Comm comm)
   swap::Swap3DResult total;
   total.swaps = all_reduce<std::uint64_t>(mine.swaps, MPI_SUM, comm);
   total.flips = all_reduce<std::uint64_t>(mine.flips, MPI_SUM, comm);
-  total.passes = all_reduce<std::uint64_t>(mine.passes, MPI_MAX, comm);
   total.pass_limit_hit = all_reduce<std::uint32_t>(mine.pass_limit_hit, MPI_MAX, comm) != 0;
   total.deadline_hit = all_reduce<std::uint32_t>(mine.deadline_hit, MPI_MAX, comm) != 0;
   const std::string text = kinds_text(mine.by_kind);

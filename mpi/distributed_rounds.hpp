@@ -70,7 +70,7 @@ class DistributedRounds {
   std::size_t rounds_ = 0;
 };
 
-/// The sum of every rank's result, on every rank (passes: the largest).
+/// The sum of every rank's result, on every rank (passes are swap_all's: its rounds).
 swap::Swap3DResult sum_over_ranks(const swap::Swap3DResult& mine, MPI_Comm comm);
 
 }  // namespace meshswap::mpi

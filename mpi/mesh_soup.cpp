@@ -6,6 +6,7 @@
 #include <unordered_map>
 #include <utility>
 
+#include "io/cell_facets.hpp"
 #include "support/vertex_tuple_order.hpp"
 
 namespace meshswap::mpi {
@@ -14,13 +15,15 @@ namespace {
 
 using Key = std::array<std::uint32_t, 3>;
 
-// Face i of a positively oriented tet, opposite vertex i, ordered so that its normal points
+// Face i of a positively oriented tet, opposite vertex i, as io orders it: its normal points
 // out of the tet.
-constexpr int kOutwardFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
-
-Key face_key(const std::array<std::uint32_t, 4>& cell, int i) {
-  return swap::rising<3>({cell[kOutwardFace[i][0]], cell[kOutwardFace[i][1]], cell[kOutwardFace[i][2]]});
+std::array<std::uint32_t, 3> outward_face(const std::array<std::uint32_t, 4>& cell, int i) {
+  const auto local = io::detail::local_facet(3, i);
+  return {cell[static_cast<std::size_t>(local[0])], cell[static_cast<std::size_t>(local[1])],
+          cell[static_cast<std::size_t>(local[2])]};
 }
+
+Key face_key(const std::array<std::uint32_t, 4>& cell, int i) { return swap::rising<3>(outward_face(cell, i)); }
 
 // The mesh's listed facets by their lowest vertex (a vertex has few): facet k's other two
 // vertices, rising, in entries[first[v] .. first[v + 1]).
@@ -136,7 +139,8 @@ io::MeshData mesh_with_cells(io::MeshData mesh, std::vector<CellRecord> cells, c
       if (const std::size_t k = listed.find(key); k != FacetsByVertex::npos) {
         listed_model[k] = cell.face_models[static_cast<std::size_t>(i)];
       } else if (new_seen.emplace(key, new_classes.size()).second) {
-        for (int j : kOutwardFace[i]) new_facets.push_back(cell.vertices[static_cast<std::size_t>(j)]);
+        const auto face = outward_face(cell.vertices, i);
+        new_facets.insert(new_facets.end(), face.begin(), face.end());
         new_classes.push_back(model);
       }
     }

@@ -102,17 +102,14 @@ cli::SwapRun swap_everywhere(MPI_Comm comm, const MpiSwapJob& job, Distributed& 
   const auto start = std::chrono::steady_clock::now();
   const cli::Deadline deadline = cli::deadline_of(plan, start);
   DistributedRounds distributed(comm, d.part, d.box, patch_settings(comm, plan, d.part));
-  for (swap::Criterion c : plan.criteria) {
-    if (cli::stopped_at_deadline(run)) break;
-    const auto step_start = std::chrono::steady_clock::now();
-    auto said = [&](const RoundFacts& f) {
+  cli::run_steps(plan, run, [&](swap::Criterion c) {
+    auto said = [&](const RoundFacts& f) {  // on every rank: its facts are collective
       if (!speaks) return;
       std::cerr << swap::criterion_name(c) << ": round " << f.round + 1 << (f.whole ? " (whole)" : "") << ", "
                 << f.in_play << " tets in play, " << f.swaps << " swaps so far, " << f.seconds << " s\n";
     };
-    run.steps.push_back(cli::step_of(c, distributed.swap_all(cli::settings_3d(plan, c, deadline), said)));
-    run.steps.back().seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
-  }
+    return cli::step_of(c, distributed.swap_all(cli::settings_3d(plan, c, deadline), said));
+  });
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   rounds = distributed.rounds();
   return run;
@@ -131,15 +128,9 @@ void write_on_root(const MpiSwapJob& job, RootState& root, std::vector<CellRecor
   const cli::MeshStats after = stats_of(swapped, job.statistics);
   io::write_mesh(swapped, job.out, root.format);
   if (job.report) cli::write_swap_report(job.report->string(), root.before, after, run, "mpi", "", "soup");
-  std::cout << job.in.string() << " -> " << job.out.string() << ": " << run.swaps() << " swaps";
-  if (run.flips() != run.swaps()) std::cout << " (" << run.flips() << " as face flips)";
-  std::cout << " in " << run.seconds << " s on " << ranks << " ranks, " << rounds << " rounds";
-  for (const cli::SwapStep& s : run.steps) {
-    std::cout << "; " << swap::criterion_name(s.criterion) << " " << s.swaps << " in " << s.passes << " rounds";
-    for (const auto& [kind, n] : s.by_kind) std::cout << " " << kind << ":" << n;
-    if (s.deadline_hit) std::cout << " (stopped at the time limit)";
-  }
-  std::cout << "\n" << quality::format_quality_table(root.before.quality, &after.quality);
+  const std::string where = " on " + std::to_string(ranks) + " ranks, " + std::to_string(rounds) + " rounds";
+  std::cout << cli::swap_summary(job.in.string(), job.out.string(), run, where, "rounds") << "\n"
+            << quality::format_quality_table(root.before.quality, &after.quality);
 }
 
 }  // namespace

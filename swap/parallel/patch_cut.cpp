@@ -57,12 +57,15 @@ std::vector<std::uint8_t> near_unsettled(const TetSoup& soup, std::span<const st
       for (std::uint32_t v : cell) near[v] = 1;
     }
   }
-  if (reached) {
-    if (reached->empty()) reached->assign(near.size(), 0);
-    for (std::size_t v = 0; v < near.size(); ++v) near[v] |= (*reached)[v];
-    *reached = near;
-  }
+  keep_reached(near, reached);
   return near;
+}
+
+void keep_reached(std::vector<std::uint8_t>& near, std::vector<std::uint8_t>* reached) {
+  if (!reached) return;
+  if (reached->empty()) reached->assign(near.size(), 0);
+  for (std::size_t v = 0; v < near.size(); ++v) near[v] |= (*reached)[v];
+  *reached = near;
 }
 
 std::vector<std::uint8_t> cells_near(const TetSoup& soup, std::span<const std::uint8_t> near) {

@@ -69,6 +69,9 @@ std::vector<std::uint8_t> cells_in_play(const TetSoup& soup, std::span<const std
 /// where it is given: cells_in_play's first half.
 std::vector<std::uint8_t> near_unsettled(const TetSoup& soup, std::span<const std::uint8_t> unsettled,
                                          std::vector<std::uint8_t>* reached = nullptr);
+/// ORs *reached into `near` and keeps the result there (reached empty at first: all 0), where
+/// reached is given: how near_unsettled keeps its marks.
+void keep_reached(std::vector<std::uint8_t>& near, std::vector<std::uint8_t>* reached);
 /// The cells with two vertices `near`: cells_in_play's second half.
 std::vector<std::uint8_t> cells_near(const TetSoup& soup, std::span<const std::uint8_t> near);
 
