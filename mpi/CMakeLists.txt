@@ -6,5 +6,10 @@ add_executable(meshswap-mpi
   mesh_soup.cpp
   mpi_swap.cpp
   zoltan_parts.cpp
+  face_check.cpp
+  mesh_rest.cpp
+  part_input.cpp
+  part_output.cpp
+  rank_quality.cpp
 )
 target_link_libraries(meshswap-mpi PRIVATE meshswap_cli meshswap_zoltan meshswap_warnings)

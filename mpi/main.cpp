@@ -13,6 +13,7 @@
 #include "mesh_stats.hpp"
 #include "mpi_comm.hpp"
 #include "mpi_swap.hpp"
+#include "part_input.hpp"
 #include "support/huge_page_heap.hpp"
 #include "swap_options.hpp"
 
@@ -23,7 +24,7 @@ constexpr const char* kHelp = R"(usage: mpirun -np P meshswap-mpi swap IN OUT [-
                             [--no-attack] [--only-worse-than DEG] [--time-limit SECONDS]
                             [--block-faces N] [--threads N|all] [--patch-cells N]
                             [--format F] [--stats basic|full] [--report FILE.json]
-                            [--progress]
+                            [--progress] [--split-output]
 
 meshswap swap on P ranks of an MPI job: the same swaps, options and output cells as
 `meshswap swap IN OUT --threads N` with the same --patch-cells (see meshswap swap --help).
@@ -35,6 +36,15 @@ the blocks' seams move from round to round until no face anywhere (the ranks' in
 the boundary included) is left to try. Rank 0 then gathers the cells and writes OUT, its
 cells in the order of their vertices: the same file for any P > 1. With P = 1 it is
 `meshswap swap` itself (every option of it, the same file byte for byte).
+
+Partitioned meshes, as gmsh splits one (gmsh in.msh -part N -part_split -save_all -o
+NAME.msh writes NAME_1.msh ... NAME_N.msh, .msh 4.1): IN = NAME.msh where NAME.msh is not
+there and NAME_1.msh is reads the N parts, rank r the parts r+1, r+1+P, ... (N need not be P);
+only the mesh's boundary passes through rank 0. It swaps as the single file of the same mesh
+(the same node and element tags) would.
+--split-output: OUT = NAME.msh writes NAME_1.msh ... NAME_P.msh, rank r its own cells as part
+  r+1 (gmsh's partitioned .msh 4.1, read back by meshswap-mpi and gmsh); nothing is in place
+  until every part is written. Not with --stats full (it needs the whole mesh on one rank).
 
 --progress: a line on stderr for each round (tets in play, swaps so far, seconds).
 --report: meshswap swap's JSON report, its linkage "mpi".
@@ -48,7 +58,8 @@ using namespace meshswap;
 
 cli::ParsedArgs parse(int argc, char** argv) {
   std::vector<cli::OptionSpec> options = cli::swap_plan_options();
-  options.insert(options.end(), {{"format", true}, {"stats", true}, {"report", true}, {"progress", false}, {"help", false}});
+  options.insert(options.end(), {{"format", true}, {"stats", true}, {"report", true}, {"progress", false}, {"split-output", false},
+                                {"help", false}});
   return cli::ParsedArgs(argc, argv, 2, options);
 }
 
@@ -65,7 +76,22 @@ mpi::MpiSwapJob job_of(const cli::ParsedArgs& args) {
   job.statistics = cli::statistics_option(args);
   if (auto report = args.value("report")) job.report = *report;
   job.progress = args.has("progress");
+  job.split_output = args.has("split-output");
+  const bool partitioned = mpi::names_partitioned_mesh(job.in);
+  if ((job.split_output || partitioned) && job.statistics == quality::Statistics::full)
+    throw cli::UsageError("--stats full needs the whole mesh on one rank: not with partitioned meshes");
   return job;
+}
+
+// One rank on single files is meshswap swap itself (every option of it, the same file); a
+// partitioned mesh in or out takes the ranks' way even on one.
+bool wants_partitioned_run(int argc, char** argv) {
+  try {
+    const cli::ParsedArgs args = parse(argc, argv);
+    return args.positional().size() == 2 && (args.has("split-output") || mpi::names_partitioned_mesh(args.positional()[0]));
+  } catch (...) {
+    return false;  // meshswap swap says what is wrong
+  }
 }
 
 // Everything before the swap: the command and its options, which every rank reads alike (so
@@ -83,7 +109,7 @@ int run(int argc, char** argv, MPI_Comm comm) {
       throw cli::UsageError(argc < 2 ? "a command is needed: meshswap-mpi swap IN OUT (see --help)"
                                      : "unknown command '" + std::string(argv[1]) + "' (meshswap-mpi swap)");
     }
-    if (mpi::size_of(comm) == 1) return cli::run_swap(argc, argv);
+    if (mpi::size_of(comm) == 1 && !wants_partitioned_run(argc, argv)) return cli::run_swap(argc, argv);
     const cli::ParsedArgs args = parse(argc, argv);
     if (args.has("help")) {
       if (speaks) std::cout << kHelp;

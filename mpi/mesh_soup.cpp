@@ -69,48 +69,48 @@ struct KeyHash {
   }
 };
 
-// The soup's model numbers: each ModelRef once, in the order first met.
-class ModelNumbers {
- public:
-  std::int32_t of(const io::ModelRef& ref) {
-    auto [it, added] = numbers_.try_emplace(ref, static_cast<std::int32_t>(refs_.size()));
-    if (added) refs_.push_back(ref);
-    return it->second;
-  }
-  std::vector<io::ModelRef> take() { return std::move(refs_); }
-
- private:
-  std::map<io::ModelRef, std::int32_t> numbers_;
-  std::vector<io::ModelRef> refs_;
-};
-
 }  // namespace
+
+std::vector<io::ModelRef> soup_models(const io::MeshData& rest) {
+  std::vector<io::ModelRef> models;
+  for (const io::ModelEntity& e : rest.model)
+    if (e.ref.dim == 2 || e.ref.dim == 3) models.push_back(e.ref);
+  return models;
+}
+
+swap::TetSoup soup_of_cells(const io::MeshData& rest, const std::vector<std::uint32_t>& cells,
+                            const std::vector<io::ModelRef>& classes, const std::vector<std::uint64_t>* ids,
+                            const std::vector<io::ModelRef>& models) {
+  std::map<io::ModelRef, std::int32_t> number;
+  for (std::size_t m = 0; m < models.size(); ++m) number[models[m]] = static_cast<std::int32_t>(m);
+  std::vector<std::int32_t> facet_model(rest.facet_count());
+  for (std::size_t k = 0; k < facet_model.size(); ++k) facet_model[k] = number.at(rest.facet_class[k]);
+  const FacetsByVertex facets(rest);
+  swap::TetSoup soup;
+  for (const io::ModelRef& m : models) soup.model_dims.push_back(m.dim);
+  const std::size_t count = classes.size();
+  soup.reserve(count);
+  for (std::size_t c = 0; c < count; ++c) {
+    const std::array<std::uint32_t, 4> v{cells[4 * c], cells[4 * c + 1], cells[4 * c + 2], cells[4 * c + 3]};
+    const std::int32_t region = number.at(classes[c]);
+    std::array<std::int32_t, 4> faces{};
+    for (int i = 0; i < 4; ++i) {
+      const std::size_t k = facets.find(face_key(v, i));
+      faces[static_cast<std::size_t>(i)] = k == FacetsByVertex::npos ? region : facet_model[k];
+    }
+    soup.push_back(v, region, faces, ids ? (*ids)[c] : c);
+  }
+  return soup;
+}
 
 MeshSoup soup_of_mesh(io::MeshData& mesh) {
   if (mesh.dim != 3) throw std::invalid_argument("soup_of_mesh: a tetrahedral mesh is needed");
   MeshSoup out;
   out.coords.resize(mesh.vertex_count());
   for (std::size_t v = 0; v < out.coords.size(); ++v) out.coords[v] = {mesh.xyz[3 * v], mesh.xyz[3 * v + 1], mesh.xyz[3 * v + 2]};
+  out.models = soup_models(mesh);
+  out.soup = soup_of_cells(mesh, mesh.cells, mesh.cell_class, nullptr, out.models);
   out.soup.coords = out.coords;
-
-  ModelNumbers numbers;
-  std::vector<std::int32_t> facet_model(mesh.facet_count());
-  for (std::size_t k = 0; k < facet_model.size(); ++k) facet_model[k] = numbers.of(mesh.facet_class[k]);
-  const FacetsByVertex facets(mesh);
-  const std::size_t cells = mesh.cell_count();
-  out.soup.reserve(cells);
-  for (std::size_t c = 0; c < cells; ++c) {
-    const std::array<std::uint32_t, 4> v{mesh.cells[4 * c], mesh.cells[4 * c + 1], mesh.cells[4 * c + 2], mesh.cells[4 * c + 3]};
-    const std::int32_t region = numbers.of(mesh.cell_class[c]);
-    std::array<std::int32_t, 4> faces{};
-    for (int i = 0; i < 4; ++i) {
-      const std::size_t k = facets.find(face_key(v, i));
-      faces[static_cast<std::size_t>(i)] = k == FacetsByVertex::npos ? region : facet_model[k];
-    }
-    out.soup.push_back(v, region, faces, c);
-  }
-  out.models = numbers.take();
-  for (const io::ModelRef& m : out.models) out.soup.model_dims.push_back(m.dim);
   mesh.cells = {};
   mesh.cell_class = {};
   return out;

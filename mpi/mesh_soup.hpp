@@ -26,6 +26,18 @@ struct MeshSoup {
 /// the mesh keeps its vertices, facets, model and the rest, for mesh_with_cells.
 MeshSoup soup_of_mesh(io::MeshData& mesh);
 
+/// The soup's model numbers: the model faces and regions of `rest`'s model, in its order (so
+/// the same on every rank that holds the rest).
+std::vector<io::ModelRef> soup_models(const io::MeshData& rest);
+
+/// Some of a mesh's cells as a soup (without coordinates: the caller sets them): `cells` (4
+/// vertices each, `rest`'s numbers, positively oriented), `classes` their regions, `ids`
+/// their names (null: 0, 1, 2 ...); each face's model is its listed facet's in `rest`, else
+/// the cell's region.
+swap::TetSoup soup_of_cells(const io::MeshData& rest, const std::vector<std::uint32_t>& cells,
+                            const std::vector<io::ModelRef>& classes, const std::vector<std::uint64_t>* ids,
+                            const std::vector<io::ModelRef>& models);
+
 /// `mesh` (soup_of_mesh's remainder) with `cells` as its cells, in the rising order of their
 /// vertex tuples (the same file for the same cells, however they were gathered), and its
 /// facets read from the cells' face models: the ones it listed that are still there, in its

@@ -130,4 +130,50 @@ std::vector<T> gather_to(const std::vector<T>& mine, int root, MPI_Comm comm) {
   return all;
 }
 
+/// Every rank's vector, in rank order, on every rank.
+template <typename T>
+std::vector<T> gather_everywhere(const std::vector<T>& mine, MPI_Comm comm) {
+  std::vector<T> all = gather_to(mine, 0, comm);
+  broadcast(all, 0, comm);
+  return all;
+}
+
+/// The sum of `value` over the ranks below this one (0 on rank 0).
+inline std::uint64_t sum_below(std::uint64_t value, MPI_Comm comm) {
+  std::uint64_t below = 0;
+  check(MPI_Exscan(&value, &below, 1, MPI_UINT64_T, MPI_SUM, comm), "MPI_Exscan");
+  return rank_of(comm) == 0 ? 0 : below;
+}
+
+/// outgoing[r] to rank r, for every r; returns what every rank sent this one, in rank order.
+/// Each rank's share must be under 2 GiB (MPI counts bytes in ints).
+template <typename T>
+std::vector<T> exchange(const std::vector<std::vector<T>>& outgoing, MPI_Comm comm) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  const auto ranks = static_cast<std::size_t>(size_of(comm));
+  std::vector<int> send_counts(ranks), send_at(ranks), receive_counts(ranks), receive_at(ranks);
+  std::vector<char> sent;
+  for (std::size_t r = 0; r < ranks; ++r) {
+    const std::size_t bytes = outgoing[r].size() * sizeof(T);
+    if (bytes > static_cast<std::size_t>(INT32_MAX) || sent.size() + bytes > static_cast<std::size_t>(INT32_MAX))
+      throw MpiError("exchange: more than 2 GiB for one rank");
+    send_at[r] = static_cast<int>(sent.size());
+    send_counts[r] = static_cast<int>(bytes);
+    const auto* p = reinterpret_cast<const char*>(outgoing[r].data());
+    sent.insert(sent.end(), p, p + bytes);
+  }
+  check(MPI_Alltoall(send_counts.data(), 1, MPI_INT, receive_counts.data(), 1, MPI_INT, comm), "MPI_Alltoall");
+  std::size_t total = 0;
+  for (std::size_t r = 0; r < ranks; ++r) {
+    receive_at[r] = static_cast<int>(total);
+    total += static_cast<std::size_t>(receive_counts[r]);
+    if (total > static_cast<std::size_t>(INT32_MAX)) throw MpiError("exchange: more than 2 GiB to one rank");
+  }
+  std::vector<T> received(total / sizeof(T));
+  check(MPI_Alltoallv(sent.data(), send_counts.data(), send_at.data(), MPI_BYTE, received.data(), receive_counts.data(),
+                      receive_at.data(), MPI_BYTE, comm),
+        "MPI_Alltoallv");
+  return received;
+}
+
 }  // namespace meshswap::mpi

@@ -10,12 +10,20 @@
 #include "distributed_rounds.hpp"
 #include "failure.hpp"
 #include "mesh_loading.hpp"
+#include "mesh_rest.hpp"
 #include "mesh_soup.hpp"
+#include "part_input.hpp"
+#include "part_output.hpp"
+#include "face_check.hpp"
+#include "collective_step.hpp"
+#include "io/msh_parts.hpp"
 #include "mpi_comm.hpp"
 #include "plan_runner.hpp"
 #include "quality/table.hpp"
+#include "rank_quality.hpp"
 #include "swap_options.hpp"
 #include "swap_report.hpp"
+#include "zoltan_parts.hpp"
 
 namespace meshswap::mpi {
 
@@ -25,59 +33,92 @@ constexpr int kRoot = 0;
 constexpr std::uint64_t kLeastCellsPerPatch = std::uint64_t{1} << 15;
 constexpr std::uint64_t kMostCellsPerPatch = std::uint64_t{1} << 18;
 
-// What rank 0 holds from reading to writing: the mesh without its cells, the soup's models,
-// the quality before, OUT's format.
+// What rank 0 holds from reading to writing: the quality before, OUT's format.
 struct RootState {
-  io::MeshData rest;
-  std::vector<io::ModelRef> models;
   cli::MeshStats before{};
   io::OutputFormat format = io::OutputFormat::by_extension;
 };
 
-// Rank 0: reads IN into its soup. Every rank then holds the soup's coordinates, models'
-// dimensions and box, and rank 0 the cells; the others an empty part.
+// Every rank: the rest of the mesh and the soup's coordinates, models, box and its part.
 struct Distributed {
+  io::MeshData rest;
   std::vector<std::array<double, 3>> coords;
+  std::vector<io::ModelRef> models;
   swap::TetSoup part;
   swap::PatchBox box{};
 };
 
+cli::MeshStats counts_of(const io::MeshData& rest, std::uint64_t cells, std::uint64_t facets) {
+  cli::MeshStats s;
+  s.dim = 3;
+  s.vertices = rest.vertex_count();
+  s.facets = facets;
+  s.cells = cells;
+  return s;
+}
+
 // The counts and quality of a report (regions and model faces are not counted).
 cli::MeshStats stats_of(const io::MeshData& mesh, quality::Statistics statistics) {
-  cli::MeshStats s;
-  s.dim = mesh.dim;
-  s.vertices = mesh.vertex_count();
-  s.facets = mesh.facet_count();
-  s.cells = mesh.cell_count();
+  cli::MeshStats s = counts_of(mesh, mesh.cell_count(), mesh.facet_count());
   s.quality = quality::summarize_quality(mesh.dim, mesh.xyz, mesh.cells, statistics);
   return s;
 }
 
-void read_on_root(const MpiSwapJob& job, RootState& root, Distributed& d) {
-  io::check_output_format(job.out, job.format.value_or(io::OutputFormat::by_extension));  // before any work
-  if (job.report) cli::check_report_path(*job.report);
+void read_on_root(const MpiSwapJob& job, RootState& root, RankMesh& mesh) {
   io::ReadReport report;
-  io::MeshData mesh = io::read_mesh(job.in, &report);
+  mesh.rest = io::read_mesh(job.in, &report);
   std::cerr << cli::describe_read_report(job.in, report);
-  if (mesh.dim != 3) {
+  if (mesh.rest.dim != 3) {
     throw io::MeshFileError(job.in, "meshswap-mpi swaps tetrahedral meshes and this one is 2D (meshswap swap swaps it)");
   }
   root.format = job.format.value_or(cli::default_output_format(job.out, report));
-  root.before = stats_of(mesh, job.statistics);
-  MeshSoup soup = soup_of_mesh(mesh);
-  root.rest = std::move(mesh);
-  root.models = std::move(soup.models);
-  d.coords = std::move(soup.coords);
-  d.part = std::move(soup.soup);
-  d.part.coords = d.coords;
-  d.box = swap::box_of(d.part);
+  mesh.cells = std::move(mesh.rest.cells);
+  mesh.classes = std::move(mesh.rest.cell_class);
+  mesh.rest.cells = {};
+  mesh.rest.cell_class = {};
 }
 
-void share_coordinates(MPI_Comm comm, Distributed& d) {
-  broadcast(d.coords, kRoot, comm);
+void check_outputs(const MpiSwapJob& job) {
+  if (job.split_output) {
+    if (job.out.extension() != ".msh" || (job.format && *job.format != io::OutputFormat::msh41))
+      throw cli::UsageError("--split-output writes .msh 4.1 parts: OUT is a .msh file, --format msh41 if any");
+  } else {
+    io::check_output_format(job.out, job.format.value_or(io::OutputFormat::by_extension));
+  }
+  if (job.report) cli::check_report_path(*job.report);
+}
+
+// The mesh read (rank 0 from one file, every rank from its parts) as every rank's share of
+// the soup.
+int read_everywhere(MPI_Comm comm, const MpiSwapJob& job, bool partitioned, RootState& root, Distributed& d) {
+  const bool on_root = rank_of(comm) == kRoot;
+  if (int code = collectively(comm, "meshswap-mpi", [&] {
+        if (on_root) check_outputs(job);
+      }))
+    return code;
+  RankMesh mesh;
+  if (partitioned) {
+    if (int code = read_partitioned_mesh(comm, job.in, mesh)) return code;
+    if (on_root && mesh.reoriented > 0)
+      std::cerr << job.in.string() << ": re-oriented " << mesh.reoriented << " inverted cells\n";
+    root.format = io::OutputFormat::msh41;
+  } else {
+    if (int code = collectively(comm, "meshswap-mpi", [&] {
+          if (on_root) read_on_root(job, root, mesh);
+        }))
+      return code;
+    broadcast_mesh_rest(mesh.rest, kRoot, comm);
+  }
+  d.rest = std::move(mesh.rest);
+  d.models = soup_models(d.rest);
+  d.part = soup_of_cells(d.rest, mesh.cells, mesh.classes, partitioned ? &mesh.ids : nullptr, d.models);
+  d.coords.resize(d.rest.vertex_count());
+  for (std::size_t v = 0; v < d.coords.size(); ++v) d.coords[v] = {d.rest.xyz[3 * v], d.rest.xyz[3 * v + 1], d.rest.xyz[3 * v + 2]};
   d.part.coords = d.coords;
-  broadcast(d.part.model_dims, kRoot, comm);
-  broadcast_bytes(&d.box, sizeof d.box, kRoot, comm);
+  d.box = swap::box_of(d.part);
+  all_reduce_box(d.box, comm);
+  if (partitioned) return check_faces(comm, job.in, d.part, d.rest.facets);
+  return cli::kOk;
 }
 
 // Patches of --patch-cells tets where it is given; else larger than the threaded swap's for a
@@ -121,41 +162,60 @@ std::vector<CellRecord> records_of(const swap::TetSoup& part) {
   return records;
 }
 
-void write_on_root(const MpiSwapJob& job, RootState& root, std::vector<CellRecord> cells, const cli::SwapRun& run,
-                   int ranks, std::size_t rounds) {
-  const io::MeshData swapped = mesh_with_cells(std::move(root.rest), std::move(cells), root.models);
+std::string where_of(int ranks, std::size_t rounds) {
+  return " on " + std::to_string(ranks) + " ranks, " + std::to_string(rounds) + " rounds";
+}
+
+void write_on_root(const MpiSwapJob& job, RootState& root, io::MeshData rest, const std::vector<io::ModelRef>& models,
+                   std::vector<CellRecord> cells, const cli::SwapRun& run, int ranks, std::size_t rounds) {
+  const io::MeshData swapped = mesh_with_cells(std::move(rest), std::move(cells), models);
   io::validate_mesh_data(swapped, job.out);
   const cli::MeshStats after = stats_of(swapped, job.statistics);
   io::write_mesh(swapped, job.out, root.format);
   if (job.report) cli::write_swap_report(job.report->string(), root.before, after, run, "mpi", "", "soup");
-  const std::string where = " on " + std::to_string(ranks) + " ranks, " + std::to_string(rounds) + " rounds";
-  std::cout << cli::swap_summary(job.in.string(), job.out.string(), run, where, "rounds") << "\n"
+  std::cout << cli::swap_summary(job.in.string(), job.out.string(), run, where_of(ranks, rounds), "rounds") << "\n"
             << quality::format_quality_table(root.before.quality, &after.quality);
+}
+
+// --split-output: the cells spread by HSFC, one part a rank; every rank checks its cells'
+// faces with the others' and writes its part.
+int write_parts(MPI_Comm comm, const MpiSwapJob& job, const RootState& root, Distributed& d, const cli::SwapRun& run,
+                std::size_t rounds) {
+  migrate_cells(comm, d.part, cell_owners(comm, d.part));  // the rounds leave rank 0 the most
+  const SoupFacets facets = facets_of_soup(comm, d.rest, d.part, d.models);
+  if (int code = check_faces(comm, job.out, d.part, facets.vertices)) return code;
+  const std::uint64_t cells = all_reduce<std::uint64_t>(d.part.cell_count(), MPI_SUM, comm);
+  cli::MeshStats after = counts_of(d.rest, cells, facets.classes.size());
+  after.quality = quality_over_ranks(comm, d.rest.xyz, d.part, job.statistics);
+  if (int code = write_partitioned_mesh(comm, job.out, d.rest, d.part, d.models, facets)) return code;
+  if (rank_of(comm) != kRoot) return cli::kOk;
+  if (job.report) cli::write_swap_report(job.report->string(), root.before, after, run, "mpi", "", "soup");
+  const int ranks = size_of(comm);
+  const std::string out = io::part_file(job.out, 1).string() + (ranks > 1 ? " ... " + io::part_file(job.out, static_cast<std::size_t>(ranks)).filename().string() : "");
+  std::cout << cli::swap_summary(job.in.string(), out, run, where_of(ranks, rounds), "rounds") << "\n"
+            << quality::format_quality_table(root.before.quality, &after.quality);
+  return cli::kOk;
 }
 
 }  // namespace
 
 int run_mpi_swap(MPI_Comm comm, const MpiSwapJob& job) {
   const int rank = rank_of(comm);
+  std::int32_t partitioned = rank == kRoot && names_partitioned_mesh(job.in);
+  check(MPI_Bcast(&partitioned, 1, MPI_INT32_T, kRoot, comm), "MPI_Bcast");
   RootState root;
   Distributed d;
-  std::int32_t code = cli::kOk;
-  if (rank == kRoot) {
-    try {
-      read_on_root(job, root, d);
-    } catch (...) {
-      code = cli::exit_code_of_failure("meshswap-mpi");
-    }
-  }
-  check(MPI_Bcast(&code, 1, MPI_INT32_T, kRoot, comm), "MPI_Bcast");
-  if (code != cli::kOk) return code;
-  share_coordinates(comm, d);
+  if (int code = read_everywhere(comm, job, partitioned != 0, root, d)) return code;
+  const std::uint64_t cells = all_reduce<std::uint64_t>(d.part.cell_count(), MPI_SUM, comm);
+  root.before = counts_of(d.rest, cells, d.rest.facet_count());
+  root.before.quality = quality_over_ranks(comm, d.rest.xyz, d.part, job.statistics);
 
   std::size_t rounds = 0;
   const cli::SwapRun run = swap_everywhere(comm, job, d, rounds);
-  std::vector<CellRecord> cells = gather_to(records_of(d.part), kRoot, comm);
+  if (job.split_output) return write_parts(comm, job, root, d, run, rounds);
+  std::vector<CellRecord> records = gather_to(records_of(d.part), kRoot, comm);
   d.part = {};
-  if (rank == kRoot) write_on_root(job, root, std::move(cells), run, size_of(comm), rounds);
+  if (rank == kRoot) write_on_root(job, root, std::move(d.rest), d.models, std::move(records), run, size_of(comm), rounds);
   return cli::kOk;
 }
 

@@ -21,7 +21,8 @@ struct MpiSwapJob {
   std::optional<io::OutputFormat> format;  // unset: as meshswap swap chooses
   quality::Statistics statistics = quality::Statistics::basic;
   std::optional<std::filesystem::path> report;
-  bool progress = false;  // a line on stderr for each round (rank 0)  // meshswap swap's JSON report (linkage "mpi")
+  bool progress = false;  // a line on stderr for each round (rank 0)
+  bool split_output = false;  // OUT as the parts of a partitioned mesh, one a rank (part_output.hpp)
 };
 
 /// Runs the job on every rank of `comm` (collective); rank 0 prints what meshswap swap prints.

@@ -51,6 +51,35 @@ void block_centres(void* data, int, int, int count, ZOLTAN_ID_PTR gids, ZOLTAN_I
   *ierr = ZOLTAN_OK;
 }
 
+// This rank's cells as Zoltan's objects: global id the soup id (two words), local id the place.
+int cell_count(void* data, int* ierr) {
+  *ierr = ZOLTAN_OK;
+  return static_cast<int>(static_cast<const swap::TetSoup*>(data)->cell_count());
+}
+
+void cell_list(void* data, int, int, ZOLTAN_ID_PTR gids, ZOLTAN_ID_PTR lids, int, float*, int* ierr) {
+  const auto& part = *static_cast<const swap::TetSoup*>(data);
+  for (std::size_t c = 0; c < part.cell_count(); ++c) {
+    gids[2 * c] = static_cast<ZOLTAN_ID_TYPE>(part.ids[c] & 0xffffffffu);
+    gids[2 * c + 1] = static_cast<ZOLTAN_ID_TYPE>(part.ids[c] >> 32);
+    lids[c] = static_cast<ZOLTAN_ID_TYPE>(c);
+  }
+  *ierr = ZOLTAN_OK;
+}
+
+void cell_centroids(void* data, int, int, int count, ZOLTAN_ID_PTR, ZOLTAN_ID_PTR lids, int, double* xyz, int* ierr) {
+  const auto& part = *static_cast<const swap::TetSoup*>(data);
+  for (int i = 0; i < count; ++i) {
+    const auto& cell = part.cells[lids[i]];
+    for (int a = 0; a < 3; ++a) {
+      double sum = 0;
+      for (const std::uint32_t v : cell) sum += part.coords[v][static_cast<std::size_t>(a)];
+      xyz[3 * i + a] = sum / 4;
+    }
+  }
+  *ierr = ZOLTAN_OK;
+}
+
 // A cell's global id is its soup id, in two ZOLTAN_ID_TYPE words (low, high); its local id
 // its place in the part.
 struct CellMoves {
@@ -141,6 +170,36 @@ std::vector<int> block_owners(MPI_Comm comm, const std::vector<std::array<double
     if (owner[b] < 0 && weights[b] > 0) owner[b] = static_cast<std::int32_t>(b % static_cast<std::size_t>(ranks));
   }
   return {owner.begin(), owner.end()};
+}
+
+std::vector<int> cell_owners(MPI_Comm comm, const swap::TetSoup& part) {
+  if (part.cell_count() > static_cast<std::size_t>(INT32_MAX)) throw MpiError("Zoltan: too many cells on one rank");
+  ZoltanHandle zz(comm);
+  zz.set("LB_METHOD", "HSFC");
+  zz.set("NUM_GID_ENTRIES", "2");
+  zz.set("NUM_LID_ENTRIES", "1");
+  zz.set("OBJ_WEIGHT_DIM", "0");
+  zz.set("RETURN_LISTS", "PARTS");
+  zz.set("KEEP_CUTS", "0");
+  auto* data = const_cast<swap::TetSoup*>(&part);  // Zoltan's callbacks take void*; they only read
+  Zoltan_Set_Num_Obj_Fn(zz.get(), cell_count, data);
+  Zoltan_Set_Obj_List_Fn(zz.get(), cell_list, data);
+  Zoltan_Set_Num_Geom_Fn(zz.get(), three_dimensions, data);
+  Zoltan_Set_Geom_Multi_Fn(zz.get(), cell_centroids, data);
+  int changes = 0, gid_entries = 0, lid_entries = 0, imports = 0, exports = 0;
+  ZOLTAN_ID_PTR import_gids = nullptr, import_lids = nullptr, export_gids = nullptr, export_lids = nullptr;
+  int *import_procs = nullptr, *import_parts = nullptr, *export_procs = nullptr, *export_parts = nullptr;
+  const int code = Zoltan_LB_Partition(zz.get(), &changes, &gid_entries, &lid_entries, &imports, &import_gids,
+                                       &import_lids, &import_procs, &import_parts, &exports, &export_gids,
+                                       &export_lids, &export_procs, &export_parts);
+  std::vector<int> owner(part.cell_count(), rank_of(comm));
+  if (code == ZOLTAN_OK || code == ZOLTAN_WARN) {
+    for (int i = 0; i < exports; ++i) owner[export_lids[i]] = export_parts[i];
+  }
+  Zoltan_LB_Free_Part(&import_gids, &import_lids, &import_procs, &import_parts);
+  Zoltan_LB_Free_Part(&export_gids, &export_lids, &export_procs, &export_parts);
+  check_zoltan(code, "Zoltan_LB_Partition (HSFC over the cells)");
+  return owner;
 }
 
 void migrate_cells(MPI_Comm comm, swap::TetSoup& part, const std::vector<int>& destination) {

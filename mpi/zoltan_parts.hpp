@@ -36,6 +36,11 @@ class ZoltanHandle {
 std::vector<int> block_owners(MPI_Comm comm, const std::vector<std::array<double, 3>>& centres,
                               const std::vector<double>& weights);
 
+/// A rank for each cell of this rank's part: every rank's cells split by Zoltan's HSFC into
+/// one part per rank of about equal count, by their centroids (for parts of the output that
+/// are balanced and compact in space). Collective.
+std::vector<int> cell_owners(MPI_Comm comm, const swap::TetSoup& part);
+
 /// Moves each cell c of this rank's part to rank destination[c] (this rank's: it stays), by
 /// Zoltan_Migrate. The part becomes the cells that stayed, in their order (moved down in
 /// place), then the cells received, in the order Zoltan unpacks them.

@@ -22,6 +22,7 @@ add_library(meshswap_io STATIC
   gmsh_load.cpp
   gmsh_convert.cpp
   read_mesh.cpp
+  msh_part_read.cpp
   # checks and classification
   cell_facets.cpp
   facet_copies.cpp
@@ -42,6 +43,7 @@ add_library(meshswap_io STATIC
   write_vtk_medit.cpp
   write_vtu.cpp
   write_mesh.cpp
+  msh_part_write.cpp
   text_file.cpp
 )
 target_include_directories(meshswap_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

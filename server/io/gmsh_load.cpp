@@ -81,6 +81,10 @@ void copy_entity(GmshModel& out, int dim, int tag) {
     out.blocks.push_back({types[k], ref, {element_tags[k].begin(), element_tags[k].end()},
                           {element_nodes[k].begin(), element_nodes[k].end()}});
 
+  int parent_dim = -1, parent_tag = -1;
+  gmsh::model::getParent(dim, tag, parent_dim, parent_tag);
+  if (parent_dim >= 0) out.parents[ref] = ModelRef{parent_dim, parent_tag};
+
   ModelEntity entity{ref, "", {}};
   gmsh::model::getEntityName(dim, tag, entity.name);
   if (dim > 0) {

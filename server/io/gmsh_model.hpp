@@ -29,6 +29,9 @@ struct GmshModel {
   std::vector<ModelEntity> entities;   ///< with names and (unoriented) boundaries
   std::vector<PhysicalGroup> physicals;
   std::map<int, std::string> type_names;
+  /// A partitioned mesh's entities (gmsh's "partitioned entities") -> the model entity each
+  /// is a piece of; the model's own entities are not keys.
+  std::map<ModelRef, ModelRef> parents;
 };
 
 /// Opens `file` with gmsh and copies its model out; MeshFileError with gmsh's logged reason

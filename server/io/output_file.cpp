@@ -57,12 +57,18 @@ void OutputFile::flush() {
   used_ = 0;
 }
 
-void OutputFile::commit() {
+void OutputFile::finish() {
+  if (finished_) return;
   flush();
   if (::fsync(fd_) != 0) fail("cannot write '" + temp_.string() + "'", errno);
   const int fd = fd_;
   fd_ = -1;
   if (::close(fd) != 0) fail("cannot write '" + temp_.string() + "'", errno);
+  finished_ = true;
+}
+
+void OutputFile::commit() {
+  finish();
   if (std::rename(temp_.c_str(), target_.c_str()) != 0) fail("cannot rename the finished file into place", errno);
   committed_ = true;
 }

@@ -30,6 +30,11 @@ class OutputFile {
   OutputFile& put(std::int64_t value) { return put_number(value); }
   /// The shortest text that reads back to the same bits.
   OutputFile& put_double(double value) { return put_number(value); }
+  /// Writes what is left and closes the temporary, which stays beside the target until
+  /// commit() (or the destructor) — so that several files can be finished first and put in
+  /// place together.
+  void finish();
+  /// finish(), then renames the temporary onto the target.
   void commit();
   /// Abandons the write: MeshFileError(target, reason).
   [[noreturn]] void refuse(const std::string& reason) const;
@@ -57,6 +62,7 @@ class OutputFile {
   int fd_ = -1;
   std::unique_ptr<char[]> buffer_ = std::make_unique_for_overwrite<char[]>(kFlushAt + kRoom);
   std::size_t used_ = 0;  ///< bytes of buffer_ not yet written
+  bool finished_ = false;
   bool committed_ = false;
 };
 

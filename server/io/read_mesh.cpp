@@ -74,6 +74,13 @@ MeshData read_vtk_mesh(FileFormat format, std::string_view bytes, const std::fil
   return mesh;
 }
 
+/// A $PartitionedEntities section, at the start of a line ('$' is rare: the search is quick).
+bool is_partitioned_msh(std::string_view bytes) {
+  for (auto at = bytes.find("$PartitionedEntities"); at != std::string_view::npos; at = bytes.find("$PartitionedEntities", at + 1))
+    if (at > 0 && bytes[at - 1] == '\n') return true;
+  return false;
+}
+
 }  // namespace
 
 MeshData detail::checked_mesh_data(MeshData mesh, const std::filesystem::path& file, ReadReport* report,
@@ -107,6 +114,9 @@ MeshData read_mesh(const std::filesystem::path& file, ReadReport* report) {
   const FileFormat format = format_of(file);
   const FileBytes bytes = read_file_bytes(file);
   if (format == FileFormat::Vtk || format == FileFormat::Vtu) return read_vtk_mesh(format, bytes, file, report);
+  if (format == FileFormat::Msh && is_partitioned_msh(bytes))
+    throw MeshFileError(file, "a partitioned mesh ($PartitionedEntities): meshswap reads unpartitioned files, and "
+                              "meshswap-mpi the parts of one that gmsh split (NAME_1.msh ... NAME_N.msh, named NAME.msh)");
   MeshData mesh;
   {
     const GmshSession session;

@@ -1,0 +1,120 @@
+#include "face_check.hpp"
+
+#include <algorithm>
+#include <array>
+#include <string>
+
+#include "collective_step.hpp"
+#include "io/cell_facets.hpp"
+#include "io/mesh_file_error.hpp"
+#include "mpi_comm.hpp"
+
+namespace meshswap::mpi {
+namespace {
+
+using Key = std::array<std::uint32_t, 3>;
+
+struct FaceRecord {
+  Key key;               // rising
+  std::int32_t region;   // the cell's
+  std::uint64_t cell;    // its id
+  std::uint32_t side;    // 0 or 1: the parity of the cell's outward face against the key
+  std::uint32_t unused = 0;
+};
+
+std::size_t rank_of_key(const Key& k, std::size_t ranks) {
+  std::uint64_t h = k[0] * 0x9E3779B97F4A7C15ull;
+  h ^= (h >> 29) + k[1] * 0xBF58476D1CE4E5B9ull;
+  h ^= (h >> 31) + k[2] * 0x94D049BB133111EBull;
+  return static_cast<std::size_t>((h ^ (h >> 32)) % ranks);
+}
+
+// The rising key of a face and the parity of the permutation that sorts it.
+std::pair<Key, std::uint32_t> key_and_side(Key face) {
+  std::uint32_t swaps = 0;
+  for (int pass = 0; pass < 2; ++pass)
+    for (std::size_t i = 0; i + 1 < 3; ++i)
+      if (face[i] > face[i + 1]) std::swap(face[i], face[i + 1]), ++swaps;
+  return {face, swaps % 2};
+}
+
+std::string text_of(const Key& k) {
+  return "(" + std::to_string(k[0]) + " " + std::to_string(k[1]) + " " + std::to_string(k[2]) + ")";
+}
+
+std::vector<std::vector<FaceRecord>> faces_by_rank(const swap::TetSoup& part, std::size_t ranks) {
+  std::vector<std::vector<FaceRecord>> out(ranks);
+  for (std::size_t c = 0; c < part.cell_count(); ++c)
+    for (int i = 0; i < 4; ++i) {
+      const auto local = io::detail::local_facet(3, i);
+      const auto& v = part.cells[c];
+      const auto [key, side] = key_and_side({v[static_cast<std::size_t>(local[0])], v[static_cast<std::size_t>(local[1])],
+                                             v[static_cast<std::size_t>(local[2])]});
+      out[rank_of_key(key, ranks)].push_back({key, part.regions[c], part.ids[c], side});
+    }
+  return out;
+}
+
+// The listed facets whose keys hash to this rank, rising.
+std::vector<Key> listed_here(const std::vector<std::uint32_t>& listed, std::size_t rank, std::size_t ranks,
+                             const std::filesystem::path& label) {
+  std::vector<Key> keys;
+  for (std::size_t k = 0; k + 2 < listed.size(); k += 3) {
+    const Key key = key_and_side({listed[k], listed[k + 1], listed[k + 2]}).first;
+    if (rank_of_key(key, ranks) == rank) keys.push_back(key);
+  }
+  std::sort(keys.begin(), keys.end());
+  if (const auto twice = std::adjacent_find(keys.begin(), keys.end()); twice != keys.end())
+    throw io::MeshFileError(label, "facet " + text_of(*twice) + " is listed twice");
+  return keys;
+}
+
+void check_run(const FaceRecord* first, std::size_t n, bool listed, const std::filesystem::path& label) {
+  const std::string face = "facet " + text_of(first->key);
+  if (n > 2) {
+    std::string cells;
+    for (std::size_t i = 0; i < n; ++i) cells += (i ? ", " : "") + std::to_string(first[i].cell);
+    throw io::MeshFileError(label, face + " is on " + std::to_string(n) + " cells (" + cells +
+                                       "); at most two cells may share a facet");
+  }
+  if (n == 2 && first[0].side == first[1].side)
+    throw io::MeshFileError(label, "cells " + std::to_string(first[0].cell) + " and " + std::to_string(first[1].cell) +
+                                       " lie on the same side of " + face + " (duplicate or overlapping cells)");
+  const bool boundary = n == 1, interface = n == 2 && first[0].region != first[1].region;
+  if ((boundary || interface) && !listed)
+    throw io::MeshFileError(label, std::string(boundary ? "boundary " : "interface ") + face + " of cell " +
+                                       std::to_string(first[0].cell) +
+                                       " is not listed: a mesh with facets must list (classify) every boundary and "
+                                       "interface facet (gmsh: save all elements, Mesh.SaveAll = 1)");
+}
+
+void check_received(std::vector<FaceRecord>& faces, const std::vector<Key>& listed, const std::filesystem::path& label) {
+  std::sort(faces.begin(), faces.end(), [](const FaceRecord& a, const FaceRecord& b) {
+    return std::tie(a.key, a.cell, a.side) < std::tie(b.key, b.cell, b.side);
+  });
+  auto next_listed = listed.begin();
+  for (std::size_t first = 0; first < faces.size();) {
+    std::size_t last = first + 1;
+    while (last < faces.size() && faces[last].key == faces[first].key) ++last;
+    while (next_listed != listed.end() && *next_listed < faces[first].key)
+      throw io::MeshFileError(label, "facet " + text_of(*next_listed) + " is listed but is not a face of any cell");
+    const bool is_listed = next_listed != listed.end() && *next_listed == faces[first].key;
+    if (is_listed) ++next_listed;
+    check_run(&faces[first], last - first, is_listed, label);
+    first = last;
+  }
+  if (next_listed != listed.end())
+    throw io::MeshFileError(label, "facet " + text_of(*next_listed) + " is listed but is not a face of any cell");
+}
+
+}  // namespace
+
+int check_faces(MPI_Comm comm, const std::filesystem::path& label, const swap::TetSoup& part,
+                const std::vector<std::uint32_t>& listed) {
+  const auto ranks = static_cast<std::size_t>(size_of(comm));
+  const auto rank = static_cast<std::size_t>(rank_of(comm));
+  std::vector<FaceRecord> faces = exchange(faces_by_rank(part, ranks), comm);
+  return collectively(comm, "meshswap-mpi", [&] { check_received(faces, listed_here(listed, rank, ranks, label), label); });
+}
+
+}  // namespace meshswap::mpi

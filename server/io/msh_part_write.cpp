@@ -1,0 +1,165 @@
+// stage_msh_part: one part file of a partitioned .msh 4.1 mesh (msh_parts.hpp).
+//   $MeshFormat $PhysicalNames $Entities   as a whole mesh's file (write_msh_entities.cpp)
+//   $PartitionedEntities                   one piece per model entity the part touches
+//   $Nodes, $Elements                      blocks by piece (and element type), the whole
+//                                          mesh's tags (PartNumbering)
+#include <algorithm>
+#include <array>
+#include <limits>
+#include <map>
+#include <stdexcept>
+
+#include "io/mesh_file_error.hpp"
+#include "io/msh_parts.hpp"
+#include "io/output_file.hpp"
+#include "io/writers.hpp"
+
+namespace meshswap::io {
+namespace {
+using namespace detail;
+
+/// A piece of a model entity in this part: its tag, box and the entity's physical groups.
+struct Piece {
+  int tag = 0;
+  std::array<double, 3> lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                           std::numeric_limits<double>::infinity()};
+  std::array<double, 3> hi{-lo[0], -lo[1], -lo[2]};
+  std::vector<int> physicals;
+  void add(const double* p) {
+    for (std::size_t k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+  }
+};
+
+/// The pieces of the model entities this part's vertices and elements are on, by entity.
+std::map<ModelRef, Piece> pieces_of(const MeshData& mesh, const PartNumbering& numbering) {
+  std::array<int, 4> max_tag{};
+  std::map<ModelRef, int> index_in_dim;
+  std::array<int, 4> count{};
+  for (const ModelEntity& e : mesh.model) {
+    const auto d = static_cast<std::size_t>(e.ref.dim);
+    max_tag[d] = std::max(max_tag[d], e.ref.tag);
+    index_in_dim[e.ref] = count[d]++;
+  }
+  std::map<ModelRef, Piece> pieces;
+  const auto piece = [&](const ModelRef& ref) -> Piece& {
+    auto [it, added] = pieces.try_emplace(ref);
+    if (added) {
+      const auto d = static_cast<std::size_t>(ref.dim);
+      const auto k = static_cast<std::size_t>(index_in_dim.at(ref));
+      it->second.tag = static_cast<int>(static_cast<std::size_t>(max_tag[d]) + k * numbering.parts + numbering.part);
+    }
+    return it->second;
+  };
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v) piece(mesh.vertex_class[v]).add(&mesh.xyz[3 * v]);
+  for (const ElementSet& set : element_sets(mesh))
+    for (std::size_t i = 0; i < set.vertices->size(); ++i)
+      piece((*set.classes)[i / set.nodes]).add(&mesh.xyz[3 * static_cast<std::size_t>((*set.vertices)[i])]);
+  for (const PhysicalGroup& g : mesh.physicals)
+    for (const int t : g.entity_tags)
+      if (auto it = pieces.find({g.dim, t}); it != pieces.end()) it->second.physicals.push_back(g.tag);
+  return pieces;
+}
+
+void put_count(OutputFile& out, std::size_t n) { out.put(static_cast<std::int64_t>(n)); }
+
+void write_pieces(const std::map<ModelRef, Piece>& pieces, const PartNumbering& numbering, OutputFile& out) {
+  std::array<std::size_t, 4> counts{};
+  for (const auto& [ref, p] : pieces) ++counts[static_cast<std::size_t>(ref.dim)];
+  out.put("$PartitionedEntities\n");
+  put_count(out, numbering.parts);
+  out.put("\n0\n");
+  for (std::size_t d = 0; d < 4; ++d) put_count(out, counts[d]), out.put(d < 3 ? " " : "\n");
+  for (const auto& [ref, p] : pieces) {  // by (dim, tag): points, curves, surfaces, volumes
+    out.put(static_cast<std::int64_t>(p.tag)).put(" ").put(static_cast<std::int64_t>(ref.dim)).put(" ")
+        .put(static_cast<std::int64_t>(ref.tag)).put(" 1 ");
+    put_count(out, numbering.part);
+    const int coordinates = ref.dim == 0 ? 3 : 6;
+    for (int k = 0; k < coordinates; ++k)
+      out.put(" ").put_double(k < 3 ? p.lo[static_cast<std::size_t>(k)] : p.hi[static_cast<std::size_t>(k - 3)]);
+    out.put(" ");
+    put_count(out, p.physicals.size());
+    for (const int g : p.physicals) out.put(" ").put(static_cast<std::int64_t>(g));
+    out.put(ref.dim == 0 ? "\n" : " 0\n");
+  }
+  out.put("$EndPartitionedEntities\n");
+}
+
+void write_nodes(const MeshData& mesh, const std::map<ModelRef, Piece>& pieces, const PartNumbering& numbering,
+                 OutputFile& out) {
+  if (mesh.vertex_count() == 0) return;  // an empty part (gmsh takes no empty $Nodes)
+  std::map<ModelRef, std::vector<std::size_t>> blocks;
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v) blocks[mesh.vertex_class[v]].push_back(v);
+  const auto [lowest, highest] = std::minmax_element(numbering.node_tags.begin(), numbering.node_tags.end());
+  out.put("$Nodes\n");
+  put_count(out, blocks.size()), out.put(" "), put_count(out, mesh.vertex_count()), out.put(" ");
+  put_count(out, *lowest), out.put(" "), put_count(out, *highest);
+  out.put("\n");
+  for (const auto& [ref, vertices] : blocks) {
+    out.put(static_cast<std::int64_t>(ref.dim)).put(" ").put(static_cast<std::int64_t>(pieces.at(ref).tag)).put(" 0 ");
+    put_count(out, vertices.size()), out.put("\n");
+    for (const auto v : vertices) put_count(out, numbering.node_tags[v]), out.put("\n");
+    for (const auto v : vertices) put_point(out, mesh, v), out.put("\n");
+  }
+  out.put("$EndNodes\n");
+}
+
+struct Element {
+  std::size_t tag;
+  const ElementSet* set;
+  std::size_t index;
+};
+
+void write_elements(const MeshData& mesh, const std::map<ModelRef, Piece>& pieces, const PartNumbering& numbering,
+                    OutputFile& out) {
+  const auto sets = element_sets(mesh);
+  std::map<std::pair<ModelRef, int>, std::vector<Element>> blocks;
+  std::size_t count = 0, lowest = std::numeric_limits<std::size_t>::max(), highest = 0;
+  for (std::size_t s = 0; s < sets.size(); ++s) {
+    const std::size_t first = s == 0 ? numbering.first_cell_tag : s == 1 ? numbering.first_facet_tag : numbering.first_lower_tag.at(s - 2);
+    for (std::size_t i = 0; i < sets[s].classes->size(); ++i) {
+      const std::size_t tag = first + i;
+      blocks[{(*sets[s].classes)[i], sets[s].type}].push_back({tag, &sets[s], i});
+      ++count, lowest = std::min(lowest, tag), highest = std::max(highest, tag);
+    }
+  }
+  if (count == 0) return;
+  out.put("$Elements\n");
+  put_count(out, blocks.size()), out.put(" "), put_count(out, count), out.put(" ");
+  put_count(out, lowest), out.put(" "), put_count(out, highest), out.put("\n");
+  for (const auto& [key, elements] : blocks) {
+    out.put(static_cast<std::int64_t>(key.first.dim)).put(" ").put(static_cast<std::int64_t>(pieces.at(key.first).tag))
+        .put(" ").put(static_cast<std::int64_t>(key.second)).put(" ");
+    put_count(out, elements.size()), out.put("\n");
+    for (const Element& e : elements) {
+      put_count(out, e.tag);
+      for (std::size_t k = 0; k < e.set->nodes; ++k)
+        out.put(" "), put_count(out, numbering.node_tags[(*e.set->vertices)[e.index * e.set->nodes + k]]);
+      out.put("\n");
+    }
+  }
+  out.put("$EndElements\n");
+}
+
+}  // namespace
+
+StagedMeshFile::StagedMeshFile(std::unique_ptr<OutputFile> file) : file_(std::move(file)) {}
+StagedMeshFile::~StagedMeshFile() = default;
+StagedMeshFile::StagedMeshFile(StagedMeshFile&&) noexcept = default;
+StagedMeshFile& StagedMeshFile::operator=(StagedMeshFile&&) noexcept = default;
+void StagedMeshFile::commit() { file_->commit(); }
+
+StagedMeshFile stage_msh_part(const MeshData& mesh, const PartNumbering& numbering, const std::filesystem::path& file) {
+  if (file.extension() != ".msh") throw MeshFileError(file, "the parts of a partitioned mesh are written as .msh 4.1 files");
+  if (numbering.node_tags.size() != mesh.vertex_count() || numbering.first_lower_tag.size() != mesh.lower.size())
+    throw std::invalid_argument("stage_msh_part: the numbering does not fit the part");
+  auto out = std::make_unique<OutputFile>(file);
+  const auto pieces = pieces_of(mesh, numbering);
+  write_msh_header(mesh, *out);
+  write_pieces(pieces, numbering, *out);
+  write_nodes(mesh, pieces, numbering, *out);
+  write_elements(mesh, pieces, numbering, *out);
+  out->finish();
+  return StagedMeshFile(std::move(out));
+}
+
+}  // namespace meshswap::io
