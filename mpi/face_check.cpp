@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <stdexcept>
 #include <string>
 
 #include "collective_step.hpp"
@@ -42,17 +43,67 @@ std::string text_of(const Key& k) {
   return "(" + std::to_string(k[0]) + " " + std::to_string(k[1]) + " " + std::to_string(k[2]) + ")";
 }
 
-std::vector<std::vector<FaceRecord>> faces_by_rank(const swap::TetSoup& part, std::size_t ranks) {
-  std::vector<std::vector<FaceRecord>> out(ranks);
+void check_run(const FaceRecord* first, std::size_t n, bool listed, const std::filesystem::path& label);
+
+// A face of one of this rank's cells, for matching here first: 16 bytes.
+struct LocalFace {
+  Key key;
+  std::uint32_t cell_and_side;  // cell << 1 | side
+};
+
+std::vector<LocalFace> local_faces(const swap::TetSoup& part) {
+  if (part.cell_count() >= (std::size_t{1} << 31)) throw std::length_error("check_faces: too many cells on one rank");
+  std::vector<LocalFace> faces;
+  faces.reserve(4 * part.cell_count());
   for (std::size_t c = 0; c < part.cell_count(); ++c)
     for (int i = 0; i < 4; ++i) {
       const auto local = io::detail::local_facet(3, i);
       const auto& v = part.cells[c];
       const auto [key, side] = key_and_side({v[static_cast<std::size_t>(local[0])], v[static_cast<std::size_t>(local[1])],
                                              v[static_cast<std::size_t>(local[2])]});
-      out[rank_of_key(key, ranks)].push_back({key, part.regions[c], part.ids[c], side});
+      faces.push_back({key, static_cast<std::uint32_t>(c << 1) | side});
     }
+  std::sort(faces.begin(), faces.end(), [](const LocalFace& a, const LocalFace& b) {
+    return std::tie(a.key, a.cell_and_side) < std::tie(b.key, b.cell_and_side);
+  });
+  return faces;
+}
+
+// The faces this rank cannot settle alone, for the ranks their keys hash to: those on one of
+// its cells (a boundary, or a seam between ranks: the other side may be elsewhere), and
+// those on two of its cells that are listed (the owner must see every cell of a listed facet).
+// A face on two of its cells and not listed is settled here (a third cell elsewhere would be
+// sent as a face on one cell, unlisted: an error there).
+std::vector<std::vector<FaceRecord>> faces_by_rank(const swap::TetSoup& part, const std::vector<Key>& all_listed,
+                                                   std::size_t ranks, const std::filesystem::path& label) {
+  const std::vector<LocalFace> faces = local_faces(part);
+  std::vector<std::vector<FaceRecord>> out(ranks);
+  std::vector<FaceRecord> run;
+  for (std::size_t first = 0; first < faces.size();) {
+    std::size_t last = first + 1;
+    while (last < faces.size() && faces[last].key == faces[first].key) ++last;
+    run.clear();
+    for (std::size_t k = first; k < last; ++k) {
+      const std::uint32_t c = faces[k].cell_and_side >> 1;
+      run.push_back({faces[k].key, part.regions[c], part.ids[c], faces[k].cell_and_side & 1u});
+    }
+    const bool listed = std::binary_search(all_listed.begin(), all_listed.end(), faces[first].key);
+    if (run.size() == 1 || listed) {
+      for (const FaceRecord& r : run) out[rank_of_key(r.key, ranks)].push_back(r);
+    } else {
+      check_run(run.data(), run.size(), listed, label);
+    }
+    first = last;
+  }
   return out;
+}
+
+std::vector<Key> listed_keys(const std::vector<std::uint32_t>& listed) {
+  std::vector<Key> keys;
+  keys.reserve(listed.size() / 3);
+  for (std::size_t k = 0; k + 2 < listed.size(); k += 3) keys.push_back(key_and_side({listed[k], listed[k + 1], listed[k + 2]}).first);
+  std::sort(keys.begin(), keys.end());
+  return keys;
 }
 
 // The listed facets whose keys hash to this rank, rising.
@@ -113,7 +164,11 @@ int check_faces(MPI_Comm comm, const std::filesystem::path& label, const swap::T
                 const std::vector<std::uint32_t>& listed) {
   const auto ranks = static_cast<std::size_t>(size_of(comm));
   const auto rank = static_cast<std::size_t>(rank_of(comm));
-  std::vector<FaceRecord> faces = exchange(faces_by_rank(part, ranks), comm);
+  const std::vector<Key> all_listed = listed_keys(listed);
+  std::vector<std::vector<FaceRecord>> outgoing;
+  if (int code = collectively(comm, "meshswap-mpi", [&] { outgoing = faces_by_rank(part, all_listed, ranks, label); })) return code;
+  std::vector<FaceRecord> faces = mpi::exchange(outgoing, comm);
+  outgoing = {};
   return collectively(comm, "meshswap-mpi", [&] { check_received(faces, listed_here(listed, rank, ranks, label), label); });
 }
 

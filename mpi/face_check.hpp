@@ -1,7 +1,9 @@
 #pragma once
 // check_faces: what a single file's read checks of a mesh's faces (io/validate_steps.hpp),
-// over cells spread across the ranks. Each cell face goes to the rank its vertices hash to,
-// which sees every cell on that face:
+// over cells spread across the ranks. Each rank first matches its own cells' faces; a face on
+// one of its cells (a boundary, or a seam between ranks) or a listed one goes to the rank its
+// vertices hash to, which so sees every cell on it; a face on two of its cells, unlisted, is
+// settled where it is (16 bytes a face while they are matched, 32 a face sent):
 //   on 1 cell      a boundary facet: it must be listed
 //   on 2 cells     on its two sides (else the cells overlap: duplicates, or a fold); listed
 //                  if their regions differ (an interface)

@@ -5,6 +5,7 @@
 #include <mpi.h>
 
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include "cli_args.hpp"
@@ -47,6 +48,10 @@ only the mesh's boundary passes through rank 0. It swaps as the single file of t
   until every part is written. Not with --stats full (it needs the whole mesh on one rank).
 
 --progress: a line on stderr for each round (tets in play, swaps so far, seconds).
+
+mpirun -np P meshswap-mpi split IN OUT.msh: no swap; IN (a file or parts) written as P parts
+  OUT_1.msh ... OUT_P.msh, the cells cut by Zoltan's HSFC (as --split-output cuts them): to
+  make the parts of a mesh too large for gmsh to split, or to read it faster next time.
 --report: meshswap swap's JSON report, its linkage "mpi".
 
 Open MPI as root needs mpirun --allow-run-as-root; more ranks than cores need --oversubscribe.
@@ -83,6 +88,18 @@ mpi::MpiSwapJob job_of(const cli::ParsedArgs& args) {
   return job;
 }
 
+// split IN OUT: the mesh written as P parts, no swap.
+mpi::MpiSwapJob split_job_of(const cli::ParsedArgs& args) {
+  args.expect_positional(2, "IN and OUT (see meshswap-mpi --help)");
+  mpi::MpiSwapJob job;
+  job.in = args.positional()[0];
+  job.out = args.positional()[1];
+  job.plan.criteria.clear();
+  job.split_output = true;
+  job.swaps = false;
+  return job;
+}
+
 // One rank on single files is meshswap swap itself (every option of it, the same file); a
 // partitioned mesh in or out takes the ranks' way even on one.
 bool wants_partitioned_run(int argc, char** argv) {
@@ -101,21 +118,29 @@ int run(int argc, char** argv, MPI_Comm comm) {
   const bool speaks = rank == 0;
   std::optional<mpi::MpiSwapJob> job;
   try {
-    if (argc < 2 || std::string(argv[1]) != "swap") {
+    if (argc >= 2 && std::string(argv[1]) == "split") {
+      const cli::ParsedArgs args(argc, argv, 2, {{"help", false}});
+      if (args.has("help")) {
+        if (speaks) std::cout << kHelp;
+        return cli::kOk;
+      }
+      job = split_job_of(args);
+    } else if (argc < 2 || std::string(argv[1]) != "swap") {
       if (argc >= 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
         if (speaks) std::cout << kHelp;
         return cli::kOk;
       }
       throw cli::UsageError(argc < 2 ? "a command is needed: meshswap-mpi swap IN OUT (see --help)"
-                                     : "unknown command '" + std::string(argv[1]) + "' (meshswap-mpi swap)");
+                                     : "unknown command '" + std::string(argv[1]) + "' (meshswap-mpi swap or split)");
+    } else {
+      if (mpi::size_of(comm) == 1 && !wants_partitioned_run(argc, argv)) return cli::run_swap(argc, argv);
+      const cli::ParsedArgs args = parse(argc, argv);
+      if (args.has("help")) {
+        if (speaks) std::cout << kHelp;
+        return cli::kOk;
+      }
+      job = job_of(args);
     }
-    if (mpi::size_of(comm) == 1 && !wants_partitioned_run(argc, argv)) return cli::run_swap(argc, argv);
-    const cli::ParsedArgs args = parse(argc, argv);
-    if (args.has("help")) {
-      if (speaks) std::cout << kHelp;
-      return cli::kOk;
-    }
-    job = job_of(args);
   } catch (...) {
     return cli::exit_code_of_failure("meshswap-mpi", speaks);
   }

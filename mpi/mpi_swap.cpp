@@ -180,18 +180,24 @@ void write_on_root(const MpiSwapJob& job, RootState& root, io::MeshData rest, co
 // --split-output: the cells spread by HSFC, one part a rank; every rank checks its cells'
 // faces with the others' and writes its part.
 int write_parts(MPI_Comm comm, const MpiSwapJob& job, const RootState& root, Distributed& d, const cli::SwapRun& run,
-                std::size_t rounds) {
+                std::size_t rounds, bool partitioned) {
   migrate_cells(comm, d.part, cell_owners(comm, d.part));  // the rounds leave rank 0 the most
   const SoupFacets facets = facets_of_soup(comm, d.rest, d.part, d.models);
   if (int code = check_faces(comm, job.out, d.part, facets.vertices)) return code;
   const std::uint64_t cells = all_reduce<std::uint64_t>(d.part.cell_count(), MPI_SUM, comm);
   cli::MeshStats after = counts_of(d.rest, cells, facets.classes.size());
-  after.quality = quality_over_ranks(comm, d.rest.xyz, d.part, job.statistics);
-  if (int code = write_partitioned_mesh(comm, job.out, d.rest, d.part, d.models, facets)) return code;
+  if (job.swaps) after.quality = quality_over_ranks(comm, d.rest.xyz, d.part, job.statistics);
+  // Not swapped: the cells' ids are their tags (parts) or places (a file: tag - 1).
+  const auto tags_from_ids = job.swaps ? std::nullopt : std::optional<std::uint64_t>(partitioned ? 0 : 1);
+  if (int code = write_partitioned_mesh(comm, job.out, d.rest, d.part, d.models, facets, tags_from_ids)) return code;
   if (rank_of(comm) != kRoot) return cli::kOk;
   if (job.report) cli::write_swap_report(job.report->string(), root.before, after, run, "mpi", "", "soup");
   const int ranks = size_of(comm);
   const std::string out = io::part_file(job.out, 1).string() + (ranks > 1 ? " ... " + io::part_file(job.out, static_cast<std::size_t>(ranks)).filename().string() : "");
+  if (!job.swaps) {
+    std::cout << job.in.string() << " -> " << out << ": " << cells << " tets in " << ranks << " parts\n";
+    return cli::kOk;
+  }
   std::cout << cli::swap_summary(job.in.string(), out, run, where_of(ranks, rounds), "rounds") << "\n"
             << quality::format_quality_table(root.before.quality, &after.quality);
   return cli::kOk;
@@ -208,11 +214,11 @@ int run_mpi_swap(MPI_Comm comm, const MpiSwapJob& job) {
   if (int code = read_everywhere(comm, job, partitioned != 0, root, d)) return code;
   const std::uint64_t cells = all_reduce<std::uint64_t>(d.part.cell_count(), MPI_SUM, comm);
   root.before = counts_of(d.rest, cells, d.rest.facet_count());
-  root.before.quality = quality_over_ranks(comm, d.rest.xyz, d.part, job.statistics);
+  if (job.swaps) root.before.quality = quality_over_ranks(comm, d.rest.xyz, d.part, job.statistics);
 
   std::size_t rounds = 0;
   const cli::SwapRun run = swap_everywhere(comm, job, d, rounds);
-  if (job.split_output) return write_parts(comm, job, root, d, run, rounds);
+  if (job.split_output) return write_parts(comm, job, root, d, run, rounds, partitioned != 0);
   std::vector<CellRecord> records = gather_to(records_of(d.part), kRoot, comm);
   d.part = {};
   if (rank == kRoot) write_on_root(job, root, std::move(d.rest), d.models, std::move(records), run, size_of(comm), rounds);

@@ -113,10 +113,12 @@ class LocalNumbers {
   const std::vector<std::uint32_t>& vertices_;
 };
 
-// The part as a MeshData of its own vertices: cells in the rising order of their vertex tuples.
+// The part as a MeshData of its own vertices: cells in the rising order of their vertex
+// tuples, or of their ids where they are to be tagged by them.
 io::MeshData part_mesh(const io::MeshData& rest, const swap::TetSoup& part, const std::vector<io::ModelRef>& models,
                        const std::vector<std::uint32_t>& vertices, const SoupFacets& facets,
-                       const std::vector<std::vector<std::int32_t>>& lower_owner, std::int32_t me) {
+                       const std::vector<std::vector<std::int32_t>>& lower_owner, std::int32_t me,
+                       const std::optional<std::uint64_t>& tags_from_ids, io::PartNumbering& tags) {
   const LocalNumbers local(vertices);
   io::MeshData m;
   m.dim = 3;
@@ -126,8 +128,13 @@ io::MeshData part_mesh(const io::MeshData& rest, const swap::TetSoup& part, cons
   }
   std::vector<std::size_t> order(part.cell_count());
   std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(),
-            [&](std::size_t a, std::size_t b) { return swap::rising<4>(part.cells[a]) < swap::rising<4>(part.cells[b]); });
+  if (tags_from_ids) {
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return part.ids[a] < part.ids[b]; });
+    for (const std::size_t c : order) tags.cell_tags.push_back(part.ids[c] + *tags_from_ids);
+  } else {
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return swap::rising<4>(part.cells[a]) < swap::rising<4>(part.cells[b]); });
+  }
   for (const std::size_t c : order) {
     for (const std::uint32_t v : part.cells[c]) m.cells.push_back(local(v));
     m.cell_class.push_back(models.at(static_cast<std::size_t>(part.regions[c])));
@@ -136,15 +143,18 @@ io::MeshData part_mesh(const io::MeshData& rest, const swap::TetSoup& part, cons
     if (facets.owner[f] == me) {
       for (std::size_t j = 0; j < 3; ++j) m.facets.push_back(local(facets.vertices[3 * f + j]));
       m.facet_class.push_back(facets.classes[f]);
+      tags.facet_tags.push_back(f);  // its place among every facet, for now
     }
   for (std::size_t s = 0; s < rest.lower.size(); ++s) {
     const io::LowerElements& l = rest.lower[s];
     const auto per = static_cast<std::size_t>(l.dim + 1);
     io::LowerElements mine{l.dim, {}, {}};
+    tags.lower_tags.emplace_back();
     for (std::size_t e = 0; e < l.classes.size(); ++e)
       if (lower_owner[s][e] == me) {
         for (std::size_t j = 0; j < per; ++j) mine.vertices.push_back(local(l.vertices[per * e + j]));
         mine.classes.push_back(l.classes[e]);
+        tags.lower_tags.back().push_back(e);  // its place among the set's, for now
       }
     m.lower.push_back(std::move(mine));
   }
@@ -153,29 +163,29 @@ io::MeshData part_mesh(const io::MeshData& rest, const swap::TetSoup& part, cons
   return m;
 }
 
-// The whole mesh's element tags for this part: every kind's elements of the lower ranks
-// before its own (counts gathered from every rank, in rank order).
-io::PartNumbering numbering_of(MPI_Comm comm, const io::MeshData& m, const std::vector<std::uint32_t>& vertices) {
-  const auto ranks = static_cast<std::size_t>(size_of(comm)), me = static_cast<std::size_t>(rank_of(comm));
-  std::vector<std::uint64_t> mine{m.cell_count(), m.facet_count()};
-  for (const io::LowerElements& l : m.lower) mine.push_back(l.classes.size());
-  const std::vector<std::uint64_t> all = gather_everywhere(mine, comm);
-  const std::size_t kinds = mine.size();
-  io::PartNumbering n;
-  n.part = me + 1;
-  n.parts = ranks;
+// The whole mesh's tags: the vertices' numbers + 1; the cells' own tags, or runs of the parts
+// in rank order (1 ... the cell count); then every facet by its place in the whole list, then
+// each kind of lower element by its place in rest's.
+void number_part(MPI_Comm comm, const io::MeshData& rest, const SoupFacets& facets, const std::vector<std::uint32_t>& vertices,
+                 std::size_t cells, io::PartNumbering& n) {
+  n.part = static_cast<std::size_t>(rank_of(comm)) + 1;
+  n.parts = static_cast<std::size_t>(size_of(comm));
   for (const std::uint32_t v : vertices) n.node_tags.push_back(std::size_t{v} + 1);
-  std::size_t next = 1;
-  std::vector<std::size_t> first(kinds);
-  for (std::size_t k = 0; k < kinds; ++k)
-    for (std::size_t r = 0; r < ranks; ++r) {
-      if (r == me) first[k] = next;
-      next += all[r * kinds + k];
-    }
-  n.first_cell_tag = first[0];
-  n.first_facet_tag = first[1];
-  n.first_lower_tag.assign(first.begin() + 2, first.end());
-  return n;
+  std::uint64_t last_cell_tag = 0;
+  if (n.cell_tags.empty()) {
+    const std::uint64_t first = sum_below(cells, comm) + 1;
+    for (std::size_t c = 0; c < cells; ++c) n.cell_tags.push_back(first + c);
+    last_cell_tag = all_reduce<std::uint64_t>(cells, MPI_SUM, comm);
+  } else {
+    last_cell_tag = all_reduce<std::uint64_t>(n.cell_tags.back(), MPI_MAX, comm);
+  }
+  std::size_t base = last_cell_tag + 1;
+  for (std::size_t& t : n.facet_tags) t += base;
+  base += facets.owner.size();
+  for (std::size_t s = 0; s < n.lower_tags.size(); ++s) {
+    for (std::size_t& t : n.lower_tags[s]) t += base;
+    base += rest.lower[s].classes.size();
+  }
 }
 
 }  // namespace
@@ -192,12 +202,14 @@ SoupFacets facets_of_soup(MPI_Comm comm, const io::MeshData& rest, const swap::T
 }
 
 int write_partitioned_mesh(MPI_Comm comm, const std::filesystem::path& whole, const io::MeshData& rest,
-                           const swap::TetSoup& part, const std::vector<io::ModelRef>& models, const SoupFacets& facets) {
+                           const swap::TetSoup& part, const std::vector<io::ModelRef>& models, const SoupFacets& facets,
+                           std::optional<std::uint64_t> tags_from_ids) {
   const std::int32_t me = rank_of(comm);
   const std::vector<std::uint32_t> vertices = part_vertices(comm, part, rest.vertex_count());
   const auto owners = lower_owners(comm, rest, vertices);
-  const io::MeshData m = part_mesh(rest, part, models, vertices, facets, owners, me);
-  const io::PartNumbering numbering = numbering_of(comm, m, vertices);
+  io::PartNumbering numbering;
+  const io::MeshData m = part_mesh(rest, part, models, vertices, facets, owners, me, tags_from_ids, numbering);
+  number_part(comm, rest, facets, vertices, m.cell_count(), numbering);
   std::optional<io::StagedMeshFile> staged;
   const auto file = io::part_file(whole, numbering.part);
   if (int code = collectively(comm, "meshswap-mpi", [&] { staged.emplace(io::stage_msh_part(m, numbering, file)); })) return code;

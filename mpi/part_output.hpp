@@ -10,13 +10,14 @@
 //   lower          each point and line on the lowest rank whose cells hold its vertices
 //   vertices       those of the part's cells (rank 0: and any vertex on no cell), tagged by
 //                  their number + 1 as a single file tags them
-//   element tags   cells of part 1, 2, ... then facets, then points, then lines, each part's
-//                  a run
+//   element tags   cells of part 1, 2, ... (a run each; a mesh not swapped: its cells' own
+//                  tags), then the facets in the order above, then the points, then the lines
 // The parts are written beside their targets under temporary names and renamed into place
 // only once every rank has written its own.
 #include <mpi.h>
 
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 #include "io/mesh_data.hpp"
@@ -37,9 +38,12 @@ SoupFacets facets_of_soup(MPI_Comm comm, const io::MeshData& rest, const swap::T
                           const std::vector<io::ModelRef>& models);
 
 /// Writes every rank's `part` as its part of the partitioned mesh saved as `whole`, `facets`
-/// being facets_of_soup's (collective). Returns the exit code every rank agrees on (an error:
-/// no part renamed into place).
+/// being facets_of_soup's (collective). `tags_from_ids`: a mesh not swapped (meshswap-mpi
+/// split) keeps its cells' element tags, id + *tags_from_ids each (its cells in the order of
+/// their ids), so that its parts swap as the file did. Returns the exit code every rank agrees
+/// on (an error: no part renamed into place).
 int write_partitioned_mesh(MPI_Comm comm, const std::filesystem::path& whole, const io::MeshData& rest,
-                           const swap::TetSoup& part, const std::vector<io::ModelRef>& models, const SoupFacets& facets);
+                           const swap::TetSoup& part, const std::vector<io::ModelRef>& models, const SoupFacets& facets,
+                           std::optional<std::uint64_t> tags_from_ids = std::nullopt);
 
 }  // namespace meshswap::mpi

@@ -133,6 +133,20 @@ void ZoltanHandle::set(const char* name, const char* value) {
   check_zoltan(Zoltan_Set_Param(zz_, name, value), (std::string("Zoltan_Set_Param ") + name).c_str());
 }
 
+namespace {
+
+// Each block with cells in its turn to the next rank: where a rank has no block to present
+// (Zoltan's HSFC then fails, ZOLTAN_MEMERR) or Zoltan fails on any rank.
+std::vector<int> blocks_in_turn(const std::vector<double>& weights, int ranks) {
+  std::vector<int> owner(weights.size(), -1);
+  int next = 0;
+  for (std::size_t b = 0; b < weights.size(); ++b)
+    if (weights[b] > 0) owner[b] = next++ % ranks;
+  return owner;
+}
+
+}  // namespace
+
 std::vector<int> block_owners(MPI_Comm comm, const std::vector<std::array<double, 3>>& centres,
                               const std::vector<double>& weights) {
   const int me = rank_of(comm), ranks = size_of(comm);
@@ -140,6 +154,7 @@ std::vector<int> block_owners(MPI_Comm comm, const std::vector<std::array<double
   for (std::size_t b = static_cast<std::size_t>(me); b < weights.size(); b += static_cast<std::size_t>(ranks)) {
     if (weights[b] > 0) blocks.mine.push_back(static_cast<ZOLTAN_ID_TYPE>(b));
   }
+  if (all_reduce<std::uint64_t>(blocks.mine.size(), MPI_MIN, comm) == 0) return blocks_in_turn(weights, ranks);
   ZoltanHandle zz(comm);
   zz.set("LB_METHOD", "HSFC");
   zz.set("NUM_GID_ENTRIES", "1");
@@ -164,7 +179,8 @@ std::vector<int> block_owners(MPI_Comm comm, const std::vector<std::array<double
   }
   Zoltan_LB_Free_Part(&import_gids, &import_lids, &import_procs, &import_parts);
   Zoltan_LB_Free_Part(&export_gids, &export_lids, &export_procs, &export_parts);
-  check_zoltan(code, "Zoltan_LB_Partition (HSFC over the blocks)");
+  const bool failed = code != ZOLTAN_OK && code != ZOLTAN_WARN;
+  if (all_reduce<std::int32_t>(failed, MPI_MAX, comm)) return blocks_in_turn(weights, ranks);
   all_reduce(owner, MPI_MAX, comm);
   for (std::size_t b = 0; b < owner.size(); ++b) {  // a block Zoltan left where it was shown
     if (owner[b] < 0 && weights[b] > 0) owner[b] = static_cast<std::int32_t>(b % static_cast<std::size_t>(ranks));

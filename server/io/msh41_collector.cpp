@@ -40,6 +40,8 @@ bool Msh41Collector::entities_usable(const std::set<ModelRef>& refs) const {
     for (const int b : e.bounding)
       if (!refs.contains({e.ref.dim - 1, b})) return false;
   }
+  for (const auto& [piece, parent] : model_.parents)
+    if (!refs.contains(parent) || model_.parents.contains(parent)) return false;
   return true;
 }
 

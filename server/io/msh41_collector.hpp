@@ -5,8 +5,9 @@
 //
 // gmsh stays the reference for everything unusual: finish() gives nothing (and read_mesh
 // then lets gmsh read the file, with gmsh's own messages) when the file holds a section
-// other than $MeshFormat, $PhysicalNames, $Entities, $Nodes and $Elements (partitions,
-// periodic links, post-processing data, ...); has no $Entities; lists an entity twice; names
+// other than $MeshFormat, $PhysicalNames, $Entities, $PartitionedEntities (without ghost
+// entities), $Nodes and $Elements (periodic links, post-processing data, ...); names as a
+// piece's parent an entity $Entities does not list; has no $Entities; lists an entity twice; names
 // in a node or element block, or as a bounding entity, an entity $Entities does not list;
 // gives an entity a physical tag twice or a tag below 1; holds an element of a type other than
 // point, line, triangle or tetrahedron, or on an entity of another dimension than the
@@ -46,6 +47,12 @@ class Msh41Collector {
 
   void entities_seen() { entities_seen_ = true; }
   void entity(int dim, int tag) { listed_.push_back({ModelRef{dim, tag}, {}, {}}); }
+  /// A piece of a partitioned mesh's model entity (msh_parts.hpp): listed as an entity, and
+  /// its parent kept (finish() gives nothing if the parent is not listed).
+  void partitioned_entity(int dim, int tag, int parent_dim, int parent_tag) {
+    entity(dim, tag);
+    model_.parents[ModelRef{dim, tag}] = ModelRef{parent_dim, parent_tag};
+  }
   void entity_physical(int tag) { listed_.back().physicals.push_back(tag); }
   void entity_bounding(int tag) {
     if (tag == INT_MIN) return give_up();  // no magnitude as an int: gmsh is to say what it makes of it

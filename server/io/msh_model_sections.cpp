@@ -1,4 +1,4 @@
-// MshScanner: the model sections, $PhysicalNames and (4.1) $Entities.
+// MshScanner: the model sections, $PhysicalNames and (4.1) $Entities and $PartitionedEntities.
 #include "io/msh_scanner.hpp"
 
 namespace meshswap::io::detail {
@@ -36,6 +36,12 @@ void MshScanner::entities_v4() {
 void MshScanner::entity_v4(int dim) {
   const int tag = int32_value();
   if (sink()) sink()->entity(dim, tag);
+  entity_rest_v4(dim);
+}
+
+/// After an entity's tag (and a piece's parent and parts): its box or point, physical tags
+/// and (not a point) bounding entities.
+void MshScanner::entity_rest_v4(int dim) {
   const std::uint64_t coordinates = dim == 0 ? 3 : 6;
   if (binary_) bin_skip(coordinates, sizeof(double));
   else ascii_skip(coordinates);
@@ -49,6 +55,33 @@ void MshScanner::entity_v4(int dim) {
     if (bounding == 0) fail("bounding entity tag 0 in $Entities (line " + std::to_string(in_.line()) + ")");
     if (sink()) sink()->entity_bounding(bounding);
   }
+}
+
+/// parts, ghosts (tag part each), counts of points curves surfaces volumes, then per piece:
+/// tag parentDim parentTag nParts part... and the rest as in $Entities (msh_parts.hpp).
+void MshScanner::partitioned_entities_v4() {
+  enter("PartitionedEntities", "partitioned entities", 0);
+  if (binary_) in_.skip_line();
+  (void)size_value();  // the part count (read_msh_part reads it)
+  const std::uint64_t ghosts = size_value();
+  if (ghosts > 0 && sink()) sink()->give_up();  // gmsh is to read ghost cells (and read_msh_part refuses them)
+  for (std::uint64_t g = 0; g < ghosts; ++g) (void)int32_value(), (void)int32_value();
+  std::uint64_t counts[4];
+  for (auto& c : counts) c = size_value();
+  for (int dim = 0; dim < 4; ++dim) {
+    declared_ = counts[dim];
+    for (seen_ = 0; seen_ < declared_; ++seen_) partitioned_entity_v4(dim);
+  }
+  expect_end();
+}
+
+void MshScanner::partitioned_entity_v4(int dim) {
+  const int tag = int32_value();
+  const int parent_dim = int32_value();
+  const int parent_tag = int32_value();
+  if (sink()) sink()->partitioned_entity(dim, tag, parent_dim, parent_tag);
+  for (auto n = size_value(); n > 0; --n) (void)int32_value();  // the parts it lies in
+  entity_rest_v4(dim);
 }
 
 }  // namespace meshswap::io::detail

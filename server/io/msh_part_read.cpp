@@ -29,6 +29,8 @@ std::size_t part_count(std::string_view bytes, const std::filesystem::path& file
   TextScanner in(bytes.substr(at + 21));
   const auto parts = parse_integer(in.token());
   if (!parts || *parts < 1) throw MeshFileError(file, "$PartitionedEntities does not start with a part count");
+  if (parse_integer(in.token()).value_or(1) != 0)
+    throw MeshFileError(file, "the part holds ghost cells (gmsh's Mesh.PartitionCreateGhostCells), which are not read");
   return static_cast<std::size_t>(*parts);
 }
 
@@ -100,8 +102,8 @@ MshPart read_msh_part(const std::filesystem::path& file) {
     const FileBytes bytes = read_file_bytes(file);
     part.parts = part_count(bytes, file);
     const GmshSession session;
-    check_msh_structure(bytes, file, [](int type) { return gmsh_nodes_per_type(type); });
-    model = load_with_gmsh(file);
+    auto collected = read_msh_structure(bytes, file, [](int type) { return gmsh_nodes_per_type(type); });
+    model = collected ? std::move(*collected) : load_with_gmsh(file);  // gmsh only for what we do not parse
   }
   const Parents parents(model);
   part.node_tags.assign(model.node_tags.begin(), model.node_tags.end());

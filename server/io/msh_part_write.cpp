@@ -115,9 +115,9 @@ void write_elements(const MeshData& mesh, const std::map<ModelRef, Piece>& piece
   std::map<std::pair<ModelRef, int>, std::vector<Element>> blocks;
   std::size_t count = 0, lowest = std::numeric_limits<std::size_t>::max(), highest = 0;
   for (std::size_t s = 0; s < sets.size(); ++s) {
-    const std::size_t first = s == 0 ? numbering.first_cell_tag : s == 1 ? numbering.first_facet_tag : numbering.first_lower_tag.at(s - 2);
+    const auto& tags = s == 0 ? numbering.cell_tags : s == 1 ? numbering.facet_tags : numbering.lower_tags[s - 2];
     for (std::size_t i = 0; i < sets[s].classes->size(); ++i) {
-      const std::size_t tag = first + i;
+      const std::size_t tag = tags[i];
       blocks[{(*sets[s].classes)[i], sets[s].type}].push_back({tag, &sets[s], i});
       ++count, lowest = std::min(lowest, tag), highest = std::max(highest, tag);
     }
@@ -150,8 +150,10 @@ void StagedMeshFile::commit() { file_->commit(); }
 
 StagedMeshFile stage_msh_part(const MeshData& mesh, const PartNumbering& numbering, const std::filesystem::path& file) {
   if (file.extension() != ".msh") throw MeshFileError(file, "the parts of a partitioned mesh are written as .msh 4.1 files");
-  if (numbering.node_tags.size() != mesh.vertex_count() || numbering.first_lower_tag.size() != mesh.lower.size())
-    throw std::invalid_argument("stage_msh_part: the numbering does not fit the part");
+  bool fits = numbering.node_tags.size() == mesh.vertex_count() && numbering.cell_tags.size() == mesh.cell_count() &&
+              numbering.facet_tags.size() == mesh.facet_count() && numbering.lower_tags.size() == mesh.lower.size();
+  for (std::size_t s = 0; fits && s < mesh.lower.size(); ++s) fits = numbering.lower_tags[s].size() == mesh.lower[s].classes.size();
+  if (!fits) throw std::invalid_argument("stage_msh_part: the numbering does not fit the part");
   auto out = std::make_unique<OutputFile>(file);
   const auto pieces = pieces_of(mesh, numbering);
   write_msh_header(mesh, *out);

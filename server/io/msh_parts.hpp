@@ -61,14 +61,12 @@ struct MshPart {
 /// orientation are not checked here: only the whole mesh can be (meshswap-mpi does).
 MshPart read_msh_part(const std::filesystem::path& file);
 
-/// How one part's numbers fit into the whole mesh's.
+/// How one part's numbers fit into the whole mesh's: every node's and element's tag.
 struct PartNumbering {
-  std::size_t part = 1, parts = 1;       ///< this part, 1-based, of `parts`
-  std::vector<std::size_t> node_tags;    ///< one per vertex of the part's MeshData
-  /// The first tag of each kind of element; the part's elements are numbered on from it, in
-  /// their order in its MeshData: cells, facets, then each of `lower` (as MeshData orders them).
-  std::size_t first_cell_tag = 1, first_facet_tag = 1;
-  std::vector<std::size_t> first_lower_tag;
+  std::size_t part = 1, parts = 1;                  ///< this part, 1-based, of `parts`
+  std::vector<std::size_t> node_tags;               ///< one per vertex of the part's MeshData
+  std::vector<std::size_t> cell_tags, facet_tags;   ///< one per cell, one per facet
+  std::vector<std::vector<std::size_t>> lower_tags; ///< one per element of each of `lower`
 };
 
 /// A file written beside its target under a temporary name, not yet in place: commit()

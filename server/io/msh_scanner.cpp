@@ -43,6 +43,7 @@ void MshScanner::run() {
     const auto name = t.substr(1);
     if (name == "PhysicalNames") physical_names();
     else if (name == "Entities" && major_ == 4) entities_v4();
+    else if (name == "PartitionedEntities" && major_ == 4) partitioned_entities_v4();
     else if (name == "Nodes") major_ == 2 ? nodes_v2() : nodes_v4();
     else if (name == "Elements") major_ == 2 ? elements_v2() : elements_v4();
     else skip_section(name);

@@ -45,6 +45,9 @@ class MshScanner {
   void physical_names();
   void entities_v4();
   void entity_v4(int dim);
+  void partitioned_entities_v4();
+  void partitioned_entity_v4(int dim);
+  void entity_rest_v4(int dim);
   void nodes_v2();
   void elements_v2();
   void check_no_partitions_v2(std::int64_t element, std::uint64_t index, std::int64_t value) const;

@@ -282,6 +282,24 @@ TEST(MpiSwapPartitioned, SplitOutputIsTheSameMeshInParts) {
   }
 }
 
+// meshswap-mpi split: the mesh in parts as it was (its cells' tags kept), which swap as the
+// single file does, byte for byte, on any number of ranks.
+TEST(MpiSwapPartitioned, SplitPartsSwapAsTheFileByteForByte) {
+  TempDir dir;
+  const auto in = two_region_cube(dir, 111);
+  const auto parts = dir / "parts.msh";
+  const CliResult s = run_shell(mpirun(3) + "split " + quoted(in) + " " + quoted(parts));
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  EXPECT_NE(s.out.find("tets in 3 parts"), std::string::npos) << s.out;
+  for (int ranks : {1, 2, 4}) {
+    const auto from_file = dir / "from_file.msh", from_parts = dir / "from_parts.msh";
+    ASSERT_EQ(run_shell(mpirun(std::max(ranks, 2)) + "swap " + quoted(in) + " " + quoted(from_file) + kPlan).exit_code, 0);
+    const CliResult p = run_shell(mpirun(ranks) + "swap " + quoted(parts) + " " + quoted(from_parts) + kPlan);
+    ASSERT_EQ(p.exit_code, 0) << p.err;
+    EXPECT_TRUE(slurp(from_parts) == slurp(from_file)) << ranks << " ranks";
+  }
+}
+
 TEST(MpiSwapPartitioned, AMissingOrBadPartIsSaidOnceWithExitCode3AndNoOutput) {
   TempDir dir;
   const auto in = two_region_cube(dir, 81);
