@@ -12,7 +12,9 @@
 #
 # Meshes: random-cube grid of ~10^6 tets (180,000 points), split of ~10^6 (333,000 points);
 # DATA_DIR=folder adds Rand2 (rand2.vtk); BIG=1 adds the grid of ~10^7 tets (1,800,000
-# points: minutes a run, ~4 GB for P = 1).
+# points: minutes a run, ~4 GB for P = 1). PARTS=1 adds the way mpi-2-parts: the mesh cut into
+# 2 parts first (meshswap-mpi split, not timed), read from its parts and written in parts
+# (--split-output) on 2 ranks; its cells are compared with mpi-2's.
 set -euo pipefail
 [ $# -ge 2 ] || { echo "usage: $0 BUILD_DIR OUT_DIR [RUNS]" >&2; exit 2; }
 build=$(cd "$1" && pwd)
@@ -29,6 +31,7 @@ if [ "$(id -u)" = 0 ]; then mpirun+=(--allow-run-as-root); fi
 source "$(dirname "$0")/side_by_side_meshes.sh"
 ways=(mpi-1 threads-2 mpi-2)
 if [ "${FOUR:-0}" = 1 ]; then ways+=(mpi-4); fi
+if [ "${PARTS:-0}" = 1 ]; then ways+=(mpi-2-parts); fi
 
 # One way's run: the job under /usr/bin/time, each rank under its own (OMPI_COMM_WORLD_RANK).
 run_way() {  # way mesh name r
@@ -40,6 +43,10 @@ run_way() {  # way mesh name r
       /usr/bin/time -f '%e %U %S %M' -o "$base.time" "$meshswap" swap "$mesh" "$out/$name-$way.msh" "${plan[@]}" \
         --threads 2 >/dev/null 2>&1
       cp "$base.time" "$base.rank0" ;;
+    mpi-2-parts)
+      /usr/bin/time -f '%e %U %S %M' -o "$base.time" "${mpirun[@]}" -np 2 \
+        sh -c '/usr/bin/time -f "%e %U %S %M" -o "$0.rank$OMPI_COMM_WORLD_RANK" "$@"' "$base" \
+        "$mpi" swap "$out/$name-in.msh" "$out/$name-$way.msh" "${plan[@]}" --split-output >/dev/null 2>&1 ;;
     mpi-*)
       /usr/bin/time -f '%e %U %S %M' -o "$base.time" "${mpirun[@]}" -np "${way#mpi-}" \
         sh -c '/usr/bin/time -f "%e %U %S %M" -o "$0.rank$OMPI_COMM_WORLD_RANK" "$@"' "$base" \
@@ -49,6 +56,7 @@ run_way() {  # way mesh name r
 
 for mesh in "${meshes[@]}"; do
   name=$(basename "${mesh%.*}")
+  if [ "${PARTS:-0}" = 1 ]; then "${mpirun[@]}" -np 2 "$mpi" split "$mesh" "$out/$name-in.msh" >/dev/null; fi
   for ((r = 1; r <= runs; r++)); do
     for way in "${ways[@]}"; do run_way "$way" "$mesh" "$name" "$r"; done
   done
@@ -86,5 +94,22 @@ for w in ways[1:]:
           f"largest rank peak / P=1 peak {max(x['peaks']) / one['peaks'][0]:.2f}")
 same = np.array_equal(tets(f"{out}/{name}-threads-2.msh"), tets(f"{out}/{name}-mpi-2.msh"))
 print(f"mpi-2 cells {'==' if same else 'DIFFER from'} threads-2 cells")
+if "mpi-2-parts" in ways:  # the parts' nodes are tagged by vertex number + 1, as mpi-2's file's
+    def part_tets(k):
+        lines = open(f"{out}/{name}-mpi-2-parts_{k}.msh").read().split("\n")
+        at = lines.index("$Elements") + 1 if "$Elements" in lines else None
+        if at is None:
+            return np.zeros((0, 4), dtype=np.int64)
+        blocks, rows = int(lines[at].split()[0]), []
+        at += 1
+        for _ in range(blocks):
+            dim, tag, kind, n = map(int, lines[at].split())
+            if kind == 4:
+                rows += [list(map(int, l.split()[1:])) for l in lines[at + 1:at + 1 + n]]
+            at += 1 + n
+        return np.array(rows, dtype=np.int64).reshape(-1, 4) - 1
+    t = np.sort(np.concatenate([part_tets(1), part_tets(2)]), axis=1)
+    same = np.array_equal(t[np.lexsort(t.T[::-1])], tets(f"{out}/{name}-mpi-2.msh"))
+    print(f"mpi-2-parts cells {'==' if same else 'DIFFER from'} mpi-2 cells")
 PY
 done

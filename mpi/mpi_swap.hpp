@@ -1,9 +1,11 @@
 #pragma once
-// meshswap-mpi swap on more than one rank: rank 0 reads IN and cuts its cells loose as a soup
-// (mesh_soup.hpp), every rank gets the coordinates, the plan's criteria run one after the other
-// by DistributedRounds (the first round scatters the cells from rank 0 to their blocks'
-// ranks), and rank 0 gathers the cells, checks the mesh and writes OUT (a temporary file
-// renamed into place: a run that fails leaves no OUT).
+// meshswap-mpi swap on more than one rank (or on one, with parts): rank 0 reads IN, or every
+// rank its parts of a partitioned IN (part_input.hpp), and every rank gets the rest of the
+// mesh (its vertices and boundary) and cuts its cells loose as a soup (mesh_soup.hpp); the
+// plan's criteria run one after the other by DistributedRounds (the first round moves the
+// cells to their blocks' ranks); then rank 0 gathers the cells, checks the mesh and writes
+// OUT, or (--split-output) every rank writes its part (part_output.hpp). A run that fails
+// leaves no OUT and no part: each is a temporary file renamed into place.
 #include <mpi.h>
 
 #include <filesystem>

@@ -145,6 +145,34 @@ std::vector<int> blocks_in_turn(const std::vector<double>& weights, int ranks) {
   return owner;
 }
 
+// A Zoltan handle for HSFC that returns every object shown with its part.
+void use_hsfc(ZoltanHandle& zz, const char* gid_entries, const char* weight_dim) {
+  zz.set("LB_METHOD", "HSFC");
+  zz.set("NUM_GID_ENTRIES", gid_entries);
+  zz.set("NUM_LID_ENTRIES", "1");
+  zz.set("OBJ_WEIGHT_DIM", weight_dim);
+  zz.set("RETURN_LISTS", "PARTS");  // every object, with its part
+  zz.set("KEEP_CUTS", "0");
+}
+
+// Zoltan_LB_Partition: each object this rank showed, by its local id, with its part; empty
+// (and *failed set) where Zoltan fails.
+std::vector<std::pair<ZOLTAN_ID_TYPE, int>> partition(ZoltanHandle& zz, bool& failed) {
+  int changes = 0, gid_entries = 0, lid_entries = 0, imports = 0, exports = 0;
+  ZOLTAN_ID_PTR import_gids = nullptr, import_lids = nullptr, export_gids = nullptr, export_lids = nullptr;
+  int *import_procs = nullptr, *import_parts = nullptr, *export_procs = nullptr, *export_parts = nullptr;
+  const int code = Zoltan_LB_Partition(zz.get(), &changes, &gid_entries, &lid_entries, &imports, &import_gids,
+                                       &import_lids, &import_procs, &import_parts, &exports, &export_gids,
+                                       &export_lids, &export_procs, &export_parts);
+  failed = code != ZOLTAN_OK && code != ZOLTAN_WARN;
+  std::vector<std::pair<ZOLTAN_ID_TYPE, int>> parts;
+  if (!failed)
+    for (int i = 0; i < exports; ++i) parts.emplace_back(export_lids[i], export_parts[i]);
+  Zoltan_LB_Free_Part(&import_gids, &import_lids, &import_procs, &import_parts);
+  Zoltan_LB_Free_Part(&export_gids, &export_lids, &export_procs, &export_parts);
+  return parts;
+}
+
 }  // namespace
 
 std::vector<int> block_owners(MPI_Comm comm, const std::vector<std::array<double, 3>>& centres,
@@ -156,30 +184,14 @@ std::vector<int> block_owners(MPI_Comm comm, const std::vector<std::array<double
   }
   if (all_reduce<std::uint64_t>(blocks.mine.size(), MPI_MIN, comm) == 0) return blocks_in_turn(weights, ranks);
   ZoltanHandle zz(comm);
-  zz.set("LB_METHOD", "HSFC");
-  zz.set("NUM_GID_ENTRIES", "1");
-  zz.set("NUM_LID_ENTRIES", "1");
-  zz.set("OBJ_WEIGHT_DIM", "1");
-  zz.set("RETURN_LISTS", "PARTS");  // every object, with its part
-  zz.set("KEEP_CUTS", "0");
+  use_hsfc(zz, "1", "1");
   Zoltan_Set_Num_Obj_Fn(zz.get(), block_count, &blocks);
   Zoltan_Set_Obj_List_Fn(zz.get(), block_list, &blocks);
   Zoltan_Set_Num_Geom_Fn(zz.get(), three_dimensions, &blocks);
   Zoltan_Set_Geom_Multi_Fn(zz.get(), block_centres, &blocks);
-
-  int changes = 0, gid_entries = 0, lid_entries = 0, imports = 0, exports = 0;
-  ZOLTAN_ID_PTR import_gids = nullptr, import_lids = nullptr, export_gids = nullptr, export_lids = nullptr;
-  int *import_procs = nullptr, *import_parts = nullptr, *export_procs = nullptr, *export_parts = nullptr;
-  const int code = Zoltan_LB_Partition(zz.get(), &changes, &gid_entries, &lid_entries, &imports, &import_gids,
-                                       &import_lids, &import_procs, &import_parts, &exports, &export_gids,
-                                       &export_lids, &export_procs, &export_parts);
+  bool failed = false;
   std::vector<std::int32_t> owner(weights.size(), -1);
-  if (code == ZOLTAN_OK || code == ZOLTAN_WARN) {
-    for (int i = 0; i < exports; ++i) owner[export_gids[i]] = export_parts[i];
-  }
-  Zoltan_LB_Free_Part(&import_gids, &import_lids, &import_procs, &import_parts);
-  Zoltan_LB_Free_Part(&export_gids, &export_lids, &export_procs, &export_parts);
-  const bool failed = code != ZOLTAN_OK && code != ZOLTAN_WARN;
+  for (const auto& [lid, part] : partition(zz, failed)) owner[blocks.mine[lid]] = part;
   if (all_reduce<std::int32_t>(failed, MPI_MAX, comm)) return blocks_in_turn(weights, ranks);
   all_reduce(owner, MPI_MAX, comm);
   for (std::size_t b = 0; b < owner.size(); ++b) {  // a block Zoltan left where it was shown
@@ -191,30 +203,15 @@ std::vector<int> block_owners(MPI_Comm comm, const std::vector<std::array<double
 std::vector<int> cell_owners(MPI_Comm comm, const swap::TetSoup& part) {
   if (part.cell_count() > static_cast<std::size_t>(INT32_MAX)) throw MpiError("Zoltan: too many cells on one rank");
   ZoltanHandle zz(comm);
-  zz.set("LB_METHOD", "HSFC");
-  zz.set("NUM_GID_ENTRIES", "2");
-  zz.set("NUM_LID_ENTRIES", "1");
-  zz.set("OBJ_WEIGHT_DIM", "0");
-  zz.set("RETURN_LISTS", "PARTS");
-  zz.set("KEEP_CUTS", "0");
+  use_hsfc(zz, "2", "0");
   auto* data = const_cast<swap::TetSoup*>(&part);  // Zoltan's callbacks take void*; they only read
   Zoltan_Set_Num_Obj_Fn(zz.get(), cell_count, data);
   Zoltan_Set_Obj_List_Fn(zz.get(), cell_list, data);
   Zoltan_Set_Num_Geom_Fn(zz.get(), three_dimensions, data);
   Zoltan_Set_Geom_Multi_Fn(zz.get(), cell_centroids, data);
-  int changes = 0, gid_entries = 0, lid_entries = 0, imports = 0, exports = 0;
-  ZOLTAN_ID_PTR import_gids = nullptr, import_lids = nullptr, export_gids = nullptr, export_lids = nullptr;
-  int *import_procs = nullptr, *import_parts = nullptr, *export_procs = nullptr, *export_parts = nullptr;
-  const int code = Zoltan_LB_Partition(zz.get(), &changes, &gid_entries, &lid_entries, &imports, &import_gids,
-                                       &import_lids, &import_procs, &import_parts, &exports, &export_gids,
-                                       &export_lids, &export_procs, &export_parts);
+  bool failed = false;  // then every cell stays where it is
   std::vector<int> owner(part.cell_count(), rank_of(comm));
-  if (code == ZOLTAN_OK || code == ZOLTAN_WARN) {
-    for (int i = 0; i < exports; ++i) owner[export_lids[i]] = export_parts[i];
-  }
-  Zoltan_LB_Free_Part(&import_gids, &import_lids, &import_procs, &import_parts);
-  Zoltan_LB_Free_Part(&export_gids, &export_lids, &export_procs, &export_parts);
-  check_zoltan(code, "Zoltan_LB_Partition (HSFC over the cells)");
+  for (const auto& [lid, rank] : partition(zz, failed)) owner[lid] = rank;
   return owner;
 }
 

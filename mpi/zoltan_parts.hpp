@@ -31,14 +31,15 @@ class ZoltanHandle {
 
 /// The rank that swaps each block: the blocks with cells (weights[b] > 0) split by Zoltan's
 /// HSFC into one part per rank of about equal weight, by their centres; -1 for a block
-/// without cells. Every rank passes the same arrays and gets the same answer (Zoltan sees
+/// without cells. Where a rank has no block to show Zoltan, or Zoltan fails on any rank, the
+/// blocks with cells go to the ranks in turn. Every rank passes the same arrays and gets the same answer (Zoltan sees
 /// block b on rank b % ranks).
 std::vector<int> block_owners(MPI_Comm comm, const std::vector<std::array<double, 3>>& centres,
                               const std::vector<double>& weights);
 
 /// A rank for each cell of this rank's part: every rank's cells split by Zoltan's HSFC into
 /// one part per rank of about equal count, by their centroids (for parts of the output that
-/// are balanced and compact in space). Collective.
+/// are balanced and compact in space); where Zoltan fails, the cells stay. Collective.
 std::vector<int> cell_owners(MPI_Comm comm, const swap::TetSoup& part);
 
 /// Moves each cell c of this rank's part to rank destination[c] (this rank's: it stays), by

@@ -60,7 +60,9 @@ struct ReadReport {
 /// swapped) and counted in *report. A file that lists no facets (every .vtk) is classified by
 /// infer_boundary_classification (every .vtu too). A .mesh file's facet listed more than once is one facet
 /// (facet_copies.hpp: CGAL lists each twice); any other format's is an error. A file that
-/// lists some boundary facets but not all is an error. The result is in a canonical order: vertices, cells, facets and lower elements by
+/// lists some boundary facets but not all is an error. A partitioned .msh file (one with
+/// $PartitionedEntities) is an error that says where such files are read (io/msh_parts.hpp,
+/// meshswap-mpi). The result is in a canonical order: vertices, cells, facets and lower elements by
 /// the file's node/element tag (file order for .vtk/.mesh), lower elements points first then
 /// lines, model entities and physical groups by (dim, tag), a group's entity tags increasing.
 /// Vertex and cell numbers in messages are 0-based positions in the MeshData (for .msh

@@ -18,45 +18,30 @@ namespace meshswap::io {
 namespace {
 using namespace detail;
 
-/// A piece of a model entity in this part: its tag, box and the entity's physical groups.
+/// A piece of a model entity in this part: its tag, and the entity's box in the part and
+/// physical groups.
 struct Piece {
   int tag = 0;
-  std::array<double, 3> lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-                           std::numeric_limits<double>::infinity()};
-  std::array<double, 3> hi{-lo[0], -lo[1], -lo[2]};
-  std::vector<int> physicals;
-  void add(const double* p) {
-    for (std::size_t k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
-  }
+  EntityInfo info;
 };
 
 /// The pieces of the model entities this part's vertices and elements are on, by entity.
 std::map<ModelRef, Piece> pieces_of(const MeshData& mesh, const PartNumbering& numbering) {
   std::array<int, 4> max_tag{};
-  std::map<ModelRef, int> index_in_dim;
-  std::array<int, 4> count{};
+  std::array<std::size_t, 4> count{};
+  std::map<ModelRef, std::size_t> index_in_dim;
   for (const ModelEntity& e : mesh.model) {
     const auto d = static_cast<std::size_t>(e.ref.dim);
     max_tag[d] = std::max(max_tag[d], e.ref.tag);
     index_in_dim[e.ref] = count[d]++;
   }
   std::map<ModelRef, Piece> pieces;
-  const auto piece = [&](const ModelRef& ref) -> Piece& {
-    auto [it, added] = pieces.try_emplace(ref);
-    if (added) {
-      const auto d = static_cast<std::size_t>(ref.dim);
-      const auto k = static_cast<std::size_t>(index_in_dim.at(ref));
-      it->second.tag = static_cast<int>(static_cast<std::size_t>(max_tag[d]) + k * numbering.parts + numbering.part);
-    }
-    return it->second;
-  };
-  for (std::size_t v = 0; v < mesh.vertex_count(); ++v) piece(mesh.vertex_class[v]).add(&mesh.xyz[3 * v]);
-  for (const ElementSet& set : element_sets(mesh))
-    for (std::size_t i = 0; i < set.vertices->size(); ++i)
-      piece((*set.classes)[i / set.nodes]).add(&mesh.xyz[3 * static_cast<std::size_t>((*set.vertices)[i])]);
-  for (const PhysicalGroup& g : mesh.physicals)
-    for (const int t : g.entity_tags)
-      if (auto it = pieces.find({g.dim, t}); it != pieces.end()) it->second.physicals.push_back(g.tag);
+  for (auto& [ref, info] : entity_infos(mesh)) {
+    if (info.empty()) continue;  // nothing of it in this part
+    const auto d = static_cast<std::size_t>(ref.dim);
+    const std::size_t tag = static_cast<std::size_t>(max_tag[d]) + index_in_dim.at(ref) * numbering.parts + numbering.part;
+    pieces[ref] = Piece{static_cast<int>(tag), std::move(info)};
+  }
   return pieces;
 }
 
@@ -75,10 +60,10 @@ void write_pieces(const std::map<ModelRef, Piece>& pieces, const PartNumbering& 
     put_count(out, numbering.part);
     const int coordinates = ref.dim == 0 ? 3 : 6;
     for (int k = 0; k < coordinates; ++k)
-      out.put(" ").put_double(k < 3 ? p.lo[static_cast<std::size_t>(k)] : p.hi[static_cast<std::size_t>(k - 3)]);
+      out.put(" ").put_double(k < 3 ? p.info.lo[static_cast<std::size_t>(k)] : p.info.hi[static_cast<std::size_t>(k - 3)]);
     out.put(" ");
-    put_count(out, p.physicals.size());
-    for (const int g : p.physicals) out.put(" ").put(static_cast<std::int64_t>(g));
+    put_count(out, p.info.physicals.size());
+    for (const int g : p.info.physicals) out.put(" ").put(static_cast<std::int64_t>(g));
     out.put(ref.dim == 0 ? "\n" : " 0\n");
   }
   out.put("$EndPartitionedEntities\n");
@@ -94,12 +79,8 @@ void write_nodes(const MeshData& mesh, const std::map<ModelRef, Piece>& pieces, 
   put_count(out, blocks.size()), out.put(" "), put_count(out, mesh.vertex_count()), out.put(" ");
   put_count(out, *lowest), out.put(" "), put_count(out, *highest);
   out.put("\n");
-  for (const auto& [ref, vertices] : blocks) {
-    out.put(static_cast<std::int64_t>(ref.dim)).put(" ").put(static_cast<std::int64_t>(pieces.at(ref).tag)).put(" 0 ");
-    put_count(out, vertices.size()), out.put("\n");
-    for (const auto v : vertices) put_count(out, numbering.node_tags[v]), out.put("\n");
-    for (const auto v : vertices) put_point(out, mesh, v), out.put("\n");
-  }
+  for (const auto& [ref, vertices] : blocks)
+    put_node_block(out, mesh, {ref.dim, pieces.at(ref).tag}, vertices, [&](std::size_t v) { return numbering.node_tags[v]; });
   out.put("$EndNodes\n");
 }
 

@@ -21,12 +21,7 @@ void write_nodes(const MeshData& mesh, OutputFile& out) {
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v) blocks[mesh.vertex_class[v]].push_back(v);
   const auto n = static_cast<std::int64_t>(mesh.vertex_count());
   out.put("$Nodes\n").put(static_cast<std::int64_t>(blocks.size())).put(" ").put(n).put(" 1 ").put(n).put("\n");
-  for (const auto& [ref, vertices] : blocks) {
-    out.put(static_cast<std::int64_t>(ref.dim)).put(" ").put(static_cast<std::int64_t>(ref.tag)).put(" 0 ")
-        .put(static_cast<std::int64_t>(vertices.size())).put("\n");
-    for (const auto v : vertices) out.put(static_cast<std::int64_t>(v + 1)).put("\n");
-    for (const auto v : vertices) put_point(out, mesh, v), out.put("\n");
-  }
+  for (const auto& [ref, vertices] : blocks) put_node_block(out, mesh, ref, vertices, [](std::size_t v) { return v + 1; });
   out.put("$EndNodes\n");
 }
 

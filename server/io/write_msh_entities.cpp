@@ -12,16 +12,7 @@
 namespace meshswap::io::detail {
 namespace {
 
-struct EntityInfo {
-  std::array<double, 3> lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-                           std::numeric_limits<double>::infinity()};
-  std::array<double, 3> hi{-lo[0], -lo[1], -lo[2]};
-  std::vector<int> physicals;
-  void add(const double* p) {
-    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
-  }
-  bool empty() const { return lo[0] > hi[0]; }
-};
+}  // namespace
 
 /// Bounding boxes of the vertices on (classified on, or of elements on) each entity.
 std::map<ModelRef, EntityInfo> entity_infos(const MeshData& mesh) {
@@ -35,6 +26,8 @@ std::map<ModelRef, EntityInfo> entity_infos(const MeshData& mesh) {
     for (const int t : g.entity_tags) info[{g.dim, t}].physicals.push_back(g.tag);
   return info;
 }
+
+namespace {
 
 void put_tags(OutputFile& out, const std::vector<int>& tags) {
   out.put(static_cast<std::int64_t>(tags.size()));

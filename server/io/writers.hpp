@@ -1,7 +1,11 @@
 #pragma once
 // Our writers, one per format, into an OutputFile (internal to io/). Each assumes `mesh`
 // satisfies validate_mesh_data.
+#include <algorithm>
+#include <array>
 #include <cstddef>
+#include <limits>
+#include <map>
 #include <cstdint>
 #include <vector>
 
@@ -36,5 +40,32 @@ struct ElementSet {
 
 /// Cells, facets, then the lower elements, in the order a .msh file numbers them (1, 2, ...).
 std::vector<ElementSet> element_sets(const MeshData& mesh);
+
+/// What .msh 4.1 says of a model entity in a file: the box of the vertices on it (classified
+/// on it, or of elements on it) and its physical groups.
+struct EntityInfo {
+  std::array<double, 3> lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                           std::numeric_limits<double>::infinity()};
+  std::array<double, 3> hi{-lo[0], -lo[1], -lo[2]};
+  std::vector<int> physicals;
+  void add(const double* p) {
+    for (std::size_t k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+  }
+  bool empty() const { return lo[0] > hi[0]; }
+};
+
+/// Every model entity's, and every entity's a vertex or element is on.
+std::map<ModelRef, EntityInfo> entity_infos(const MeshData& mesh);
+
+/// One $Nodes block of .msh 4.1 on `entity` (as the file names it): "dim tag 0 n", the n node
+/// tags (tag_of(v)), then the n points.
+template <class TagOf>
+void put_node_block(OutputFile& out, const MeshData& mesh, const ModelRef& entity, const std::vector<std::size_t>& vertices,
+                    TagOf tag_of) {
+  out.put(static_cast<std::int64_t>(entity.dim)).put(" ").put(static_cast<std::int64_t>(entity.tag)).put(" 0 ")
+      .put(static_cast<std::int64_t>(vertices.size())).put("\n");
+  for (const auto v : vertices) out.put(static_cast<std::int64_t>(tag_of(v))).put("\n");
+  for (const auto v : vertices) put_point(out, mesh, v), out.put("\n");
+}
 
 }  // namespace meshswap::io::detail

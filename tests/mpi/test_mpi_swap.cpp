@@ -194,9 +194,10 @@ TEST(MpiSwap, ARankKilledMidRunEndsTheJobAndLeavesNoOutput) {
 }
 
 // The parts of `in` as gmsh splits a mesh, as a user would: NAME_1.msh ... NAME_parts.msh.
-std::filesystem::path split_by_gmsh(const std::filesystem::path& in, int parts, const std::filesystem::path& whole) {
-  const CliResult r = run_shell("gmsh " + quoted(in) + " -part " + std::to_string(parts) +
-                                " -part_split -save_all -format msh41 -o " + quoted(whole) + " -save");
+std::filesystem::path split_by_gmsh(const std::filesystem::path& in, int parts, const std::filesystem::path& whole,
+                                    bool binary = false) {
+  const CliResult r = run_shell("gmsh " + quoted(in) + " -part " + std::to_string(parts) + " -part_split -save_all" +
+                                (binary ? " -bin" : "") + " -format msh41 -o " + quoted(whole) + " -save");
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   return whole;
 }
@@ -218,17 +219,22 @@ std::filesystem::path saved_by_gmsh(const std::filesystem::path& in, const std::
 // classification is not the single file's.)
 TEST(MpiSwapPartitioned, GmshsPartsGiveTheSingleFilesCells) {
   TempDir dir;
-  const auto in = saved_by_gmsh(two_region_cube(dir, 61), dir / "whole.msh");
-  const auto whole = split_by_gmsh(in, 4, dir / "split.msh");
-  ASSERT_TRUE(std::filesystem::exists(io::part_file(whole, 4)));
-  ASSERT_FALSE(std::filesystem::exists(whole));
-  for (int ranks : {2, 3, 4}) {
-    const auto from_file = dir / "from_file.msh", from_parts = dir / "from_parts.msh";
-    const CliResult f = run_shell(mpirun(ranks) + "swap " + quoted(in) + " " + quoted(from_file) + kPlan);
-    ASSERT_EQ(f.exit_code, 0) << f.err;
-    const CliResult p = run_shell(mpirun(ranks) + "swap " + quoted(whole) + " " + quoted(from_parts) + kPlan);
-    ASSERT_EQ(p.exit_code, 0) << p.err;
-    EXPECT_TRUE(cell_sets(io::read_mesh(from_parts)) == cell_sets(io::read_mesh(from_file))) << ranks << " ranks";
+  const auto ours = two_region_cube(dir, 61);
+  for (const bool binary : {false, true}) {
+    // gmsh's binary parts hold our coordinates exactly, its ASCII ones to 16 digits.
+    const auto in = binary ? ours : saved_by_gmsh(ours, dir / "whole.msh");
+    const auto whole = split_by_gmsh(ours, 4, dir / (binary ? "binary.msh" : "split.msh"), binary);
+    ASSERT_TRUE(std::filesystem::exists(io::part_file(whole, 4)));
+    ASSERT_FALSE(std::filesystem::exists(whole));
+    for (int ranks : {2, 3, 4}) {
+      const auto from_file = dir / "from_file.msh", from_parts = dir / "from_parts.msh";
+      const CliResult f = run_shell(mpirun(ranks) + "swap " + quoted(in) + " " + quoted(from_file) + kPlan);
+      ASSERT_EQ(f.exit_code, 0) << f.err;
+      const CliResult p = run_shell(mpirun(ranks) + "swap " + quoted(whole) + " " + quoted(from_parts) + kPlan);
+      ASSERT_EQ(p.exit_code, 0) << p.err;
+      EXPECT_TRUE(cell_sets(io::read_mesh(from_parts)) == cell_sets(io::read_mesh(from_file)))
+          << ranks << " ranks" << (binary ? ", binary" : "");
+    }
   }
 }
 
