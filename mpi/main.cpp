@@ -26,6 +26,7 @@ constexpr const char* kHelp = R"(usage: mpirun -np P meshswap-mpi swap IN OUT [-
                             [--block-faces N] [--threads N|all] [--patch-cells N]
                             [--format F] [--stats basic|full] [--report FILE.json]
                             [--progress] [--split-output]
+       mpirun -np P meshswap-mpi split IN OUT.msh
 
 meshswap swap on P ranks of an MPI job: the same swaps, options and output cells as
 `meshswap swap IN OUT --threads N` with the same --patch-cells (see meshswap swap --help).
@@ -49,10 +50,11 @@ only the mesh's boundary passes through rank 0. It swaps as the single file of t
 
 --progress: a line on stderr for each round (tets in play, swaps so far, seconds).
 
+--report: meshswap swap's JSON report, its linkage "mpi".
+
 mpirun -np P meshswap-mpi split IN OUT.msh: no swap; IN (a file or parts) written as P parts
   OUT_1.msh ... OUT_P.msh, the cells cut by Zoltan's HSFC (as --split-output cuts them): to
   make the parts of a mesh too large for gmsh to split, or to read it faster next time.
---report: meshswap swap's JSON report, its linkage "mpi".
 
 Open MPI as root needs mpirun --allow-run-as-root; more ranks than cores need --oversubscribe.
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <map>
-#include <stdexcept>
 #include <unordered_map>
 #include <utility>
 
@@ -101,19 +100,6 @@ swap::TetSoup soup_of_cells(const io::MeshData& rest, const std::vector<std::uin
     soup.push_back(v, region, faces, ids ? (*ids)[c] : c);
   }
   return soup;
-}
-
-MeshSoup soup_of_mesh(io::MeshData& mesh) {
-  if (mesh.dim != 3) throw std::invalid_argument("soup_of_mesh: a tetrahedral mesh is needed");
-  MeshSoup out;
-  out.coords.resize(mesh.vertex_count());
-  for (std::size_t v = 0; v < out.coords.size(); ++v) out.coords[v] = {mesh.xyz[3 * v], mesh.xyz[3 * v + 1], mesh.xyz[3 * v + 2]};
-  out.models = soup_models(mesh);
-  out.soup = soup_of_cells(mesh, mesh.cells, mesh.cell_class, nullptr, out.models);
-  out.soup.coords = out.coords;
-  mesh.cells = {};
-  mesh.cell_class = {};
-  return out;
 }
 
 io::MeshData mesh_with_cells(io::MeshData mesh, std::vector<CellRecord> cells, const std::vector<io::ModelRef>& models) {

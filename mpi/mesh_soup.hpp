@@ -1,7 +1,7 @@
 #pragma once
-// A tetrahedral MeshData (io/mesh_data.hpp) as the distributed swap's soup, and back: rank 0
-// reads the file into one, cuts its cells loose as the soup, and after the swap puts the
-// cells every rank gathered back into it to write.
+// A tetrahedral MeshData (io/mesh_data.hpp) as the distributed swap's soup, and back: each
+// rank cuts its cells loose as its part of the soup, and after the swap rank 0 puts the cells
+// every rank gathered back into the mesh to write.
 //
 //   soup model m   = models[m]: the regions and the model faces the mesh's cells and facets
 //                    are classified on (model_dims: 3 or 2)
@@ -16,16 +16,6 @@
 
 namespace meshswap::mpi {
 
-struct MeshSoup {
-  std::vector<std::array<double, 3>> coords;  // the soup's coordinates (soup.coords views them)
-  std::vector<io::ModelRef> models;          // by soup model
-  swap::TetSoup soup;                        // the cells named 0, 1, 2 ... in the mesh's order
-};
-
-/// The soup of `mesh` (3D, valid). The mesh's cells and their classes are moved into the soup:
-/// the mesh keeps its vertices, facets, model and the rest, for mesh_with_cells.
-MeshSoup soup_of_mesh(io::MeshData& mesh);
-
 /// The soup's model numbers: the model faces and regions of `rest`'s model, in its order (so
 /// the same on every rank that holds the rest).
 std::vector<io::ModelRef> soup_models(const io::MeshData& rest);
@@ -38,7 +28,7 @@ swap::TetSoup soup_of_cells(const io::MeshData& rest, const std::vector<std::uin
                             const std::vector<io::ModelRef>& classes, const std::vector<std::uint64_t>* ids,
                             const std::vector<io::ModelRef>& models);
 
-/// `mesh` (soup_of_mesh's remainder) with `cells` as its cells, in the rising order of their
+/// `mesh` (a mesh without its cells) with `cells` as its cells, in the rising order of their
 /// vertex tuples (the same file for the same cells, however they were gathered), and its
 /// facets read from the cells' face models: the ones it listed that are still there, in its
 /// order and vertex order, then the new ones, each once, as its first cell's face (outward).

@@ -9,8 +9,8 @@
 #include "geometry/predicates.hpp"
 #include "io/mesh_file_error.hpp"
 #include "io/msh_parts.hpp"
-#include "mpi_comm.hpp"
 #include "mesh_rest.hpp"
+#include "mpi_comm.hpp"
 
 namespace meshswap::mpi {
 namespace {
