@@ -6,14 +6,14 @@
 #include <string>
 
 #include "collective_step.hpp"
-#include "io/cell_facets.hpp"
+#include "cell_faces.hpp"
 #include "io/mesh_file_error.hpp"
 #include "mpi_comm.hpp"
 
 namespace meshswap::mpi {
 namespace {
 
-using Key = std::array<std::uint32_t, 3>;
+using Key = FaceKey;
 
 struct FaceRecord {
   Key key;               // rising
@@ -23,12 +23,7 @@ struct FaceRecord {
   std::uint32_t unused = 0;
 };
 
-std::size_t rank_of_key(const Key& k, std::size_t ranks) {
-  std::uint64_t h = k[0] * 0x9E3779B97F4A7C15ull;
-  h ^= (h >> 29) + k[1] * 0xBF58476D1CE4E5B9ull;
-  h ^= (h >> 31) + k[2] * 0x94D049BB133111EBull;
-  return static_cast<std::size_t>((h ^ (h >> 32)) % ranks);
-}
+std::size_t rank_of_key(const Key& k, std::size_t ranks) { return FaceKeyHash{}(k) % ranks; }
 
 // The rising key of a face and the parity of the permutation that sorts it.
 std::pair<Key, std::uint32_t> key_and_side(Key face) {
@@ -57,10 +52,7 @@ std::vector<LocalFace> local_faces(const swap::TetSoup& part) {
   faces.reserve(4 * part.cell_count());
   for (std::size_t c = 0; c < part.cell_count(); ++c)
     for (int i = 0; i < 4; ++i) {
-      const auto local = io::detail::local_facet(3, i);
-      const auto& v = part.cells[c];
-      const auto [key, side] = key_and_side({v[static_cast<std::size_t>(local[0])], v[static_cast<std::size_t>(local[1])],
-                                             v[static_cast<std::size_t>(local[2])]});
+      const auto [key, side] = key_and_side(outward_face(part.cells[c], i));
       faces.push_back({key, static_cast<std::uint32_t>(c << 1) | side});
     }
   std::sort(faces.begin(), faces.end(), [](const LocalFace& a, const LocalFace& b) {

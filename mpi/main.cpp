@@ -98,7 +98,6 @@ mpi::MpiSwapJob split_job_of(const cli::ParsedArgs& args) {
   job.out = args.positional()[1];
   job.plan.criteria.clear();
   job.split_output = true;
-  job.swaps = false;
   return job;
 }
 

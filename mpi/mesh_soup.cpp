@@ -5,24 +5,14 @@
 #include <unordered_map>
 #include <utility>
 
-#include "io/cell_facets.hpp"
+#include "cell_faces.hpp"
 #include "support/vertex_tuple_order.hpp"
 
 namespace meshswap::mpi {
 
 namespace {
 
-using Key = std::array<std::uint32_t, 3>;
-
-// Face i of a positively oriented tet, opposite vertex i, as io orders it: its normal points
-// out of the tet.
-std::array<std::uint32_t, 3> outward_face(const std::array<std::uint32_t, 4>& cell, int i) {
-  const auto local = io::detail::local_facet(3, i);
-  return {cell[static_cast<std::size_t>(local[0])], cell[static_cast<std::size_t>(local[1])],
-          cell[static_cast<std::size_t>(local[2])]};
-}
-
-Key face_key(const std::array<std::uint32_t, 4>& cell, int i) { return swap::rising<3>(outward_face(cell, i)); }
+using Key = FaceKey;
 
 // The mesh's listed facets by their lowest vertex (a vertex has few): facet k's other two
 // vertices, rising, in entries[first[v] .. first[v + 1]).
@@ -57,15 +47,6 @@ class FacetsByVertex {
   };
   std::vector<std::size_t> first_;
   std::vector<Entry> entries_;
-};
-
-struct KeyHash {
-  std::size_t operator()(const Key& k) const {
-    std::uint64_t h = k[0] * 0x9E3779B97F4A7C15ull;
-    h ^= (h >> 29) + k[1] * 0xBF58476D1CE4E5B9ull;
-    h ^= (h >> 31) + k[2] * 0x94D049BB133111EBull;
-    return static_cast<std::size_t>(h ^ (h >> 32));
-  }
 };
 
 }  // namespace
@@ -114,7 +95,7 @@ io::MeshData mesh_with_cells(io::MeshData mesh, std::vector<CellRecord> cells, c
   std::vector<std::int32_t> listed_model(mesh.facet_count(), -1);  // the listed facets still there
   std::vector<std::uint32_t> new_facets;
   std::vector<io::ModelRef> new_classes;
-  std::unordered_map<Key, std::size_t, KeyHash> new_seen;
+  std::unordered_map<Key, std::size_t, FaceKeyHash> new_seen;
   for (const CellRecord& cell : cells) {
     mesh.cells.insert(mesh.cells.end(), cell.vertices.begin(), cell.vertices.end());
     mesh.cell_class.push_back(models.at(static_cast<std::size_t>(cell.region)));

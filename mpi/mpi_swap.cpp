@@ -186,15 +186,15 @@ int write_parts(MPI_Comm comm, const MpiSwapJob& job, const RootState& root, Dis
   if (int code = check_faces(comm, job.out, d.part, facets.vertices)) return code;
   const std::uint64_t cells = all_reduce<std::uint64_t>(d.part.cell_count(), MPI_SUM, comm);
   cli::MeshStats after = counts_of(d.rest, cells, facets.classes.size());
-  if (job.swaps) after.quality = quality_over_ranks(comm, d.rest.xyz, d.part, job.statistics);
+  if (job.swaps()) after.quality = quality_over_ranks(comm, d.rest.xyz, d.part, job.statistics);
   // Not swapped: the cells' ids are their tags (parts) or places (a file: tag - 1).
-  const auto tags_from_ids = job.swaps ? std::nullopt : std::optional<std::uint64_t>(partitioned ? 0 : 1);
+  const auto tags_from_ids = job.swaps() ? std::nullopt : std::optional<std::uint64_t>(partitioned ? 0 : 1);
   if (int code = write_partitioned_mesh(comm, job.out, d.rest, d.part, d.models, facets, tags_from_ids)) return code;
   if (rank_of(comm) != kRoot) return cli::kOk;
   if (job.report) cli::write_swap_report(job.report->string(), root.before, after, run, "mpi", "", "soup");
   const int ranks = size_of(comm);
   const std::string out = io::part_file(job.out, 1).string() + (ranks > 1 ? " ... " + io::part_file(job.out, static_cast<std::size_t>(ranks)).filename().string() : "");
-  if (!job.swaps) {
+  if (!job.swaps()) {
     std::cout << job.in.string() << " -> " << out << ": " << cells << " tets in " << ranks << " parts\n";
     return cli::kOk;
   }
@@ -214,7 +214,7 @@ int run_mpi_swap(MPI_Comm comm, const MpiSwapJob& job) {
   if (int code = read_everywhere(comm, job, partitioned != 0, root, d)) return code;
   const std::uint64_t cells = all_reduce<std::uint64_t>(d.part.cell_count(), MPI_SUM, comm);
   root.before = counts_of(d.rest, cells, d.rest.facet_count());
-  if (job.swaps) root.before.quality = quality_over_ranks(comm, d.rest.xyz, d.part, job.statistics);
+  if (job.swaps()) root.before.quality = quality_over_ranks(comm, d.rest.xyz, d.part, job.statistics);
 
   std::size_t rounds = 0;
   const cli::SwapRun run = swap_everywhere(comm, job, d, rounds);

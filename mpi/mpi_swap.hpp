@@ -25,7 +25,8 @@ struct MpiSwapJob {
   std::optional<std::filesystem::path> report;
   bool progress = false;  // a line on stderr for each round (rank 0)
   bool split_output = false;  // OUT as the parts of a partitioned mesh, one a rank (part_output.hpp)
-  bool swaps = true;          // false: meshswap-mpi split, the mesh written as it was read
+  /// False for meshswap-mpi split (no criteria): the mesh written as it was read.
+  bool swaps() const { return !plan.criteria.empty(); }
 };
 
 /// Runs the job on every rank of `comm` (collective); rank 0 prints what meshswap swap prints.

@@ -9,6 +9,7 @@
 #include "geometry/predicates.hpp"
 #include "io/mesh_file_error.hpp"
 #include "io/msh_parts.hpp"
+#include "io/sorted_tags.hpp"
 #include "mesh_rest.hpp"
 #include "mpi_comm.hpp"
 
@@ -101,19 +102,30 @@ std::vector<std::uint64_t> number_vertices(std::vector<NodeRecord>& nodes, io::M
   return tags;
 }
 
-std::uint32_t vertex_of(const std::vector<std::uint64_t>& tags, std::uint64_t node, std::uint64_t element,
-                        const std::filesystem::path& file) {
-  const auto it = std::lower_bound(tags.begin(), tags.end(), node);
-  if (it == tags.end() || *it != node)
-    throw io::MeshFileError(file, "element " + std::to_string(element) + " names node " + std::to_string(node) +
+// The vertices' node tags, rising: a tag's place is its vertex number.
+using NodeNumbers = io::detail::SortedTags<std::uint64_t>;
+
+NodeNumbers node_numbers(const std::vector<std::uint64_t>& tags) {
+  NodeNumbers numbers;
+  numbers.reserve(tags.size());
+  for (const std::uint64_t t : tags) numbers.push_back(t);
+  numbers.seal();
+  return numbers;
+}
+
+// A node tag's vertex number; an error of file() (made only then) if no part defines it.
+template <class FileOf>
+std::uint32_t vertex_of(const NodeNumbers& numbers, std::uint64_t node, std::uint64_t element, const FileOf& file) {
+  if (const auto place = numbers.place(node)) return static_cast<std::uint32_t>(*place);
+  throw io::MeshFileError(file(), "element " + std::to_string(element) + " names node " + std::to_string(node) +
                                       ", which no part defines");
-  return static_cast<std::uint32_t>(it - tags.begin());
 }
 
 // Rank 0: the facets and lower elements by rising element tag, each once (an element on a
 // seam is in the files of the parts on either side).
-void add_elements(std::vector<ElementRecord>& elements, const std::vector<std::uint64_t>& tags, io::MeshData& rest,
+void add_elements(std::vector<ElementRecord>& elements, const NodeNumbers& numbers, io::MeshData& rest,
                   const std::filesystem::path& whole) {
+  const auto file = [&] { return whole; };
   std::sort(elements.begin(), elements.end(), [](const ElementRecord& a, const ElementRecord& b) { return a.tag < b.tag; });
   std::array<io::LowerElements, 2> lower{io::LowerElements{0, {}, {}}, io::LowerElements{1, {}, {}}};
   for (std::size_t i = 0; i < elements.size(); ++i) {
@@ -125,7 +137,7 @@ void add_elements(std::vector<ElementRecord>& elements, const std::vector<std::u
       continue;
     }
     std::vector<std::uint32_t>& into = e.dim == 2 ? rest.facets : lower[static_cast<std::size_t>(e.dim)].vertices;
-    for (int j = 0; j <= e.dim; ++j) into.push_back(vertex_of(tags, e.nodes[static_cast<std::size_t>(j)], e.tag, whole));
+    for (int j = 0; j <= e.dim; ++j) into.push_back(vertex_of(numbers, e.nodes[static_cast<std::size_t>(j)], e.tag, file));
     (e.dim == 2 ? rest.facet_class : lower[static_cast<std::size_t>(e.dim)].classes).push_back(e.entity);
   }
   for (io::LowerElements& l : lower)
@@ -134,7 +146,7 @@ void add_elements(std::vector<ElementRecord>& elements, const std::vector<std::u
 
 // This rank's cells by rest's vertex numbers, each positively oriented (an inverted one
 // flipped, as a single file's read does); a flat cell is an error of its part file.
-std::size_t number_cells(const PartCells& in, const std::vector<std::uint64_t>& tags, const std::filesystem::path& whole,
+std::size_t number_cells(const PartCells& in, const NodeNumbers& numbers, const std::filesystem::path& whole,
                          RankMesh& mesh) {
   std::size_t flipped = 0;
   const std::size_t n = in.tags.size();
@@ -146,7 +158,7 @@ std::size_t number_cells(const PartCells& in, const std::vector<std::uint64_t>& 
     if (in.tags[c] >= kIdLimit)
       throw io::MeshFileError(file(), "element tag " + std::to_string(in.tags[c]) + " is too large (2^40 and over)");
     std::uint32_t* v = &mesh.cells[4 * c];
-    for (std::size_t j = 0; j < 4; ++j) v[j] = vertex_of(tags, in.nodes[4 * c + j], in.tags[c], file());
+    for (std::size_t j = 0; j < 4; ++j) v[j] = vertex_of(numbers, in.nodes[4 * c + j], in.tags[c], file);
     auto p = [&](std::size_t j) { return &mesh.rest.xyz[3 * std::size_t{v[j]}]; };
     const int o = geom::orient3d(p(0), p(1), p(2), p(3));
     if (o == 0)
@@ -189,19 +201,21 @@ int read_partitioned_mesh(MPI_Comm comm, const std::filesystem::path& whole, Ran
         mesh.rest.physicals = std::move(mine.front().physicals);
         mine.clear();
         tags = number_vertices(nodes, mesh.rest, whole);
-        add_elements(elements, tags, mesh.rest, whole);
+        add_elements(elements, node_numbers(tags), mesh.rest, whole);
       }))
     return code;
   nodes = {};
   elements = {};
   broadcast_mesh_rest(mesh.rest, 0, comm);
   broadcast(tags, 0, comm);
+  const NodeNumbers numbers = node_numbers(tags);
+  tags = {};
   const std::uint64_t cell_count = all_reduce<std::uint64_t>(cells.tags.size(), MPI_SUM, comm);
   std::size_t flipped = 0;
   if (int code = collectively(comm, kProgram, [&] {
         if (cell_count == 0 && rank == 0)
           throw io::MeshFileError(whole, "no part holds a tetrahedron (meshswap-mpi swaps tetrahedral meshes)");
-        flipped = number_cells(cells, tags, whole, mesh);
+        flipped = number_cells(cells, numbers, whole, mesh);
       }))
     return code;
   mesh.reoriented = all_reduce<std::uint64_t>(flipped, MPI_SUM, comm);

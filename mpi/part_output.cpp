@@ -6,7 +6,7 @@
 #include <optional>
 
 #include "collective_step.hpp"
-#include "io/cell_facets.hpp"
+#include "cell_faces.hpp"
 #include "io/msh_parts.hpp"
 #include "mpi_comm.hpp"
 #include "support/vertex_tuple_order.hpp"
@@ -14,7 +14,7 @@
 namespace meshswap::mpi {
 namespace {
 
-using Key = std::array<std::uint32_t, 3>;
+using Key = FaceKey;
 
 struct FacetCandidate {
   Key key;       // rising
@@ -30,9 +30,7 @@ std::vector<FacetCandidate> candidates_of(const swap::TetSoup& part, int rank) {
     for (int i = 0; i < 4; ++i) {
       const std::int32_t model = part.face_models[c][static_cast<std::size_t>(i)];
       if (part.model_dims[static_cast<std::size_t>(model)] != 2) continue;
-      const auto local = io::detail::local_facet(3, i);
-      const Key outward{part.cells[c][static_cast<std::size_t>(local[0])], part.cells[c][static_cast<std::size_t>(local[1])],
-                        part.cells[c][static_cast<std::size_t>(local[2])]};
+      const Key outward = outward_face(part.cells[c], i);
       out.push_back({swap::rising<3>(outward), outward, model, rank});
     }
   return out;
@@ -67,24 +65,36 @@ SoupFacets order_facets(std::vector<FacetCandidate> all, const io::MeshData& res
   return out;
 }
 
-// The part's vertices, rising: those of its cells, and on rank 0 those of no rank's cells.
-std::vector<std::uint32_t> part_vertices(MPI_Comm comm, const swap::TetSoup& part, std::size_t vertex_count) {
+// The part's vertices: those of its cells, and on rank 0 those of no rank's cells; `list`
+// rising (the whole mesh's numbers), `local_of` each whole-mesh vertex's place in it (kNone:
+// not in the part).
+struct PartVertices {
+  static constexpr std::uint32_t kNone = ~std::uint32_t{0};
+  std::vector<std::uint32_t> list;
+  std::vector<std::uint32_t> local_of;
+  bool holds(std::uint32_t v) const { return local_of[v] != kNone; }
+};
+
+PartVertices part_vertices(MPI_Comm comm, const swap::TetSoup& part, std::size_t vertex_count) {
   std::vector<std::uint8_t> used(vertex_count, 0);
   for (const auto& cell : part.cells)
     for (const std::uint32_t v : cell) used[v] = 1;
   std::vector<std::uint8_t> anyone = used;
   all_reduce(anyone, MPI_MAX, comm);
   const bool root = rank_of(comm) == 0;
-  std::vector<std::uint32_t> vertices;
+  PartVertices vertices{{}, std::vector<std::uint32_t>(vertex_count, PartVertices::kNone)};
   for (std::size_t v = 0; v < vertex_count; ++v)
-    if (used[v] || (root && !anyone[v])) vertices.push_back(static_cast<std::uint32_t>(v));
+    if (used[v] || (root && !anyone[v])) {
+      vertices.local_of[v] = static_cast<std::uint32_t>(vertices.list.size());
+      vertices.list.push_back(static_cast<std::uint32_t>(v));
+    }
   return vertices;
 }
 
 // Each lower element's writer: the lowest rank whose part holds all its vertices (rank 0 if
 // none does).
 std::vector<std::vector<std::int32_t>> lower_owners(MPI_Comm comm, const io::MeshData& rest,
-                                                    const std::vector<std::uint32_t>& vertices) {
+                                                    const PartVertices& vertices) {
   const std::int32_t me = rank_of(comm), ranks = size_of(comm);
   std::vector<std::vector<std::int32_t>> owners;
   for (const io::LowerElements& l : rest.lower) {
@@ -92,7 +102,7 @@ std::vector<std::vector<std::int32_t>> lower_owners(MPI_Comm comm, const io::Mes
     std::vector<std::int32_t> owner(l.classes.size(), ranks);
     for (std::size_t e = 0; e < owner.size(); ++e) {
       bool holds = true;
-      for (std::size_t j = 0; j < per; ++j) holds = holds && std::binary_search(vertices.begin(), vertices.end(), l.vertices[per * e + j]);
+      for (std::size_t j = 0; j < per; ++j) holds = holds && vertices.holds(l.vertices[per * e + j]);
       if (holds) owner[e] = me;
     }
     all_reduce(owner, MPI_MIN, comm);
@@ -102,27 +112,16 @@ std::vector<std::vector<std::int32_t>> lower_owners(MPI_Comm comm, const io::Mes
   return owners;
 }
 
-class LocalNumbers {
- public:
-  explicit LocalNumbers(const std::vector<std::uint32_t>& vertices) : vertices_(vertices) {}
-  std::uint32_t operator()(std::uint32_t v) const {
-    return static_cast<std::uint32_t>(std::lower_bound(vertices_.begin(), vertices_.end(), v) - vertices_.begin());
-  }
-
- private:
-  const std::vector<std::uint32_t>& vertices_;
-};
-
 // The part as a MeshData of its own vertices: cells in the rising order of their vertex
 // tuples, or of their ids where they are to be tagged by them.
 io::MeshData part_mesh(const io::MeshData& rest, const swap::TetSoup& part, const std::vector<io::ModelRef>& models,
-                       const std::vector<std::uint32_t>& vertices, const SoupFacets& facets,
+                       const PartVertices& vertices, const SoupFacets& facets,
                        const std::vector<std::vector<std::int32_t>>& lower_owner, std::int32_t me,
                        const std::optional<std::uint64_t>& tags_from_ids, io::PartNumbering& tags) {
-  const LocalNumbers local(vertices);
+  const auto local = [&](std::uint32_t v) { return vertices.local_of[v]; };
   io::MeshData m;
   m.dim = 3;
-  for (const std::uint32_t v : vertices) {
+  for (const std::uint32_t v : vertices.list) {
     m.xyz.insert(m.xyz.end(), rest.xyz.begin() + 3 * std::ptrdiff_t{v}, rest.xyz.begin() + 3 * std::ptrdiff_t{v} + 3);
     m.vertex_class.push_back(rest.vertex_class[v]);
   }
@@ -166,11 +165,11 @@ io::MeshData part_mesh(const io::MeshData& rest, const swap::TetSoup& part, cons
 // The whole mesh's tags: the vertices' numbers + 1; the cells' own tags, or runs of the parts
 // in rank order (1 ... the cell count); then every facet by its place in the whole list, then
 // each kind of lower element by its place in rest's.
-void number_part(MPI_Comm comm, const io::MeshData& rest, const SoupFacets& facets, const std::vector<std::uint32_t>& vertices,
+void number_part(MPI_Comm comm, const io::MeshData& rest, const SoupFacets& facets, const PartVertices& vertices,
                  std::size_t cells, io::PartNumbering& n) {
   n.part = static_cast<std::size_t>(rank_of(comm)) + 1;
   n.parts = static_cast<std::size_t>(size_of(comm));
-  for (const std::uint32_t v : vertices) n.node_tags.push_back(std::size_t{v} + 1);
+  for (const std::uint32_t v : vertices.list) n.node_tags.push_back(std::size_t{v} + 1);
   std::uint64_t last_cell_tag = 0;
   if (n.cell_tags.empty()) {
     const std::uint64_t first = sum_below(cells, comm) + 1;
@@ -205,7 +204,7 @@ int write_partitioned_mesh(MPI_Comm comm, const std::filesystem::path& whole, co
                            const swap::TetSoup& part, const std::vector<io::ModelRef>& models, const SoupFacets& facets,
                            std::optional<std::uint64_t> tags_from_ids) {
   const std::int32_t me = rank_of(comm);
-  const std::vector<std::uint32_t> vertices = part_vertices(comm, part, rest.vertex_count());
+  const PartVertices vertices = part_vertices(comm, part, rest.vertex_count());
   const auto owners = lower_owners(comm, rest, vertices);
   io::PartNumbering numbering;
   const io::MeshData m = part_mesh(rest, part, models, vertices, facets, owners, me, tags_from_ids, numbering);

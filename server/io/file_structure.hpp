@@ -9,6 +9,7 @@
 // tag below 0 or above INT_MAX, out-of-range
 // dimensions and tags (e.g. a $PhysicalNames dimension beyond int). Beyond that gmsh parses
 // the content. (.vtk files are not read by gmsh: vtk_reader.hpp checks them as it reads.)
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -23,10 +24,18 @@ using NodesPerType = std::function<int(int)>;
 
 /// .msh 2.x or 4.1, ASCII or binary (either byte order).
 void check_msh_structure(std::string_view bytes, const std::filesystem::path& file, const NodesPerType& nodes_per_type);
+/// What a 4.1 file's $PartitionedEntities opens with (a part of a partitioned mesh).
+struct MshPartitions {
+  std::uint64_t parts = 0;   ///< how many parts the whole mesh has
+  std::uint64_t ghosts = 0;  ///< ghost entities listed
+};
+
 /// check_msh_structure, keeping what it reads: a 4.1 file's model as gmsh would give it, or
-/// nullopt where gmsh is to read the file (msh41_collector.hpp).
+/// nullopt where gmsh is to read the file (msh41_collector.hpp); and, in *partitions, the
+/// counts of its $PartitionedEntities (nullopt: the file has none).
 std::optional<GmshModel> read_msh_structure(std::string_view bytes, const std::filesystem::path& file,
-                                            const NodesPerType& nodes_per_type);
+                                            const NodesPerType& nodes_per_type,
+                                            std::optional<MshPartitions>* partitions = nullptr);
 /// Medit .mesh (ASCII); rejects "Dimension 2", which gmsh 4.8 misreads.
 void check_medit_structure(std::string_view bytes, const std::filesystem::path& file);
 

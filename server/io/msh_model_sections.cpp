@@ -62,8 +62,9 @@ void MshScanner::entity_rest_v4(int dim) {
 void MshScanner::partitioned_entities_v4() {
   enter("PartitionedEntities", "partitioned entities", 0);
   if (binary_) in_.skip_line();
-  (void)size_value();  // the part count (read_msh_part reads it)
+  const std::uint64_t parts = size_value();
   const std::uint64_t ghosts = size_value();
+  partitions_ = MshPartitions{parts, ghosts};
   if (ghosts > 0 && sink()) sink()->give_up();  // gmsh is to read ghost cells (and read_msh_part refuses them)
   for (std::uint64_t g = 0; g < ghosts; ++g) (void)int32_value(), (void)int32_value();
   std::uint64_t counts[4];

@@ -4,51 +4,18 @@
 #include <map>
 #include <string>
 
-#include "io/binary_numbers.hpp"
 #include "io/file_access.hpp"
 #include "io/file_structure.hpp"
 #include "io/gmsh_model.hpp"
 #include "io/gmsh_session.hpp"
 #include "io/mesh_file_error.hpp"
 #include "io/msh_parts.hpp"
-#include "io/text_scanner.hpp"
 
 namespace meshswap::io {
 namespace {
 using namespace detail;
 
 constexpr int kPoint = 15, kLine = 1, kTriangle = 2, kTetrahedron = 4;
-
-/// The part count $PartitionedEntities opens with, and its ghost entities' count (must be 0),
-/// from an ASCII or a binary 4.1 file (binary: 8-byte counts, in the order the int after
-/// $MeshFormat's line shows). The structure check has held the rest of the file to the format.
-std::size_t part_count(std::string_view bytes, const std::filesystem::path& file) {
-  const auto format = bytes.find("$MeshFormat");
-  TextScanner header(format == std::string_view::npos ? std::string_view{} : bytes.substr(format + 11));
-  if (!header.token().starts_with("4.")) throw MeshFileError(file, "a part of a partitioned mesh is read from .msh 4.1 files");
-  const bool binary = header.token() == "1";
-  std::size_t at = bytes.find("$PartitionedEntities");
-  while (at != std::string_view::npos && at > 0 && bytes[at - 1] != '\n') at = bytes.find("$PartitionedEntities", at + 1);
-  if (at == std::string_view::npos)
-    throw MeshFileError(file, "not a part of a partitioned mesh (it has no $PartitionedEntities section)");
-  const std::size_t data = bytes.find('\n', at) + 1;
-  std::uint64_t counts[2] = {0, 1};
-  if (binary) {
-    const auto one = bytes.find('\n', format) + 1;  // $MeshFormat's line, then the int 1
-    const bool big_endian = one + 4 <= bytes.size() && bytes[one] == 0;
-    if (data + 16 > bytes.size()) throw MeshFileError(file, "truncated $PartitionedEntities section");
-    for (int k = 0; k < 2; ++k)
-      counts[k] = unsigned_bits(reinterpret_cast<const unsigned char*>(bytes.data() + data + 8 * k), 8, big_endian);
-  } else {
-    TextScanner in(bytes.substr(data));
-    for (auto& c : counts) c = static_cast<std::uint64_t>(parse_integer(in.token()).value_or(-1));
-  }
-  if (counts[0] < 1 || counts[0] > (std::uint64_t{1} << 31))
-    throw MeshFileError(file, "$PartitionedEntities does not start with a part count");
-  if (counts[1] != 0)
-    throw MeshFileError(file, "the part holds ghost cells (gmsh's Mesh.PartitionCreateGhostCells), which are not read");
-  return static_cast<std::size_t>(counts[0]);
-}
 
 /// A node's or element's entity as the whole mesh's classification: a piece's parent, a
 /// model entity itself.
@@ -116,9 +83,14 @@ MshPart read_msh_part(const std::filesystem::path& file) {
   GmshModel model;
   {
     const FileBytes bytes = read_file_bytes(file);
-    part.parts = part_count(bytes, file);
     const GmshSession session;
-    auto collected = read_msh_structure(bytes, file, [](int type) { return gmsh_nodes_per_type(type); });
+    std::optional<MshPartitions> partitions;
+    auto collected = read_msh_structure(bytes, file, [](int type) { return gmsh_nodes_per_type(type); }, &partitions);
+    if (!partitions || partitions->parts < 1)
+      throw MeshFileError(file, "not a part of a partitioned mesh (it has no $PartitionedEntities section of .msh 4.1)");
+    if (partitions->ghosts != 0)
+      throw MeshFileError(file, "the part holds ghost cells (gmsh's Mesh.PartitionCreateGhostCells), which are not read");
+    part.parts = static_cast<std::size_t>(partitions->parts);
     model = collected ? std::move(*collected) : load_with_gmsh(file);  // gmsh only for what we do not parse
   }
   const Parents parents(model);

@@ -27,9 +27,12 @@ void check_msh_structure(std::string_view bytes, const std::filesystem::path& fi
 }
 
 std::optional<GmshModel> read_msh_structure(std::string_view bytes, const std::filesystem::path& file,
-                                            const NodesPerType& nodes_per_type) {
+                                            const NodesPerType& nodes_per_type,
+                                            std::optional<MshPartitions>* partitions) {
   Msh41Collector collector;
-  MshScanner(bytes, file, nodes_per_type, &collector).run();
+  MshScanner scanner(bytes, file, nodes_per_type, &collector);
+  scanner.run();
+  if (partitions) *partitions = scanner.partitions();
   return collector.finish();
 }
 

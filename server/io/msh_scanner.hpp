@@ -39,6 +39,8 @@ class MshScanner {
       : in_(bytes), file_(file), nodes_per_type_(nodes_per_type), collector_(collector) {}
 
   void run();
+  /// After run(): the counts $PartitionedEntities opens with, if the file has that section.
+  const std::optional<MshPartitions>& partitions() const { return partitions_; }
 
  private:
   void format_section();
@@ -93,6 +95,7 @@ class MshScanner {
   std::uint64_t seen_ = 0;
   SortedTags<std::int64_t> node_tags_;  ///< the $Nodes tags, sealed after $Nodes
   Msh41Collector* collector_;
+  std::optional<MshPartitions> partitions_;
 };
 
 }  // namespace meshswap::io::detail

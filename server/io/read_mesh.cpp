@@ -24,7 +24,8 @@ namespace {
 using namespace detail;
 
 /// Checks the file's structure; returns a .msh 4.1 file's model when we can take it from the
-/// check (msh41_collector.hpp), nullopt when gmsh is to read the file.
+/// check (msh41_collector.hpp), nullopt when gmsh is to read the file. A part of a partitioned
+/// mesh is an error that says where such files are read.
 std::optional<GmshModel> check_structure(FileFormat format, std::string_view bytes, const std::filesystem::path& file) {
   std::map<int, int> cache;
   const NodesPerType nodes_per_type = [&cache](int type) {
@@ -32,7 +33,14 @@ std::optional<GmshModel> check_structure(FileFormat format, std::string_view byt
     return it != cache.end() ? it->second : cache[type] = gmsh_nodes_per_type(type);
   };
   switch (format) {
-    case FileFormat::Msh: return read_msh_structure(bytes, file, nodes_per_type);
+    case FileFormat::Msh: {
+      std::optional<MshPartitions> partitions;
+      auto model = read_msh_structure(bytes, file, nodes_per_type, &partitions);
+      if (partitions)
+        throw MeshFileError(file, "a partitioned mesh ($PartitionedEntities): meshswap reads unpartitioned files, and "
+                                  "meshswap-mpi the parts of one that gmsh split (NAME_1.msh ... NAME_N.msh, named NAME.msh)");
+      return model;
+    }
     case FileFormat::Vtk:
     case FileFormat::Vtu: return std::nullopt;  // read_vtk and read_vtu check as they read
     case FileFormat::Medit: check_medit_structure(bytes, file); return std::nullopt;
@@ -74,13 +82,6 @@ MeshData read_vtk_mesh(FileFormat format, std::string_view bytes, const std::fil
   return mesh;
 }
 
-/// A $PartitionedEntities section, at the start of a line ('$' is rare: the search is quick).
-bool is_partitioned_msh(std::string_view bytes) {
-  for (auto at = bytes.find("$PartitionedEntities"); at != std::string_view::npos; at = bytes.find("$PartitionedEntities", at + 1))
-    if (at > 0 && bytes[at - 1] == '\n') return true;
-  return false;
-}
-
 }  // namespace
 
 MeshData detail::checked_mesh_data(MeshData mesh, const std::filesystem::path& file, ReadReport* report,
@@ -114,9 +115,6 @@ MeshData read_mesh(const std::filesystem::path& file, ReadReport* report) {
   const FileFormat format = format_of(file);
   const FileBytes bytes = read_file_bytes(file);
   if (format == FileFormat::Vtk || format == FileFormat::Vtu) return read_vtk_mesh(format, bytes, file, report);
-  if (format == FileFormat::Msh && is_partitioned_msh(bytes))
-    throw MeshFileError(file, "a partitioned mesh ($PartitionedEntities): meshswap reads unpartitioned files, and "
-                              "meshswap-mpi the parts of one that gmsh split (NAME_1.msh ... NAME_N.msh, named NAME.msh)");
   MeshData mesh;
   {
     const GmshSession session;
