@@ -18,8 +18,8 @@ class BytePack {
     const auto* p = reinterpret_cast<const char*>(&value);
     bytes_.insert(bytes_.end(), p, p + sizeof(T));
   }
-  template <typename T>
-  void put_vector(const std::vector<T>& values) {
+  template <typename T, typename Allocator>
+  void put_vector(const std::vector<T, Allocator>& values) {
     static_assert(std::is_trivially_copyable_v<T>);
     put<std::uint64_t>(values.size());
     const auto* p = reinterpret_cast<const char*>(values.data());
@@ -41,9 +41,9 @@ class ByteUnpack {
     take_raw(&value, sizeof(T));
     return value;
   }
-  template <typename T>
-  std::vector<T> take_vector() {
-    std::vector<T> values(take<std::uint64_t>());
+  template <typename T, typename Allocator = std::allocator<T>>
+  std::vector<T, Allocator> take_vector() {
+    std::vector<T, Allocator> values(take<std::uint64_t>());
     take_raw(values.data(), values.size() * sizeof(T));
     return values;
   }

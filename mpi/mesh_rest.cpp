@@ -15,7 +15,7 @@ void pack(const io::MeshData& m, BytePack& out) {
   out.put<std::uint64_t>(m.lower.size());
   for (const io::LowerElements& l : m.lower) out.put(l.dim), out.put_vector(l.vertices), out.put_vector(l.classes);
   out.put<std::uint64_t>(m.model.size());
-  for (const io::ModelEntity& e : m.model) out.put(e.ref), out.put_string(e.name), out.put_vector(e.boundary_tags);
+  for (const io::ModelEntity& e : m.model) out.put(e.ref), out.put_string(e.name), out.put_vector(e.boundary_tags), out.put(e.inferred);
   out.put<std::uint64_t>(m.physicals.size());
   for (const io::PhysicalGroup& g : m.physicals)
     out.put(g.dim), out.put(g.tag), out.put_string(g.name), out.put_vector(g.entity_tags);
@@ -23,7 +23,7 @@ void pack(const io::MeshData& m, BytePack& out) {
 
 void unpack(ByteUnpack& in, io::MeshData& m) {
   m.dim = in.take<int>();
-  m.xyz = in.take_vector<double>();
+  m.xyz = in.take_vector<double, swap::HugePageAllocator<double>>();
   m.vertex_class = in.take_vector<io::ModelRef>();
   m.facets = in.take_vector<std::uint32_t>();
   m.facet_class = in.take_vector<io::ModelRef>();
@@ -38,6 +38,7 @@ void unpack(ByteUnpack& in, io::MeshData& m) {
     e.ref = in.take<io::ModelRef>();
     e.name = in.take_string();
     e.boundary_tags = in.take_vector<int>();
+    e.inferred = in.take<bool>();
   }
   m.physicals.resize(in.take<std::uint64_t>());
   for (io::PhysicalGroup& g : m.physicals) {

@@ -31,7 +31,7 @@ quality::QualitySummary combined(const quality::QualitySummary& mine, MPI_Comm c
 
 }  // namespace
 
-quality::QualitySummary quality_over_ranks(MPI_Comm comm, const std::vector<double>& xyz, const swap::TetSoup& part,
+quality::QualitySummary quality_over_ranks(MPI_Comm comm, std::span<const double> xyz, const swap::TetSoup& part,
                                            quality::Statistics statistics) {
   std::vector<std::uint32_t> cells;
   cells.reserve(4 * part.cell_count());

@@ -13,7 +13,7 @@ namespace meshswap::mpi {
 /// (a single file's figures, bit for bit, `statistics` as asked); else the ranks' combined:
 /// counts and bins added, extremes taken, the mean of the minimum sines weighted by cells,
 /// and no count of non-Delaunay facets (it needs the whole mesh). `xyz`: every vertex's.
-quality::QualitySummary quality_over_ranks(MPI_Comm comm, const std::vector<double>& xyz, const swap::TetSoup& part,
+quality::QualitySummary quality_over_ranks(MPI_Comm comm, std::span<const double> xyz, const swap::TetSoup& part,
                                            quality::Statistics statistics);
 
 /// The box of every rank's box, on every rank.

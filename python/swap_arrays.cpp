@@ -16,7 +16,7 @@ constexpr const char* kLabel = "arrays";
 
 /// The arrays as a file reader would give them: cells on their regions, every vertex on the
 /// first region until the classification is inferred.
-io::MeshData mesh_data(int dim, std::vector<double> xyz, std::span<const std::int64_t> cells,
+io::MeshData mesh_data(int dim, swap::LargeVector<double> xyz, std::span<const std::int64_t> cells,
                        std::span<const std::int64_t> regions) {
   io::MeshData m;
   m.dim = dim;
@@ -62,7 +62,7 @@ cli::SwapPlan plan_of(const ArraySwapOptions& o) {
 
 }  // namespace
 
-ArraySwapResult swap_arrays(int dim, std::vector<double> xyz, std::span<const std::int64_t> cells,
+ArraySwapResult swap_arrays(int dim, swap::LargeVector<double> xyz, std::span<const std::int64_t> cells,
                             std::span<const std::int64_t> regions, const ArraySwapOptions& options) {
   const auto per = static_cast<std::size_t>(dim + 1);
   if (dim != 2 && dim != 3) throw io::MeshFileError(kLabel, "cells of " + std::to_string(per) + " points (3: triangles, 4: tets)");
@@ -70,7 +70,7 @@ ArraySwapResult swap_arrays(int dim, std::vector<double> xyz, std::span<const st
   if (!regions.empty() && regions.size() != cells.size() / per)
     throw io::MeshFileError(kLabel, std::to_string(regions.size()) + " regions for " + std::to_string(cells.size() / per) + " cells");
   io::ReadReport read;
-  db::MeshDb db = db::from_mesh_data(io::checked_mesh(mesh_data(dim, std::move(xyz), cells, regions), kLabel, &read));
+  db::MeshDb db = db::from_mesh_data(io::checked_mesh(mesh_data(dim, std::move(xyz), cells, regions), kLabel, &read));  // an rvalue: the points taken over
   const cli::MeshStats before = cli::compute_stats(db, options.statistics);
   const auto poll = options.poll;
   const cli::SwapRun run = cli::run_swaps(db, plan_of(options), [poll](swap::Criterion, std::size_t, std::size_t) {

@@ -6,9 +6,9 @@
 namespace meshswap::api {
 
 db::MeshDb read_database(const std::filesystem::path& file, io::ReadReport* report) {
-  const io::MeshData data = io::read_mesh(file, report);
+  io::MeshData data = io::read_mesh(file, report);
   try {
-    db::MeshDb mesh = db::from_mesh_data(data);
+    db::MeshDb mesh = db::from_mesh_data(std::move(data));
     const auto problems = mesh.problems();
     if (!problems.empty()) throw io::MeshFileError(file, "invalid mesh: " + problems.front());
     return mesh;

@@ -27,16 +27,23 @@ bool listed(const MeshDb& db, std::uint32_t f) {
   return db.model().dim_of(db.facet_class(f)) == db.dim() - 1;
 }
 
-}  // namespace
-
-MeshDb from_mesh_data(const io::MeshData& data) {
+/// from_mesh_data, the coordinates copied from data.xyz or, given `taken` (data.xyz moved
+/// out), taken over.
+MeshDb build_database(const io::MeshData& data, swap::LargeVector<double>* taken) {
   MeshDb db(data.dim);
   db.model() = model_of(data);
   const GeomModel& model = db.model();
   const std::size_t cells = data.cell_count();
-  db.reserve(data.vertex_count(), cells * static_cast<std::size_t>(data.dim + 1) / 2 + data.facet_count(), cells);
-  for (std::size_t v = 0; v < data.vertex_count(); ++v) {
-    db.create_vertex_slot(&data.xyz[3 * v], model.at(data.vertex_class[v], "from_mesh_data"));
+  const std::size_t vertices = data.vertex_class.size();
+  db.reserve(vertices, cells * static_cast<std::size_t>(data.dim + 1) / 2 + data.facet_count(), cells);
+  if (taken) db.take_coordinates(std::move(*taken));
+  for (std::size_t v = 0; v < vertices; ++v) {
+    const ModelIndex cls = model.at(data.vertex_class[v], "from_mesh_data");
+    if (taken) {
+      db.create_vertex_slot_in_place(cls);
+    } else {
+      db.create_vertex_slot(&data.xyz[3 * v], cls);
+    }
   }
   // The paper's order: the listed (boundary, interface) facets first, as the data orients
   // them; then the cells, which find those and create the interior facets on their region.
@@ -60,6 +67,15 @@ MeshDb from_mesh_data(const io::MeshData& data) {
   }
   db.lower_elements() = data.lower;
   return db;
+}
+
+}  // namespace
+
+MeshDb from_mesh_data(const io::MeshData& data) { return build_database(data, nullptr); }
+
+MeshDb from_mesh_data(io::MeshData&& data) {
+  swap::LargeVector<double> xyz = std::move(data.xyz);
+  return build_database(data, &xyz);
 }
 
 io::MeshData to_mesh_data(const MeshDb& db) {

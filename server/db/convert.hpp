@@ -8,6 +8,9 @@ namespace meshswap::db {
 /// Builds a database from data satisfying the invariants of io/mesh_data.hpp. Facets not
 /// listed in the data are interior and classified on their cells' region.
 MeshDb from_mesh_data(const io::MeshData& data);
+/// The same database, its vertex coordinates taken over from data.xyz instead of copied (the
+/// data's one copy of the points becomes the database's).
+MeshDb from_mesh_data(io::MeshData&& data);
 /// The data's geometric model (entities by rising dimension, physical groups as read).
 GeomModel model_of(const io::MeshData& data);
 

@@ -48,19 +48,35 @@ void MeshDb::check_classification(ModelIndex cls, const char* call) const {
 
 // ---- creation ---------------------------------------------------------------------------------
 
-std::uint32_t MeshDb::create_vertex_slot(const double* xyz, ModelIndex cls) {
+std::uint32_t MeshDb::new_vertex_slot(ModelIndex cls) {
   const std::uint32_t v = vslots_.allocate();
   if (v >= vcls_.size()) {
-    xyz_.resize(3 * (std::size_t{v} + 1));
+    if (xyz_.size() < 3 * (std::size_t{v} + 1)) xyz_.resize(3 * (std::size_t{v} + 1));  // taken over: already there
     vcls_.resize(v + 1);
     vcells_.resize(v + 1);
     vfacet_uses_.resize(v + 1);
   }
-  std::copy(xyz, xyz + 3, &xyz_[3 * std::size_t{v}]);
   vcls_[v] = cls;
   vcells_[v].clear();
   vfacet_uses_[v] = 0;
   return v;
+}
+
+std::uint32_t MeshDb::create_vertex_slot(const double* xyz, ModelIndex cls) {
+  const std::uint32_t v = new_vertex_slot(cls);
+  std::copy(xyz, xyz + 3, &xyz_[3 * std::size_t{v}]);
+  return v;
+}
+
+void MeshDb::take_coordinates(swap::LargeVector<double> xyz) {
+  if (vslots_.size() != 0) throw DbError(ErrorCode::failure, "take_coordinates", "the database has vertices already");
+  xyz_ = std::move(xyz);
+}
+
+std::uint32_t MeshDb::create_vertex_slot_in_place(ModelIndex cls) {
+  if (xyz_.size() < 3 * (std::size_t{vslots_.size()} + 1))
+    throw DbError(ErrorCode::invalid_argument, "create_vertex_slot_in_place", "no coordinates for vertex " + std::to_string(vslots_.size()));
+  return new_vertex_slot(cls);
 }
 
 Handle MeshDb::create_vertex(const std::array<double, 3>& xyz, ModelIndex cls) {

@@ -151,6 +151,12 @@ class MeshDb {
   }
 
   std::uint32_t create_vertex_slot(const double* xyz, ModelIndex cls);
+  /// Takes over `xyz` (3 per vertex) as the coordinates of the vertices to come, which
+  /// create_vertex_slot_in_place then makes in order. Precondition: no vertex slot yet.
+  void take_coordinates(swap::LargeVector<double> xyz);
+  /// A new vertex slot whose coordinates are already in place (take_coordinates); DbError if
+  /// there are none for it.
+  std::uint32_t create_vertex_slot_in_place(ModelIndex cls);
   /// The facet on these vertex slots: found (already_existed), or created with this vertex
   /// order and classification.
   std::pair<std::uint32_t, CreationStatus> create_facet_slot(const std::uint32_t* vertices, ModelIndex cls);
@@ -175,6 +181,8 @@ class MeshDb {
   int orientation_of(const std::uint32_t* vertices) const;
 
  private:
+  /// A vertex slot, the arrays grown to hold it; its coordinates are the caller's to set.
+  std::uint32_t new_vertex_slot(ModelIndex cls);
   std::uint32_t new_facet_slot(const std::uint32_t* vertices, const FacetIndex::Key& key, ModelIndex cls);
   /// The facet index, rebuilt first if it lapsed.
   const FacetIndex& facet_index() const;

@@ -5,6 +5,7 @@
 #include <bit>
 #include <cassert>
 #include <random>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -119,7 +120,7 @@ TetsAtCorner kuhn_tets_at_corners(const std::vector<std::uint32_t>& kuhn) {
 // 24 tets are in the 8 small cubes q = p - (1, 1, 1) + (bits of o), o = 0..7, where p is
 // corner 7 - o.
 bool positive_around(const Grid& g, const Index3& p, const TetsAtCorner& at,
-                     const std::vector<std::uint32_t>& tets, const std::vector<double>& xyz) {
+                     const std::vector<std::uint32_t>& tets, std::span<const double> xyz) {
   for (std::uint32_t o = 0; o < cube::kCorners; ++o) {
     const Index3 q = {p[0] - 1 + bit(o, 0), p[1] - 1 + bit(o, 1), p[2] - 1 + bit(o, 2)};
     for (const std::size_t t : at[7 - o]) {
@@ -133,7 +134,7 @@ bool positive_around(const Grid& g, const Index3& p, const TetsAtCorner& at,
 // Moves interior grid point p by d, d / 2, ..., d / 2^kMaxHalvings, the first that keeps the
 // tets around it positive (halving is exact), or leaves it where it is.
 void move_vertex(const Grid& g, const Index3& p, std::array<double, 3> d, const TetsAtCorner& at,
-                 const std::vector<std::uint32_t>& tets, std::vector<double>& xyz) {
+                 const std::vector<std::uint32_t>& tets, std::span<double> xyz) {
   double* x = &xyz[3 * g.vertex(p)];
   const std::array<double, 3> home = {x[0], x[1], x[2]};
   for (int halvings = 0; halvings <= kMaxHalvings; ++halvings) {
@@ -149,7 +150,7 @@ void move_vertex(const Grid& g, const Index3& p, std::array<double, 3> d, const 
 // less than h >= 2 / kMaxK), and processing a vertex changes only its own tets and keeps them
 // positive, or puts the vertex back. So all tets are positive at the end.
 void jitter(const Grid& g, std::uint64_t seed, const std::vector<std::uint32_t>& kuhn,
-            const std::vector<std::uint32_t>& tets, std::vector<double>& xyz) {
+            const std::vector<std::uint32_t>& tets, std::span<double> xyz) {
   const TetsAtCorner at = kuhn_tets_at_corners(kuhn);
   const double scale = kJitter * g.h();
   std::mt19937_64 engine(seed);
@@ -278,7 +279,8 @@ io::MeshData jittered_grid_cube(std::size_t points, std::uint64_t seed) {
   const std::vector<std::uint32_t> kuhn = cube::kuhn_tets();
   io::MeshData out;
   out.dim = 3;
-  out.xyz = grid_xyz(g);
+  const std::vector<double> xyz = grid_xyz(g);
+  out.xyz.assign(xyz.begin(), xyz.end());
   out.cells = grid_tets(g, kuhn);
   jitter(g, seed, kuhn, out.cells, out.xyz);
   out.vertex_class = vertex_classes(g);

@@ -67,7 +67,7 @@ io::MeshData to_mesh_data(TetSplitMesh mesh) {
   TetSplitMesh::Arrays a = std::move(mesh).release();
   out.vertex_class.assign(a.xyz.size() / 3, cube::kRegion);
   for (int c = 0; c < cube::kCorners; ++c) out.vertex_class[static_cast<std::size_t>(c)] = {0, c + 1};
-  out.xyz = std::move(a.xyz);
+  out.xyz.assign(a.xyz.begin(), a.xyz.end());
   out.cell_class.assign(a.tets.size() / 4, cube::kRegion);
   out.cells = std::move(a.tets);
   add_lower(out);

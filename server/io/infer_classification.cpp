@@ -128,6 +128,7 @@ void detail::infer_boundary_classification(MeshData& mesh, const CellFacets& cel
   if (mesh.dim == 3)
     for (auto& e : make_edges(ridges, skeleton, vertex_tag)) model.push_back(std::move(e));
   for (auto& f : make_faces(mesh, facets, ridges, skeleton, vertex_tag)) model.push_back(std::move(f));
+  for (auto& e : model) e.inferred = true;  // every entity below the regions
   for (auto& r : regions) model.push_back(std::move(r));
   for (auto& e : mesh.model)
     if (e.ref.dim > mesh.dim) model.push_back(std::move(e));

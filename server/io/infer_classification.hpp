@@ -30,10 +30,12 @@ inline constexpr double kFlatnessToleranceDegrees = 30.0;
 ///    where faces touch without a shared edge. Each gets a point element in `lower`.
 ///  - Vertices are classified on the lowest-dimensional model entity they touch (an unused
 ///    vertex on the first region). Boundary relations are filled in.
-/// Model entities and lower elements below dimension dim are replaced; physical groups below
+/// Model entities and lower elements below dimension dim are replaced (the new ones marked
+/// `inferred`); physical groups below
 /// dimension dim are dropped, as are entities of groups that are no longer in the model.
 /// Tags are 1, 2, ... per dimension: faces in order of their first facet (facets are listed
-/// in order of their cell), model edges in order of their smallest mesh edge, model vertices
+/// in order of their sorted vertex indices, so a swap that keeps the boundary keeps the
+/// tags), model edges in order of their smallest mesh edge, model vertices
 /// in order of mesh vertex index. Deterministic: the same cells give the same result.
 void infer_boundary_classification(MeshData& mesh);
 

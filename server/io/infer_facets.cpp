@@ -76,9 +76,8 @@ InferredFacets collect_boundary_facets(const MeshData& mesh, const CellFacets& c
     if (ra == rb) return;
     sites.push_back(ra < rb ? FacetSite{a.cell, a.local, rb} : FacetSite{b.cell, b.local, ra});
   });
-  std::sort(sites.begin(), sites.end(), [](const FacetSite& x, const FacetSite& y) {
-    return x.cell != y.cell ? x.cell < y.cell : x.local < y.local;
-  });
+  // In key order (cf's): so the faces' tags follow their vertices, not the cells' order, and
+  // a swapped mesh whose boundary is fixed is classified again with the same tags.
   InferredFacets out;
   for (const auto& s : sites) {
     const auto v = cell_facet_vertices(mesh, s.cell, s.local);

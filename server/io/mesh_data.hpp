@@ -22,6 +22,8 @@
 #include <string>
 #include <vector>
 
+#include "support/huge_pages.hpp"
+
 namespace meshswap::io {
 
 /// A geometric model entity, named as gmsh names it: (dimension, tag).
@@ -37,6 +39,9 @@ struct ModelEntity {
   ModelRef ref;
   std::string name;                 ///< may be empty
   std::vector<int> boundary_tags;   ///< tags of the entities of dimension ref.dim-1 bounding it
+  /// Made by our inference (infer_boundary_classification) for a file that listed no facets,
+  /// not read from a file: a .msh 4.1 writer may leave its elements out (write_msh.cpp).
+  bool inferred = false;
 };
 
 /// A physical group: a named union of model entities of one dimension (survives round trips).
@@ -56,7 +61,9 @@ struct LowerElements {
 
 struct MeshData {
   int dim = 0;
-  std::vector<double> xyz;                  ///< x,y,z per vertex
+  /// x,y,z per vertex; on huge pages once large, and taken over, not copied, by a database
+  /// built from an rvalue (db::from_mesh_data).
+  swap::LargeVector<double> xyz;
   std::vector<ModelRef> vertex_class;       ///< one per vertex
   std::vector<std::uint32_t> cells;         ///< dim+1 per cell
   std::vector<ModelRef> cell_class;         ///< one per cell

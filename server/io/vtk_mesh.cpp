@@ -87,7 +87,7 @@ VtkMesh mesh_of_vtk_content(const VtkContent& content, const std::filesystem::pa
   MeshData& mesh = out.mesh;
   mesh.dim = mesh_dimension(content, file);
   const int type = mesh.dim == 3 ? kVtkTetrahedron : kVtkTriangle;
-  mesh.xyz = content.xyz;
+  mesh.xyz.assign(content.xyz.begin(), content.xyz.end());
   for (std::size_t c = 0; c < content.cell_count(); ++c)
     if (content.types[c] == type)
       mesh.cells.insert(mesh.cells.end(), content.connectivity.begin() + content.offsets[c],

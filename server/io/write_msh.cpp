@@ -4,9 +4,14 @@
 //   $Nodes:    blocks nodes 1 nodes, then per block: dim tag 0 n, n tags, n lines "x y z"
 //   $Elements: blocks elements 1 elements, then per block: dim tag type n, n lines "tag v..."
 // gmsh's rule for a mesh with physical groups (Mesh.SaveAll = 0): an element on an entity of
-// no group is not written. We keep every cell and facet (the mesh and its classification),
-// and drop only such points and lines: in 4.1 a vertex's entity is in its node block, so
-// nothing is lost, and readers that want a group on every element block (meshio) read it.
+// no group is not written. Readers that want a group on every element block (meshio) read
+// such a file. We apply it to points and lines, and to the facets when every one of them is
+// on an entity of no group that our inference made (ModelEntity::inferred): the usual gmsh
+// mesh whose groups are its volumes, whose file listed no facets. A reader infers them again
+// with the same tags, as it did from the input (infer_classification.hpp). Facets that a
+// file gave are kept, and so are cells: nothing read is lost. In 4.1 a vertex's entity is in
+// its node block.
+#include <algorithm>
 #include <map>
 #include <set>
 #include <utility>
@@ -39,11 +44,24 @@ std::set<ModelRef> grouped_entities(const MeshData& mesh) {
   return grouped;
 }
 
+/// Whether the facets are written: always in a mesh of no group; otherwise unless every
+/// facet is on an entity of no group that our inference made (see the rule above).
+bool facets_written(const MeshData& mesh, const std::set<ModelRef>& grouped) {
+  std::set<ModelRef> inferred;
+  for (const auto& e : mesh.model)
+    if (e.inferred && !grouped.contains(e.ref)) inferred.insert(e.ref);
+  return grouped.empty() || !std::all_of(mesh.facet_class.begin(), mesh.facet_class.end(),
+                                         [&](const ModelRef& r) { return inferred.contains(r); });
+}
+
 void write_elements(const MeshData& mesh, OutputFile& out) {
   const auto sets = element_sets(mesh);
   const auto grouped = grouped_entities(mesh);
+  const bool with_facets = facets_written(mesh, grouped);
   const auto written = [&](const ElementSet& set, const ModelRef& ref) {
-    return set.dim() >= mesh.dim - 1 || grouped.empty() || grouped.contains(ref);
+    if (set.dim() == mesh.dim) return true;
+    if (set.dim() == mesh.dim - 1) return with_facets;
+    return grouped.empty() || grouped.contains(ref);
   };
   std::map<std::pair<ModelRef, int>, std::vector<ElementRef>> blocks;
   std::int64_t tag = 0;

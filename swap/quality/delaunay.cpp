@@ -17,7 +17,7 @@ int in_circumball(int dim, const double* xyz, const std::uint32_t* cell, const d
 
 }  // namespace
 
-bool is_locally_delaunay(int dim, const std::vector<double>& xyz,
+bool is_locally_delaunay(int dim, std::span<const double> xyz,
                          const std::vector<std::uint32_t>& cells, const InteriorFacet& facet) {
   const auto per_cell = static_cast<FacetId>(dim + 1);
   const std::uint32_t* cell[2];
@@ -31,7 +31,7 @@ bool is_locally_delaunay(int dim, const std::vector<double>& xyz,
   return side <= 0;
 }
 
-std::size_t count_non_delaunay_facets(int dim, const std::vector<double>& xyz,
+std::size_t count_non_delaunay_facets(int dim, std::span<const double> xyz,
                                       const std::vector<std::uint32_t>& cells) {
   check_coordinates(xyz);  // for_each_interior_facet checks the cells
   std::size_t count = 0;

@@ -9,6 +9,7 @@
 //                      co-spherical points are Delaunay, so a tie never asks for a swap.
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "quality/facets.hpp"
@@ -16,12 +17,12 @@
 namespace meshswap::quality {
 
 /// Exact. A flat cell has no circumball: its side is then decided from the other cell.
-bool is_locally_delaunay(int dim, const std::vector<double>& xyz,
+bool is_locally_delaunay(int dim, std::span<const double> xyz,
                          const std::vector<std::uint32_t>& cells, const InteriorFacet& facet);
 
 /// The number of interior facets (each counted once) that are not locally Delaunay.
 /// Throws std::invalid_argument as check_flat_mesh and interior_facets do.
-std::size_t count_non_delaunay_facets(int dim, const std::vector<double>& xyz,
+std::size_t count_non_delaunay_facets(int dim, std::span<const double> xyz,
                                       const std::vector<std::uint32_t>& cells);
 
 }  // namespace meshswap::quality

@@ -26,13 +26,13 @@ void check_cell(std::size_t cell, const std::uint32_t* v, std::size_t n, std::si
 
 }  // namespace
 
-void check_flat_mesh(int dim, const std::vector<double>& xyz,
+void check_flat_mesh(int dim, std::span<const double> xyz,
                      const std::vector<std::uint32_t>& cells) {
   check_coordinates(xyz);
   check_cells(dim, cells, vertex_count(xyz));
 }
 
-void check_coordinates(const std::vector<double>& xyz) {
+void check_coordinates(std::span<const double> xyz) {
   if (xyz.size() % 3 != 0) {
     fail("coordinate array holds " + std::to_string(xyz.size()) + " values, not a multiple of 3");
   }

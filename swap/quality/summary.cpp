@@ -82,7 +82,7 @@ class AngleTally {
   double sum_min_sine_ = 0.0;
 };
 
-void tally_angles(int dim, const std::vector<double>& xyz, const std::vector<std::uint32_t>& cells,
+void tally_angles(int dim, std::span<const double> xyz, const std::vector<std::uint32_t>& cells,
                   AngleTally& tally) {
   const auto per_cell = static_cast<std::size_t>(dim + 1);
   const double* p[4] = {};
@@ -98,7 +98,7 @@ void tally_angles(int dim, const std::vector<double>& xyz, const std::vector<std
 
 }  // namespace
 
-QualitySummary summarize_quality(int dim, const std::vector<double>& xyz,
+QualitySummary summarize_quality(int dim, std::span<const double> xyz,
                                  const std::vector<std::uint32_t>& cells, Statistics statistics) {
   QualitySummary s{};
   if (statistics == Statistics::full) s.non_delaunay_facets = count_non_delaunay_facets(dim, xyz, cells);  // checks the input

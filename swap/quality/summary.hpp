@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 namespace meshswap::quality {
@@ -38,7 +39,7 @@ static_assert(kSmallAngleCounts[1] == 10 && kLargeAngleCounts[1] == 160);
 enum class Statistics { basic, full };
 
 /// Throws std::invalid_argument as check_flat_mesh does, and (full) as interior_facets does.
-QualitySummary summarize_quality(int dim, const std::vector<double>& xyz,
+QualitySummary summarize_quality(int dim, std::span<const double> xyz,
                                  const std::vector<std::uint32_t>& cells, Statistics statistics = Statistics::full);
 
 }  // namespace meshswap::quality

@@ -253,9 +253,13 @@ TEST_F(Corpus, GmshFilesReadSwapAndReadBackInGmsh) {
     const auto out = dir / ("out-" + file.filename().string());
     const io::MeshData after = swapped(file, out);
     EXPECT_EQ(gmsh_tets_per_volume(out), cells_per_region(after));
-    if (!file.filename().string().starts_with("gmsh-22")) continue;
-    // A 2.2 input gives a 2.2 output, which meshio reads too (not our 4.1 of groups on some
-    // entities only: meshio 5 refuses those).
+    // meshio 5 reads a .msh 4.1 file only if all its element blocks or none are on entities of
+    // a group. Our 4.1 outputs hold to that as gmsh's own do (Mesh.SaveAll = 0): facets that
+    // we inferred, on entities of no group, are left out and inferred again on reading. Where
+    // the input listed them beside grouped cells (Mesh.SaveAll = 1) we keep them, and meshio
+    // refuses the output as it does the input. 2.2 files (2.2 in, 2.2 out) always read.
+    const std::string name = file.filename().string();
+    if (name.starts_with("gmsh-41") && name.ends_with("-saveall.msh")) continue;
     MeshioView back = meshio_read(out);
     EXPECT_EQ(back.points, after.vertex_count());
     EXPECT_EQ(back.cells["tetra"], after.cell_count());

@@ -53,7 +53,7 @@ struct CellSets {
 };
 
 CellSets cell_sets(const io::MeshData& m) {
-  CellSets s{m.xyz, {}, {}};
+  CellSets s{{m.xyz.begin(), m.xyz.end()}, {}, {}};
   for (std::size_t c = 0; c < m.cell_count(); ++c) {
     Cell v{m.cells[4 * c], m.cells[4 * c + 1], m.cells[4 * c + 2], m.cells[4 * c + 3]};
     std::sort(v.begin(), v.end());

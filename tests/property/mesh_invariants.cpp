@@ -69,7 +69,7 @@ struct Side {
 MeshInvariants invariants_of(const io::MeshData& mesh) {
   MeshInvariants out;
   out.dim = mesh.dim;
-  out.xyz = mesh.xyz;
+  out.xyz.assign(mesh.xyz.begin(), mesh.xyz.end());
   out.vertex_class = mesh.vertex_class;
   const auto n = static_cast<std::size_t>(mesh.dim + 1);
   auto problem = [&](std::string s) {

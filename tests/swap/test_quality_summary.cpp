@@ -94,8 +94,8 @@ TEST(QualitySummary, EmptyMeshIsAllZeros) {
 }
 
 TEST(QualitySummary, CallersMistakesAreRejected) {
-  EXPECT_THROW(summarize_quality(3, {0, 0}, {}), std::invalid_argument);
-  EXPECT_THROW(summarize_quality(2, {0, 0, 0}, {0, 0, 0}), std::invalid_argument);
+  EXPECT_THROW(summarize_quality(3, std::vector<double>{0, 0}, {}), std::invalid_argument);
+  EXPECT_THROW(summarize_quality(2, std::vector<double>{0, 0, 0}, {0, 0, 0}), std::invalid_argument);
   EXPECT_THROW(summarize_quality(1, {}, {}), std::invalid_argument);
 }
 

@@ -48,7 +48,7 @@ struct Mesh {
 
 /// The tet (a b c d) made positive by swapping its last two vertices when it is not, the
 /// orientation computed here, independently of the database.
-std::array<std::uint64_t, 4> positive(const Ids& v, const std::vector<double>& xyz, std::array<int, 4> t) {
+std::array<std::uint64_t, 4> positive(const Ids& v, std::span<const double> xyz, std::array<int, 4> t) {
   const auto p = [&](int i, int k) { return xyz[3 * static_cast<std::size_t>(t[static_cast<std::size_t>(i)]) + static_cast<std::size_t>(k)]; };
   double a[3][3];
   for (int i = 0; i < 3; ++i) {

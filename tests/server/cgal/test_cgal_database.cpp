@@ -137,7 +137,7 @@ TEST(CgalDatabase, HoleAndCircleSwapToTheSameCellsAsInOurs) {
 io::MeshData one_region(int dim, std::vector<double> xyz, std::vector<std::uint32_t> cells) {
   io::MeshData m;
   m.dim = dim;
-  m.xyz = std::move(xyz);
+  m.xyz.assign(xyz.begin(), xyz.end());
   m.cells = std::move(cells);
   m.vertex_class.assign(m.vertex_count(), {dim, 1});
   m.cell_class.assign(m.cell_count(), {dim, 1});

@@ -24,6 +24,22 @@ TEST(Convert, RoundTripThroughTheDatabaseKeepsEverything) {
   }
 }
 
+TEST(Convert, AnRvalueGivesItsCoordinatesToTheDatabaseNotACopy) {
+  // What the Python module relies on: the points' one copy becomes the database's.
+  for (const io::MeshData& data : {testing::two_tets_data(), testing::square_data()}) {
+    io::MeshData given = data;
+    const double* points = given.xyz.data();
+    MeshDb db = from_mesh_data(std::move(given));
+    testing::expect_valid(db);
+    EXPECT_EQ(db.vertex_xyz(0), points) << "the same memory";
+    expect_same(to_mesh_data(db), data);
+    const std::uint32_t added = db.create_vertex({9, 9, 9}, db.vertex_class(0)).index();  // it grows past them
+    EXPECT_EQ(added, data.vertex_count());
+    EXPECT_EQ(db.vertex_xyz(added)[2], 9.0);
+    EXPECT_EQ(db.vertex_xyz(0)[0], data.xyz[0]);
+  }
+}
+
 TEST(Convert, DumpAfterDeletionRenumbersDensely) {
   MeshDb db = from_mesh_data(testing::two_tets_data());
   db.delete_entity(db.cell_slots().handle(1));

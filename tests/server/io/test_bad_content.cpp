@@ -17,7 +17,7 @@ using test::expect_read_error;
 MeshData raw_mesh(int dim, std::vector<double> xyz, std::vector<std::uint32_t> cells) {
   MeshData m;
   m.dim = dim;
-  m.xyz = std::move(xyz);
+  m.xyz.assign(xyz.begin(), xyz.end());
   m.cells = std::move(cells);
   m.cell_class.assign(m.cell_count(), {dim, 1});
   m.vertex_class.assign(m.vertex_count(), {dim, 1});

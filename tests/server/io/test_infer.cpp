@@ -164,5 +164,24 @@ TEST(IoInfer, PhysicalGroupsBelowTheCellsAreDropped) {
   EXPECT_EQ(m.physicals[0].name, "solid");
 }
 
+TEST(IoInfer, TheTagsFollowTheVerticesNotTheOrderOfTheCells) {
+  // A swap reorders the cells but keeps the boundary: the inference of the result must give
+  // the same facets, faces, edges and corners, so that a file of it (whose facets a .msh 4.1
+  // writer may leave out) reads back with the tags it was written with.
+  MeshData m = test::kuhn_box(2, 2, 2);
+  MeshData reversed = m;
+  const std::size_t cells = m.cell_count();
+  for (std::size_t c = 0; c < cells; ++c)
+    std::copy_n(&m.cells[4 * (cells - 1 - c)], 4, &reversed.cells[4 * c]);
+  infer_boundary_classification(m);
+  infer_boundary_classification(reversed);
+  EXPECT_EQ(reversed.facets, m.facets);
+  EXPECT_EQ(reversed.facet_class, m.facet_class);
+  EXPECT_EQ(reversed.vertex_class, m.vertex_class);
+  ASSERT_EQ(reversed.lower.size(), m.lower.size());
+  for (std::size_t i = 0; i < m.lower.size(); ++i) EXPECT_EQ(reversed.lower[i].classes, m.lower[i].classes);
+  for (const auto& e : m.model) EXPECT_EQ(e.inferred, e.ref.dim < 3) << "only the entities below the cells are made";
+}
+
 }  // namespace
 }  // namespace meshswap::io

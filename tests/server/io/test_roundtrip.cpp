@@ -65,6 +65,31 @@ TEST(IoRoundTrip, MshDropsOnlyThePointsAndLinesOfNoGroup) {
   EXPECT_EQ(read_mesh(dir / "ungrouped.msh").lower.size(), 1u) << "without groups every element is written";
 }
 
+TEST(IoRoundTrip, MshLeavesOutTheFacetsWeInferredWhereOnlyTheRegionsAreGrouped) {
+  // gmsh's usual mesh: a group per volume and no facets in its file. The facets we inferred
+  // for it are left out of our .msh 4.1 too (gmsh's rule, and meshio reads only such files)
+  // and inferred again on reading, with the same tags. Facets a file gave are kept.
+  test::ScratchDir dir;
+  MeshData cube = awkward_cube();
+  infer_boundary_classification(cube);
+  cube.physicals.push_back({3, 100, "solid", {1}});
+  write_mesh(cube, dir / "volumes.msh");
+  ReadReport report;
+  const MeshData back = read_mesh(dir / "volumes.msh", &report);
+  EXPECT_TRUE(report.classification_inferred) << "the file lists no facets";
+  EXPECT_EQ(back.facets, cube.facets);
+  EXPECT_EQ(back.facet_class, cube.facet_class);
+  EXPECT_EQ(back.vertex_class, cube.vertex_class);
+  EXPECT_EQ(back.physicals.size(), 1u);
+
+  for (auto& e : cube.model) e.inferred = false;  // as if a file had given them
+  write_mesh(cube, dir / "given.msh");
+  ReadReport given;
+  const MeshData kept = read_mesh(dir / "given.msh", &given);
+  EXPECT_FALSE(given.classification_inferred) << "the file lists its facets";
+  EXPECT_EQ(kept.facets, cube.facets);
+}
+
 TEST(IoRoundTrip, MshCubeKeepsEverythingBitExact) {
   test::ScratchDir dir;
   const MeshData cube = classified_cube();

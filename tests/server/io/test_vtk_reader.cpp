@@ -485,12 +485,14 @@ TEST_F(IoVtkReaderBad51, ATypeOfAnotherPointCount) {
 TEST_F(IoVtkReaderBad51, UnsupportedCellTypes) {
   // The square's 4 corners as one quad; the cube's 8 as one hexahedron (VTK's corner order).
   Vtk51Content quad;
-  quad.xyz = test::classified_square().xyz;
+  const auto square = test::classified_square();
+  quad.xyz.assign(square.xyz.begin(), square.xyz.end());
   quad.connectivity = {0, 1, 2, 3};
   quad.offsets = {0, 4};
   quad.types = {9};
   Vtk51Content hexahedron;
-  hexahedron.xyz = test::kuhn_cube().xyz;
+  const auto cube = test::kuhn_cube();
+  hexahedron.xyz.assign(cube.xyz.begin(), cube.xyz.end());
   hexahedron.connectivity = {0, 1, 3, 2, 4, 5, 7, 6};
   hexahedron.offsets = {0, 8};
   hexahedron.types = {12};

@@ -135,7 +135,7 @@ class IoVtuReader : public ::testing::Test {
     ReadReport report;
     const MeshData m = read_mesh(file, &report);
     EXPECT_EQ(m.dim, 3);
-    EXPECT_EQ(m.xyz, kTwoTetXyz);
+    EXPECT_EQ(std::vector<double>(m.xyz.begin(), m.xyz.end()), kTwoTetXyz);
     EXPECT_EQ(m.cells, kTwoTetCells);
     EXPECT_EQ(m.cell_class, kTwoTetRegions);
     EXPECT_EQ(report.reoriented_cells, 0u);
@@ -239,7 +239,7 @@ TEST_F(IoVtuReader, RawAppendedBytesMayHoldAnything) {
   const std::string text = test::vtu_test_text(c, layout);
   ASSERT_NE(text.find(markup), std::string::npos);
   const MeshData m = read_mesh(save("raw.vtu", text));
-  std::vector<double> xyz = kTwoTetXyz;
+  swap::LargeVector<double> xyz(kTwoTetXyz.begin(), kTwoTetXyz.end());
   xyz[12] = odd;
   EXPECT_EQ(m.xyz, xyz);
   EXPECT_EQ(m.cells, kTwoTetCells);

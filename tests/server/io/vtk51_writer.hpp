@@ -45,7 +45,7 @@ struct Vtk51Layout {
 /// The cells and points of `m` (VTK type 10 or 5), without CELL_DATA.
 inline Vtk51Content vtk51_of(const MeshData& m) {
   Vtk51Content v;
-  v.xyz = m.xyz;
+  v.xyz.assign(m.xyz.begin(), m.xyz.end());
   const auto per = static_cast<std::size_t>(m.dim + 1);
   for (std::size_t c = 0; c < m.cell_count(); ++c) {
     for (std::size_t k = 0; k < per; ++k) v.connectivity.push_back(m.cells[c * per + k]);
