@@ -11,7 +11,7 @@
 //   stats      the quality table (compute_stats)
 //   dump       MeshDb -> MeshData, as before a write
 //   validate   the check every write makes first (validate_mesh_data)
-//   write      OUT in its format (if given), its validation included
+//   write      OUT in its format or FORMAT (msh41-binary, ...), if given, its validation included
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -78,8 +78,13 @@ io::MeshData parsed(const std::filesystem::path& file, std::string_view bytes) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2 || argc > 3) {
-    std::fprintf(stderr, "usage: meshswap-read-phases FILE [OUT]\n");
+  if (argc < 2 || argc > 4) {
+    std::fprintf(stderr, "usage: meshswap-read-phases FILE [OUT [FORMAT]]\n");
+    return 2;
+  }
+  const auto format = argc == 4 ? io::parse_output_format(argv[3]) : io::OutputFormat::by_extension;
+  if (!format) {
+    std::fprintf(stderr, "meshswap-read-phases: unknown format '%s' (%s)\n", argv[3], io::output_format_names().c_str());
     return 2;
   }
   const std::filesystem::path file = argv[1];
@@ -99,7 +104,7 @@ int main(int argc, char** argv) {
     std::optional<db::MeshDb> mesh;
     {
       const Phase p("database");
-      mesh.emplace(db::from_mesh_data(data));
+      mesh.emplace(db::from_mesh_data(std::move(data)));  // as the command line does: the points taken over
     }
     {
       const Phase p("db check");
@@ -119,11 +124,11 @@ int main(int argc, char** argv) {
       const Phase p("validate");
       io::validate_mesh_data(out, file);
     }
-    if (argc == 3) {
+    if (argc >= 3) {
       const Phase p("write");
-      io::write_mesh(out, argv[2]);
+      io::write_mesh(out, argv[2], *format);
     }
-    if (argc == 3) std::printf("written    %.1f MB\n", static_cast<double>(std::filesystem::file_size(argv[2])) / 1e6);
+    if (argc >= 3) std::printf("written    %.1f MB\n", static_cast<double>(std::filesystem::file_size(argv[2])) / 1e6);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "meshswap-read-phases: %s\n", e.what());
     return 3;

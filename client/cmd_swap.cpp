@@ -76,8 +76,9 @@ Prints the quality before and after (min/max angle, dihedral in 3D, 10-degree bi
                          Without --threads: the whole mesh on one thread (the serial
                          kernel's order: other cells, of the same quality to within ~0.1%)
   --patch-cells N        with --threads: patches of about N tets (default 32768)
-  --format F             OUT's format: msh41, msh22 (OUT a .msh), vtk, vtu, mesh; default: a .msh
-                         keeps a .msh input's version (2.x: msh22), else the extension's
+  --format F             OUT's format: msh41, msh41-binary, msh22 (OUT a .msh), vtk, vtu,
+                         mesh; default: a .msh keeps a .msh input's version (2.x: msh22)
+                         and encoding (a binary 4.1: msh41-binary), else the extension's
                          (.msh: msh41)
   --stats S              basic (default): the quality table's angles; full: also the
                          non-Delaunay facets before and after (about as long again as basic)

@@ -27,7 +27,9 @@ SwapPlan swap_plan_of(const ParsedArgs& args) {
 }
 
 io::OutputFormat default_output_format(const std::filesystem::path& out, const io::ReadReport& read) {
-  if (out.extension() == ".msh" && read.msh_version.starts_with("2")) return io::OutputFormat::msh22;
+  if (out.extension() != ".msh") return io::OutputFormat::by_extension;
+  if (read.msh_version.starts_with("2")) return io::OutputFormat::msh22;
+  if (read.msh_binary) return io::OutputFormat::msh41_binary;
   return io::OutputFormat::by_extension;
 }
 

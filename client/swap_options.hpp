@@ -19,7 +19,8 @@ std::vector<OptionSpec> swap_plan_options();
 SwapPlan swap_plan_of(const ParsedArgs& args);
 
 /// OUT's format when --format is not given: a .msh keeps the version of a .msh input (2.x in,
-/// 2.2 out: what older tools and meshio read best), else the extension's (.msh: 4.1).
+/// 2.2 out: what older tools and meshio read best) and its encoding (binary 4.1 in, binary
+/// 4.1 out), else the extension's (.msh: 4.1 text).
 io::OutputFormat default_output_format(const std::filesystem::path& out, const io::ReadReport& read);
 
 }  // namespace meshswap::cli

@@ -10,6 +10,7 @@
 #include "io/mesh_file_error.hpp"
 #include "io/msh_parts.hpp"
 #include "io/sorted_tags.hpp"
+#include "io/validate_mesh_data.hpp"
 #include "mesh_rest.hpp"
 #include "mpi_comm.hpp"
 
@@ -99,6 +100,7 @@ std::vector<std::uint64_t> number_vertices(std::vector<NodeRecord>& nodes, io::M
     rest.xyz.insert(rest.xyz.end(), nodes[i].xyz.begin(), nodes[i].xyz.end());
     rest.vertex_class.push_back(nodes[i].entity);
   }
+  io::check_coordinates(rest.xyz, 3, whole, [&](std::size_t v) { return "node " + std::to_string(tags[v]); });
   return tags;
 }
 

@@ -41,7 +41,16 @@ std::array<double, 3> facet_normal(const MeshData& mesh, const InferredFacets& f
   return {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
 }
 
-double angle_degrees(const std::array<double, 3>& n, const std::array<double, 3>& m) {
+/// n divided by its largest component's magnitude (a normal of a facet of no area stays 0):
+/// the angle below then squares products of two components of 1 at most, at any scale.
+std::array<double, 3> unit_scaled(const std::array<double, 3>& n) {
+  const double largest = std::max({std::abs(n[0]), std::abs(n[1]), std::abs(n[2])});
+  if (largest == 0) return n;
+  return {n[0] / largest, n[1] / largest, n[2] / largest};
+}
+
+double angle_degrees(const std::array<double, 3>& n_given, const std::array<double, 3>& m_given) {
+  const auto n = unit_scaled(n_given), m = unit_scaled(m_given);
   const double cx = n[1] * m[2] - n[2] * m[1];
   const double cy = n[2] * m[0] - n[0] * m[2];
   const double cz = n[0] * m[1] - n[1] * m[0];

@@ -42,6 +42,7 @@ struct ReadReport {
   std::size_t inferred_model_faces = 0;  ///< model entities of dimension dim-1 made by the inference
   std::size_t regions = 0;               ///< model entities of dimension dim (regions) of the mesh read
   std::string msh_version;               ///< .msh: the file's version ("2.2", "4.1"); empty for other formats
+  bool msh_binary = false;               ///< .msh: the file is binary (file type 1)
   std::string regions_from;              ///< .vtk, .vtu: the cell data array the regions came from (empty: one region)
   std::string regions_section;           ///< .vtk, .vtu: the section that array is in (CELL_DATA, CellData)
   std::string regions_ignored;           ///< .vtk, .vtu: why a cell data array of a region name was not used
@@ -80,18 +81,20 @@ MeshData mesh_from_gmsh_model(const std::string& label, ReadReport* report = nul
 /// listed, the inferred classification; `label` names it in messages (MeshFileError).
 MeshData checked_mesh(MeshData mesh, const std::string& label, ReadReport* report = nullptr);
 
-/// The formats written: by the file's extension (.msh: 4.1), or named (`--format`). .vtu
+/// The formats written: by the file's extension (.msh: 4.1 text), or named (`--format`);
+/// msh41_binary is gmsh's binary 4.1 (file type 1, this machine's byte order). .vtu
 /// (VTK XML, for ParaView: cells and their regions as CellEntityIds) is written in ascii and
 /// read back by read_mesh, as are the other VTK XML encodings.
-enum class OutputFormat { by_extension, msh41, msh22, vtk, vtu, medit };
+enum class OutputFormat { by_extension, msh41, msh41_binary, msh22, vtk, vtu, medit };
 
-/// "msh41", "msh22", "vtk", "vtu", "mesh" (the command line's names); nullopt for another.
+/// "msh41", "msh41-binary", "msh22", "vtk", "vtu", "mesh" (the command line's names); nullopt
+/// for another.
 std::optional<OutputFormat> parse_output_format(std::string_view name);
 const char* output_format_name(OutputFormat format);
-/// "msh41, msh22, vtk, vtu, mesh": the names, for messages.
+/// "msh41, msh41-binary, msh22, vtk, vtu, mesh": the names, for messages.
 std::string output_format_names();
 
-/// MeshFileError unless `format` fits the file's extension (msh41 and msh22: .msh; vtk:
+/// MeshFileError unless `format` fits the file's extension (msh41, msh41-binary, msh22: .msh; vtk:
 /// .vtk; vtu: .vtu; medit: .mesh; by_extension: any of them).
 void check_output_format(const std::filesystem::path& file, OutputFormat format);
 

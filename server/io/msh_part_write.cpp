@@ -79,8 +79,9 @@ void write_nodes(const MeshData& mesh, const std::map<ModelRef, Piece>& pieces, 
   put_count(out, blocks.size()), out.put(" "), put_count(out, mesh.vertex_count()), out.put(" ");
   put_count(out, *lowest), out.put(" "), put_count(out, *highest);
   out.put("\n");
+  MshWords words(out, false);
   for (const auto& [ref, vertices] : blocks)
-    put_node_block(out, mesh, {ref.dim, pieces.at(ref).tag}, vertices, [&](std::size_t v) { return numbering.node_tags[v]; });
+    put_node_block(words, mesh, {ref.dim, pieces.at(ref).tag}, vertices, [&](std::size_t v) { return numbering.node_tags[v]; });
   out.put("$EndNodes\n");
 }
 
@@ -137,7 +138,7 @@ StagedMeshFile stage_msh_part(const MeshData& mesh, const PartNumbering& numberi
   if (!fits) throw std::invalid_argument("stage_msh_part: the numbering does not fit the part");
   auto out = std::make_unique<OutputFile>(file);
   const auto pieces = pieces_of(mesh, numbering);
-  write_msh_header(mesh, *out);
+  write_msh_header(mesh, *out, false);
   write_pieces(pieces, numbering, *out);
   write_nodes(mesh, pieces, numbering, *out);
   write_elements(mesh, pieces, numbering, *out);

@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 namespace meshswap::io::detail {
 
@@ -28,6 +29,15 @@ class OutputFile {
     return *this;
   }
   OutputFile& put(std::int64_t value) { return put_number(value); }
+  /// A number's bytes as this machine holds them (a binary file's).
+  template <class Number>
+  OutputFile& put_bytes(Number value) {
+    static_assert(std::is_arithmetic_v<Number> && sizeof(Number) <= kRoom);
+    make_room();
+    std::memcpy(buffer_.get() + used_, &value, sizeof(Number));
+    used_ += sizeof(Number);
+    return *this;
+  }
   /// The shortest text that reads back to the same bits.
   OutputFile& put_double(double value) { return put_number(value); }
   /// Writes what is left and closes the temporary, which stays beside the target until

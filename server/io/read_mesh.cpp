@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <map>
 #include <optional>
+#include <tuple>
+#include <utility>
 
 #include "io/cell_geometry.hpp"
 #include "io/facet_copies.hpp"
@@ -61,13 +63,14 @@ std::size_t count_dimension(const MeshData& mesh, int dim) {
                                                 [&](const ModelEntity& e) { return e.ref.dim == dim; }));
 }
 
-/// The version a .msh file's $MeshFormat names ("2.2", "4.1"); the structure check has held
-/// the file to it.
-std::string msh_version(std::string_view bytes) {
+/// The version a .msh file's $MeshFormat names ("2.2", "4.1") and whether its file type is
+/// binary (1); the structure check has held the file to them.
+std::pair<std::string, bool> msh_format(std::string_view bytes) {
   const auto at = bytes.find("$MeshFormat");
   if (at == std::string_view::npos) return {};
   TextScanner in(bytes.substr(at + 11));
-  return std::string(in.token());
+  std::string version(in.token());
+  return {std::move(version), in.token() == "1"};
 }
 
 /// A .vtk or .vtu file, read by our own readers (gmsh reads no VTK 5.x, no CELL_DATA and no .vtu).
@@ -122,7 +125,7 @@ MeshData read_mesh(const std::filesystem::path& file, ReadReport* report) {
     mesh = to_mesh_data(model ? std::move(*model) : load_with_gmsh(file), format, file);
   }
   mesh = checked_mesh_data(std::move(mesh), file, report, format == FileFormat::Medit);
-  if (report && format == FileFormat::Msh) report->msh_version = msh_version(bytes);
+  if (report && format == FileFormat::Msh) std::tie(report->msh_version, report->msh_binary) = msh_format(bytes);
   return mesh;
 }
 

@@ -1,5 +1,9 @@
 #pragma once
+#include <cstddef>
 #include <filesystem>
+#include <functional>
+#include <span>
+#include <string>
 
 #include "io/mesh_data.hpp"
 
@@ -12,5 +16,11 @@ namespace meshswap::io {
 /// boundary/interface facet listed), classification (every ModelRef names a model entry of the
 /// right dimension). Numbers in messages are 0-based positions in `mesh`.
 void validate_mesh_data(const MeshData& mesh, const std::filesystem::path& file_for_messages);
+
+/// Finite coordinates (3 per vertex; z = 0 in 2D), within the range meshswap's measures take
+/// (quality/coordinate_range.hpp); else MeshFileError(file, reason), naming a vertex by
+/// vertex_name(its index). validate_mesh_data's check, for coordinates that come alone.
+void check_coordinates(std::span<const double> xyz, int dim, const std::filesystem::path& file,
+                       const std::function<std::string(std::size_t)>& vertex_name);
 
 }  // namespace meshswap::io

@@ -1,10 +1,13 @@
-// check_shape, check_vertex_indices, check_coordinates.
+// check_shape, check_vertex_indices, check_coordinates (and their range).
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "io/mesh_file_error.hpp"
 #include "io/text_format.hpp"
+#include "io/validate_mesh_data.hpp"
 #include "io/validate_steps.hpp"
+#include "quality/coordinate_range.hpp"
 
 namespace meshswap::io::detail {
 namespace {
@@ -38,6 +41,22 @@ void check_indices(const std::vector<std::uint32_t>& list, std::size_t per, cons
   }
 }
 
+/// The bounding box's longest side.
+double extent(std::span<const double> xyz) {
+  double low[3] = {xyz[0], xyz[1], xyz[2]}, high[3] = {xyz[0], xyz[1], xyz[2]};
+  for (std::size_t i = 3; i < xyz.size(); ++i) {
+    low[i % 3] = std::min(low[i % 3], xyz[i]);
+    high[i % 3] = std::max(high[i % 3], xyz[i]);
+  }
+  return std::max({high[0] - low[0], high[1] - low[1], high[2] - low[2]});
+}
+
+std::string range_advice() {
+  return "meshswap takes meshes within " + format_double(quality::kLargestCoordinate) + " of the origin and at least " +
+         format_double(quality::kSmallestExtent) + " across (beyond, its angles and sines overflow or underflow); "
+         "scale the mesh into that range";
+}
+
 }  // namespace
 
 void check_shape(const MeshData& mesh, const std::filesystem::path& file) {
@@ -67,16 +86,31 @@ void check_vertex_indices(const MeshData& mesh, const std::filesystem::path& fil
 }
 
 void check_coordinates(const MeshData& mesh, const std::filesystem::path& file) {
-  for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
-    const double* p = &mesh.xyz[3 * v];
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-      throw MeshFileError(file, "vertex " + std::to_string(v) + " has a non-finite coordinate (" +
-                                    format_double(p[0]) + ", " + format_double(p[1]) + ", " +
-                                    format_double(p[2]) + ")");
-    if (mesh.dim == 2 && p[2] != 0.0)
-      throw MeshFileError(file, "2D meshes must lie in the plane z = 0 (vertex " + std::to_string(v) +
-                                    " has z = " + format_double(p[2]) + ")");
-  }
+  io::check_coordinates(mesh.xyz, mesh.dim, file, [](std::size_t v) { return "vertex " + std::to_string(v); });
 }
 
 }  // namespace meshswap::io::detail
+
+namespace meshswap::io {
+
+using detail::format_double;
+
+void check_coordinates(std::span<const double> xyz, int dim, const std::filesystem::path& file,
+                       const std::function<std::string(std::size_t)>& vertex_name) {
+  double largest = 0;
+  for (std::size_t v = 0; v < xyz.size() / 3; ++v) {
+    const double* p = &xyz[3 * v];
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      throw MeshFileError(file, vertex_name(v) + " has a non-finite coordinate (" + format_double(p[0]) + ", " +
+                                    format_double(p[1]) + ", " + format_double(p[2]) + ")");
+    if (dim == 2 && p[2] != 0.0)
+      throw MeshFileError(file, "2D meshes must lie in the plane z = 0 (" + vertex_name(v) + " has z = " + format_double(p[2]) + ")");
+    largest = std::max({largest, std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
+  }
+  if (largest > quality::kLargestCoordinate)
+    throw MeshFileError(file, "a coordinate reaches " + format_double(largest) + " in magnitude: " + detail::range_advice());
+  if (const double across = xyz.empty() ? 0.0 : detail::extent(xyz); across > 0 && across < quality::kSmallestExtent)
+    throw MeshFileError(file, "the mesh is " + format_double(across) + " across: " + detail::range_advice());
+}
+
+}  // namespace meshswap::io

@@ -38,7 +38,7 @@ void check_facets_and_classification(const MeshData& mesh, const CellFacets& cel
 void check_shape(const MeshData& mesh, const std::filesystem::path& file);
 /// Every vertex index of cells, facets and lower elements is < vertex_count().
 void check_vertex_indices(const MeshData& mesh, const std::filesystem::path& file);
-/// Finite coordinates; z = 0 in 2D.
+/// Finite coordinates; z = 0 in 2D; within the range quality/coordinate_range.hpp gives.
 void check_coordinates(const MeshData& mesh, const std::filesystem::path& file);
 /// No flat cell, no inverted cell, no two cells on the same vertex set (found among the
 /// cells of one facet in cell_facets_by_key(mesh)).

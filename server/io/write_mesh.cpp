@@ -16,7 +16,8 @@ struct FormatEntry {
   std::string_view name;
   std::string_view extension;
 };
-constexpr std::array<FormatEntry, 5> kFormats{{{OutputFormat::msh41, "msh41", ".msh"},
+constexpr std::array<FormatEntry, 6> kFormats{{{OutputFormat::msh41, "msh41", ".msh"},
+                                               {OutputFormat::msh41_binary, "msh41-binary", ".msh"},
                                                {OutputFormat::msh22, "msh22", ".msh"},
                                                {OutputFormat::vtk, "vtk", ".vtk"},
                                                {OutputFormat::vtu, "vtu", ".vtu"},
@@ -68,7 +69,8 @@ void write_mesh(const MeshData& mesh, const std::filesystem::path& file, OutputF
   detail::OutputFile out(file);
   switch (chosen) {
     case OutputFormat::by_extension:
-    case OutputFormat::msh41: detail::write_msh(mesh, out); break;
+    case OutputFormat::msh41: detail::write_msh(mesh, out, false); break;
+    case OutputFormat::msh41_binary: detail::write_msh(mesh, out, true); break;
     case OutputFormat::msh22: detail::write_msh22(mesh, out); break;
     case OutputFormat::vtk: detail::write_vtk(mesh, out); break;
     case OutputFormat::vtu: detail::write_vtu(mesh, out); break;

@@ -1,5 +1,5 @@
-// .msh 4.1 ASCII: header (write_msh_entities.cpp), then $Nodes and $Elements in one block per
-// model entity (and element type). Node tags are vertex index + 1; element tags number the
+// .msh 4.1, text or binary (msh_words.hpp): header (write_msh_entities.cpp), then $Nodes and
+// $Elements in one block per model entity (and element type). Node tags are vertex index + 1; element tags number the
 // element_sets in order, so reading back by tag restores every order.
 //   $Nodes:    blocks nodes 1 nodes, then per block: dim tag 0 n, n tags, n lines "x y z"
 //   $Elements: blocks elements 1 elements, then per block: dim tag type n, n lines "tag v..."
@@ -16,25 +16,38 @@
 #include <set>
 #include <utility>
 
+#include "io/msh_words.hpp"
 #include "io/writers.hpp"
 
 namespace meshswap::io::detail {
 namespace {
 
-void write_nodes(const MeshData& mesh, OutputFile& out) {
-  std::map<ModelRef, std::vector<std::size_t>> blocks;
-  for (std::size_t v = 0; v < mesh.vertex_count(); ++v) blocks[mesh.vertex_class[v]].push_back(v);
-  const auto n = static_cast<std::int64_t>(mesh.vertex_count());
-  out.put("$Nodes\n").put(static_cast<std::int64_t>(blocks.size())).put(" ").put(n).put(" 1 ").put(n).put("\n");
-  for (const auto& [ref, vertices] : blocks) put_node_block(out, mesh, ref, vertices, [](std::size_t v) { return v + 1; });
-  out.put("$EndNodes\n");
+/// The indices i < n that are written, grouped by key_of(i) (keys rising, as a file lists its
+/// blocks; indices rising in each). A key usually holds runs of indices: the last one found
+/// is tried first.
+template <class Key, class KeyOf, class Written>
+std::map<Key, std::vector<std::uint32_t>> blocks_by(std::size_t n, KeyOf key_of, Written written) {
+  std::map<Key, std::vector<std::uint32_t>> blocks;
+  std::vector<std::uint32_t>* last = nullptr;
+  Key last_key{};
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!written(i)) continue;
+    const Key key = key_of(i);
+    if (last == nullptr || key != last_key) last = &blocks[key], last_key = key;
+    last->push_back(static_cast<std::uint32_t>(i));
+  }
+  return blocks;
 }
 
-struct ElementRef {
-  std::int64_t tag;
-  const ElementSet* set;
-  std::size_t index;
-};
+void write_nodes(const MeshData& mesh, MshWords& out) {
+  const auto blocks = blocks_by<ModelRef>(mesh.vertex_count(), [&](std::size_t v) { return mesh.vertex_class[v]; },
+                                          [](std::size_t) { return true; });
+  const std::uint64_t n = mesh.vertex_count();
+  out.begin("Nodes");
+  out.u64(blocks.size()).u64(n).u64(1).u64(n).line();
+  for (const auto& [ref, vertices] : blocks) put_node_block(out, mesh, ref, vertices, [](std::size_t v) { return v + 1; });
+  out.end("Nodes");
+}
 
 /// The entities some physical group holds.
 std::set<ModelRef> grouped_entities(const MeshData& mesh) {
@@ -54,32 +67,49 @@ bool facets_written(const MeshData& mesh, const std::set<ModelRef>& grouped) {
                                          [&](const ModelRef& r) { return inferred.contains(r); });
 }
 
-void write_elements(const MeshData& mesh, OutputFile& out) {
+/// One block of $Elements: elements of one set on one entity, with their tags.
+struct ElementBlock {
+  const ElementSet* set = nullptr;
+  std::vector<std::uint32_t> members;       ///< indices into the set
+  const std::vector<std::int64_t>* tags = nullptr;  ///< the set's element tags, by index
+};
+
+void put_element_block(MshWords& out, const ModelRef& entity, const ElementBlock& b) {
+  const ElementSet& set = *b.set;
+  out.i32(entity.dim).i32(entity.tag).i32(set.type).u64(b.members.size()).line();
+  for (const std::uint32_t i : b.members) {
+    out.u64(static_cast<std::uint64_t>((*b.tags)[i]));
+    const std::uint32_t* v = &(*set.vertices)[std::size_t{i} * set.nodes];
+    for (std::size_t k = 0; k < set.nodes; ++k) out.u64(std::uint64_t{v[k]} + 1);
+    out.line();
+  }
+}
+
+void write_elements(const MeshData& mesh, MshWords& out) {
   const auto sets = element_sets(mesh);
   const auto grouped = grouped_entities(mesh);
   const bool with_facets = facets_written(mesh, grouped);
-  const auto written = [&](const ElementSet& set, const ModelRef& ref) {
-    if (set.dim() == mesh.dim) return true;
-    if (set.dim() == mesh.dim - 1) return with_facets;
-    return grouped.empty() || grouped.contains(ref);
-  };
-  std::map<std::pair<ModelRef, int>, std::vector<ElementRef>> blocks;
-  std::int64_t tag = 0;
-  for (const auto& set : sets)
-    for (std::size_t i = 0; i < set.classes->size(); ++i)
-      if (written(set, (*set.classes)[i])) blocks[{(*set.classes)[i], set.type}].push_back({++tag, &set, i});
-  out.put("$Elements\n").put(static_cast<std::int64_t>(blocks.size())).put(" ").put(tag).put(" 1 ").put(tag).put("\n");
-  for (const auto& [key, elements] : blocks) {
-    out.put(static_cast<std::int64_t>(key.first.dim)).put(" ").put(static_cast<std::int64_t>(key.first.tag)).put(" ")
-        .put(static_cast<std::int64_t>(key.second)).put(" ").put(static_cast<std::int64_t>(elements.size())).put("\n");
-    for (const auto& e : elements) {
-      out.put(e.tag);
-      for (std::size_t k = 0; k < e.set->nodes; ++k)
-        out.put(" ").put(static_cast<std::int64_t>((*e.set->vertices)[e.index * e.set->nodes + k]) + 1);
-      out.put("\n");
-    }
+  std::map<std::pair<ModelRef, int>, ElementBlock> blocks;
+  std::vector<std::vector<std::int64_t>> tags(sets.size());  // 1, 2, ... over the written elements, in set order
+  std::int64_t count = 0;
+  for (std::size_t s = 0; s < sets.size(); ++s) {
+    const ElementSet& set = sets[s];
+    const auto& classes = *set.classes;
+    const auto written = [&](std::size_t i) {
+      if (set.dim() == mesh.dim) return true;
+      if (set.dim() == mesh.dim - 1) return with_facets;
+      return grouped.empty() || grouped.contains(classes[i]);
+    };
+    tags[s].assign(classes.size(), 0);
+    for (std::size_t i = 0; i < classes.size(); ++i)
+      if (written(i)) tags[s][i] = ++count;
+    for (auto& [ref, members] : blocks_by<ModelRef>(classes.size(), [&](std::size_t i) { return classes[i]; }, written))
+      blocks[{ref, set.type}] = ElementBlock{&set, std::move(members), &tags[s]};
   }
-  out.put("$EndElements\n");
+  out.begin("Elements");
+  out.u64(blocks.size()).u64(static_cast<std::uint64_t>(count)).u64(1).u64(static_cast<std::uint64_t>(count)).line();
+  for (const auto& [key, block] : blocks) put_element_block(out, key.first, block);
+  out.end("Elements");
 }
 
 }  // namespace
@@ -93,8 +123,9 @@ std::vector<ElementSet> element_sets(const MeshData& mesh) {
   return sets;
 }
 
-void write_msh(const MeshData& mesh, OutputFile& out) {
-  write_msh_header(mesh, out);
+void write_msh(const MeshData& mesh, OutputFile& file, bool binary) {
+  write_msh_header(mesh, file, binary);
+  MshWords out(file, binary);
   write_nodes(mesh, out);
   write_elements(mesh, out);
 }

@@ -1,4 +1,4 @@
-// .msh 4.1: $PhysicalNames and $Entities.
+// .msh 4.1: $MeshFormat, $PhysicalNames and $Entities (text or binary: msh_words.hpp).
 //   $Entities: counts of points curves surfaces volumes, then per entity
 //     point:  tag x y z  nPhysical physical...
 //     other:  tag minx miny minz maxx maxy maxz  nPhysical physical...  nBounding bounding...
@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 
+#include "io/msh_words.hpp"
 #include "io/writers.hpp"
 
 namespace meshswap::io::detail {
@@ -29,26 +30,20 @@ std::map<ModelRef, EntityInfo> entity_infos(const MeshData& mesh) {
 
 namespace {
 
-void put_tags(OutputFile& out, const std::vector<int>& tags) {
-  out.put(static_cast<std::int64_t>(tags.size()));
-  for (const int t : tags) out.put(" ").put(static_cast<std::int64_t>(t));
+void put_tags(MshWords& out, const std::vector<int>& tags) {
+  out.u64(tags.size());
+  for (const int t : tags) out.i32(t);
 }
 
-void put_entity(OutputFile& out, const ModelEntity& e, const EntityInfo& info) {
+void put_entity(MshWords& out, const ModelEntity& e, const EntityInfo& info) {
   const bool point = e.ref.dim == 0;
-  out.put(static_cast<std::int64_t>(e.ref.tag));
+  out.i32(e.ref.tag);
   const int coordinates = point ? 3 : 6;
-  for (int k = 0; k < coordinates; ++k) {
-    const double v = info.empty() ? 0.0 : (k < 3 ? info.lo[static_cast<std::size_t>(k)] : info.hi[static_cast<std::size_t>(k - 3)]);
-    out.put(" ").put_double(v);
-  }
-  out.put(" ");
+  for (int k = 0; k < coordinates; ++k)
+    out.f64(info.empty() ? 0.0 : (k < 3 ? info.lo[static_cast<std::size_t>(k)] : info.hi[static_cast<std::size_t>(k - 3)]));
   put_tags(out, info.physicals);
-  if (!point) {
-    out.put(" ");
-    put_tags(out, e.boundary_tags);
-  }
-  out.put("\n");
+  if (!point) put_tags(out, e.boundary_tags);
+  out.line();
 }
 
 }  // namespace
@@ -66,19 +61,22 @@ void write_physical_names(const MeshData& mesh, OutputFile& out) {
   out.put("$EndPhysicalNames\n");
 }
 
-void write_msh_header(const MeshData& mesh, OutputFile& out) {
-  out.put("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n");
-  write_physical_names(mesh, out);
+void write_msh_header(const MeshData& mesh, OutputFile& file, bool binary) {
+  file.put(binary ? "$MeshFormat\n4.1 1 8\n" : "$MeshFormat\n4.1 0 8\n");
+  if (binary) file.put_bytes(std::int32_t{1}).put("\n");  // the byte order: 1 as this machine writes it
+  file.put("$EndMeshFormat\n");
+  write_physical_names(mesh, file);
   const auto info = entity_infos(mesh);
-  std::array<std::int64_t, 4> counts{};
+  std::array<std::uint64_t, 4> counts{};
   for (const auto& e : mesh.model) ++counts[static_cast<std::size_t>(e.ref.dim)];
-  out.put("$Entities\n");
-  for (int d = 0; d < 4; ++d) out.put(d ? " " : "").put(counts[static_cast<std::size_t>(d)]);
-  out.put("\n");
+  MshWords out(file, binary);
+  out.begin("Entities");
+  for (const auto c : counts) out.u64(c);
+  out.line();
   for (int d = 0; d < 4; ++d)
     for (const auto& e : mesh.model)
       if (e.ref.dim == d) put_entity(out, e, info.at(e.ref));
-  out.put("$EndEntities\n");
+  out.end("Entities");
 }
 
 }  // namespace meshswap::io::detail

@@ -10,11 +10,12 @@
 #include <vector>
 
 #include "io/mesh_data.hpp"
+#include "io/msh_words.hpp"
 #include "io/output_file.hpp"
 
 namespace meshswap::io::detail {
 
-void write_msh(const MeshData& mesh, OutputFile& out);    ///< .msh 4.1 ASCII
+void write_msh(const MeshData& mesh, OutputFile& out, bool binary);  ///< .msh 4.1, text or binary
 void write_vtk(const MeshData& mesh, OutputFile& out);    ///< legacy ASCII .vtk
 void write_vtu(const MeshData& mesh, OutputFile& out);    ///< VTK XML .vtu, ASCII
 void write_medit(const MeshData& mesh, OutputFile& out);  ///< Medit .mesh
@@ -24,8 +25,8 @@ void write_msh22(const MeshData& mesh, OutputFile& out);  ///< .msh 2.2 ASCII
 /// "x y z" of vertex v, each the shortest text that reads back to the same double.
 void put_point(OutputFile& out, const MeshData& mesh, std::size_t v);
 
-/// .msh 4.1: $MeshFormat, $PhysicalNames, $Entities.
-void write_msh_header(const MeshData& mesh, OutputFile& out);
+/// .msh 4.1: $MeshFormat, $PhysicalNames, $Entities; text or binary (msh_words.hpp).
+void write_msh_header(const MeshData& mesh, OutputFile& out, bool binary);
 /// .msh (2.2 and 4.1): $PhysicalNames of the named groups; none if no group has a name.
 void write_physical_names(const MeshData& mesh, OutputFile& out);
 
@@ -59,13 +60,14 @@ std::map<ModelRef, EntityInfo> entity_infos(const MeshData& mesh);
 
 /// One $Nodes block of .msh 4.1 on `entity` (as the file names it): "dim tag 0 n", the n node
 /// tags (tag_of(v)), then the n points.
-template <class TagOf>
-void put_node_block(OutputFile& out, const MeshData& mesh, const ModelRef& entity, const std::vector<std::size_t>& vertices,
-                    TagOf tag_of) {
-  out.put(static_cast<std::int64_t>(entity.dim)).put(" ").put(static_cast<std::int64_t>(entity.tag)).put(" 0 ")
-      .put(static_cast<std::int64_t>(vertices.size())).put("\n");
-  for (const auto v : vertices) out.put(static_cast<std::int64_t>(tag_of(v))).put("\n");
-  for (const auto v : vertices) put_point(out, mesh, v), out.put("\n");
+template <class Vertices, class TagOf>
+void put_node_block(MshWords& out, const MeshData& mesh, const ModelRef& entity, const Vertices& vertices, TagOf tag_of) {
+  out.i32(entity.dim).i32(entity.tag).i32(0).u64(vertices.size()).line();
+  for (const auto v : vertices) out.u64(static_cast<std::uint64_t>(tag_of(v))).line();
+  for (const auto v : vertices) {
+    const double* p = &mesh.xyz[3 * static_cast<std::size_t>(v)];
+    out.f64(p[0]).f64(p[1]).f64(p[2]).line();
+  }
 }
 
 }  // namespace meshswap::io::detail

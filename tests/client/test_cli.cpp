@@ -203,6 +203,37 @@ TEST(Cli, SwapRepairsThePoorHoleMeshAndReports) {
   EXPECT_GT(json_number(after.out, "min_angle"), 30.0);
 }
 
+TEST(Cli, AMeshScaledByAPowerOfTwoWithinTheRangeSwapsAsAtScaleOne) {
+  // Every measure is a ratio of products: scaled by 2^k, exactly, it is the same double as at
+  // scale 1 while no product overflows or underflows, which the range of the coordinates a
+  // file may hold (quality/coordinate_range.hpp) promises. Near its ends the swap must make
+  // the same choices, cell for cell, under every criterion, 3D and 2D.
+  TempDir dir;
+  const auto cube = dir / "cube.msh", square = dir / "square.msh";
+  ASSERT_EQ(run_cli("generate random-cube '" + cube.string() + "' --points 400").exit_code, 0);
+  ASSERT_EQ(run_cli("generate circle '" + square.string() + "'").exit_code, 0);
+  for (const auto& [in, criteria] : {std::pair{cube, std::string("delaunay,max-min-sine")},
+                                     std::pair{cube, std::string("min-max-angle")},
+                                     std::pair{square, std::string("delaunay,min-max-angle")}}) {
+    const io::MeshData given = io::read_mesh(in);
+    const auto out = dir / "out.msh";
+    ASSERT_EQ(run_cli("swap '" + in.string() + "' '" + out.string() + "' --criterion " + criteria).exit_code, 0);
+    const io::MeshData at_one = io::read_mesh(out);
+    for (const int exponent : {96, -96}) {  // 2^96 ~ 7.9e28, 2^-96 ~ 1.3e-29
+      SCOPED_TRACE(criteria + " at 2^" + std::to_string(exponent));
+      io::MeshData scaled = given;
+      for (double& x : scaled.xyz) x = std::ldexp(x, exponent);
+      const auto scaled_in = dir / "scaled.msh", scaled_out = dir / "scaled-out.msh";
+      io::write_mesh(scaled, scaled_in);
+      const CliResult r = run_cli("swap '" + scaled_in.string() + "' '" + scaled_out.string() + "' --criterion " + criteria);
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      const io::MeshData swapped = io::read_mesh(scaled_out);
+      EXPECT_EQ(swapped.cells, at_one.cells);
+      EXPECT_EQ(swapped.cell_class, at_one.cell_class);
+    }
+  }
+}
+
 TEST(Cli, SwapIsDeterministicAndIdempotent) {
   TempDir dir;
   const auto poor = dir / "c.msh", a = dir / "a.msh", b = dir / "b.msh", again = dir / "again.msh", r = dir / "r.json";

@@ -1,6 +1,6 @@
-// OUT's format: a .msh keeps a .msh input's version (2.x in, 2.2 out), --format chooses, a
-// format that does not fit OUT's extension is refused before anything is written, and every
-// linkage writes the same 2.2 file.
+// OUT's format: a .msh keeps a .msh input's version (2.x in, 2.2 out) and encoding (binary
+// 4.1 in, binary out), --format chooses, a format that does not fit OUT's extension is
+// refused before anything is written, and every linkage writes the same file.
 #include <gtest/gtest.h>
 
 #include "io/mesh_io.hpp"
@@ -55,6 +55,34 @@ TEST(OutputFormat, FormatChoosesAndMustFitTheExtension) {
   EXPECT_EQ(misfit.exit_code, 3);
   EXPECT_NE(misfit.err.find("the format msh22 does not fit the extension '.vtk'"), std::string::npos) << misfit.err;
   EXPECT_FALSE(std::filesystem::exists(vtk));
+}
+
+TEST(OutputFormat, ABinaryMsh41InputGivesABinaryOutputAndEveryLinkageTheSameFile) {
+  // Binary in, binary out (as the input was), the same mesh as the text output of the same
+  // swap; and the same bytes by every linkage.
+  TempDir dir;
+  const auto text_in = dir / "cube.msh", in = dir / "cube-binary.msh", native = dir / "native.msh";
+  ASSERT_EQ(run_cli("generate random-cube '" + text_in.string() + "' --points 300").exit_code, 0);
+  io::write_mesh(io::read_mesh(text_in), in, io::OutputFormat::msh41_binary);
+  ASSERT_EQ(run_cli("swap '" + in.string() + "' '" + native.string() + "'").exit_code, 0);
+  EXPECT_TRUE(first_lines(native).starts_with("$MeshFormat\n4.1 1 8\n")) << first_lines(native);
+  const auto text = dir / "text.msh";
+  ASSERT_EQ(run_cli("swap '" + text_in.string() + "' '" + text.string() + "'").exit_code, 0);
+  EXPECT_TRUE(first_lines(text).starts_with("$MeshFormat\n4.1 0 8\n")) << first_lines(text);
+  const io::MeshData from_binary = io::read_mesh(native), from_text = io::read_mesh(text);
+  EXPECT_EQ(from_binary.cells, from_text.cells);
+  EXPECT_EQ(from_binary.facets, from_text.facets);
+  EXPECT_EQ(from_binary.facet_class, from_text.facet_class);
+  EXPECT_EQ(from_binary.xyz, from_text.xyz);
+  for (const char* way : {"--linkage bypass", "--linkage glue", "--linkage remote --spawn-server"}) {
+    const auto out = dir / "other.msh";
+    const CliResult r = run_cli("swap '" + in.string() + "' '" + out.string() + "' " + way);
+    ASSERT_EQ(r.exit_code, 0) << way << ": " << r.err;
+    EXPECT_TRUE(slurp(out) == slurp(native)) << way << " differs from native";
+  }
+  const auto chosen = dir / "chosen.msh";
+  ASSERT_EQ(run_cli("swap '" + text_in.string() + "' '" + chosen.string() + "' --format msh41-binary").exit_code, 0);
+  EXPECT_TRUE(slurp(chosen) == slurp(native)) << "--format msh41-binary writes what a binary input gives";
 }
 
 TEST(OutputFormat, EveryLinkageWritesTheSameMsh22File) {

@@ -67,6 +67,26 @@ TEST_F(IoBadContent, InfiniteCoordinate) {
   expect_read_error(save(m), {"vertex 3 has a non-finite coordinate", "-inf"});
 }
 
+TEST_F(IoBadContent, CoordinatesTheMeasuresCannotTakeAreRefusedNotMeasuredWrongly) {
+  // Near 1e308 a sine's products overflow (the statistics printed a minimum dihedral of inf);
+  // near 1e-300 they underflow (a cube's six sides were one flat face). Both are refused, with
+  // the range meshswap takes. Just inside it, the tet reads with its six sides told apart.
+  for (const double scale : {1e300, 1e-300, 1e31, 1e-31}) {
+    SCOPED_TRACE(scale);
+    MeshData m = unit_tet();
+    for (double& x : m.xyz) x *= scale;
+    expect_read_error(save(m), {scale > 1 ? "a coordinate reaches" : "across", "within 1e+30 of the origin",
+                                "at least 1e-30 across", "scale the mesh"});
+  }
+  for (const double scale : {1e29, 1e-29}) {
+    MeshData m = unit_tet();
+    for (double& x : m.xyz) x *= scale;
+    ReadReport report;
+    const MeshData read = read_mesh(save(m), &report);
+    EXPECT_EQ(report.inferred_model_faces, 4u) << scale;
+  }
+}
+
 TEST_F(IoBadContent, CellOnAMissingVertex) {
   // Node 5 of nodes 1..4 crashes gmsh 4.8's msh 2.2 reader: checked before gmsh sees it.
   expect_read_error(save_text(std::string(kTetNodes) + "$Elements\n1\n1 4 2 0 1 1 2 3 5\n$EndElements\n"),

@@ -80,8 +80,10 @@ TEST(Msh41Collector, GivesWhatGmshReadsOfOurFiles) {
   cube.physicals.push_back({3, 30, "", {1}});
   write_mesh(cube, dir / "cube.msh");
   write_mesh(test::classified_square(), dir / "square.msh");
-  expect_collected_as_gmsh_reads(dir / "cube.msh");
-  expect_collected_as_gmsh_reads(dir / "square.msh");
+  write_mesh(cube, dir / "cube-binary.msh", OutputFormat::msh41_binary);
+  write_mesh(test::classified_square(), dir / "square-binary.msh", OutputFormat::msh41_binary);
+  for (const char* name : {"cube.msh", "square.msh", "cube-binary.msh", "square-binary.msh"})
+    expect_collected_as_gmsh_reads(dir / name);
 }
 
 /// Our cube's file with `edit` applied to its text.

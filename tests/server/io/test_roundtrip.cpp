@@ -136,6 +136,26 @@ TEST(IoRoundTrip, VtkKeepsGeometryAndReinfersTheClassification) {
   EXPECT_NE(test::read_text(dir / "cube.vtk").find("CellEntityIds"), std::string::npos);
 }
 
+TEST(IoRoundTrip, Msh41BinaryKeepsWhatTheTextKeepsBitExact) {
+  // gmsh's binary 4.1 (file type 1): the same mesh back as from the text file, the awkward
+  // coordinates bit for bit; the reading says the file was binary, so a swap writes it so.
+  test::ScratchDir dir;
+  for (const MeshData& m : {classified_cube(), test::classified_square()}) {
+    const auto text = dir / "text.msh", binary = dir / "binary.msh";
+    write_mesh(m, text);
+    write_mesh(m, binary, OutputFormat::msh41_binary);
+    EXPECT_TRUE(test::read_text(binary).starts_with("$MeshFormat\n4.1 1 8\n"));
+    ReadReport text_report, binary_report;
+    const MeshData from_text = read_mesh(text, &text_report);
+    const MeshData from_binary = read_mesh(binary, &binary_report);
+    EXPECT_FALSE(text_report.msh_binary);
+    EXPECT_TRUE(binary_report.msh_binary);
+    EXPECT_EQ(binary_report.msh_version, "4.1");
+    test::expect_same_mesh(from_text, from_binary);
+    test::expect_same_mesh(test::as_msh41_keeps_it(m), from_binary);
+  }
+}
+
 TEST(IoRoundTrip, Msh22KeepsAllButTheEntitiesBoundariesAndNames) {
   // 2.2 has no $Entities: what an element names (its entity and one physical group) survives,
   // the entities' boundaries and names do not.
@@ -156,7 +176,8 @@ TEST(IoRoundTrip, Msh22KeepsAllButTheEntitiesBoundariesAndNames) {
 TEST(IoRoundTrip, AFormatThatDoesNotFitTheExtensionIsRefused) {
   test::ScratchDir dir;
   for (const auto& [name, format] : std::vector<std::pair<std::string, OutputFormat>>{
-           {"a.vtk", OutputFormat::msh22}, {"a.msh", OutputFormat::vtk}, {"a.mesh", OutputFormat::msh41}}) {
+           {"a.vtk", OutputFormat::msh22}, {"a.msh", OutputFormat::vtk}, {"a.mesh", OutputFormat::msh41},
+           {"a.vtu", OutputFormat::msh41_binary}}) {
     try {
       write_mesh(classified_cube(), dir / name, format);
       ADD_FAILURE() << name << " written as " << output_format_name(format);
