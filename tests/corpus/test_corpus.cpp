@@ -300,7 +300,7 @@ TEST_F(Corpus, EveryOutputFormatReadsBackInMeshioAndGmsh) {
     const auto source_file = dir / ("source-" + d + ".msh");
     io::write_mesh(source, source_file);
     const io::MeshData after = swapped(source_file, dir / ("ref-" + d + ".msh"));
-    for (const char* format : {"msh41", "msh22", "vtk", "vtu", "mesh"}) {
+    for (const char* format : {"msh41", "msh41-binary", "msh22", "vtk", "vtu", "mesh"}) {
       const std::string ext = std::string(format).starts_with("msh") ? "msh" : format;
       const auto out = dir / ("out-" + d + "-" + format + "." + ext);
       SCOPED_TRACE(out.filename().string());
