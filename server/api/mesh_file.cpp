@@ -8,10 +8,10 @@ namespace meshswap::api {
 db::MeshDb read_database(const std::filesystem::path& file, io::ReadReport* report) {
   io::MeshData data = io::read_mesh(file, report);
   try {
-    db::MeshDb mesh = db::from_mesh_data(std::move(data));
-    const auto problems = mesh.problems();
-    if (!problems.empty()) throw io::MeshFileError(file, "invalid mesh: " + problems.front());
-    return mesh;
+    // read_mesh checked every invariant of io/mesh_data.hpp, from which from_mesh_data makes
+    // a valid database (its tests hold it to MeshDb::problems(), which would cost here about
+    // as long as reading the file).
+    return db::from_mesh_data(std::move(data));
   } catch (const db::DbError& e) {
     throw io::MeshFileError(file, e.what());
   }

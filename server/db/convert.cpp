@@ -45,6 +45,7 @@ MeshDb build_database(const io::MeshData& data, swap::LargeVector<double>* taken
       db.create_vertex_slot(&data.xyz[3 * v], cls);
     }
   }
+  db.reserve_cells_at_vertices(data.cells);
   // The paper's order: the listed (boundary, interface) facets first, as the data orients
   // them; then the cells, which find those and create the interior facets on their region.
   const auto m = static_cast<std::size_t>(data.dim);

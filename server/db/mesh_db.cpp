@@ -368,6 +368,13 @@ void MeshDb::delete_entity(Handle h) {
   }
 }
 
+void MeshDb::reserve_cells_at_vertices(std::span<const std::uint32_t> cells) {
+  std::vector<std::uint32_t> count(vcells_.size(), 0);
+  for (const std::uint32_t v : cells)
+    if (v < count.size()) ++count[v];
+  for (std::size_t v = 0; v < count.size(); ++v) vcells_[v].reserve(vcells_[v].size() + count[v]);
+}
+
 void MeshDb::reserve(std::size_t vertices, std::size_t facets, std::size_t cells) {
   xyz_.reserve(3 * vertices);
   vcls_.reserve(vertices);

@@ -174,6 +174,10 @@ class MeshDb {
   void delete_cell_slot(std::uint32_t c);
   void delete_facet_slot(std::uint32_t f);
   void reserve(std::size_t vertices, std::size_t facets, std::size_t cells);
+  /// Room in each live vertex's list of cells for as many as `cells` (dim+1 vertex slots per
+  /// cell) puts on it, so that creating those cells regrows no list. Indices past the
+  /// vertices are ignored (creating such a cell fails on its own).
+  void reserve_cells_at_vertices(std::span<const std::uint32_t> cells);
   /// Prefetches the facet index's entries for the facets of a would-be cell on these vertex
   /// slots (FacetIndex::prefetch), while the index is current: for create_cell_slot loops.
   void prefetch_facets_of_cell(const std::uint32_t* vertices) const;
