@@ -3,6 +3,7 @@
 
 #include "cli_args.hpp"
 #include "commands.hpp"
+#include "io/mesh_io.hpp"
 #include "mesh_loading.hpp"
 #include "mesh_stats.hpp"
 #include "terminal_steps.hpp"
@@ -40,13 +41,14 @@ int run_stats(int argc, char** argv) {
   const std::string file = args.positional()[0];
   const quality::Statistics statistics = statistics_option(args);
   show_step("reading " + file);
-  LoadedMesh loaded = load_mesh(file);
+  io::ReadReport report;
+  const io::MeshData mesh = io::read_mesh(file, &report);  // no database: the figures need none
   clear_step();
-  std::cerr << describe_read_report(file, loaded.report);
+  std::cerr << describe_read_report(file, report);
   show_step("measuring " + file);
-  const MeshStats stats = compute_stats(loaded.db, statistics);
+  const MeshStats stats = compute_stats(mesh, report.faces, statistics);
   clear_step();
-  std::cout << (args.has("json") ? stats_json(file, stats, loaded.report) : stats_text(file, stats));
+  std::cout << (args.has("json") ? stats_json(file, stats, report) : stats_text(file, stats));
   return kOk;
 }
 

@@ -22,21 +22,23 @@ MeshStats compute_stats(const db::MeshDb& mesh, quality::Statistics statistics) 
 }
 
 MeshStats compute_stats(const db::MeshDb& mesh, const io::MeshData& flat, quality::Statistics statistics) {
+  return compute_stats(flat, mesh.count(mesh.facet_type()), statistics);
+}
+
+MeshStats compute_stats(const io::MeshData& mesh, std::size_t faces, quality::Statistics statistics) {
   MeshStats s;
-  s.dim = mesh.dim();
-  s.vertices = mesh.count(db::EntityType::vertex);
-  s.facets = mesh.count(mesh.facet_type());
-  s.cells = mesh.count(mesh.cell_type());
-  std::map<db::ModelIndex, std::size_t> per_region;
-  for (std::uint32_t c = 0; c < mesh.cell_slots().size(); ++c) {
-    if (mesh.cell_slots().live(c)) ++per_region[mesh.cell_class(c)];
+  s.dim = mesh.dim;
+  s.vertices = mesh.vertex_count();
+  s.facets = faces;
+  s.cells = mesh.cell_count();
+  std::map<io::ModelRef, std::size_t> per_region;
+  for (const io::ModelRef& r : mesh.cell_class) ++per_region[r];
+  for (const io::ModelEntity& e : mesh.model) {  // in the model's order, as the database numbers them
+    if (e.ref.dim != mesh.dim) continue;
+    if (const auto it = per_region.find(e.ref); it != per_region.end()) s.regions.push_back({e.ref, e.name, it->second});
   }
-  for (auto [region, count] : per_region) {
-    const io::ModelEntity& e = mesh.model().entity(region);
-    s.regions.push_back({e.ref, e.name, count});
-  }
-  for (const io::ModelEntity& e : mesh.model().entities()) s.model_faces += e.ref.dim == s.dim - 1;
-  s.quality = quality::summarize_quality(flat.dim, flat.xyz, flat.cells, statistics);
+  for (const io::ModelEntity& e : mesh.model) s.model_faces += e.ref.dim == s.dim - 1;
+  s.quality = quality::summarize_quality(mesh.dim, mesh.xyz, mesh.cells, statistics);
   return s;
 }
 

@@ -33,6 +33,10 @@ MeshStats compute_stats(const db::MeshDb& mesh, quality::Statistics statistics =
 /// The same, given the mesh's flat arrays (db::to_mesh_data of it) when the caller has them.
 MeshStats compute_stats(const db::MeshDb& mesh, const io::MeshData& flat,
                         quality::Statistics statistics = quality::Statistics::basic);
+/// The same figures of a mesh read (read_mesh's data, `faces` its ReadReport's), without a
+/// database: what `meshswap stats` measures.
+MeshStats compute_stats(const io::MeshData& mesh, std::size_t faces,
+                        quality::Statistics statistics = quality::Statistics::basic);
 class JsonWriter;
 /// The quality figures as one JSON object (min_angle, max_angle, angle_bins, ...).
 void write_quality_json(JsonWriter& j, const quality::QualitySummary& q);

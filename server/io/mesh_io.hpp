@@ -41,6 +41,7 @@ struct ReadReport {
   bool classification_inferred = false;  ///< file had no facet classification: see infer_boundary_classification
   std::size_t inferred_model_faces = 0;  ///< model entities of dimension dim-1 made by the inference
   std::size_t regions = 0;               ///< model entities of dimension dim (regions) of the mesh read
+  std::size_t faces = 0;                 ///< distinct facets of the cells (3D: faces, 2D: edges), interior ones too
   std::string msh_version;               ///< .msh: the file's version ("2.2", "4.1"); empty for other formats
   bool msh_binary = false;               ///< .msh: the file is binary (file type 1)
   std::string regions_from;              ///< .vtk, .vtu: the cell data array the regions came from (empty: one region)

@@ -110,6 +110,7 @@ MeshData detail::checked_mesh_data(MeshData mesh, const std::filesystem::path& f
   check_arrays(mesh, file);
   check_facets_and_classification(mesh, cell_facets, file);
   r.regions = count_dimension(mesh, mesh.dim);
+  for_each_key_run(cell_facets, [&](std::size_t, std::size_t) { ++r.faces; });
   if (report) *report = r;
   return mesh;
 }

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -231,6 +232,36 @@ TEST(Cli, AMeshScaledByAPowerOfTwoWithinTheRangeSwapsAsAtScaleOne) {
       EXPECT_EQ(swapped.cells, at_one.cells);
       EXPECT_EQ(swapped.cell_class, at_one.cell_class);
     }
+  }
+}
+
+TEST(Cli, StatsCountsEveryDistinctFaceWithoutADatabase) {
+  // `stats` measures the mesh read, as no database is built for it: the count of faces (2D:
+  // edges) is the cells' distinct facets, counted here by their sorted vertices.
+  TempDir dir;
+  const auto cube = dir / "cube.msh", hole = dir / "hole.msh";
+  ASSERT_EQ(run_cli("generate random-cube '" + cube.string() + "' --points 300").exit_code, 0);
+  ASSERT_EQ(run_cli("generate hole '" + hole.string() + "'").exit_code, 0);
+  for (const auto& file : {cube, hole}) {
+    const io::MeshData m = io::read_mesh(file);
+    const auto per = static_cast<std::size_t>(m.dim + 1);
+    std::set<std::array<std::uint32_t, 3>> faces;
+    for (std::size_t c = 0; c < m.cell_count(); ++c)
+      for (std::size_t skip = 0; skip < per; ++skip) {
+        std::array<std::uint32_t, 3> f{0, 0, 0};
+        for (std::size_t k = 0, n = 0; k < per; ++k)
+          if (k != skip) f[n++] = m.cells[per * c + k];
+        const auto order = [&f](std::size_t i, std::size_t j) {
+          if (f[j] < f[i]) std::swap(f[i], f[j]);
+        };
+        order(0, 1);
+        if (per == 4) order(1, 2), order(0, 1);
+        faces.insert(f);
+      }
+    const CliResult r = run_cli("stats '" + file.string() + "' --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(json_number(r.out, "facets"), static_cast<double>(faces.size())) << file;
+    EXPECT_EQ(json_number(r.out, "cells"), static_cast<double>(m.cell_count())) << file;
   }
 }
 
