@@ -132,7 +132,7 @@ void vtk51_seeds(const fs::path& out, const std::string& name, const io::MeshDat
 /// default), appended raw with zlib (ParaView's), appended base64 with UInt64 headers.
 void vtu_seeds(const fs::path& out, const std::string& name, const io::MeshData& mesh) {
   io::test::VtuTestContent c;
-  c.points.values = mesh.xyz;
+  c.points.values.assign(mesh.xyz.begin(), mesh.xyz.end());
   const auto per = static_cast<std::size_t>(mesh.dim + 1);
   for (std::size_t k = 0; k < mesh.cells.size(); ++k) c.connectivity.values.push_back(mesh.cells[k]);
   for (std::size_t cell = 1; cell <= mesh.cell_count(); ++cell) c.offsets.values.push_back(static_cast<double>(cell * per));
