@@ -35,8 +35,8 @@ MeshDb build_database(const io::MeshData& data, swap::LargeVector<double>* taken
   const GeomModel& model = db.model();
   const std::size_t cells = data.cell_count();
   const std::size_t vertices = data.vertex_class.size();
+  if (taken) db.take_coordinates(std::move(*taken));  // first: then reserve() finds room for them
   db.reserve(vertices, cells * static_cast<std::size_t>(data.dim + 1) / 2 + data.facet_count(), cells);
-  if (taken) db.take_coordinates(std::move(*taken));
   for (std::size_t v = 0; v < vertices; ++v) {
     const ModelIndex cls = model.at(data.vertex_class[v], "from_mesh_data");
     if (taken) {

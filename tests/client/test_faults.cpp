@@ -12,6 +12,7 @@
 
 #include <capnp/ez-rpc.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -232,11 +233,15 @@ TEST(Faults, AHundredClientsInARowLeaveTheServersMemoryFlat) {
   std::cout << "100 remote swaps of the Hole mesh in " << seconds << " s; server VmRSS (KiB): start " << at_start;
   for (const auto& [k, kib] : rss) std::cout << ", after " << k << " " << kib;
   std::cout << "\n";
-  const long growth = rss[100] - rss[10];
+  // The least of three samples at each end: a leak raises every sample, while a block the
+  // allocator happens to hold when one sample is taken (the writer's 1 MiB buffer, at the top
+  // of the heap or given back) moves one sample by ~1 MiB either way.
+  const long early = std::min({rss[10], rss[20], rss[30]}), late = std::min({rss[80], rss[90], rss[100]});
+  const long growth = late - early;
   RecordProperty("rss_kib_after_10", static_cast<int>(rss[10]));
   RecordProperty("rss_kib_after_100", static_cast<int>(rss[100]));
-  // The bound: 256 KiB over 90 clients (under 3 KiB a client).
-  EXPECT_LT(growth, 256) << "the server grew by " << growth << " KiB from client 10 to client 100";
+  // The bound: 256 KiB over the ~70 clients between the windows (under 4 KiB a client).
+  EXPECT_LT(growth, 256) << "the server grew by " << growth << " KiB from clients 10-30 to clients 80-100";
   EXPECT_TRUE(server.child->running());
 }
 
