@@ -19,7 +19,6 @@ namespace meshswap::io::detail {
 class MshWords {
  public:
   MshWords(OutputFile& out, bool binary) : out_(out), binary_(binary) {}
-  bool binary() const { return binary_; }
 
   MshWords& i32(std::int64_t v) {
     if (binary_) out_.put_bytes(static_cast<std::int32_t>(v));

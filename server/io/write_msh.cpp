@@ -67,18 +67,27 @@ bool facets_written(const MeshData& mesh, const std::set<ModelRef>& grouped) {
                                          [&](const ModelRef& r) { return inferred.contains(r); });
 }
 
-/// One block of $Elements: elements of one set on one entity, with their tags.
+/// The element tags of one set: 1, 2, ... over the written elements of every set, in order.
+/// A set written whole (cells; facets, all or none) numbers its element i first + i; only a
+/// set written in part (points, lines) keeps a tag per element.
+struct SetTags {
+  std::int64_t first = 0;
+  std::vector<std::int64_t> each;  ///< empty: the set is written whole
+  std::int64_t of(std::size_t i) const { return each.empty() ? first + static_cast<std::int64_t>(i) : each[i]; }
+};
+
+/// One block of $Elements: elements of one set on one entity.
 struct ElementBlock {
   const ElementSet* set = nullptr;
-  std::vector<std::uint32_t> members;       ///< indices into the set
-  const std::vector<std::int64_t>* tags = nullptr;  ///< the set's element tags, by index
+  std::vector<std::uint32_t> members;  ///< indices into the set
+  const SetTags* tags = nullptr;
 };
 
 void put_element_block(MshWords& out, const ModelRef& entity, const ElementBlock& b) {
   const ElementSet& set = *b.set;
   out.i32(entity.dim).i32(entity.tag).i32(set.type).u64(b.members.size()).line();
   for (const std::uint32_t i : b.members) {
-    out.u64(static_cast<std::uint64_t>((*b.tags)[i]));
+    out.u64(static_cast<std::uint64_t>(b.tags->of(i)));
     const std::uint32_t* v = &(*set.vertices)[std::size_t{i} * set.nodes];
     for (std::size_t k = 0; k < set.nodes; ++k) out.u64(std::uint64_t{v[k]} + 1);
     out.line();
@@ -90,7 +99,7 @@ void write_elements(const MeshData& mesh, MshWords& out) {
   const auto grouped = grouped_entities(mesh);
   const bool with_facets = facets_written(mesh, grouped);
   std::map<std::pair<ModelRef, int>, ElementBlock> blocks;
-  std::vector<std::vector<std::int64_t>> tags(sets.size());  // 1, 2, ... over the written elements, in set order
+  std::vector<SetTags> tags(sets.size());
   std::int64_t count = 0;
   for (std::size_t s = 0; s < sets.size(); ++s) {
     const ElementSet& set = sets[s];
@@ -100,9 +109,14 @@ void write_elements(const MeshData& mesh, MshWords& out) {
       if (set.dim() == mesh.dim - 1) return with_facets;
       return grouped.empty() || grouped.contains(classes[i]);
     };
-    tags[s].assign(classes.size(), 0);
-    for (std::size_t i = 0; i < classes.size(); ++i)
-      if (written(i)) tags[s][i] = ++count;
+    if (set.dim() >= mesh.dim - 1) {
+      tags[s].first = count + 1;
+      if (written(0)) count += static_cast<std::int64_t>(classes.size());
+    } else {
+      tags[s].each.assign(classes.size(), 0);
+      for (std::size_t i = 0; i < classes.size(); ++i)
+        if (written(i)) tags[s].each[i] = ++count;
+    }
     for (auto& [ref, members] : blocks_by<ModelRef>(classes.size(), [&](std::size_t i) { return classes[i]; }, written))
       blocks[{ref, set.type}] = ElementBlock{&set, std::move(members), &tags[s]};
   }
