@@ -94,7 +94,7 @@ MeshData detail::checked_mesh_data(MeshData mesh, const std::filesystem::path& f
   r.reoriented_cells = reorient_cells(mesh);
   r.all_reoriented = r.reoriented_cells == mesh.cell_count();
   const auto cell_facets = cell_facets_by_key(mesh);  // for every facet check and inference
-  check_cell_structure(mesh, cell_facets, file);
+  r.faces = check_cell_structure(mesh, cell_facets, file);
   if (merge_copies) {
     const FacetCopies copies = merge_facet_copies(mesh, cell_facets, file);
     r.merged_facet_copies = copies.dropped;
@@ -110,7 +110,6 @@ MeshData detail::checked_mesh_data(MeshData mesh, const std::filesystem::path& f
   check_arrays(mesh, file);
   check_facets_and_classification(mesh, cell_facets, file);
   r.regions = count_dimension(mesh, mesh.dim);
-  for_each_key_run(cell_facets, [&](std::size_t, std::size_t) { ++r.faces; });
   if (report) *report = r;
   return mesh;
 }

@@ -98,8 +98,10 @@ void check_cells(const MeshData& mesh, const CellFacets& cell_facets, const std:
   check_duplicates(mesh, cell_facets, file);
 }
 
-void check_facet_sharing(const CellFacets& cf, int dim, const std::filesystem::path& file) {
+std::size_t check_facet_sharing(const CellFacets& cf, int dim, const std::filesystem::path& file) {
+  std::size_t facets = 0;
   for_each_key_run(cf, [&](std::size_t first, std::size_t last) {
+    ++facets;
     if (last - first <= 2) return;
     std::string cells;
     for (std::size_t i = first; i < last; ++i) cells += (i > first ? ", " : "") + std::to_string(cf[i].cell);
@@ -107,6 +109,7 @@ void check_facet_sharing(const CellFacets& cf, int dim, const std::filesystem::p
                                   std::to_string(last - first) + " cells (" + cells +
                                   "); at most two cells may share a facet");
   });
+  return facets;
 }
 
 void check_listed_facets(const MeshData& mesh, const CellFacets& cf, const std::filesystem::path& file) {

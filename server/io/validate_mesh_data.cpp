@@ -10,10 +10,10 @@ void detail::check_arrays(const MeshData& mesh, const std::filesystem::path& fil
   check_coordinates(mesh, file);
 }
 
-void detail::check_cell_structure(const MeshData& mesh, const CellFacets& cell_facets,
-                                  const std::filesystem::path& file) {
+std::size_t detail::check_cell_structure(const MeshData& mesh, const CellFacets& cell_facets,
+                                         const std::filesystem::path& file) {
   check_cells(mesh, cell_facets, file);
-  check_facet_sharing(cell_facets, mesh.dim, file);
+  return check_facet_sharing(cell_facets, mesh.dim, file);
 }
 
 void detail::check_facets_and_classification(const MeshData& mesh, const CellFacets& cell_facets,

@@ -28,8 +28,9 @@ MeshData checked_mesh_data(MeshData mesh, const std::filesystem::path& file, Rea
 void check_arrays(const MeshData& mesh, const std::filesystem::path& file);
 /// check_cells, check_facet_sharing: they read the cells and vertices alone. The facet
 /// checks take cell_facets_by_key(mesh), made once for both (it sorts every cell facet).
-void check_cell_structure(const MeshData& mesh, const CellFacets& cell_facets,
-                          const std::filesystem::path& file);
+/// Returns the number of distinct facets of the cells, which the sharing check counts.
+std::size_t check_cell_structure(const MeshData& mesh, const CellFacets& cell_facets,
+                                 const std::filesystem::path& file);
 /// check_listed_facets, check_classification.
 void check_facets_and_classification(const MeshData& mesh, const CellFacets& cell_facets,
                                      const std::filesystem::path& file);
@@ -43,8 +44,8 @@ void check_coordinates(const MeshData& mesh, const std::filesystem::path& file);
 /// No flat cell, no inverted cell, no two cells on the same vertex set (found among the
 /// cells of one facet in cell_facets_by_key(mesh)).
 void check_cells(const MeshData& mesh, const CellFacets& cell_facets, const std::filesystem::path& file);
-/// No facet on more than two cells.
-void check_facet_sharing(const CellFacets& cell_facets, int dim, const std::filesystem::path& file);
+/// No facet on more than two cells; returns the number of distinct facets.
+std::size_t check_facet_sharing(const CellFacets& cell_facets, int dim, const std::filesystem::path& file);
 /// Listed facets are faces of cells, listed once; every boundary/interface facet is listed.
 void check_listed_facets(const MeshData& mesh, const CellFacets& cell_facets,
                          const std::filesystem::path& file);
