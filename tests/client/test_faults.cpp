@@ -18,6 +18,8 @@
 #include <iostream>
 #include <random>
 #include <regex>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -213,9 +215,17 @@ TEST(Faults, AHundredClientsInARowLeaveTheServersMemoryFlat) {
   // it, whether or not anything leaks. With the defaults the resident size follows what is
   // live: flat to ~0.1 MiB over 300 clients, and up ~0.45 MiB over these 90 with gmsh started
   // again for each client (~5 KiB a client, gmsh's own leak; the server now keeps it started).
-  setenv("MESHSWAP_MALLOC_DEFAULTS", "1", 1);
+  // glibc's thresholds pinned too: by default the bar for mapping a block on its own rises to
+  // the largest block freed, so the writer's 1 MiB buffer moves into the heap after the first
+  // client and the heap's top then holds it or gives it back as neighbours come and go: a
+  // ~1.1 MiB step in the resident size that stayed for 40 clients on one run. Pinned (which
+  // also stops the bar moving), a block over 128 KiB is mapped and unmapped on its own and a
+  // free top over 128 KiB goes back, so what stays resident is what is live.
+  const std::vector<std::pair<const char*, const char*>> malloc_settings{
+      {"MESHSWAP_MALLOC_DEFAULTS", "1"}, {"MALLOC_MMAP_THRESHOLD_", "131072"}, {"MALLOC_TRIM_THRESHOLD_", "131072"}};
+  for (const auto& [name, value] : malloc_settings) setenv(name, value, 1);
   Server server(dir, "unix:" + (dir / "server.sock").string());
-  unsetenv("MESHSWAP_MALLOC_DEFAULTS");
+  for (const auto& [name, value] : malloc_settings) unsetenv(name);
   ASSERT_TRUE(server.listening()) << server.said;
   const long at_start = server.rss_kib();
   std::map<int, long> rss;
