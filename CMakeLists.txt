@@ -21,6 +21,11 @@ include(Sanitizers)
 include(Dependencies)
 include(MeshswapGlue)
 
+# The plugins (server/gmsh) are found as shared libraries are, on each program's runpath: the
+# build tree's lib/ while built, PREFIX/LIBDIR/meshswap once installed (cmake/Package.cmake).
+set(MESHSWAP_PLUGIN_DIR ${CMAKE_BINARY_DIR}/lib)
+list(APPEND CMAKE_BUILD_RPATH ${MESHSWAP_PLUGIN_DIR})
+
 # One-way layering (see DESIGN.md): swap <- server <- client; tests and bench tie them.
 add_subdirectory(swap)
 add_subdirectory(generated)

@@ -22,7 +22,6 @@
 #include "io/file_access.hpp"
 #include "io/file_structure.hpp"
 #include "io/gmsh_model.hpp"
-#include "io/gmsh_session.hpp"
 #include "io/mesh_io.hpp"
 #include "io/validate_steps.hpp"
 #include "io/vtk_reader.hpp"
@@ -60,7 +59,6 @@ io::MeshData parsed(const std::filesystem::path& file, std::string_view bytes) {
     const Phase p("parse", size);
     return (format == FileFormat::Vtk ? read_vtk(bytes, file) : read_vtu(bytes, file)).mesh;
   }
-  const io::GmshSession session;
   std::optional<GmshModel> model;
   {
     const Phase p("parse", size);

@@ -6,6 +6,7 @@
 #include "cli_args.hpp"
 #include "commands.hpp"
 #include "db/error.hpp"
+#include "io/gmsh_session.hpp"
 #include "io/mesh_file_error.hpp"
 #include "remote_run.hpp"
 #include "runtime/api_error.hpp"
@@ -38,6 +39,9 @@ int exit_code_of_failure(std::string_view program, bool say_it) {
   } catch (const ServerUnreachable& e) {
     say(e.what());
     return kServerGone;
+  } catch (const io::GmshUnavailable& e) {  // an installation without gmsh's plugin or libraries
+    say(std::string("gmsh is needed here, and ") + e.what());
+    return kInternalError;
   } catch (const std::exception& e) {
     say(std::string("internal error: ") + e.what());
     return kInternalError;

@@ -7,6 +7,12 @@
 include(CMakePackageConfigHelpers)
 
 install(TARGETS meshswap meshswap-server RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# gmsh's plugin (server/gmsh) in LIBDIR/meshswap, found from the programs by a runpath relative
+# to them, so that the installed tree may be moved whole.
+set(meshswap_plugin_install_dir ${CMAKE_INSTALL_LIBDIR}/meshswap)
+install(TARGETS meshswap_gmsh_calls LIBRARY DESTINATION ${meshswap_plugin_install_dir})
+file(RELATIVE_PATH meshswap_bin_to_plugins /prefix/${CMAKE_INSTALL_BINDIR} /prefix/${meshswap_plugin_install_dir})
+set_target_properties(meshswap meshswap-server PROPERTIES INSTALL_RPATH "$ORIGIN/${meshswap_bin_to_plugins}")
 # meshswap_warnings rides along: our static libraries name it (link-only) in their interface.
 install(TARGETS meshswap_geometry meshswap_quality meshswap_swap meshswap_glue_runtime meshswap_idl meshswap_warnings
   EXPORT meshswapTargets

@@ -11,6 +11,6 @@ add_library(meshswap_gen STATIC
   tet_split_mesh.cpp
 )
 target_include_directories(meshswap_gen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(meshswap_gen PUBLIC meshswap_geometry meshswap_io PRIVATE meshswap_gmsh meshswap_warnings)
+target_link_libraries(meshswap_gen PUBLIC meshswap_geometry meshswap_io PRIVATE meshswap_warnings)
 # FaceSides' error bound (face_sides.hpp) needs every floating-point operation rounded on its own.
 target_compile_options(meshswap_gen PRIVATE -ffp-contract=off)

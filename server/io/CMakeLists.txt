@@ -1,5 +1,7 @@
-# server/io: mesh files <-> MeshData (reading through gmsh or our own VTK readers, writing with our own writers).
+# server/io: mesh files <-> MeshData (reading with our own readers or, for the rest, gmsh through
+# its plugin (gmsh_calls.hpp); writing with our own writers).
 add_library(meshswap_io STATIC
+  gmsh_calls.cpp
   gmsh_session.cpp
   mesh_file_error.cpp
   # reading
@@ -50,4 +52,7 @@ target_include_directories(meshswap_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # expat: the .vtu reader's XML; zlib: its compressed arrays.
 find_package(EXPAT REQUIRED)
 find_package(ZLIB REQUIRED)
-target_link_libraries(meshswap_io PUBLIC meshswap_geometry PRIVATE meshswap_gmsh meshswap_warnings EXPAT::EXPAT ZLIB::ZLIB)
+target_link_libraries(meshswap_io PUBLIC meshswap_geometry ${CMAKE_DL_LIBS} PRIVATE meshswap_warnings EXPAT::EXPAT ZLIB::ZLIB)
+# gmsh is the plugin's (server/gmsh), loaded by its file name on the runpath.
+target_compile_definitions(meshswap_io PRIVATE MESHSWAP_GMSH_CALLS_PLUGIN="$<TARGET_FILE_NAME:meshswap_gmsh_calls>")
+add_dependencies(meshswap_io meshswap_gmsh_calls)

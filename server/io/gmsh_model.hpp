@@ -35,13 +35,12 @@ struct GmshModel {
 };
 
 /// Opens `file` with gmsh and copies its model out; MeshFileError with gmsh's logged reason
-/// if gmsh fails. Holds a GmshSession and clears gmsh's models before and after.
+/// if gmsh fails or cannot be loaded. Holds a GmshSession and clears gmsh's models before
+/// and after.
 GmshModel load_with_gmsh(const std::filesystem::path& file);
 
-/// Copies gmsh's current model out (the caller holds a GmshSession).
-GmshModel copy_current_model();
-
-/// gmsh's node count for an element type (0 if unknown); needs a GmshSession.
+/// gmsh's node count for an element type (0 if unknown): from element_types.hpp for the
+/// types it lists, else from gmsh (loaded then, holding a GmshSession for the call).
 int gmsh_nodes_per_type(int type);
 
 /// The MeshData the model describes, before any check beyond element types and node

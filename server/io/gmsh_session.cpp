@@ -1,6 +1,8 @@
 #include "io/gmsh_session.hpp"
 
-#include <gmsh.h>
+#include <string>
+
+#include "io/gmsh_calls.hpp"
 
 namespace meshswap::io {
 namespace {
@@ -8,17 +10,19 @@ int open_sessions = 0;
 }
 
 GmshSession::GmshSession() {
-  if (open_sessions++ == 0) {
-    gmsh::initialize(0, nullptr, /*readConfigFiles=*/false);
-    gmsh::option::setNumber("General.Terminal", 0);  // gmsh prints nothing of its own
-    gmsh::option::setNumber("General.Verbosity", 1); // errors only, into the logger
+  if (open_sessions > 0) {
+    ++open_sessions;
+    return;
   }
+  std::string reason;
+  if (!detail::gmsh_calls().initialize(&reason)) throw GmshUnavailable("gmsh could not be started: " + reason);
+  open_sessions = 1;
 }
 
 GmshSession::~GmshSession() {
-  if (--open_sessions == 0) gmsh::finalize();
+  if (--open_sessions == 0) detail::gmsh_calls().finalize();
 }
 
-void GmshSession::clear_models() { gmsh::clear(); }
+void GmshSession::clear_models() { detail::gmsh_calls().clear_models(); }
 
 }  // namespace meshswap::io

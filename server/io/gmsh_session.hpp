@@ -1,8 +1,17 @@
 #pragma once
 // GmshSession: gmsh's API is one global state. Every use of it (reading files, generating
-// meshes) holds a GmshSession for its duration; the first one initializes gmsh quietly, the
-// last one finalizes it. Not thread-safe: gmsh itself is not.
+// meshes) holds a GmshSession for its duration; the first one loads gmsh (gmsh_calls.hpp)
+// and initializes it quietly, the last one finalizes it. The first throws GmshUnavailable if
+// gmsh cannot be loaded or started. Not thread-safe: gmsh itself is not.
+#include <stdexcept>
+
 namespace meshswap::io {
+
+/// gmsh is needed and cannot be loaded (its plugin or gmsh's libraries are missing) or started.
+class GmshUnavailable : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 class GmshSession {
  public:

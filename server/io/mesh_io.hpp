@@ -21,6 +21,7 @@
 #include <string>
 #include <string_view>
 
+#include "io/gmsh_shape.hpp"
 #include "io/infer_classification.hpp"
 #include "io/mesh_data.hpp"
 #include "io/mesh_file_error.hpp"
@@ -69,13 +70,16 @@ struct ReadReport {
 /// lines, model entities and physical groups by (dim, tag), a group's entity tags increasing.
 /// Vertex and cell numbers in messages are 0-based positions in the MeshData (for .msh
 /// files: in increasing order of node/element tag).
-/// Uses gmsh's global state (see GmshSession): not thread-safe, and clears gmsh's models.
+/// A file our own readers do not take (.msh 2.2, .mesh, an unusual .msh 4.1) is read by gmsh,
+/// loaded then (io/gmsh_calls.hpp): that uses gmsh's global state (see GmshSession), which is
+/// not thread-safe, and clears gmsh's models.
 MeshData read_mesh(const std::filesystem::path& file, ReadReport* report = nullptr);
 
-/// The model gmsh holds now (one the caller built and meshed, holding a GmshSession) as
-/// read_mesh would return it from a .msh file, with the same checks; `label` names it in
-/// messages. Does not clear gmsh's models.
-MeshData mesh_from_gmsh_model(const std::string& label, ReadReport* report = nullptr);
+/// The shape meshed by gmsh (gmsh_shape.hpp), as read_mesh would return it from a .msh file
+/// of that mesh, with the same checks; `label` names it in messages. Loads gmsh
+/// (io/gmsh_calls.hpp); throws std::runtime_error if gmsh cannot be loaded or fails. Uses
+/// gmsh's global state: not thread-safe.
+MeshData mesh_gmsh_shape(const GmshShape& shape, const std::string& label, ReadReport* report = nullptr);
 
 /// A mesh made in memory (e.g. from arrays of points and cells) as read_mesh would return it
 /// from a file: the same checks, re-orientation of inverted cells and, when no facet is

@@ -7,7 +7,6 @@
 #include "io/file_access.hpp"
 #include "io/file_structure.hpp"
 #include "io/gmsh_model.hpp"
-#include "io/gmsh_session.hpp"
 #include "io/mesh_file_error.hpp"
 #include "io/msh_parts.hpp"
 
@@ -83,9 +82,8 @@ MshPart read_msh_part(const std::filesystem::path& file) {
   GmshModel model;
   {
     const FileBytes bytes = read_file_bytes(file);
-    const GmshSession session;
     std::optional<MshPartitions> partitions;
-    auto collected = read_msh_structure(bytes, file, [](int type) { return gmsh_nodes_per_type(type); }, &partitions);
+    auto collected = read_msh_structure(bytes, file, gmsh_nodes_per_type, &partitions);
     if (!partitions || partitions->parts < 1)
       throw MeshFileError(file, "not a part of a partitioned mesh (it has no $PartitionedEntities section of .msh 4.1)");
     if (partitions->ghosts != 0)

@@ -13,7 +13,6 @@
 #include "io/file_access.hpp"
 #include "io/file_structure.hpp"
 #include "io/gmsh_model.hpp"
-#include "io/gmsh_session.hpp"
 #include "io/infer_steps.hpp"
 #include "io/mesh_io.hpp"
 #include "io/text_scanner.hpp"
@@ -118,12 +117,8 @@ MeshData read_mesh(const std::filesystem::path& file, ReadReport* report) {
   const FileFormat format = format_of(file);
   const FileBytes bytes = read_file_bytes(file);
   if (format == FileFormat::Vtk || format == FileFormat::Vtu) return read_vtk_mesh(format, bytes, file, report);
-  MeshData mesh;
-  {
-    const GmshSession session;
-    auto model = check_structure(format, bytes, file);
-    mesh = to_mesh_data(model ? std::move(*model) : load_with_gmsh(file), format, file);
-  }
+  auto model = check_structure(format, bytes, file);
+  MeshData mesh = to_mesh_data(model ? std::move(*model) : load_with_gmsh(file), format, file);
   mesh = checked_mesh_data(std::move(mesh), file, report, format == FileFormat::Medit);
   if (report && format == FileFormat::Msh) std::tie(report->msh_version, report->msh_binary) = msh_format(bytes);
   return mesh;
@@ -131,11 +126,6 @@ MeshData read_mesh(const std::filesystem::path& file, ReadReport* report) {
 
 MeshData checked_mesh(MeshData mesh, const std::string& label, ReadReport* report) {
   return checked_mesh_data(std::move(mesh), label, report);
-}
-
-MeshData mesh_from_gmsh_model(const std::string& label, ReadReport* report) {
-  const GmshSession session;
-  return checked_mesh_data(to_mesh_data(copy_current_model(), FileFormat::Msh, label), label, report);
 }
 
 }  // namespace meshswap::io

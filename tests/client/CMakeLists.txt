@@ -47,3 +47,8 @@ meshswap_test(test_output_format test_output_format.cpp)
 target_link_libraries(test_output_format PRIVATE meshswap_io)
 target_compile_definitions(test_output_format PRIVATE MESHSWAP_BINARY="$<TARGET_FILE:meshswap>")
 add_dependencies(test_output_format meshswap meshswap-server)
+
+# gmsh loaded only by the runs that need it, and a clear error when its plugin is missing.
+meshswap_test(test_gmsh_loading test_gmsh_loading.cpp)
+target_compile_definitions(test_gmsh_loading PRIVATE MESHSWAP_BINARY="$<TARGET_FILE:meshswap>")
+add_dependencies(test_gmsh_loading meshswap)

@@ -26,6 +26,15 @@ vertices=$(sed -E 's/.* ([0-9]+) vertices.*/\1/' <<<"$stats")
 tets=$(sed -E 's/.* ([0-9]+) tetrahedra.*/\1/' <<<"$stats")
 [ "$counts" = "vertices $vertices tetrahedra $tets" ] || { echo "meshswap stats says: $stats" >&2; exit 1; }
 
+# The installed programs find gmsh's plugin: a shape meshed by gmsh, and a .msh 2.2 file (gmsh
+# reads those) read by the program and by the server, with the same counts.
+"$bin/meshswap" generate hole "$work/hole.msh" >/dev/null
+"$bin/meshswap" swap "$work/cube.msh" "$work/cube22.msh" --format msh22 >/dev/null
+stats22=$("$bin/meshswap" stats "$work/cube22.msh" 2>/dev/null | head -1)
+counts22=$("$work/build/glue_client" "unix:$work/server.sock" "$work/cube22.msh")
+[ "$counts22" = "vertices $(sed -E 's/.* ([0-9]+) vertices.*/\1/' <<<"$stats22") tetrahedra $(sed -E 's/.* ([0-9]+) tetrahedra.*/\1/' <<<"$stats22")" ] ||
+  { echo "the installed server read the .msh 2.2 file as: $counts22; meshswap stats: $stats22" >&2; exit 1; }
+
 # The Python package of the installed tree imports and swaps.
 if [ "$python" = --python ]; then
   site=$(find "$work/prefix" -path '*dist-packages/meshswap/__init__.py' -printf '%h\n' | head -1)

@@ -7,6 +7,8 @@
 #include <cstring>
 #include <numeric>
 
+#include "io/element_types.hpp"
+#include "io/gmsh_model.hpp"
 #include "io/gmsh_session.hpp"
 #include "io/mesh_io.hpp"
 #include "io_test_support.hpp"
@@ -165,6 +167,21 @@ TEST(IoGmshFiles, PlanarSurfaceMeshIs2D) {
   EXPECT_EQ(m.dim, 2);
   expect_matches(m, truth, false);
   EXPECT_EQ(std::count_if(m.model.begin(), m.model.end(), [](auto& e) { return e.ref.dim == 1; }), 4);
+}
+
+// The node counts read_mesh takes without gmsh (element_types.hpp) are gmsh's own.
+TEST(IoGmshFiles, TheElementTypesReadWithoutGmshHaveGmshsNodeCounts) {
+  const GmshSession session;
+  for (int type = 1; type < static_cast<int>(detail::kMshNodesPerType.size()); ++type) {
+    std::string name;
+    int dim = 0, order = 0, nodes = 0, primary = 0;
+    std::vector<double> local;
+    gmsh::model::mesh::getElementProperties(type, name, dim, order, nodes, local, primary);
+    EXPECT_EQ(detail::listed_nodes_per_type(type), nodes) << "type " << type << " (" << name << ")";
+  }
+  EXPECT_EQ(detail::listed_nodes_per_type(0), 0);
+  EXPECT_EQ(detail::listed_nodes_per_type(92), 0) << "a type not listed is gmsh's to give";
+  EXPECT_EQ(detail::gmsh_nodes_per_type(92), 64) << "gmsh's third-order hexahedron, through the plugin";
 }
 
 }  // namespace
