@@ -26,3 +26,8 @@ set_target_properties(bench_support PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJEC
 add_executable(meshswap-read-phases read_phases.cpp)
 target_link_libraries(meshswap-read-phases PRIVATE meshswap_cli meshswap_warnings)
 set_target_properties(meshswap-read-phases PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/client)
+
+# gmsh's own reader and writer, timed as meshswap-read-phases times ours (bench/io_throughput.sh).
+add_executable(meshswap-gmsh-io-times gmsh_io_times.cpp)
+target_link_libraries(meshswap-gmsh-io-times PRIVATE meshswap_gmsh meshswap_warnings)
+set_target_properties(meshswap-gmsh-io-times PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/client)

@@ -100,8 +100,14 @@ int serve(const Options& options) {
   // gmsh stays initialized while the server runs. Each client's file is read in a session of
   // its own, and a session that initialized gmsh and finalized it again would cost the server
   // ~7 KiB a client for good (gmsh's own start leaks, and glibc's setenv keeps every string
-  // gmsh sets). The sessions nested in this one clear gmsh's models as they end.
-  const io::GmshSession gmsh_while_serving;
+  // gmsh sets). The sessions nested in this one clear gmsh's models as they end. Without
+  // gmsh (its plugin missing) the server serves what needs none and refuses the rest.
+  std::optional<io::GmshSession> gmsh_while_serving;
+  try {
+    gmsh_while_serving.emplace();
+  } catch (const io::GmshUnavailable& e) {
+    std::cerr << "meshswap-server: " << e.what() << "; files that gmsh would read are refused" << std::endl;
+  }
   const service::Address address = service::parse_address(options.listen);
   auto shared = load_shared(options.mesh);
   if (address.kind == service::Address::Kind::unix_socket) service::clear_stale_socket(address.path);

@@ -51,4 +51,4 @@ add_dependencies(test_output_format meshswap meshswap-server)
 # gmsh loaded only by the runs that need it, and a clear error when its plugin is missing.
 meshswap_test(test_gmsh_loading test_gmsh_loading.cpp)
 target_compile_definitions(test_gmsh_loading PRIVATE MESHSWAP_BINARY="$<TARGET_FILE:meshswap>")
-add_dependencies(test_gmsh_loading meshswap)
+add_dependencies(test_gmsh_loading meshswap meshswap-server)

@@ -55,6 +55,17 @@ TEST_F(GmshLoading, WithoutThePluginWhatNeedsGmshIsAClearErrorAndTheRestRuns) {
   const CliResult ours = run_cli("swap '" + cube41.string() + "' '" + out.string() + "'", without);
   EXPECT_EQ(ours.exit_code, 0) << "a .msh 4.1 file needs no gmsh: " << ours.err;
   EXPECT_TRUE(std::filesystem::exists(out));
+  std::filesystem::remove(out);
+
+  // The server starts without gmsh, says so, and refuses only what gmsh would read.
+  const std::string remote = "' --linkage remote --spawn-server";
+  const CliResult served22 = run_cli("swap '" + cube22.string() + "' '" + out.string() + remote, without);
+  EXPECT_EQ(served22.exit_code, 3) << served22.err;
+  EXPECT_NE(served22.err.find("could not be loaded"), std::string::npos) << served22.err;
+  EXPECT_FALSE(std::filesystem::exists(out)) << "nothing written";
+  const CliResult served41 = run_cli("swap '" + cube41.string() + "' '" + out.string() + remote, without);
+  EXPECT_EQ(served41.exit_code, 0) << served41.err;
+  EXPECT_TRUE(std::filesystem::exists(out));
 }
 
 }  // namespace
