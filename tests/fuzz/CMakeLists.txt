@@ -58,4 +58,4 @@ target_link_libraries(fuzz_rpc_wire PRIVATE meshswap_fuzz_fixture)
 # Not a fuzz target: writes the seed corpora (run by hand; its output is committed).
 add_executable(fuzz_seeds fuzz_seeds.cpp)
 find_package(ZLIB REQUIRED)  # the .vtu seeds' zlib arrays (vtu_test_writer.hpp)
-target_link_libraries(fuzz_seeds PRIVATE meshswap_fuzz_fixture meshswap_warnings ZLIB::ZLIB)
+target_link_libraries(fuzz_seeds PRIVATE meshswap_fuzz_fixture meshswap_gmsh meshswap_warnings ZLIB::ZLIB)  # gmsh: it rewrites seeds with gmsh
