@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstring>
 #include <filesystem>
+#include <future>
 #include <iostream>
 #include <optional>
 
@@ -121,6 +122,18 @@ ProgressReport terminal_progress() {
   };
 }
 
+/// The result measured (`measure`) on a second thread while its file is validated and
+/// written: both only read the mesh. The write's error is the one said (the measuring thread
+/// is waited for either way).
+template <typename Measure>
+MeshStats measure_while_writing(const io::MeshData& swapped, const std::string& out, io::OutputFormat format,
+                                Measure measure) {
+  show_step("measuring the result and writing " + out);
+  auto stats = std::async(std::launch::async, measure);
+  io::write_mesh(swapped, out, format);
+  return stats.get();
+}
+
 }  // namespace
 
 int run_swap(int argc, char** argv) {
@@ -175,14 +188,13 @@ int run_swap(int argc, char** argv) {
   io::check_output_format(out, format.value_or(io::OutputFormat::by_extension));  // before any work
   const quality::Statistics statistics = statistics_option(args);
   show_step("reading " + in);
-  LoadedMesh loaded = load_mesh(in);
+  MeasuredMesh loaded = load_and_measure(in, statistics);
   clear_step();
   std::cerr << describe_read_report(in, loaded.report);
   if (!format) format = default_output_format(out, loaded.report);
   target.dim = loaded.db.dim();
   if (*format != io::OutputFormat::by_extension) target.save_options = std::string("format=") + io::output_format_name(*format);
-  show_step("measuring " + in);
-  const MeshStats before = compute_stats(loaded.db, statistics);
+  const MeshStats before = std::move(loaded.stats);
   SwapRun run;
   MeshStats after;
   if (in_cgal && *linkage != Linkage::remote) {
@@ -192,10 +204,8 @@ int run_swap(int argc, char** argv) {
                            : swap_in_cgal_through(data, in, *linkage, how, plan, terminal_progress());
     clear_step();
     run = std::move(swapped.run);
-    show_step("measuring the result");
-    after = compute_stats(db::from_mesh_data(swapped.swapped), swapped.swapped, statistics);
-    show_step("writing " + out);
-    io::write_mesh(swapped.swapped, out, *format);
+    after = measure_while_writing(swapped.swapped, out, *format,
+                                  [&] { return compute_stats(db::from_mesh_data(swapped.swapped), swapped.swapped, statistics); });
   } else if (*linkage == Linkage::remote) {
     run = run_remote(in, out, target, how, plan, terminal_progress());
     clear_step();
@@ -205,11 +215,9 @@ int run_swap(int argc, char** argv) {
     auto mesh = std::make_shared<api::MeshInstance>(std::move(loaded.db));
     run = run_in_process(mesh, *linkage, how, plan, terminal_progress());
     clear_step();
-    show_step("measuring the result");
     const io::MeshData swapped = db::to_mesh_data(mesh->db());
-    after = compute_stats(mesh->db(), swapped, statistics);
-    show_step("writing " + out);
-    io::write_mesh(swapped, out, *format);
+    after = measure_while_writing(swapped, out, *format,
+                                  [&] { return compute_stats(mesh->db(), swapped, statistics); });
   }
   clear_step();
   if (auto report = args.value("report")) {

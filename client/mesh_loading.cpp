@@ -1,5 +1,8 @@
 #include "mesh_loading.hpp"
 
+#include <future>
+#include <utility>
+
 #include "api/mesh_file.hpp"
 
 namespace meshswap::cli {
@@ -8,6 +11,14 @@ LoadedMesh load_mesh(const std::filesystem::path& file) {
   io::ReadReport report;
   db::MeshDb mesh = api::read_database(file, &report);
   return {std::move(mesh), report};
+}
+
+MeasuredMesh load_and_measure(const std::filesystem::path& file, quality::Statistics statistics) {
+  io::ReadReport report;
+  const io::MeshData data = io::read_mesh(file, &report);
+  auto stats = std::async(std::launch::async, [&] { return compute_stats(data, report.faces, statistics); });
+  db::MeshDb mesh = api::database_of(data, file);  // if it throws, stats' future waits for its thread
+  return {std::move(mesh), report, stats.get()};
 }
 
 std::string describe_read_report(const std::filesystem::path& file, const io::ReadReport& report) {

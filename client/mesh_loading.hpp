@@ -4,6 +4,7 @@
 
 #include "db/mesh_db.hpp"
 #include "io/mesh_io.hpp"
+#include "mesh_stats.hpp"
 
 namespace meshswap::cli {
 
@@ -15,6 +16,16 @@ struct LoadedMesh {
 /// Reads, validates and loads FILE. A file the database finds invalid after loading (which
 /// the reader's checks should have caught) is reported as a MeshFileError naming it.
 LoadedMesh load_mesh(const std::filesystem::path& file);
+
+struct MeasuredMesh {
+  db::MeshDb db;
+  io::ReadReport report;
+  MeshStats stats;  ///< of the mesh read: compute_stats(db, statistics) would give the same
+};
+
+/// load_mesh, and the mesh's statistics measured on a second thread from the arrays read
+/// while the database is built from them (both only read them).
+MeasuredMesh load_and_measure(const std::filesystem::path& file, quality::Statistics statistics);
 
 /// One line for stderr saying what the reader changed (re-oriented cells, inferred
 /// classification), or empty when it changed nothing.

@@ -1,20 +1,34 @@
 #include "api/mesh_file.hpp"
 
+#include <utility>
+
 #include "db/convert.hpp"
 #include "db/error.hpp"
 
 namespace meshswap::api {
 
-db::MeshDb read_database(const std::filesystem::path& file, io::ReadReport* report) {
-  io::MeshData data = io::read_mesh(file, report);
+namespace {
+
+// read_mesh checked every invariant of io/mesh_data.hpp, from which from_mesh_data makes a
+// valid database (its tests hold it to MeshDb::problems(), which would cost here about as
+// long as reading the file).
+template <typename Data>
+db::MeshDb checked_database(Data&& data, const std::filesystem::path& file) {
   try {
-    // read_mesh checked every invariant of io/mesh_data.hpp, from which from_mesh_data makes
-    // a valid database (its tests hold it to MeshDb::problems(), which would cost here about
-    // as long as reading the file).
-    return db::from_mesh_data(std::move(data));
+    return db::from_mesh_data(std::forward<Data>(data));
   } catch (const db::DbError& e) {
     throw io::MeshFileError(file, e.what());
   }
+}
+
+}  // namespace
+
+db::MeshDb read_database(const std::filesystem::path& file, io::ReadReport* report) {
+  return checked_database(io::read_mesh(file, report), file);
+}
+
+db::MeshDb database_of(const io::MeshData& data, const std::filesystem::path& file) {
+  return checked_database(data, file);
 }
 
 void throw_load_failure(const std::filesystem::path& file, const io::MeshFileError& e, const char* call) {

@@ -106,8 +106,8 @@ TEST(Cli, OnATerminalEachStepIsNamedAndItsLineClearedElseNothing) {
   // script(1) runs the command on a terminal of its own and copies what it shows.
   const CliResult shown = run_shell("script -qec \"" + swap + "\" /dev/null");
   ASSERT_EQ(shown.exit_code, 0) << shown.err;
-  for (const std::string& step : std::vector<std::string>{"reading " + in.string() + "...", "measuring the result...",
-                                                           "writing " + out.string() + "..."})
+  for (const std::string& step :
+       std::vector<std::string>{"reading " + in.string() + "...", "measuring the result and writing " + out.string() + "..."})
     EXPECT_NE(shown.out.find("\r\033[K" + step), std::string::npos) << step << " in " << shown.out;
   EXPECT_NE(shown.out.find("...\r\033[K" + in.string() + " -> "), std::string::npos) << "cleared before the result";
   const CliResult piped = run_cli("swap '" + in.string() + "' '" + out.string() + "'");
