@@ -169,10 +169,24 @@ TEST(IoGmshFiles, PlanarSurfaceMeshIs2D) {
   EXPECT_EQ(std::count_if(m.model.begin(), m.model.end(), [](auto& e) { return e.ref.dim == 1; }), 4);
 }
 
+// gmsh 4.8 builds a prism's basis with new[] and frees it with delete: AddressSanitizer stops
+// the process there (alloc-dealloc-mismatch). The sanitized build leaves the prisms' counts
+// (types 6, 13, 18) to the release build's run of this test.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAsan = true;
+#elif defined(__has_feature)
+constexpr bool kAsan = __has_feature(address_sanitizer);
+#else
+constexpr bool kAsan = false;
+#endif
+
+bool is_prism(int type) { return type == 6 || type == 13 || type == 18; }
+
 // The node counts read_mesh takes without gmsh (element_types.hpp) are gmsh's own.
 TEST(IoGmshFiles, TheElementTypesReadWithoutGmshHaveGmshsNodeCounts) {
   const GmshSession session;
   for (int type = 1; type < static_cast<int>(detail::kMshNodesPerType.size()); ++type) {
+    if (kAsan && is_prism(type)) continue;
     std::string name;
     int dim = 0, order = 0, nodes = 0, primary = 0;
     std::vector<double> local;
