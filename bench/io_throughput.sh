@@ -15,7 +15,8 @@
 #                 (.msh 2.2 and .mesh by gmsh, through our plugin, after our structure check)
 #   ours checked  ... + mesh data + checks: what `meshswap` has read when its swap starts
 #   gmsh read     meshswap-gmsh-io-times: gmsh::open, the mesh in gmsh's memory
-#   ours write    meshswap-read-phases' write (its validation included)
+#   ours write    meshswap-read-phases' write: the writer itself
+#   ours checked write  ... + validate: with the validation every write makes first
 #   gmsh write    gmsh::write of the mesh gmsh read from the msh41-binary file
 # "-" where gmsh reads or writes no such file (.vtu; .vtk of version 5.1, which we write).
 set -euo pipefail
@@ -45,8 +46,8 @@ phase_time() {
 }
 rate() { awk -v b="$1" -v s="$2" 'BEGIN { if (s > 0) printf "%.0f", b / s / 1e6; else print "-" }'; }
 
-echo "| tets | format | MB | ours read | ours checked | gmsh read | ours write | gmsh write |"
-echo "|---:|---|---:|---:|---:|---:|---:|---:|"
+echo "| tets | format | MB | ours read | ours checked | gmsh read | ours write | ours checked write | gmsh write |"
+echo "|---:|---|---:|---:|---:|---:|---:|---:|---:|"
 for points in "${sizes[@]}"; do
   grid=$out/grid-$points.msh
   [[ -f $grid ]] || "$bin/meshswap" generate random-cube "$grid" --points "$points" --layout grid >/dev/null
@@ -61,13 +62,15 @@ for points in "${sizes[@]}"; do
     read=$("$bin/meshswap-read-phases" "$file")
     ours_read=$(rate "$bytes" "$(phase_time "$read" bytes parse gmsh)")
     ours_checked=$(rate "$bytes" "$(phase_time "$read" bytes parse gmsh "mesh data" checks)")
-    ours_write=$(rate "$bytes" "$(phase_time "${written[$f]}" write)")
+    write_s=$(phase_time "${written[$f]}" write) validate_s=$(phase_time "${written[$f]}" validate)
+    ours_write=$(rate "$bytes" "$write_s")
+    ours_checked_write=$(rate "$bytes" "$(awk -v w="$write_s" -v v="$validate_s" 'BEGIN { print w + v }')")
     gmsh_read=- gmsh_write=-
     if g=$("$bin/meshswap-gmsh-io-times" "$file" 2>/dev/null); then gmsh_read=$(rate "$bytes" "$(phase_time "$g" read)"); fi
     if [[ $f != vtu ]]; then
       g=$("$bin/meshswap-gmsh-io-times" "$out/grid-$points-msh41-binary.msh" "$out/gmsh-$points-$f.$(ext "$f")" "$f")
       gmsh_write=$(rate "$(stat -c %s "$out/gmsh-$points-$f.$(ext "$f")")" "$(phase_time "$g" write)")
     fi
-    echo "| $tets | $f | $(awk -v b="$bytes" 'BEGIN { printf "%.1f", b / 1e6 }') | $ours_read | $ours_checked | $gmsh_read | $ours_write | $gmsh_write |"
+    echo "| $tets | $f | $(awk -v b="$bytes" 'BEGIN { printf "%.1f", b / 1e6 }') | $ours_read | $ours_checked | $gmsh_read | $ours_write | $ours_checked_write | $gmsh_write |"
   done
 done

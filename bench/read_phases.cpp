@@ -11,7 +11,8 @@
 //   stats      the quality table (compute_stats)
 //   dump       MeshDb -> MeshData, as before a write
 //   validate   the check every write makes first (validate_mesh_data)
-//   write      OUT in its format or FORMAT (msh41-binary, ...), if given, its validation included
+//   write      OUT in its format or FORMAT (msh41-binary, ...), if given: the writer alone (write_mesh
+//              is validate, then this)
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -26,6 +27,7 @@
 #include "io/validate_steps.hpp"
 #include "io/vtk_reader.hpp"
 #include "io/vtu_reader.hpp"
+#include "io/writers.hpp"
 #include "mesh_stats.hpp"
 
 namespace {
@@ -124,7 +126,7 @@ int main(int argc, char** argv) {
     }
     if (argc >= 3) {
       const Phase p("write");
-      io::write_mesh(out, argv[2], *format);
+      io::detail::write_valid_mesh(out, argv[2], *format);  // the validate step above is write_mesh's check
     }
     if (argc >= 3) std::printf("written    %.1f MB\n", static_cast<double>(std::filesystem::file_size(argv[2])) / 1e6);
   } catch (const std::exception& e) {

@@ -59,13 +59,8 @@ std::string output_format_names() {
   return out;
 }
 
-void write_mesh(const MeshData& mesh, const std::filesystem::path& file, OutputFormat format) {
+void detail::write_valid_mesh(const MeshData& mesh, const std::filesystem::path& file, OutputFormat format) {
   const OutputFormat chosen = format_for(format, file);
-  try {
-    validate_mesh_data(mesh, file);
-  } catch (const MeshFileError& e) {
-    throw MeshFileError(file, "refusing to write an invalid mesh: " + e.reason());
-  }
   detail::OutputFile out(file);
   switch (chosen) {
     case OutputFormat::by_extension:
@@ -77,6 +72,16 @@ void write_mesh(const MeshData& mesh, const std::filesystem::path& file, OutputF
     case OutputFormat::medit: detail::write_medit(mesh, out); break;
   }
   out.commit();
+}
+
+void write_mesh(const MeshData& mesh, const std::filesystem::path& file, OutputFormat format) {
+  format_for(format, file);  // an unknown extension is refused before the validation's work
+  try {
+    validate_mesh_data(mesh, file);
+  } catch (const MeshFileError& e) {
+    throw MeshFileError(file, "refusing to write an invalid mesh: " + e.reason());
+  }
+  detail::write_valid_mesh(mesh, file, format);
 }
 
 void write_mesh(const MeshData& mesh, const std::filesystem::path& file) {

@@ -7,9 +7,11 @@
 #include <limits>
 #include <map>
 #include <cstdint>
+#include <filesystem>
 #include <vector>
 
 #include "io/mesh_data.hpp"
+#include "io/mesh_io.hpp"
 #include "io/msh_words.hpp"
 #include "io/output_file.hpp"
 
@@ -21,6 +23,10 @@ void write_vtu(const MeshData& mesh, OutputFile& out);    ///< VTK XML .vtu, ASC
 void write_medit(const MeshData& mesh, OutputFile& out);  ///< Medit .mesh
 
 void write_msh22(const MeshData& mesh, OutputFile& out);  ///< .msh 2.2 ASCII
+
+/// write_mesh after its validation: the writer of `format` (by_extension: the file's) into a
+/// temporary file, then renamed to `file`.
+void write_valid_mesh(const MeshData& mesh, const std::filesystem::path& file, OutputFormat format);
 
 /// "x y z" of vertex v, each the shortest text that reads back to the same double.
 void put_point(OutputFile& out, const MeshData& mesh, std::size_t v);
