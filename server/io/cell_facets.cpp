@@ -57,6 +57,7 @@ std::array<std::uint32_t, 3> cell_facet_vertices(const MeshData& mesh, std::size
 // place) rather than stored in a second array of the same size.
 CellFacets cell_facets_by_key(const MeshData& mesh) {
   const std::size_t n = mesh.cell_count();
+  if (n > kMaxCells) throw std::length_error("cell_facets_by_key: more cells than a CellFacet numbers");
   const int facets = mesh.dim + 1;
   const auto for_each_facet = [&](auto fn) {
     for (std::size_t c = 0; c < n; ++c) {
@@ -75,10 +76,10 @@ CellFacets cell_facets_by_key(const MeshData& mesh) {
   CellFacets out(n * static_cast<std::size_t>(facets));
   std::vector<std::size_t> next(start.begin(), start.end() - 1);
   for_each_facet([&](const FacetKey& key, std::size_t c, int f) {
-    out[next[key[0]]++] = {key, static_cast<std::uint32_t>(c), f};
+    out[next[key[0]]++] = CellFacet::of(key, static_cast<std::uint32_t>(c), f);
   });
   const auto by_key_then_cell = [](const CellFacet& a, const CellFacet& b) {
-    return key_then_less(a.key, a.cell, b.key, b.cell);
+    return key_then_less(a.key, a.cell_and_local, b.key, b.cell_and_local);  // cell, then its local facet
   };
   for (std::size_t v = 0; v + 1 < start.size(); ++v) {
     std::sort(out.begin() + static_cast<std::ptrdiff_t>(start[v]), out.begin() + static_cast<std::ptrdiff_t>(start[v + 1]),

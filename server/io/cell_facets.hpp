@@ -37,12 +37,21 @@ std::span<const int> local_facet(int dim, int facet);
 /// The vertices of facet `facet` of cell `cell`, in outward order (dim of them).
 std::array<std::uint32_t, 3> cell_facet_vertices(const MeshData& mesh, std::size_t cell, int facet);
 
+/// A cell's facet and its key, in 16 bytes: the cell and its local facet share a word.
 struct CellFacet {
   FacetKey key;
-  std::uint32_t cell;
-  int local;
+  std::uint32_t cell_and_local;  ///< cell << 2 | local
+
+  static CellFacet of(const FacetKey& key, std::uint32_t cell, int local) {
+    return {key, cell << 2 | static_cast<std::uint32_t>(local)};
+  }
+  std::uint32_t cell() const { return cell_and_local >> 2; }
+  int local() const { return static_cast<int>(cell_and_local & 3u); }
 };
-/// On huge pages once large: (dim+1) entries per cell, ~0.8 GB at 10^7 tets.
+static_assert(sizeof(CellFacet) == 16);
+/// The cells a mesh may have: a cell's number takes 30 bits of CellFacet (check_shape refuses more).
+inline constexpr std::size_t kMaxCells = (std::size_t{1} << 30) - 1;
+/// On huge pages once large: (dim+1) entries per cell, 0.64 GB at 10^7 tets.
 using CellFacets = swap::LargeVector<CellFacet>;
 
 /// A facet the mesh lists (MeshData::facets), by its key.

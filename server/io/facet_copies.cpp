@@ -16,7 +16,7 @@ namespace {
 bool is_interface(const MeshData& mesh, const CellFacets& cf, const FacetKey& key) {
   const auto it = first_of_key(cf, key);
   if (it == cf.end() || it + 1 == cf.end() || !same_key((it + 1)->key, key)) return false;
-  return mesh.cell_class[it->cell] != mesh.cell_class[(it + 1)->cell];
+  return mesh.cell_class[it->cell()] != mesh.cell_class[(it + 1)->cell()];
 }
 
 std::string describe_refs(const std::vector<ModelRef>& refs) {

@@ -76,14 +76,14 @@ InferredFacets collect_boundary_facets(const MeshData& mesh, const CellFacets& c
   std::vector<FacetSite> sites;
   for_each_key_run(cf, [&](std::size_t first, std::size_t last) {
     if (last - first == 1) {
-      sites.push_back({cf[first].cell, cf[first].local, kOutside});
+      sites.push_back({cf[first].cell(), cf[first].local(), kOutside});
       return;
     }
     const CellFacet& a = cf[first];
     const CellFacet& b = cf[first + 1];
-    const ModelRef ra = mesh.cell_class[a.cell], rb = mesh.cell_class[b.cell];
+    const ModelRef ra = mesh.cell_class[a.cell()], rb = mesh.cell_class[b.cell()];
     if (ra == rb) return;
-    sites.push_back(ra < rb ? FacetSite{a.cell, a.local, rb} : FacetSite{b.cell, b.local, ra});
+    sites.push_back(ra < rb ? FacetSite{a.cell(), a.local(), rb} : FacetSite{b.cell(), b.local(), ra});
   });
   // In key order (cf's): so the faces' tags follow their vertices, not the cells' order, and
   // a swapped mesh whose boundary is fixed is classified again with the same tags.

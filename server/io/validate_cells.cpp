@@ -62,7 +62,7 @@ void check_duplicates(const MeshData& mesh, const CellFacets& cf, const std::fil
   for_each_key_run(cf, [&](std::size_t first, std::size_t last) {
     if (last - first < 2) return;
     run.clear();
-    for (std::size_t i = first; i < last; ++i) run.push_back({sorted_vertices(mesh, cf[i].cell), cf[i].cell});
+    for (std::size_t i = first; i < last; ++i) run.push_back({sorted_vertices(mesh, cf[i].cell()), cf[i].cell()});
     std::sort(run.begin(), run.end());
     for (std::size_t i = 1; i < run.size(); ++i)
       if (run[i].v == run[i - 1].v && (!least || run[i - 1] < least->first)) least = {{run[i - 1], run[i].cell}};
@@ -104,7 +104,7 @@ std::size_t check_facet_sharing(const CellFacets& cf, int dim, const std::filesy
     ++facets;
     if (last - first <= 2) return;
     std::string cells;
-    for (std::size_t i = first; i < last; ++i) cells += (i > first ? ", " : "") + std::to_string(cf[i].cell);
+    for (std::size_t i = first; i < last; ++i) cells += (i > first ? ", " : "") + std::to_string(cf[i].cell());
     throw MeshFileError(file, "facet " + describe_key(cf[first].key, dim) + " is on " +
                                   std::to_string(last - first) + " cells (" + cells +
                                   "); at most two cells may share a facet");
@@ -117,11 +117,11 @@ void check_listed_facets(const MeshData& mesh, const CellFacets& cf, const std::
   check_listed_are_faces(mesh, listed, cf, file);
   for_each_key_run(cf, [&](std::size_t first, std::size_t last) {
     const bool boundary = last - first == 1;
-    const bool interface = last - first == 2 && mesh.cell_class[cf[first].cell] != mesh.cell_class[cf[first + 1].cell];
+    const bool interface = last - first == 2 && mesh.cell_class[cf[first].cell()] != mesh.cell_class[cf[first + 1].cell()];
     if ((!boundary && !interface) || contains_key(listed, cf[first].key)) return;
     throw MeshFileError(file, std::string(boundary ? "boundary" : "interface") + " facet " +
                                   describe_key(cf[first].key, mesh.dim) + " of cell " +
-                                  std::to_string(cf[first].cell) +
+                                  std::to_string(cf[first].cell()) +
                                   " is not listed: a mesh with facets must list (classify) every "
                                   "boundary and interface facet (gmsh: save all elements, "
                                   "Mesh.SaveAll = 1)");

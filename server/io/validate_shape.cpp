@@ -67,6 +67,8 @@ void check_shape(const MeshData& mesh, const std::filesystem::path& file) {
   const auto per_cell = static_cast<std::size_t>(mesh.dim + 1);
   require(mesh.cells.size() % per_cell == 0, file, "cell vertex list is not a multiple of " + std::to_string(per_cell));
   require(mesh.cell_count() > 0, file, "empty mesh: no cells (tetrahedra or triangles)");
+  require(mesh.cell_count() <= kMaxCells, file,
+          std::to_string(mesh.cell_count()) + " cells: meshswap takes at most " + std::to_string(kMaxCells));
   require(mesh.cell_class.size() == mesh.cell_count(), file,
           count_mismatch("cell classification", mesh.cell_class.size(), mesh.cell_count()));
   const auto per_facet = static_cast<std::size_t>(mesh.dim);

@@ -34,11 +34,11 @@ std::vector<CellFacet> by_one_sort(const MeshData& mesh) {
   for (std::size_t c = 0; c < mesh.cell_count(); ++c) {
     for (int f = 0; f <= mesh.dim; ++f) {
       const auto v = cell_facet_vertices(mesh, c, f);
-      out.push_back({facet_key(std::span(v.data(), static_cast<std::size_t>(mesh.dim))), static_cast<std::uint32_t>(c), f});
+      out.push_back(CellFacet::of(facet_key(std::span(v.data(), static_cast<std::size_t>(mesh.dim))), static_cast<std::uint32_t>(c), f));
     }
   }
   std::sort(out.begin(), out.end(), [](const CellFacet& a, const CellFacet& b) {
-    return a.key != b.key ? a.key < b.key : a.cell < b.cell;
+    return a.key != b.key ? a.key < b.key : a.cell() < b.cell();
   });
   return out;
 }
@@ -47,8 +47,8 @@ void expect_same(const CellFacets& got, const std::vector<CellFacet>& want) {
   ASSERT_EQ(got.size(), want.size());
   for (std::size_t i = 0; i < got.size(); ++i) {
     ASSERT_EQ(got[i].key, want[i].key) << i;
-    ASSERT_EQ(got[i].cell, want[i].cell) << i;
-    ASSERT_EQ(got[i].local, want[i].local) << i;
+    ASSERT_EQ(got[i].cell(), want[i].cell()) << i;
+    ASSERT_EQ(got[i].local(), want[i].local()) << i;
   }
 }
 
