@@ -31,22 +31,11 @@
 #include <sys/mman.h>
 
 #include "support/huge_pages.hpp"
-
-#if defined(__SANITIZE_ADDRESS__)
-#define MESHSWAP_SANITIZER_MALLOC 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define MESHSWAP_SANITIZER_MALLOC 1
-#endif
-#endif
+#include "support/sanitizers.hpp"
 
 namespace meshswap::swap {
 
-#ifdef MESHSWAP_SANITIZER_MALLOC
-inline constexpr bool kMallocIsGlibcs = false;
-#else
-inline constexpr bool kMallocIsGlibcs = true;
-#endif
+inline constexpr bool kMallocIsGlibcs = !kAddressSanitizer;
 
 inline constexpr std::size_t kMmapThreshold = std::size_t{32} << 20;
 inline constexpr std::size_t kHugeHeap = std::size_t{256} << 20;

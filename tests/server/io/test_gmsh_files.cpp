@@ -11,6 +11,7 @@
 #include "io/gmsh_model.hpp"
 #include "io/gmsh_session.hpp"
 #include "io/mesh_io.hpp"
+#include "support/sanitizers.hpp"
 #include "io_test_support.hpp"
 
 namespace meshswap::io {
@@ -172,21 +173,13 @@ TEST(IoGmshFiles, PlanarSurfaceMeshIs2D) {
 // gmsh 4.8 builds a prism's basis with new[] and frees it with delete: AddressSanitizer stops
 // the process there (alloc-dealloc-mismatch). The sanitized build leaves the prisms' counts
 // (types 6, 13, 18) to the release build's run of this test.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kAsan = true;
-#elif defined(__has_feature)
-constexpr bool kAsan = __has_feature(address_sanitizer);
-#else
-constexpr bool kAsan = false;
-#endif
-
 bool is_prism(int type) { return type == 6 || type == 13 || type == 18; }
 
 // The node counts read_mesh takes without gmsh (element_types.hpp) are gmsh's own.
 TEST(IoGmshFiles, TheElementTypesReadWithoutGmshHaveGmshsNodeCounts) {
   const GmshSession session;
   for (int type = 1; type < static_cast<int>(detail::kMshNodesPerType.size()); ++type) {
-    if (kAsan && is_prism(type)) continue;
+    if (swap::kAddressSanitizer && is_prism(type)) continue;
     std::string name;
     int dim = 0, order = 0, nodes = 0, primary = 0;
     std::vector<double> local;
