@@ -1,4 +1,4 @@
-// meshswap-read-phases FILE [OUT]: what a whole run spends outside the swap, phase by phase,
+// meshswap-read-phases FILE [OUT [FORMAT]]: what a whole run spends outside the swap, phase by phase,
 // on one mesh file: wall and CPU seconds of each step `meshswap swap` and `stats` take before
 // and after the swap, with the file's MB/s for the reading and writing steps.
 //   bytes      the file read into memory
@@ -6,9 +6,10 @@
 //   gmsh       .msh 2.2 and .mesh: gmsh's reading (0 where the parse kept the model)
 //   mesh data  the model as MeshData
 //   checks     orientation, facet matching, inference, classification checks
-//   database   MeshData -> MeshDb
-//   db check   the database's own validation (MeshDb::problems)
-//   stats      the quality table (compute_stats)
+//   stats      the quality table of the mesh read (compute_stats of its arrays; meshswap swap
+//              runs it beside the database step)
+//   database   MeshData -> MeshDb (the points copied, as meshswap swap does beside the stats)
+//   db check   the database's own validation (MeshDb::problems; meshswap does not run it)
 //   dump       MeshDb -> MeshData, as before a write
 //   validate   the check every write makes first (validate_mesh_data)
 //   write      OUT in its format or FORMAT (msh41-binary, ...), if given: the writer alone (write_mesh
@@ -95,26 +96,27 @@ int main(int argc, char** argv) {
       bytes.emplace(io::detail::read_file_bytes(file));
     }
     io::MeshData data = parsed(file, bytes->view());
+    io::ReadReport report;
     bytes.reset();
     {
       const Phase p("checks");
       const bool merge_copies = io::detail::format_of(file) == io::detail::FileFormat::Medit;  // as read_mesh does
-      data = io::detail::checked_mesh_data(std::move(data), file, nullptr, merge_copies);
+      data = io::detail::checked_mesh_data(std::move(data), file, &report, merge_copies);
+    }
+    {
+      const Phase p("stats");
+      cli::compute_stats(data, report.faces);
     }
     std::optional<db::MeshDb> mesh;
     {
       const Phase p("database");
-      mesh.emplace(db::from_mesh_data(std::move(data)));  // as the command line does: the points taken over
+      mesh.emplace(db::from_mesh_data(data));
     }
     {
       const Phase p("db check");
-      if (!mesh->problems().empty()) throw std::runtime_error("invalid mesh: " + mesh->problems().front());
+      if (const auto problems = mesh->problems(); !problems.empty()) throw std::runtime_error("invalid mesh: " + problems.front());
     }
     data = {};
-    {
-      const Phase p("stats");
-      cli::compute_stats(*mesh);
-    }
     io::MeshData out;
     {
       const Phase p("dump");

@@ -210,7 +210,9 @@ int run_swap(int argc, char** argv) {
     run = run_remote(in, out, target, how, plan, terminal_progress());
     clear_step();
     show_step("measuring " + out);
-    after = compute_stats(load_mesh(out).db, statistics);
+    io::ReadReport written;
+    const io::MeshData result = io::read_mesh(out, &written);  // no database: the figures need none
+    after = compute_stats(result, written.faces, statistics);
   } else {
     auto mesh = std::make_shared<api::MeshInstance>(std::move(loaded.db));
     run = run_in_process(mesh, *linkage, how, plan, terminal_progress());

@@ -7,12 +7,6 @@
 
 namespace meshswap::cli {
 
-LoadedMesh load_mesh(const std::filesystem::path& file) {
-  io::ReadReport report;
-  db::MeshDb mesh = api::read_database(file, &report);
-  return {std::move(mesh), report};
-}
-
 MeasuredMesh load_and_measure(const std::filesystem::path& file, quality::Statistics statistics) {
   io::ReadReport report;
   const io::MeshData data = io::read_mesh(file, &report);

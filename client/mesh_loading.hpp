@@ -8,23 +8,16 @@
 
 namespace meshswap::cli {
 
-struct LoadedMesh {
-  db::MeshDb db;
-  io::ReadReport report;
-};
-
-/// Reads, validates and loads FILE. A file the database finds invalid after loading (which
-/// the reader's checks should have caught) is reported as a MeshFileError naming it.
-LoadedMesh load_mesh(const std::filesystem::path& file);
-
 struct MeasuredMesh {
   db::MeshDb db;
   io::ReadReport report;
   MeshStats stats;  ///< of the mesh read: compute_stats(db, statistics) would give the same
 };
 
-/// load_mesh, and the mesh's statistics measured on a second thread from the arrays read
-/// while the database is built from them (both only read them).
+/// Reads, validates and loads FILE, and measures the mesh read on a second thread from its
+/// arrays while the database is built from them (both only read them). A file the database
+/// finds invalid after loading (which the reader's checks should have caught) is reported as
+/// a MeshFileError naming it.
 MeasuredMesh load_and_measure(const std::filesystem::path& file, quality::Statistics statistics);
 
 /// One line for stderr saying what the reader changed (re-oriented cells, inferred

@@ -17,10 +17,6 @@ quality::Statistics statistics_option(const ParsedArgs& args) {
   throw UsageError("--stats must be basic or full, not '" + *name + "'");
 }
 
-MeshStats compute_stats(const db::MeshDb& mesh, quality::Statistics statistics) {
-  return compute_stats(mesh, db::to_mesh_data(mesh), statistics);
-}
-
 MeshStats compute_stats(const db::MeshDb& mesh, const io::MeshData& flat, quality::Statistics statistics) {
   return compute_stats(flat, mesh.count(mesh.facet_type()), statistics);
 }

@@ -29,8 +29,7 @@ class ParsedArgs;
 quality::Statistics statistics_option(const ParsedArgs& args);
 
 /// basic (the default): without the non-Delaunay facet count (see quality::Statistics).
-MeshStats compute_stats(const db::MeshDb& mesh, quality::Statistics statistics = quality::Statistics::basic);
-/// The same, given the mesh's flat arrays (db::to_mesh_data of it) when the caller has them.
+/// `flat` is db::to_mesh_data(mesh); the database gives the facet count.
 MeshStats compute_stats(const db::MeshDb& mesh, const io::MeshData& flat,
                         quality::Statistics statistics = quality::Statistics::basic);
 /// The same figures of a mesh read (read_mesh's data, `faces` its ReadReport's), without a

@@ -70,8 +70,9 @@ ArraySwapResult swap_arrays(int dim, swap::LargeVector<double> xyz, std::span<co
   if (!regions.empty() && regions.size() != cells.size() / per)
     throw io::MeshFileError(kLabel, std::to_string(regions.size()) + " regions for " + std::to_string(cells.size() / per) + " cells");
   io::ReadReport read;
-  db::MeshDb db = db::from_mesh_data(io::checked_mesh(mesh_data(dim, std::move(xyz), cells, regions), kLabel, &read));  // an rvalue: the points taken over
-  const cli::MeshStats before = cli::compute_stats(db, options.statistics);
+  io::MeshData checked = io::checked_mesh(mesh_data(dim, std::move(xyz), cells, regions), kLabel, &read);
+  const cli::MeshStats before = cli::compute_stats(checked, read.faces, options.statistics);
+  db::MeshDb db = db::from_mesh_data(std::move(checked));  // the points taken over
   const auto poll = options.poll;
   const cli::SwapRun run = cli::run_swaps(db, plan_of(options), [poll](swap::Criterion, std::size_t, std::size_t) {
     if (poll) poll();
