@@ -198,7 +198,7 @@ int run_swap(int argc, char** argv) {
   SwapRun run;
   MeshStats after;
   if (in_cgal && *linkage != Linkage::remote) {
-    const io::MeshData data = db::to_mesh_data(loaded.db);
+    const io::MeshData data = db::to_mesh_data_borrowing_points(loaded.db);  // loaded.db outlives data
     CgalSwap swapped = *linkage == Linkage::native
                            ? swap_in_cgal(data, in, plan, terminal_progress())
                            : swap_in_cgal_through(data, in, *linkage, how, plan, terminal_progress());

@@ -3,6 +3,7 @@
 // reader takes them back in the order the writer put them.
 #include <cstdint>
 #include <cstring>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -20,6 +21,10 @@ class BytePack {
   }
   template <typename T, typename Allocator>
   void put_vector(const std::vector<T, Allocator>& values) {
+    put_span(std::span<const T>(values));
+  }
+  template <typename T>
+  void put_span(std::span<const T> values) {
     static_assert(std::is_trivially_copyable_v<T>);
     put<std::uint64_t>(values.size());
     const auto* p = reinterpret_cast<const char*>(values.data());

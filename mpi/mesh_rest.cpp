@@ -8,7 +8,7 @@ namespace {
 
 void pack(const io::MeshData& m, BytePack& out) {
   out.put(m.dim);
-  out.put_vector(m.xyz);
+  out.put_span<double>(m.xyz);
   out.put_vector(m.vertex_class);
   out.put_vector(m.facets);
   out.put_vector(m.facet_class);

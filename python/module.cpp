@@ -42,12 +42,14 @@ class PythonMeasure final : public swap::QualMeasure {
   bool minimize_;
 };
 
-/// 3 coordinates per point: (n, 3) as given, (n, 2) with z = 0. The points' one copy in the
-/// swap: the database takes it over (swap_arrays).
-swap::LargeVector<double> xyz_of(const Points& points) {
+/// 3 coordinates per point. An (n, 3) array of float64 in C order is borrowed, not copied:
+/// the swap reads it in place (it moves no point) and `points` outlives the call. An (n, 2)
+/// array is copied once, with z = 0, into the 3 per point the database keeps.
+swap::Coordinates xyz_of(const Points& points) {
   if (points.ndim() != 2 || (points.shape(1) != 2 && points.shape(1) != 3))
     throw py::value_error("points must be an (n, 2) or (n, 3) array");
   const auto n = static_cast<std::size_t>(points.shape(0)), d = static_cast<std::size_t>(points.shape(1));
+  if (d == 3) return swap::Coordinates::borrowed({points.data(), 3 * n});
   swap::LargeVector<double> xyz(3 * n, 0.0);
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t k = 0; k < d; ++k) xyz[3 * i + k] = points.data()[d * i + k];
@@ -75,7 +77,7 @@ py::tuple swap(const Points& points, const Indices& cells, std::optional<Indices
     throw py::value_error("cells must be an (m, 3) array of triangles or an (m, 4) array of tetrahedra");
   if (regions && regions->ndim() != 1) throw py::value_error("regions must be a one-dimensional array, one per cell");
   const int dim = static_cast<int>(cells.shape(1)) - 1;
-  swap::LargeVector<double> xyz = xyz_of(points);
+  swap::Coordinates xyz = xyz_of(points);
   std::optional<PythonMeasure> user;
   ArraySwapOptions options;
   if (measure) {

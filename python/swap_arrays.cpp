@@ -16,7 +16,7 @@ constexpr const char* kLabel = "arrays";
 
 /// The arrays as a file reader would give them: cells on their regions, every vertex on the
 /// first region until the classification is inferred.
-io::MeshData mesh_data(int dim, swap::LargeVector<double> xyz, std::span<const std::int64_t> cells,
+io::MeshData mesh_data(int dim, swap::Coordinates xyz, std::span<const std::int64_t> cells,
                        std::span<const std::int64_t> regions) {
   io::MeshData m;
   m.dim = dim;
@@ -62,13 +62,14 @@ cli::SwapPlan plan_of(const ArraySwapOptions& o) {
 
 }  // namespace
 
-ArraySwapResult swap_arrays(int dim, swap::LargeVector<double> xyz, std::span<const std::int64_t> cells,
+ArraySwapResult swap_arrays(int dim, swap::Coordinates xyz, std::span<const std::int64_t> cells,
                             std::span<const std::int64_t> regions, const ArraySwapOptions& options) {
   const auto per = static_cast<std::size_t>(dim + 1);
   if (dim != 2 && dim != 3) throw io::MeshFileError(kLabel, "cells of " + std::to_string(per) + " points (3: triangles, 4: tets)");
   if (cells.size() % per != 0 || xyz.size() % 3 != 0) throw io::MeshFileError(kLabel, "arrays of the wrong shape");
   if (!regions.empty() && regions.size() != cells.size() / per)
     throw io::MeshFileError(kLabel, std::to_string(regions.size()) + " regions for " + std::to_string(cells.size() / per) + " cells");
+  const double* lent = xyz.is_borrowed() ? xyz.data() : nullptr;
   io::ReadReport read;
   io::MeshData checked = io::checked_mesh(mesh_data(dim, std::move(xyz), cells, regions), kLabel, &read);
   const cli::MeshStats before = cli::compute_stats(checked, read.faces, options.statistics);
@@ -77,13 +78,14 @@ ArraySwapResult swap_arrays(int dim, swap::LargeVector<double> xyz, std::span<co
   const cli::SwapRun run = cli::run_swaps(db, plan_of(options), [poll](swap::Criterion, std::size_t, std::size_t) {
     if (poll) poll();
   });
-  const io::MeshData swapped = db::to_mesh_data(db);
+  const io::MeshData swapped = db::to_mesh_data_borrowing_points(db);
   const cli::MeshStats after = cli::compute_stats(db, swapped, options.statistics);
   ArraySwapResult out;
   out.cells.assign(swapped.cells.begin(), swapped.cells.end());
   for (const auto& r : swapped.cell_class) out.regions.push_back(r.tag);
   out.report_json = cli::swap_report_json(before, after, run, "native", "", "ours");
   out.reoriented_cells = read.reoriented_cells;
+  out.points_read_in_place = lent != nullptr && db.coordinates().data() == lent && swapped.xyz.data() == lent;
   return out;
 }
 

@@ -11,7 +11,7 @@
 
 #include "criteria/criterion.hpp"
 #include "quality/summary.hpp"
-#include "support/huge_pages.hpp"
+#include "support/coordinates.hpp"
 #include "swap3d/edge_star.hpp"
 
 namespace meshswap::python {
@@ -39,16 +39,18 @@ struct ArraySwapResult {
   std::vector<std::int32_t> regions;  ///< one per cell
   std::string report_json;          ///< as `meshswap swap --report` writes it
   std::size_t reoriented_cells = 0;  ///< inverted cells given, re-oriented before the swap
+  bool points_read_in_place = false;  ///< borrowed points, never copied from start to end
 };
 
 /// dim 2 (triangles, z = 0) or 3 (tets); xyz: 3 coordinates per point, taken over by the
-/// database (the points' one copy); cells: dim+1 point
+/// database; borrowed ones are read in place to the end (the caller keeps them alive and
+/// unchanged until this returns; no swap moves a point); cells: dim+1 point
 /// indices per cell; regions: one positive tag per cell, or empty for one region (1). The
 /// boundary and interfaces are classified as for a file without facets (one model face per
 /// flat side). Throws io::MeshFileError naming "arrays" for a bad mesh (a cell index out of
 /// range, a flat cell, a facet on three cells, ...); inverted cells are re-oriented, as a
 /// file's are, and counted in the report.
-ArraySwapResult swap_arrays(int dim, swap::LargeVector<double> xyz, std::span<const std::int64_t> cells,
+ArraySwapResult swap_arrays(int dim, swap::Coordinates xyz, std::span<const std::int64_t> cells,
                             std::span<const std::int64_t> regions, const ArraySwapOptions& options);
 
 }  // namespace meshswap::python

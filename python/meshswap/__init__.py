@@ -35,6 +35,9 @@ def swap(points, cells, *, regions=None, criterion="delaunay", minimize=False, r
          time_limit=None, threads=None, patch_cells=None, stats="basic"):
     """Swaps the mesh (points (n, 2) or (n, 3); cells (m, 3) or (m, 4)) until nothing improves it.
 
+    points are only read: an (n, 3) float64 array in C order (meshio's points) is read in place,
+    never copied, until swap returns; another layout or type is converted once.
+
     criterion: "delaunay", "max-min-sine", "min-max-angle", a comma-separated list or a list of
     those, run in order; or a callable measure(cell) -> float of a cell's (k, 3) vertex
     coordinates (positively oriented), whose worst value over the cells a swap changes must

@@ -78,6 +78,23 @@ def test_3d_gives_the_command_lines_cells(cube, tmp_path):
     assert result.report["quality_after"]["min_angle"] > result.report["quality_before"]["min_angle"]
 
 
+def test_points_are_only_read_in_any_layout(cube):
+    """(n, 3) float64 in C order is read in place (a read-only array is enough); a Fortran-order
+    or float32 copy of it gives the same cells."""
+    mesh = meshio.read(cube)
+    tets = cells_of(mesh, "tetra")
+    points = numpy.array(mesh.points, dtype=numpy.float64, order="C")
+    kept = points.copy()
+    points.flags.writeable = False
+    in_place = meshswap.swap(points, tets, criterion="max-min-sine")
+    assert numpy.array_equal(points, kept)
+    assert numpy.array_equal(meshswap.swap(numpy.asfortranarray(points), tets, criterion="max-min-sine").cells,
+                             in_place.cells)
+    rounded = points.astype(numpy.float32)
+    assert numpy.array_equal(meshswap.swap(rounded, tets, criterion="max-min-sine").cells,
+                             meshswap.swap(rounded.astype(numpy.float64), tets, criterion="max-min-sine").cells)
+
+
 def test_threads_give_the_command_lines_cells_for_any_count(cube, tmp_path):
     """A cube cut into small patches: the same cells as `meshswap swap --threads` for 1, 2
     and 3 threads; a Python measure is obeyed on threads too; 0 threads is a ValueError."""

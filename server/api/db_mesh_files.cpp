@@ -46,7 +46,7 @@ void DbMesh::save(std::uint64_t set, std::string_view name, std::string_view opt
     throw DbError(ErrorCode::not_supported, call, "only the whole mesh (the root set) is saved");
   }
   try {
-    io::write_mesh(db::to_mesh_data(db()), std::string(name), format);
+    io::write_mesh(db::to_mesh_data_borrowing_points(db()), std::string(name), format);  // db unchanged while written
   } catch (const io::MeshFileError& e) {
     throw DbError(ErrorCode::file_write_error, call, e.what());
   }

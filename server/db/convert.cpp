@@ -29,7 +29,7 @@ bool listed(const MeshDb& db, std::uint32_t f) {
 
 /// from_mesh_data, the coordinates copied from data.xyz or, given `taken` (data.xyz moved
 /// out), taken over.
-MeshDb build_database(const io::MeshData& data, swap::LargeVector<double>* taken) {
+MeshDb build_database(const io::MeshData& data, swap::Coordinates* taken) {
   MeshDb db(data.dim);
   db.model() = model_of(data);
   const GeomModel& model = db.model();
@@ -75,22 +75,29 @@ MeshDb build_database(const io::MeshData& data, swap::LargeVector<double>* taken
 MeshDb from_mesh_data(const io::MeshData& data) { return build_database(data, nullptr); }
 
 MeshDb from_mesh_data(io::MeshData&& data) {
-  swap::LargeVector<double> xyz = std::move(data.xyz);
+  swap::Coordinates xyz = std::move(data.xyz);
   return build_database(data, &xyz);
 }
 
-io::MeshData to_mesh_data(const MeshDb& db) {
+namespace {
+
+io::MeshData flat_mesh(const MeshDb& db, bool borrow_points) {
   io::MeshData out;
   out.dim = db.dim();
   const GeomModel& model = db.model();
   out.model = model.entities();
   out.physicals = model.physicals();
-  std::vector<std::uint32_t> renumber(db.vertex_slots().size(), MeshDb::kNone);
-  for (std::uint32_t v = 0; v < db.vertex_slots().size(); ++v) {
+  const std::uint32_t slots = db.vertex_slots().size();
+  const bool dense = db.vertex_slots().live_count() == slots;
+  if (borrow_points && dense) out.xyz = swap::Coordinates::borrowed(db.coordinates().first(3 * std::size_t{slots}));
+  std::vector<std::uint32_t> renumber(slots, MeshDb::kNone);
+  for (std::uint32_t v = 0; v < slots; ++v) {
     if (!db.vertex_slots().live(v)) continue;
     renumber[v] = static_cast<std::uint32_t>(out.vertex_class.size());
-    const double* p = db.vertex_xyz(v);
-    out.xyz.insert(out.xyz.end(), p, p + 3);
+    if (!(borrow_points && dense)) {
+      const double* p = db.vertex_xyz(v);
+      out.xyz.insert(out.xyz.end(), p, p + 3);
+    }
     out.vertex_class.push_back(model.entity(db.vertex_class(v)).ref);
   }
   const int n = db.dim() + 1;
@@ -110,5 +117,11 @@ io::MeshData to_mesh_data(const MeshDb& db) {
   }
   return out;
 }
+
+}  // namespace
+
+io::MeshData to_mesh_data(const MeshDb& db) { return flat_mesh(db, false); }
+
+io::MeshData to_mesh_data_borrowing_points(const MeshDb& db) { return flat_mesh(db, true); }
 
 }  // namespace meshswap::db

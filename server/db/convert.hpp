@@ -17,5 +17,10 @@ GeomModel model_of(const io::MeshData& data);
 /// The live mesh as flat arrays: vertices and cells in slot order (renumbered densely), the
 /// boundary, interface and model-face facets listed, the model and physical groups as read.
 io::MeshData to_mesh_data(const MeshDb& db);
+/// As to_mesh_data, but where no vertex slot is dead (after a swap, which deletes no vertex)
+/// the points are the database's own, borrowed: valid while db lives and its vertices are
+/// neither created nor destroyed. For reading the mesh where it stands (the table after a
+/// swap), not for keeping it.
+io::MeshData to_mesh_data_borrowing_points(const MeshDb& db);
 
 }  // namespace meshswap::db

@@ -68,7 +68,7 @@ std::uint32_t MeshDb::create_vertex_slot(const double* xyz, ModelIndex cls) {
   return v;
 }
 
-void MeshDb::take_coordinates(swap::LargeVector<double> xyz) {
+void MeshDb::take_coordinates(swap::Coordinates xyz) {
   if (vslots_.size() != 0) throw DbError(ErrorCode::failure, "take_coordinates", "the database has vertices already");
   xyz_ = std::move(xyz);
 }

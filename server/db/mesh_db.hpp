@@ -31,6 +31,7 @@
 #include "db/handle.hpp"
 #include "db/slots.hpp"
 #include "db/tag_store.hpp"
+#include "support/coordinates.hpp"
 #include "support/huge_pages.hpp"
 
 namespace meshswap::db {
@@ -119,7 +120,9 @@ class MeshDb {
   const SlotAllocator& vertex_slots() const { return vslots_; }
   const SlotAllocator& facet_slots() const { return fslots_; }
   const SlotAllocator& cell_slots() const { return cslots_; }
-  const double* vertex_xyz(std::uint32_t v) const { return &xyz_[3 * std::size_t{v}]; }
+  const double* vertex_xyz(std::uint32_t v) const { return xyz_.data() + 3 * std::size_t{v}; }
+  /// x,y,z of every vertex slot, dead ones included (their values are unspecified).
+  std::span<const double> coordinates() const { return xyz_; }
   const std::vector<std::uint32_t>& vertex_cells(std::uint32_t v) const { return vcells_[v]; }
   const std::array<std::uint32_t, 4>& cell_vertices(std::uint32_t c) const { return cverts_[c]; }
   const std::array<std::uint32_t, 4>& cell_facets(std::uint32_t c) const { return cfacets_[c]; }
@@ -151,9 +154,11 @@ class MeshDb {
   }
 
   std::uint32_t create_vertex_slot(const double* xyz, ModelIndex cls);
-  /// Takes over `xyz` (3 per vertex) as the coordinates of the vertices to come, which
-  /// create_vertex_slot_in_place then makes in order. Precondition: no vertex slot yet.
-  void take_coordinates(swap::LargeVector<double> xyz);
+  /// Takes over `xyz` (3 per vertex, owned or borrowed) as the coordinates of the vertices
+  /// to come, which create_vertex_slot_in_place then makes in order. Borrowed coordinates
+  /// stay the lender's until a vertex is created beyond them (then they are copied).
+  /// Precondition: no vertex slot yet.
+  void take_coordinates(swap::Coordinates xyz);
   /// A new vertex slot whose coordinates are already in place (take_coordinates); DbError if
   /// there are none for it.
   std::uint32_t create_vertex_slot_in_place(ModelIndex cls);
@@ -220,7 +225,7 @@ class MeshDb {
   std::vector<io::LowerElements> lower_;
 
   SlotAllocator vslots_{EntityType::vertex};
-  swap::LargeVector<double> xyz_;
+  swap::Coordinates xyz_;
   swap::LargeVector<ModelIndex> vcls_;
   swap::LargeVector<std::vector<std::uint32_t>> vcells_;
   swap::LargeVector<std::uint32_t> vfacet_uses_;  // facets (with or without cells) naming the vertex

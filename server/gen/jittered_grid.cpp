@@ -279,10 +279,10 @@ io::MeshData jittered_grid_cube(std::size_t points, std::uint64_t seed) {
   const std::vector<std::uint32_t> kuhn = cube::kuhn_tets();
   io::MeshData out;
   out.dim = 3;
-  const std::vector<double> xyz = grid_xyz(g);
-  out.xyz.assign(xyz.begin(), xyz.end());
+  std::vector<double> xyz = grid_xyz(g);
   out.cells = grid_tets(g, kuhn);
-  jitter(g, seed, kuhn, out.cells, out.xyz);
+  jitter(g, seed, kuhn, out.cells, xyz);
+  out.xyz.assign(xyz.begin(), xyz.end());
   out.vertex_class = vertex_classes(g);
   out.cell_class.assign(out.cells.size() / 4, cube::kRegion);
   add_boundary(g, kuhn, out);

@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "support/huge_pages.hpp"
+#include "support/coordinates.hpp"
 
 namespace meshswap::io {
 
@@ -61,9 +61,10 @@ struct LowerElements {
 
 struct MeshData {
   int dim = 0;
-  /// x,y,z per vertex; on huge pages once large, and taken over, not copied, by a database
-  /// built from an rvalue (db::from_mesh_data).
-  swap::LargeVector<double> xyz;
+  /// x,y,z per vertex; on huge pages once large, or borrowed from a caller's array (the
+  /// Python module's), and taken over, not copied, by a database built from an rvalue
+  /// (db::from_mesh_data).
+  swap::Coordinates xyz;
   std::vector<ModelRef> vertex_class;       ///< one per vertex
   std::vector<std::uint32_t> cells;         ///< dim+1 per cell
   std::vector<ModelRef> cell_class;         ///< one per cell

@@ -1,4 +1,5 @@
 meshswap_test(test_swap
+  test_coordinates.cpp
   test_flat_map.cpp
   test_four_ary_heap.cpp
   test_huge_pages.cpp
