@@ -8,7 +8,11 @@
 //   checks     orientation, facet matching, inference, classification checks
 //   stats      the quality table of the mesh read (compute_stats of its arrays; meshswap swap
 //              runs it beside the database step)
-//   database   MeshData -> MeshDb (the points copied, as meshswap swap does beside the stats)
+//   database   MeshData -> MeshDb from the checks' facet sort (the points copied, as meshswap
+//              swap does beside the stats)
+//   db lookups MeshData -> MeshDb as a mesh without its read's facet sort is built (each cell's
+//              facets looked up in the facet index), then dropped: for comparison, flattered
+//              (it runs on memory the process has already faulted in; a whole run does not)
 //   db check   the database's own validation (MeshDb::problems; meshswap does not run it)
 //   dump       MeshDb -> MeshData, as before a write
 //   validate   the check every write makes first (validate_mesh_data)
@@ -97,11 +101,12 @@ int main(int argc, char** argv) {
     }
     io::MeshData data = parsed(file, bytes->view());
     io::ReadReport report;
+    io::CellFacetSort sort;
     bytes.reset();
     {
       const Phase p("checks");
       const bool merge_copies = io::detail::format_of(file) == io::detail::FileFormat::Medit;  // as read_mesh does
-      data = io::detail::checked_mesh_data(std::move(data), file, &report, merge_copies);
+      data = io::detail::checked_mesh_data(std::move(data), file, &report, merge_copies, &sort);
     }
     {
       const Phase p("stats");
@@ -110,7 +115,11 @@ int main(int argc, char** argv) {
     std::optional<db::MeshDb> mesh;
     {
       const Phase p("database");
-      mesh.emplace(db::from_mesh_data(data));
+      mesh.emplace(db::from_mesh_data(data, std::move(sort)));
+    }
+    {
+      const Phase p("db lookups");
+      const db::MeshDb looked_up = db::from_mesh_data(data);
     }
     {
       const Phase p("db check");

@@ -71,9 +71,10 @@ ArraySwapResult swap_arrays(int dim, swap::Coordinates xyz, std::span<const std:
     throw io::MeshFileError(kLabel, std::to_string(regions.size()) + " regions for " + std::to_string(cells.size() / per) + " cells");
   const double* lent = xyz.is_borrowed() ? xyz.data() : nullptr;
   io::ReadReport read;
-  io::MeshData checked = io::checked_mesh(mesh_data(dim, std::move(xyz), cells, regions), kLabel, &read);
+  io::CellFacetSort sort;
+  io::MeshData checked = io::checked_mesh(mesh_data(dim, std::move(xyz), cells, regions), kLabel, &read, &sort);
   const cli::MeshStats before = cli::compute_stats(checked, read.faces, options.statistics);
-  db::MeshDb db = db::from_mesh_data(std::move(checked));  // the points taken over
+  db::MeshDb db = db::from_mesh_data(std::move(checked), std::move(sort));  // the points taken over
   const auto poll = options.poll;
   const cli::SwapRun run = cli::run_swaps(db, plan_of(options), [poll](swap::Criterion, std::size_t, std::size_t) {
     if (poll) poll();

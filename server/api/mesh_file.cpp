@@ -13,9 +13,9 @@ namespace {
 // valid database (its tests hold it to MeshDb::problems(), which would cost here about as
 // long as reading the file).
 template <typename Data>
-db::MeshDb checked_database(Data&& data, const std::filesystem::path& file) {
+db::MeshDb checked_database(Data&& data, io::CellFacetSort sort, const std::filesystem::path& file) {
   try {
-    return db::from_mesh_data(std::forward<Data>(data));
+    return db::from_mesh_data(std::forward<Data>(data), std::move(sort));
   } catch (const db::DbError& e) {
     throw io::MeshFileError(file, e.what());
   }
@@ -24,11 +24,13 @@ db::MeshDb checked_database(Data&& data, const std::filesystem::path& file) {
 }  // namespace
 
 db::MeshDb read_database(const std::filesystem::path& file, io::ReadReport* report) {
-  return checked_database(io::read_mesh(file, report), file);
+  io::CellFacetSort sort;
+  io::MeshData data = io::read_mesh(file, report, &sort);
+  return checked_database(std::move(data), std::move(sort), file);
 }
 
-db::MeshDb database_of(const io::MeshData& data, const std::filesystem::path& file) {
-  return checked_database(data, file);
+db::MeshDb database_of(const io::MeshData& data, io::CellFacetSort sort, const std::filesystem::path& file) {
+  return checked_database(data, std::move(sort), file);
 }
 
 void throw_load_failure(const std::filesystem::path& file, const io::MeshFileError& e, const char* call) {

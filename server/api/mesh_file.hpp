@@ -14,9 +14,10 @@ namespace meshswap::api {
 /// reader changed.
 db::MeshDb read_database(const std::filesystem::path& file, io::ReadReport* report = nullptr);
 
-/// The database of a mesh read_mesh gave for `file` (the coordinates copied: `data` stays
-/// whole, for a reader beside); a DbError becomes a MeshFileError naming the file.
-db::MeshDb database_of(const io::MeshData& data, const std::filesystem::path& file);
+/// The database of a mesh read_mesh gave for `file`, with the sort of its cell facets the
+/// read handed on (the coordinates copied: `data` stays whole, for a reader beside); a
+/// DbError becomes a MeshFileError naming the file.
+db::MeshDb database_of(const io::MeshData& data, io::CellFacetSort sort, const std::filesystem::path& file);
 
 /// Mesh.load's failure to read `file`, as the interface's error naming `call`: file_not_found
 /// when there is no such file, failure otherwise (on every database).

@@ -14,4 +14,4 @@ add_library(meshswap_db STATIC
   validate.cpp
 )
 target_include_directories(meshswap_db PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(meshswap_db PUBLIC meshswap_geometry meshswap_glue_runtime PRIVATE meshswap_warnings)
+target_link_libraries(meshswap_db PUBLIC meshswap_geometry meshswap_io meshswap_glue_runtime PRIVATE meshswap_warnings)  # io: MeshData and its facet sort

@@ -27,6 +27,54 @@ bool listed(const MeshDb& db, std::uint32_t f) {
   return db.model().dim_of(db.facet_class(f)) == db.dim() - 1;
 }
 
+/// Each cell facet's run in the read's sort (cell_facet_sort.hpp): the cell facets on one
+/// vertex set share a run, runs numbered in key order. of_cell_facet[c*(dim+1)+i] is the run
+/// of cell c's facet i, of_listed[f] the run of listed facet f.
+struct FacetRuns {
+  swap::LargeVector<std::uint32_t> of_cell_facet;
+  std::vector<std::uint32_t> of_listed;
+  std::uint32_t count = 0;
+};
+
+FacetRuns facet_runs(const io::MeshData& data, const io::detail::CellFacets& by_key) {
+  const auto per = static_cast<std::size_t>(data.dim + 1);
+  if (by_key.size() != data.cell_count() * per)
+    throw DbError(ErrorCode::failure, "from_mesh_data", "the facet sort is not of this mesh (" + std::to_string(by_key.size()) +
+                                                            " cell facets for " + std::to_string(data.cell_count()) + " cells)");
+  FacetRuns runs;
+  runs.of_cell_facet.resize(by_key.size());
+  const std::vector<io::detail::ListedFacet> listed = io::detail::listed_facets_by_key(data);
+  runs.of_listed.assign(listed.size(), MeshDb::kNone);
+  std::size_t next_listed = 0;
+  for (std::size_t i = 0; i < by_key.size(); ++i) {
+    if (i > 0 && by_key[i].key != by_key[i - 1].key) ++runs.count;
+    runs.of_cell_facet[by_key[i].cell() * per + static_cast<std::size_t>(by_key[i].local())] = runs.count;
+    // The listed facets, sorted too, are met as their run begins (copies of one: one run).
+    while (next_listed < listed.size() && listed[next_listed].key <= by_key[i].key) {
+      if (listed[next_listed].key == by_key[i].key) runs.of_listed[listed[next_listed].facet] = runs.count;
+      ++next_listed;
+    }
+  }
+  if (!by_key.empty()) ++runs.count;
+  for (std::size_t f = 0; f < runs.of_listed.size(); ++f) {
+    if (runs.of_listed[f] == MeshDb::kNone)
+      throw DbError(ErrorCode::invalid_argument, "from_mesh_data", "listed facet " + std::to_string(f) + " is not a facet of any cell");
+  }
+  return runs;
+}
+
+void create_vertices(MeshDb& db, const io::MeshData& data, swap::Coordinates* taken) {
+  const GeomModel& model = db.model();
+  for (std::size_t v = 0; v < data.vertex_class.size(); ++v) {
+    const ModelIndex cls = model.at(data.vertex_class[v], "from_mesh_data");
+    if (taken) {
+      db.create_vertex_slot_in_place(cls);
+    } else {
+      db.create_vertex_slot(&data.xyz[3 * v], cls);
+    }
+  }
+}
+
 /// from_mesh_data, the coordinates copied from data.xyz or, given `taken` (data.xyz moved
 /// out), taken over.
 MeshDb build_database(const io::MeshData& data, swap::Coordinates* taken) {
@@ -37,14 +85,7 @@ MeshDb build_database(const io::MeshData& data, swap::Coordinates* taken) {
   const std::size_t vertices = data.vertex_class.size();
   if (taken) db.take_coordinates(std::move(*taken));  // first: then reserve() finds room for them
   db.reserve(vertices, cells * static_cast<std::size_t>(data.dim + 1) / 2 + data.facet_count(), cells);
-  for (std::size_t v = 0; v < vertices; ++v) {
-    const ModelIndex cls = model.at(data.vertex_class[v], "from_mesh_data");
-    if (taken) {
-      db.create_vertex_slot_in_place(cls);
-    } else {
-      db.create_vertex_slot(&data.xyz[3 * v], cls);
-    }
-  }
+  create_vertices(db, data, taken);
   db.reserve_cells_at_vertices(data.cells);
   // The paper's order: the listed (boundary, interface) facets first, as the data orients
   // them; then the cells, which find those and create the interior facets on their region.
@@ -70,6 +111,38 @@ MeshDb build_database(const io::MeshData& data, swap::Coordinates* taken) {
   return db;
 }
 
+/// build_database with the read's sort of the cell facets: the same slots, facet orientations
+/// and order of creation (listed facets first, then the cells, each interior facet made by
+/// its first cell), each cell's facets found by their run in the sort rather than looked up.
+/// The facet index is left lapsed, as the swap wants it (native_view_3d.hpp).
+MeshDb build_database_by_runs(const io::MeshData& data, swap::Coordinates* taken, io::CellFacetSort sort) {
+  FacetRuns runs = facet_runs(data, sort.by_key);
+  sort.by_key = {};  // its memory back before the database's grows
+  MeshDb db(data.dim);
+  db.model() = model_of(data);
+  const GeomModel& model = db.model();
+  const std::size_t cells = data.cell_count();
+  if (taken) db.take_coordinates(std::move(*taken));
+  db.let_facet_index_lapse();
+  db.reserve(data.vertex_class.size(), runs.count, cells);
+  create_vertices(db, data, taken);
+  db.reserve_cells_at_vertices(data.cells);
+  std::vector<std::uint32_t> run_facet(runs.count, MeshDb::kNone);
+  const auto m = static_cast<std::size_t>(data.dim);
+  for (std::size_t i = 0; i < data.facet_count(); ++i) {
+    const auto [f, status] = db.create_facet_slot(&data.facets[m * i], model.at(data.facet_class[i], "from_mesh_data"));
+    if (status == CreationStatus::created_new) run_facet[runs.of_listed[i]] = f;
+  }
+  db.let_facet_index_lapse();  // the listed facets' index: no cell looks a facet up
+  const auto n = static_cast<std::size_t>(data.dim + 1);
+  for (std::size_t c = 0; c < cells; ++c) {
+    const ModelIndex region = model.at(data.cell_class[c], "from_mesh_data");
+    db.create_cell_slot_by_runs(&data.cells[n * c], region, region, &runs.of_cell_facet[n * c], run_facet);
+  }
+  db.lower_elements() = data.lower;
+  return db;
+}
+
 }  // namespace
 
 MeshDb from_mesh_data(const io::MeshData& data) { return build_database(data, nullptr); }
@@ -77,6 +150,15 @@ MeshDb from_mesh_data(const io::MeshData& data) { return build_database(data, nu
 MeshDb from_mesh_data(io::MeshData&& data) {
   swap::Coordinates xyz = std::move(data.xyz);
   return build_database(data, &xyz);
+}
+
+MeshDb from_mesh_data(const io::MeshData& data, io::CellFacetSort sort) {
+  return build_database_by_runs(data, nullptr, std::move(sort));
+}
+
+MeshDb from_mesh_data(io::MeshData&& data, io::CellFacetSort sort) {
+  swap::Coordinates xyz = std::move(data.xyz);
+  return build_database_by_runs(data, &xyz, std::move(sort));
 }
 
 namespace {

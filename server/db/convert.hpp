@@ -1,6 +1,7 @@
 #pragma once
 // Moving a whole mesh between MeshData (files, generators) and the database.
 #include "db/mesh_db.hpp"
+#include "io/cell_facet_sort.hpp"
 #include "io/mesh_data.hpp"
 
 namespace meshswap::db {
@@ -11,6 +12,12 @@ MeshDb from_mesh_data(const io::MeshData& data);
 /// The same database, its vertex coordinates taken over from data.xyz instead of copied (the
 /// data's one copy of the points becomes the database's).
 MeshDb from_mesh_data(io::MeshData&& data);
+/// Either, given the sort of the cells' facets the read made of this data (io::read_mesh's
+/// `sort`): the same database, each cell's facets matched by the sort instead of looked up
+/// one by one, and no facet index built (it lapses; the swap needs none). Throws DbError if
+/// the sort is not of this data's size.
+MeshDb from_mesh_data(const io::MeshData& data, io::CellFacetSort sort);
+MeshDb from_mesh_data(io::MeshData&& data, io::CellFacetSort sort);
 /// The data's geometric model (entities by rising dimension, physical groups as read).
 GeomModel model_of(const io::MeshData& data);
 

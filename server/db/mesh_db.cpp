@@ -234,6 +234,17 @@ std::uint32_t MeshDb::create_cell_slot_among(const std::uint32_t* vertices, Mode
   });
 }
 
+std::uint32_t MeshDb::create_cell_slot_by_runs(const std::uint32_t* vertices, ModelIndex cls, ModelIndex new_facet_cls,
+                                               const std::uint32_t* runs, std::span<std::uint32_t> run_facet) {
+  assert(!facet_index_current_);
+  int i = 0;  // make_cell_slot asks for the facets in local order
+  return make_cell_slot(vertices, cls, [&](const std::array<std::uint32_t, 3>& fv) {
+    std::uint32_t& f = run_facet[runs[i++]];
+    if (f == kNone) f = new_facet_slot(fv.data(), FacetIndex::Key{}, new_facet_cls);  // the key: only for an index
+    return f;
+  });
+}
+
 template <typename FacetOf>
 std::uint32_t MeshDb::make_cell_slot(const std::uint32_t* vertices, ModelIndex cls, FacetOf facet_of) {
   const std::uint32_t c = cslots_.allocate();

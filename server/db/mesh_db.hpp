@@ -176,6 +176,13 @@ class MeshDb {
   /// facet outside it: what cavity_check.hpp checks of a cavity from outside).
   std::uint32_t create_cell_slot_among(const std::uint32_t* vertices, ModelIndex cls, ModelIndex new_facet_cls,
                                        NearbyFacets& nearby);
+  /// create_cell_slot for a build that has matched the cells' facets itself (by sorting
+  /// them: db::from_mesh_data): the cell's facet i is run_facet[runs[i]], or, where that is
+  /// still kNone (the run's first cell), a new facet made there as create_cell_slot would
+  /// make it. No facet is looked up; the facet index must have lapsed. Precondition: runs
+  /// name the cells' facets rightly (one run a vertex set, each on at most two cells).
+  std::uint32_t create_cell_slot_by_runs(const std::uint32_t* vertices, ModelIndex cls, ModelIndex new_facet_cls,
+                                         const std::uint32_t* runs, std::span<std::uint32_t> run_facet);
   void delete_cell_slot(std::uint32_t c);
   void delete_facet_slot(std::uint32_t f);
   void reserve(std::size_t vertices, std::size_t facets, std::size_t cells);

@@ -21,6 +21,7 @@
 #include <string>
 #include <string_view>
 
+#include "io/cell_facet_sort.hpp"
 #include "io/gmsh_shape.hpp"
 #include "io/infer_classification.hpp"
 #include "io/mesh_data.hpp"
@@ -73,7 +74,9 @@ struct ReadReport {
 /// A file our own readers do not take (.msh 2.2, .mesh, an unusual .msh 4.1) is read by gmsh,
 /// loaded then (io/gmsh_calls.hpp): that uses gmsh's global state (see GmshSession), which is
 /// not thread-safe, and clears gmsh's models.
-MeshData read_mesh(const std::filesystem::path& file, ReadReport* report = nullptr);
+/// Given `sort`, the sort of the cells' facets the checks made is handed on to it, for a
+/// database build (db::from_mesh_data) to match the facets without looking them up.
+MeshData read_mesh(const std::filesystem::path& file, ReadReport* report = nullptr, CellFacetSort* sort = nullptr);
 
 /// The shape meshed by gmsh (gmsh_shape.hpp), as read_mesh would return it from a .msh file
 /// of that mesh, with the same checks; `label` names it in messages. Loads gmsh
@@ -84,7 +87,8 @@ MeshData mesh_gmsh_shape(const GmshShape& shape, const std::string& label, ReadR
 /// A mesh made in memory (e.g. from arrays of points and cells) as read_mesh would return it
 /// from a file: the same checks, re-orientation of inverted cells and, when no facet is
 /// listed, the inferred classification; `label` names it in messages (MeshFileError).
-MeshData checked_mesh(MeshData mesh, const std::string& label, ReadReport* report = nullptr);
+MeshData checked_mesh(MeshData mesh, const std::string& label, ReadReport* report = nullptr,
+                      CellFacetSort* sort = nullptr);
 
 /// The formats written: by the file's extension (.msh: 4.1 text), or named (`--format`);
 /// msh41_binary is gmsh's binary 4.1 (file type 1, this machine's byte order). .vtu

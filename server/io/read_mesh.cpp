@@ -73,10 +73,11 @@ std::pair<std::string, bool> msh_format(std::string_view bytes) {
 }
 
 /// A .vtk or .vtu file, read by our own readers (gmsh reads no VTK 5.x, no CELL_DATA and no .vtu).
-MeshData read_vtk_mesh(FileFormat format, std::string_view bytes, const std::filesystem::path& file, ReadReport* report) {
+MeshData read_vtk_mesh(FileFormat format, std::string_view bytes, const std::filesystem::path& file, ReadReport* report,
+                       CellFacetSort* sort) {
   VtkMesh vtk = format == FileFormat::Vtu ? read_vtu(bytes, file) : read_vtk(bytes, file);
   ReadReport r;
-  MeshData mesh = checked_mesh_data(std::move(vtk.mesh), file, &r);
+  MeshData mesh = checked_mesh_data(std::move(vtk.mesh), file, &r, false, sort);
   r.regions_from = std::move(vtk.regions_from);
   r.regions_section = std::move(vtk.regions_section);
   r.regions_ignored = std::move(vtk.regions_ignored);
@@ -87,12 +88,12 @@ MeshData read_vtk_mesh(FileFormat format, std::string_view bytes, const std::fil
 }  // namespace
 
 MeshData detail::checked_mesh_data(MeshData mesh, const std::filesystem::path& file, ReadReport* report,
-                                   bool merge_copies) {
+                                   bool merge_copies, CellFacetSort* sort) {
   check_arrays(mesh, file);
   ReadReport r;
   r.reoriented_cells = reorient_cells(mesh);
   r.all_reoriented = r.reoriented_cells == mesh.cell_count();
-  const auto cell_facets = cell_facets_by_key(mesh);  // for every facet check and inference
+  auto cell_facets = cell_facets_by_key(mesh);  // for every facet check and inference
   r.faces = check_cell_structure(mesh, cell_facets, file);
   if (merge_copies) {
     const FacetCopies copies = merge_facet_copies(mesh, cell_facets, file);
@@ -110,22 +111,23 @@ MeshData detail::checked_mesh_data(MeshData mesh, const std::filesystem::path& f
   check_facets_and_classification(mesh, cell_facets, file);
   r.regions = count_dimension(mesh, mesh.dim);
   if (report) *report = r;
+  if (sort) sort->by_key = std::move(cell_facets);  // the cells are as sorted: nothing above changes them
   return mesh;
 }
 
-MeshData read_mesh(const std::filesystem::path& file, ReadReport* report) {
+MeshData read_mesh(const std::filesystem::path& file, ReadReport* report, CellFacetSort* sort) {
   const FileFormat format = format_of(file);
   const FileBytes bytes = read_file_bytes(file);
-  if (format == FileFormat::Vtk || format == FileFormat::Vtu) return read_vtk_mesh(format, bytes, file, report);
+  if (format == FileFormat::Vtk || format == FileFormat::Vtu) return read_vtk_mesh(format, bytes, file, report, sort);
   auto model = check_structure(format, bytes, file);
   MeshData mesh = to_mesh_data(model ? std::move(*model) : load_with_gmsh(file), format, file);
-  mesh = checked_mesh_data(std::move(mesh), file, report, format == FileFormat::Medit);
+  mesh = checked_mesh_data(std::move(mesh), file, report, format == FileFormat::Medit, sort);
   if (report && format == FileFormat::Msh) std::tie(report->msh_version, report->msh_binary) = msh_format(bytes);
   return mesh;
 }
 
-MeshData checked_mesh(MeshData mesh, const std::string& label, ReadReport* report) {
-  return checked_mesh_data(std::move(mesh), label, report);
+MeshData checked_mesh(MeshData mesh, const std::string& label, ReadReport* report, CellFacetSort* sort) {
+  return checked_mesh_data(std::move(mesh), label, report, false, sort);
 }
 
 }  // namespace meshswap::io

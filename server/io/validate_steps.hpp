@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "io/cell_facet_sort.hpp"
 #include "io/cell_facets.hpp"
 #include "io/mesh_data.hpp"
 
@@ -19,9 +20,10 @@ namespace meshswap::io::detail {
 /// (Medit files) merge_facet_copies (facet_copies.hpp), the inferred classification when no
 /// facet is listed, check_arrays again, and check_facets_and_classification: all of
 /// validate_mesh_data, each cell check once.
-/// Returns a MeshData satisfying mesh_data.hpp or throws MeshFileError(file, reason).
+/// Returns a MeshData satisfying mesh_data.hpp or throws MeshFileError(file, reason); given
+/// `sort`, hands the cell facets' sort the checks made on to it (cell_facet_sort.hpp).
 MeshData checked_mesh_data(MeshData mesh, const std::filesystem::path& file, ReadReport* report,
-                           bool merge_copies = false);
+                           bool merge_copies = false, CellFacetSort* sort = nullptr);
 
 /// validate_mesh_data is these three, in this order.
 /// check_shape, check_vertex_indices, check_coordinates.
