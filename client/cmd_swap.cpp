@@ -217,9 +217,10 @@ int run_swap(int argc, char** argv) {
     auto mesh = std::make_shared<api::MeshInstance>(std::move(loaded.db));
     run = run_in_process(mesh, *linkage, how, plan, terminal_progress());
     clear_step();
+    const std::size_t facets = mesh->db().count(mesh->db().facet_type());
     const io::MeshData swapped = db::to_mesh_data(mesh->db());
-    after = measure_while_writing(swapped, out, *format,
-                                  [&] { return compute_stats(mesh->db(), swapped, statistics); });
+    mesh.reset();  // the database's memory back before the write's validation sorts the facets
+    after = measure_while_writing(swapped, out, *format, [&] { return compute_stats(swapped, facets, statistics); });
   }
   clear_step();
   if (auto report = args.value("report")) {

@@ -9,9 +9,9 @@
 // minimum sine), where ties in the worst-first queue keep this order.
 //
 // A counting sort on u, then each run of one u (about a dozen faces) sorted by the rest:
-// O(n + V), each tuple computed once. Besides the list, it holds the tuples and the sorted runs
-// (12 + 16 bytes a face, 3D) while it sorts: less than the worst-first queue's start holds
-// just after.
+// O(n + V). Besides the list it holds only the sorted runs (the rest of each tuple and the
+// item: 12 bytes a face of the native view, 3D) while it sorts; the tuples are computed again
+// rather than kept (at 10^7 tets an array of them was 250 MB at the peak of a whole run).
 #include <algorithm>
 #include <array>
 #include <cstddef>
@@ -30,16 +30,16 @@ LargeVector<Item> sorted_by_vertex_tuple(LargeVector<Item> items, TupleOf tuple_
   static_assert(N >= 2 && N <= 4);  // edges, faces, tets
   using Tuple = std::array<std::uint32_t, N>;
   using Rest = std::array<std::uint32_t, N - 1>;
-  // Each tuple is computed once, in the list's own order (a view's, mostly its memory's).
-  LargeVector<Tuple> tuples(items.size());
-  std::uint32_t most = 0;
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    tuples[i] = tuple_of(items[i]);
-    most = std::max(most, tuples[i][0]);
+  // Each tuple is computed twice, in the list's own order (a view's, mostly its memory's):
+  // to count the runs, then to place the items, rather than kept in an array beside them.
+  // start[u]: where the run of items whose tuple begins with u begins (first a count of
+  // them at u + 1, the array grown to the greatest u met).
+  std::vector<std::size_t> start(1, 0);
+  for (const Item& item : items) {
+    const std::size_t u = tuple_of(item)[0];
+    if (u + 2 > start.size()) start.resize(u + 2, 0);
+    ++start[u + 1];
   }
-  // start[u]: where the run of items whose tuple begins with u begins.
-  std::vector<std::size_t> start(items.empty() ? 1 : std::size_t{most} + 2, 0);
-  for (const Tuple& t : tuples) ++start[std::size_t{t[0]} + 1];
   for (std::size_t u = 1; u < start.size(); ++u) start[u] += start[u - 1];
   struct Entry {
     Rest rest;
@@ -48,13 +48,13 @@ LargeVector<Item> sorted_by_vertex_tuple(LargeVector<Item> items, TupleOf tuple_
   LargeVector<Entry> runs(items.size());
   {
     std::vector<std::size_t> next(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < items.size(); ++i) {
-      Entry& e = runs[next[tuples[i][0]]++];
-      std::copy(tuples[i].begin() + 1, tuples[i].end(), e.rest.begin());
-      e.item = items[i];
+    for (const Item& item : items) {
+      const Tuple t = tuple_of(item);
+      Entry& e = runs[next[t[0]]++];
+      std::copy(t.begin() + 1, t.end(), e.rest.begin());
+      e.item = item;
     }
   }
-  tuples = {};
   for (std::size_t u = 0; u + 1 < start.size(); ++u) {
     if (start[u + 1] - start[u] < 2) continue;
     std::sort(runs.begin() + static_cast<std::ptrdiff_t>(start[u]), runs.begin() + static_cast<std::ptrdiff_t>(start[u + 1]),
