@@ -106,7 +106,7 @@ int main(int argc, char** argv) {
     {
       const Phase p("checks");
       const bool merge_copies = io::detail::format_of(file) == io::detail::FileFormat::Medit;  // as read_mesh does
-      data = io::detail::checked_mesh_data(std::move(data), file, &report, merge_copies, &sort);
+      data = io::detail::checked_mesh_data(std::move(data), file, &report, merge_copies, {.sort = &sort});
     }
     {
       const Phase p("stats");

@@ -40,14 +40,14 @@ int run_stats(int argc, char** argv) {
   args.expect_positional(1, "FILE (see meshswap stats --help)");
   const std::string file = args.positional()[0];
   const quality::Statistics statistics = statistics_option(args);
-  show_step("reading " + file);
+  show_step("reading and measuring " + file);
   io::ReadReport report;
-  const io::MeshData mesh = io::read_mesh(file, &report);  // no database: the figures need none
+  quality::QualitySummary quality;  // measured while the read checks the facets
+  const auto measure = [&](const io::MeshData& m) { quality = quality::summarize_quality(m.dim, m.xyz, m.cells, statistics); };
+  const io::MeshData mesh = io::read_mesh(file, &report, {.beside_checks = measure});  // no database: the figures need none
   clear_step();
   std::cerr << describe_read_report(file, report);
-  show_step("measuring " + file);
-  const MeshStats stats = compute_stats(mesh, report.faces, statistics);
-  clear_step();
+  const MeshStats stats = compute_stats(mesh, report.faces, quality);
   std::cout << (args.has("json") ? stats_json(file, stats, report) : stats_text(file, stats));
   return kOk;
 }

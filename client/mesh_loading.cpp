@@ -10,7 +10,7 @@ namespace meshswap::cli {
 MeasuredMesh load_and_measure(const std::filesystem::path& file, quality::Statistics statistics) {
   io::ReadReport report;
   io::CellFacetSort sort;
-  const io::MeshData data = io::read_mesh(file, &report, &sort);
+  const io::MeshData data = io::read_mesh(file, &report, {.sort = &sort});
   auto stats = std::async(std::launch::async, [&] { return compute_stats(data, report.faces, statistics); });
   db::MeshDb mesh = api::database_of(data, std::move(sort), file);  // if it throws, stats' future waits for its thread
   return {std::move(mesh), report, stats.get()};

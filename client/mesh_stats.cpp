@@ -22,6 +22,10 @@ MeshStats compute_stats(const db::MeshDb& mesh, const io::MeshData& flat, qualit
 }
 
 MeshStats compute_stats(const io::MeshData& mesh, std::size_t faces, quality::Statistics statistics) {
+  return compute_stats(mesh, faces, quality::summarize_quality(mesh.dim, mesh.xyz, mesh.cells, statistics));
+}
+
+MeshStats compute_stats(const io::MeshData& mesh, std::size_t faces, const quality::QualitySummary& quality) {
   MeshStats s;
   s.dim = mesh.dim;
   s.vertices = mesh.vertex_count();
@@ -34,7 +38,7 @@ MeshStats compute_stats(const io::MeshData& mesh, std::size_t faces, quality::St
     if (const auto it = per_region.find(e.ref); it != per_region.end()) s.regions.push_back({e.ref, e.name, it->second});
   }
   for (const io::ModelEntity& e : mesh.model) s.model_faces += e.ref.dim == s.dim - 1;
-  s.quality = quality::summarize_quality(mesh.dim, mesh.xyz, mesh.cells, statistics);
+  s.quality = quality;
   return s;
 }
 

@@ -36,6 +36,9 @@ MeshStats compute_stats(const db::MeshDb& mesh, const io::MeshData& flat,
 /// database: what `meshswap stats` measures.
 MeshStats compute_stats(const io::MeshData& mesh, std::size_t faces,
                         quality::Statistics statistics = quality::Statistics::basic);
+/// The same, its quality summary measured already (quality::summarize_quality of the mesh's
+/// points and cells: beside the read's checks, io::ReadHooks::beside_checks).
+MeshStats compute_stats(const io::MeshData& mesh, std::size_t faces, const quality::QualitySummary& quality);
 class JsonWriter;
 /// The quality figures as one JSON object (min_angle, max_angle, angle_bins, ...).
 void write_quality_json(JsonWriter& j, const quality::QualitySummary& q);

@@ -72,7 +72,7 @@ ArraySwapResult swap_arrays(int dim, swap::Coordinates xyz, std::span<const std:
   const double* lent = xyz.is_borrowed() ? xyz.data() : nullptr;
   io::ReadReport read;
   io::CellFacetSort sort;
-  io::MeshData checked = io::checked_mesh(mesh_data(dim, std::move(xyz), cells, regions), kLabel, &read, &sort);
+  io::MeshData checked = io::checked_mesh(mesh_data(dim, std::move(xyz), cells, regions), kLabel, &read, {.sort = &sort});
   const cli::MeshStats before = cli::compute_stats(checked, read.faces, options.statistics);
   db::MeshDb db = db::from_mesh_data(std::move(checked), std::move(sort));  // the points taken over
   const auto poll = options.poll;

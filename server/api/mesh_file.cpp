@@ -25,7 +25,7 @@ db::MeshDb checked_database(Data&& data, io::CellFacetSort sort, const std::file
 
 db::MeshDb read_database(const std::filesystem::path& file, io::ReadReport* report) {
   io::CellFacetSort sort;
-  io::MeshData data = io::read_mesh(file, report, &sort);
+  io::MeshData data = io::read_mesh(file, report, {.sort = &sort});
   return checked_database(std::move(data), std::move(sort), file);
 }
 

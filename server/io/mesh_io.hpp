@@ -17,6 +17,7 @@
 //          is inferred again on reading.
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -35,6 +36,18 @@ namespace meshswap::io {
 /// by the Python module in a meshio mesh), most preferred first: ours and VTK's, then meshio's.
 inline constexpr std::string_view kRegionArrayNames[] = {"CellEntityIds", "gmsh:geometrical", "gmsh:physical",
                                                          "medit:ref"};
+
+/// What a caller may ask of a read (read_mesh, checked_mesh) beside the mesh.
+struct ReadHooks {
+  /// Receives the sort of the cells' facets the checks made, for a database build
+  /// (db::from_mesh_data) to match the facets without looking them up.
+  CellFacetSort* sort = nullptr;
+  /// Called on a second thread with the mesh once its cells are oriented, while the facet
+  /// checks and the inference run: it may read dim, xyz and cells alone (the checks change
+  /// the rest). The read waits for it, and throws what it throws once the checks pass; if
+  /// they fail, their error is thrown and its is dropped.
+  std::function<void(const MeshData&)> beside_checks = nullptr;
+};
 
 /// What a read did to the data beyond copying it.
 struct ReadReport {
@@ -74,9 +87,8 @@ struct ReadReport {
 /// A file our own readers do not take (.msh 2.2, .mesh, an unusual .msh 4.1) is read by gmsh,
 /// loaded then (io/gmsh_calls.hpp): that uses gmsh's global state (see GmshSession), which is
 /// not thread-safe, and clears gmsh's models.
-/// Given `sort`, the sort of the cells' facets the checks made is handed on to it, for a
-/// database build (db::from_mesh_data) to match the facets without looking them up.
-MeshData read_mesh(const std::filesystem::path& file, ReadReport* report = nullptr, CellFacetSort* sort = nullptr);
+/// `hooks` asks for more than the mesh (ReadHooks).
+MeshData read_mesh(const std::filesystem::path& file, ReadReport* report = nullptr, const ReadHooks& hooks = {});
 
 /// The shape meshed by gmsh (gmsh_shape.hpp), as read_mesh would return it from a .msh file
 /// of that mesh, with the same checks; `label` names it in messages. Loads gmsh
@@ -88,7 +100,7 @@ MeshData mesh_gmsh_shape(const GmshShape& shape, const std::string& label, ReadR
 /// from a file: the same checks, re-orientation of inverted cells and, when no facet is
 /// listed, the inferred classification; `label` names it in messages (MeshFileError).
 MeshData checked_mesh(MeshData mesh, const std::string& label, ReadReport* report = nullptr,
-                      CellFacetSort* sort = nullptr);
+                      const ReadHooks& hooks = {});
 
 /// The formats written: by the file's extension (.msh: 4.1 text), or named (`--format`);
 /// msh41_binary is gmsh's binary 4.1 (file type 1, this machine's byte order). .vtu

@@ -3,6 +3,7 @@
 // classification -> validate (.vtk, .vtu: bytes -> our own reader -> MeshData -> the same checks).
 // Every failure is a MeshFileError; nothing partial is returned.
 #include <algorithm>
+#include <future>
 #include <map>
 #include <optional>
 #include <tuple>
@@ -74,10 +75,10 @@ std::pair<std::string, bool> msh_format(std::string_view bytes) {
 
 /// A .vtk or .vtu file, read by our own readers (gmsh reads no VTK 5.x, no CELL_DATA and no .vtu).
 MeshData read_vtk_mesh(FileFormat format, std::string_view bytes, const std::filesystem::path& file, ReadReport* report,
-                       CellFacetSort* sort) {
+                       const ReadHooks& hooks) {
   VtkMesh vtk = format == FileFormat::Vtu ? read_vtu(bytes, file) : read_vtk(bytes, file);
   ReadReport r;
-  MeshData mesh = checked_mesh_data(std::move(vtk.mesh), file, &r, false, sort);
+  MeshData mesh = checked_mesh_data(std::move(vtk.mesh), file, &r, false, hooks);
   r.regions_from = std::move(vtk.regions_from);
   r.regions_section = std::move(vtk.regions_section);
   r.regions_ignored = std::move(vtk.regions_ignored);
@@ -87,12 +88,38 @@ MeshData read_vtk_mesh(FileFormat format, std::string_view bytes, const std::fil
 
 }  // namespace
 
+namespace {
+
+/// hooks.beside_checks on a second thread, from construction until wait() or destruction
+/// (which waits too: the thread reads the mesh, which outlives this).
+class BesideChecks {
+ public:
+  BesideChecks(const ReadHooks& hooks, const MeshData& mesh) {
+    if (hooks.beside_checks) done_ = std::async(std::launch::async, [&hooks, &mesh] { hooks.beside_checks(mesh); });
+  }
+  BesideChecks(const BesideChecks&) = delete;
+  BesideChecks& operator=(const BesideChecks&) = delete;
+  ~BesideChecks() {
+    if (done_.valid()) done_.wait();
+  }
+  void wait() {
+    if (done_.valid()) done_.get();  // rethrows
+  }
+
+ private:
+  std::future<void> done_;
+};
+
+}  // namespace
+
 MeshData detail::checked_mesh_data(MeshData mesh, const std::filesystem::path& file, ReadReport* report,
-                                   bool merge_copies, CellFacetSort* sort) {
+                                   bool merge_copies, const ReadHooks& hooks) {
   check_arrays(mesh, file);
   ReadReport r;
   r.reoriented_cells = reorient_cells(mesh);
   r.all_reoriented = r.reoriented_cells == mesh.cell_count();
+  // From here on the cells and points stay as they are: a caller may measure them meanwhile.
+  BesideChecks beside(hooks, mesh);
   auto cell_facets = cell_facets_by_key(mesh);  // for every facet check and inference
   r.faces = check_cell_structure(mesh, cell_facets, file);
   if (merge_copies) {
@@ -110,24 +137,25 @@ MeshData detail::checked_mesh_data(MeshData mesh, const std::filesystem::path& f
   check_arrays(mesh, file);
   check_facets_and_classification(mesh, cell_facets, file);
   r.regions = count_dimension(mesh, mesh.dim);
+  beside.wait();
   if (report) *report = r;
-  if (sort) sort->by_key = std::move(cell_facets);  // the cells are as sorted: nothing above changes them
+  if (hooks.sort) hooks.sort->by_key = std::move(cell_facets);  // the cells are as sorted: nothing above changes them
   return mesh;
 }
 
-MeshData read_mesh(const std::filesystem::path& file, ReadReport* report, CellFacetSort* sort) {
+MeshData read_mesh(const std::filesystem::path& file, ReadReport* report, const ReadHooks& hooks) {
   const FileFormat format = format_of(file);
   const FileBytes bytes = read_file_bytes(file);
-  if (format == FileFormat::Vtk || format == FileFormat::Vtu) return read_vtk_mesh(format, bytes, file, report, sort);
+  if (format == FileFormat::Vtk || format == FileFormat::Vtu) return read_vtk_mesh(format, bytes, file, report, hooks);
   auto model = check_structure(format, bytes, file);
   MeshData mesh = to_mesh_data(model ? std::move(*model) : load_with_gmsh(file), format, file);
-  mesh = checked_mesh_data(std::move(mesh), file, report, format == FileFormat::Medit, sort);
+  mesh = checked_mesh_data(std::move(mesh), file, report, format == FileFormat::Medit, hooks);
   if (report && format == FileFormat::Msh) std::tie(report->msh_version, report->msh_binary) = msh_format(bytes);
   return mesh;
 }
 
-MeshData checked_mesh(MeshData mesh, const std::string& label, ReadReport* report, CellFacetSort* sort) {
-  return checked_mesh_data(std::move(mesh), label, report, false, sort);
+MeshData checked_mesh(MeshData mesh, const std::string& label, ReadReport* report, const ReadHooks& hooks) {
+  return checked_mesh_data(std::move(mesh), label, report, false, hooks);
 }
 
 }  // namespace meshswap::io

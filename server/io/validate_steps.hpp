@@ -5,13 +5,9 @@
 #include <filesystem>
 #include <vector>
 
-#include "io/cell_facet_sort.hpp"
 #include "io/cell_facets.hpp"
 #include "io/mesh_data.hpp"
-
-namespace meshswap::io {
-struct ReadReport;
-}
+#include "io/mesh_io.hpp"  // ReadReport, ReadHooks
 
 namespace meshswap::io::detail {
 
@@ -20,10 +16,10 @@ namespace meshswap::io::detail {
 /// (Medit files) merge_facet_copies (facet_copies.hpp), the inferred classification when no
 /// facet is listed, check_arrays again, and check_facets_and_classification: all of
 /// validate_mesh_data, each cell check once.
-/// Returns a MeshData satisfying mesh_data.hpp or throws MeshFileError(file, reason); given
-/// `sort`, hands the cell facets' sort the checks made on to it (cell_facet_sort.hpp).
+/// Returns a MeshData satisfying mesh_data.hpp or throws MeshFileError(file, reason); does
+/// what `hooks` asks (mesh_io.hpp's ReadHooks).
 MeshData checked_mesh_data(MeshData mesh, const std::filesystem::path& file, ReadReport* report,
-                           bool merge_copies = false, CellFacetSort* sort = nullptr);
+                           bool merge_copies = false, const ReadHooks& hooks = {});
 
 /// validate_mesh_data is these three, in this order.
 /// check_shape, check_vertex_indices, check_coordinates.

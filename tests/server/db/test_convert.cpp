@@ -80,7 +80,7 @@ std::vector<io::MeshData> meshes_of_every_kind() {
 TEST(Convert, TheReadsFacetSortGivesTheSameDatabaseSlotBySlot) {
   for (const io::MeshData& given : meshes_of_every_kind()) {
     io::CellFacetSort sort;
-    const io::MeshData data = io::checked_mesh(given, "mesh", nullptr, &sort);
+    const io::MeshData data = io::checked_mesh(given, "mesh", nullptr, {.sort = &sort});
     ASSERT_EQ(sort.by_key.size(), data.cell_count() * static_cast<std::size_t>(data.dim + 1));
     const MeshDb looked_up = from_mesh_data(data);
     const MeshDb by_runs = from_mesh_data(data, std::move(sort));
@@ -92,7 +92,7 @@ TEST(Convert, TheReadsFacetSortGivesTheSameDatabaseSlotBySlot) {
 
 TEST(Convert, TheReadsFacetSortTakesTheCoordinatesOverToo) {
   io::CellFacetSort sort;
-  io::MeshData data = io::checked_mesh(gen::random_cube(200, 2), "mesh", nullptr, &sort);
+  io::MeshData data = io::checked_mesh(gen::random_cube(200, 2), "mesh", nullptr, {.sort = &sort});
   const io::MeshData kept = data;
   const double* points = data.xyz.data();
   const MeshDb db = from_mesh_data(std::move(data), std::move(sort));
@@ -102,14 +102,14 @@ TEST(Convert, TheReadsFacetSortTakesTheCoordinatesOverToo) {
 
 TEST(Convert, AFacetSortOfAnotherMeshIsRefused) {
   io::CellFacetSort sort;
-  const io::MeshData data = io::checked_mesh(testing::two_tets_data(), "mesh", nullptr, &sort);
+  const io::MeshData data = io::checked_mesh(testing::two_tets_data(), "mesh", nullptr, {.sort = &sort});
   sort.by_key.pop_back();
   EXPECT_THROW(from_mesh_data(data, std::move(sort)), DbError);
 }
 
 TEST(Convert, AListedFacetOnNoCellIsRefusedByTheSortedBuildToo) {
   io::CellFacetSort sort;
-  io::MeshData data = io::checked_mesh(testing::two_tets_data(), "mesh", nullptr, &sort);
+  io::MeshData data = io::checked_mesh(testing::two_tets_data(), "mesh", nullptr, {.sort = &sort});
   data.facets[0] = 4;  // (4 2 3) is no facet of either tet
   try {
     from_mesh_data(data, std::move(sort));
