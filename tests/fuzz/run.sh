@@ -7,7 +7,8 @@
 # SECONDS = 0 runs the seed and regression corpora once each, without fuzzing (fast).
 # OUT_DIR (default: a new temporary directory) receives corpus/<target>/ (the grown corpus),
 # artifacts/<target>/ (this run's crash-*, leak-*, timeout-*, oom-* inputs) and logs/<target>.log; the
-# repository is never written. FUZZ_TARGETS="a b" limits the run to those targets.
+# repository is never written. FUZZ_TARGETS="a b" limits the run to those targets; FUZZ_JOBS
+# (default 2) runs that many at a time.
 # Exit status: 0 when no target found anything, 1 on a finding (each crash file is named),
 # 2 on a usage error.
 set -uo pipefail
@@ -45,25 +46,23 @@ if [ -z "${LSAN_OPTIONS:-}" ] && [ -f "$here/lsan.supp" ]; then
   export LSAN_OPTIONS=suppressions=$here/lsan.supp:print_suppressions=0
 fi
 
-status=0
-printf '%-22s %12s %10s  %s\n' target executions exec/s result
-for t in $targets; do
-  bin=$build/tests/fuzz/$t
+# One target, its result in $out/results/$t: the line for the table, then any crash files
+# and the log's first error lines; the file's first word says ok or not.
+run_target() {
+  local t=$1 bin=$build/tests/fuzz/$1
+  local result_file=$out/results/$t
   if [ ! -x "$bin" ]; then
-    echo "$t: not built ($bin)" >&2
-    status=1
-    continue
+    echo "not-built $t: not built ($bin)" >"$result_file"
+    return
   fi
-  corpus=$out/corpus/$t
-  artifacts=$out/artifacts/$t/
-  log=$out/logs/$t.log
+  local corpus=$out/corpus/$t artifacts=$out/artifacts/$t/ log=$out/logs/$t.log
   rm -rf "$artifacts"  # only this run's findings count
-  mkdir -p "$corpus" "$artifacts" "$out/logs"
+  mkdir -p "$corpus" "$artifacts"
   for src in "$here/corpus/$t" "$here/regressions/$t"; do
     [ -d "$src" ] && cp -n "$src"/* "$corpus"/ 2>/dev/null
   done
-  args=(-rss_limit_mb=2048 -timeout=10 -max_len="$(max_len "$t")" -print_final_stats=1
-        -artifact_prefix="$artifacts")
+  local args=(-rss_limit_mb=2048 -timeout=10 -max_len="$(max_len "$t")" -print_final_stats=1
+              -artifact_prefix="$artifacts")
   [ -f "$here/$t.dict" ] && args+=(-dict="$here/$t.dict")
   if [ "$seconds" -eq 0 ]; then
     args+=(-runs=0)
@@ -71,18 +70,40 @@ for t in $targets; do
     args+=(-max_total_time="$seconds")
   fi
   "$bin" "${args[@]}" "$corpus" >"$log" 2>&1
-  rc=$?
+  local rc=$?
+  local execs rate found result=ok
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
   found=$(find "$artifacts" -type f | sort)
-  result=ok
-  if [ $rc -ne 0 ] || [ -n "$found" ]; then
-    result="FINDING (exit $rc; log $log)"
+  if [ $rc -ne 0 ] || [ -n "$found" ]; then result="FINDING (exit $rc; log $log)"; fi
+  {
+    printf '%s %-22s %12s %10s  %s\n' "$([ "$result" = ok ] && echo ok || echo finding)" "$t" "${execs:-?}" "${rate:-?}" "$result"
+    for f in $found; do echo "  crash file: $f"; done
+    if [ "$result" != ok ]; then grep -m 5 -E '^==[0-9]+==ERROR|^SUMMARY|runtime error|fuzz_[a-z_]+: ' "$log" | sed 's/^/  /'; fi
+  } >"$result_file"
+}
+
+# FUZZ_JOBS targets at a time (default 2: each target is one process on one core), each for
+# SECONDS; the table comes in the targets' order once all are done.
+mkdir -p "$out/results" "$out/logs"
+for t in $targets; do
+  while [ "$(jobs -rp | wc -l)" -ge "${FUZZ_JOBS:-2}" ]; do wait -n; done
+  run_target "$t" &
+done
+wait
+
+status=0
+printf '%-22s %12s %10s  %s\n' target executions exec/s result
+for t in $targets; do
+  first=$(head -n 1 "$out/results/$t" | cut -d' ' -f1)
+  if [ "$first" = not-built ]; then
+    head -n 1 "$out/results/$t" | cut -d' ' -f2- >&2
     status=1
+    continue
   fi
-  printf '%-22s %12s %10s  %s\n' "$t" "${execs:-?}" "${rate:-?}" "$result"
-  for f in $found; do echo "  crash file: $f"; done
-  if [ "$result" != ok ]; then grep -m 5 -E '^==[0-9]+==ERROR|^SUMMARY|runtime error|fuzz_[a-z_]+: ' "$log" | sed 's/^/  /'; fi
+  [ "$first" = ok ] || status=1
+  head -n 1 "$out/results/$t" | cut -d' ' -f2-
+  tail -n +2 "$out/results/$t"
 done
 echo "output: $out"
 exit $status
