@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "db/error.hpp"
+#include "io/key_runs.hpp"
 
 namespace meshswap::db {
 
@@ -43,22 +44,21 @@ FacetRuns facet_runs(const io::MeshData& data, const io::detail::CellFacets& by_
                                                             " cell facets for " + std::to_string(data.cell_count()) + " cells)");
   FacetRuns runs;
   runs.of_cell_facet.resize(by_key.size());
-  const std::vector<io::detail::ListedFacet> listed = io::detail::listed_facets_by_key(data);
-  runs.of_listed.assign(listed.size(), MeshDb::kNone);
-  std::size_t next_listed = 0;
-  for (std::size_t i = 0; i < by_key.size(); ++i) {
-    if (i > 0 && by_key[i].key != by_key[i - 1].key) ++runs.count;
-    runs.of_cell_facet[by_key[i].cell() * per + static_cast<std::size_t>(by_key[i].local())] = runs.count;
-    // The listed facets, sorted too, are met as their run begins (copies of one: one run).
-    while (next_listed < listed.size() && listed[next_listed].key <= by_key[i].key) {
-      if (listed[next_listed].key == by_key[i].key) runs.of_listed[listed[next_listed].facet] = runs.count;
-      ++next_listed;
-    }
-  }
-  if (!by_key.empty()) ++runs.count;
-  for (std::size_t f = 0; f < runs.of_listed.size(); ++f) {
-    if (runs.of_listed[f] == MeshDb::kNone)
+  const auto run_at = [&](const io::detail::CellFacet& f) -> std::uint32_t& {
+    return runs.of_cell_facet[f.cell() * per + static_cast<std::size_t>(f.local())];
+  };
+  io::detail::for_each_key_run(by_key, [&](std::size_t first, std::size_t last) {
+    for (std::size_t i = first; i < last; ++i) run_at(by_key[i]) = runs.count;
+    ++runs.count;
+  });
+  const auto m = static_cast<std::size_t>(data.dim);
+  runs.of_listed.resize(data.facet_count());
+  for (std::size_t f = 0; f < data.facet_count(); ++f) {
+    const auto key = io::detail::facet_key(std::span(data.facets).subspan(f * m, m));
+    const auto on_cell = io::detail::first_of_key(by_key, key);
+    if (on_cell == by_key.end())
       throw DbError(ErrorCode::invalid_argument, "from_mesh_data", "listed facet " + std::to_string(f) + " is not a facet of any cell");
+    runs.of_listed[f] = run_at(*on_cell);
   }
   return runs;
 }
