@@ -10,9 +10,6 @@
 //              runs it beside the database step)
 //   database   MeshData -> MeshDb from the checks' facet sort (the points copied, as meshswap
 //              swap does beside the stats)
-//   db lookups MeshData -> MeshDb as a mesh without its read's facet sort is built (each cell's
-//              facets looked up in the facet index), then dropped: for comparison, flattered
-//              (it runs on memory the process has already faulted in; a whole run does not)
 //   db check   the database's own validation (MeshDb::problems; meshswap does not run it)
 //   dump       MeshDb -> MeshData, as before a write
 //   validate   the check every write makes first (validate_mesh_data)
@@ -116,10 +113,6 @@ int main(int argc, char** argv) {
     {
       const Phase p("database");
       mesh.emplace(db::from_mesh_data(data, std::move(sort)));
-    }
-    {
-      const Phase p("db lookups");
-      const db::MeshDb looked_up = db::from_mesh_data(data);
     }
     {
       const Phase p("db check");

@@ -75,47 +75,13 @@ void create_vertices(MeshDb& db, const io::MeshData& data, swap::Coordinates* ta
   }
 }
 
-/// from_mesh_data, the coordinates copied from data.xyz or, given `taken` (data.xyz moved
-/// out), taken over.
-MeshDb build_database(const io::MeshData& data, swap::Coordinates* taken) {
-  MeshDb db(data.dim);
-  db.model() = model_of(data);
-  const GeomModel& model = db.model();
-  const std::size_t cells = data.cell_count();
-  const std::size_t vertices = data.vertex_class.size();
-  if (taken) db.take_coordinates(std::move(*taken));  // first: then reserve() finds room for them
-  db.reserve(vertices, cells * static_cast<std::size_t>(data.dim + 1) / 2 + data.facet_count(), cells);
-  create_vertices(db, data, taken);
-  db.reserve_cells_at_vertices(data.cells);
-  // The paper's order: the listed (boundary, interface) facets first, as the data orients
-  // them; then the cells, which find those and create the interior facets on their region.
-  const auto m = static_cast<std::size_t>(data.dim);
-  for (std::size_t i = 0; i < data.facet_count(); ++i) {
-    db.create_facet_slot(&data.facets[m * i], model.at(data.facet_class[i], "from_mesh_data"));
-  }
-  const std::uint32_t listed_facets = db.facet_slots().live_count();
-  const auto n = static_cast<std::size_t>(data.dim + 1);
-  constexpr std::size_t kAhead = 8;  // cells: the index's entries for cell c + kAhead are fetched
-  for (std::size_t c = 0; c < cells; ++c) {
-    if (c + kAhead < cells) db.prefetch_facets_of_cell(&data.cells[n * (c + kAhead)]);
-    const ModelIndex region = model.at(data.cell_class[c], "from_mesh_data");
-    db.create_cell_slot(&data.cells[n * c], region, region);
-  }
-  for (std::uint32_t f = 0; f < listed_facets; ++f) {
-    if (db.facet_cells(f)[0] == MeshDb::kNone) {
-      throw DbError(ErrorCode::invalid_argument, "from_mesh_data",
-                    "listed facet " + std::to_string(f) + " is not a facet of any cell");
-    }
-  }
-  db.lower_elements() = data.lower;
-  return db;
-}
-
-/// build_database with the read's sort of the cell facets: the same slots, facet orientations
-/// and order of creation (listed facets first, then the cells, each interior facet made by
-/// its first cell), each cell's facets found by their run in the sort rather than looked up.
-/// The facet index is left lapsed, as the swap wants it (native_view_3d.hpp).
-MeshDb build_database_by_runs(const io::MeshData& data, swap::Coordinates* taken, io::CellFacetSort sort) {
+/// from_mesh_data, the coordinates copied from data.xyz or, given `taken` (data.xyz moved out),
+/// taken over. The paper's order of creation: the listed (boundary, interface) facets first,
+/// as the data orients them; then the cells, each interior facet made by its first cell on
+/// its region, as create_cell_slot one cell at a time would make the same slots. Each cell's
+/// facets are found by their run in the sort of the cell facets, not looked up; the facet
+/// index is left lapsed, as the swap wants it (native_view_3d.hpp).
+MeshDb build_database(const io::MeshData& data, swap::Coordinates* taken, io::CellFacetSort sort) {
   FacetRuns runs = facet_runs(data, sort.by_key);
   sort.by_key = {};  // its memory back before the database's grows
   MeshDb db(data.dim);
@@ -145,20 +111,21 @@ MeshDb build_database_by_runs(const io::MeshData& data, swap::Coordinates* taken
 
 }  // namespace
 
-MeshDb from_mesh_data(const io::MeshData& data) { return build_database(data, nullptr); }
+MeshDb from_mesh_data(const io::MeshData& data) {
+  return build_database(data, nullptr, {io::detail::cell_facets_by_key(data)});
+}
 
 MeshDb from_mesh_data(io::MeshData&& data) {
+  io::CellFacetSort sort{io::detail::cell_facets_by_key(data)};  // before the points move: it counts them
   swap::Coordinates xyz = std::move(data.xyz);
-  return build_database(data, &xyz);
+  return build_database(data, &xyz, std::move(sort));
 }
 
-MeshDb from_mesh_data(const io::MeshData& data, io::CellFacetSort sort) {
-  return build_database_by_runs(data, nullptr, std::move(sort));
-}
+MeshDb from_mesh_data(const io::MeshData& data, io::CellFacetSort sort) { return build_database(data, nullptr, std::move(sort)); }
 
 MeshDb from_mesh_data(io::MeshData&& data, io::CellFacetSort sort) {
   swap::Coordinates xyz = std::move(data.xyz);
-  return build_database_by_runs(data, &xyz, std::move(sort));
+  return build_database(data, &xyz, std::move(sort));
 }
 
 namespace {

@@ -7,15 +7,17 @@
 namespace meshswap::db {
 
 /// Builds a database from data satisfying the invariants of io/mesh_data.hpp. Facets not
-/// listed in the data are interior and classified on their cells' region.
+/// listed in the data are interior and classified on their cells' region. Each cell's facets
+/// are matched by a sort of every cell facet (io::detail::cell_facets_by_key), not looked
+/// up one by one, and no facet index is built (it lapses; the swap needs none, and the first
+/// lookup by vertices rebuilds it).
 MeshDb from_mesh_data(const io::MeshData& data);
 /// The same database, its vertex coordinates taken over from data.xyz instead of copied (the
 /// data's one copy of the points becomes the database's).
 MeshDb from_mesh_data(io::MeshData&& data);
 /// Either, given the sort of the cells' facets the read made of this data (io::read_mesh's
-/// `sort`): the same database, each cell's facets matched by the sort instead of looked up
-/// one by one, and no facet index built (it lapses; the swap needs none). Throws DbError if
-/// the sort is not of this data's size.
+/// ReadHooks::sort), instead of sorting them again. Throws DbError if the sort is not of
+/// this data's size.
 MeshDb from_mesh_data(const io::MeshData& data, io::CellFacetSort sort);
 MeshDb from_mesh_data(io::MeshData&& data, io::CellFacetSort sort);
 /// The data's geometric model (entities by rising dimension, physical groups as read).

@@ -145,12 +145,6 @@ const FacetIndex& MeshDb::facet_index() const {
   return facet_index_;
 }
 
-void MeshDb::prefetch_facets_of_cell(const std::uint32_t* vertices) const {
-  if (!facet_index_current_) return;
-  const std::array<std::uint32_t, 4> cell{vertices[0], vertices[1], vertices[2], dim_ == 3 ? vertices[3] : kNone};
-  for (int i = 0; i <= dim_; ++i) facet_index_.prefetch(FacetIndex::key_of(facet_of_cell(dim_, cell, i).data(), dim_));
-}
-
 std::pair<std::uint32_t, CreationStatus> MeshDb::create_facet_slot(const std::uint32_t* vertices, ModelIndex cls) {
   const FacetIndex::Key key = FacetIndex::key_of(vertices, dim_);
   if (std::uint32_t f = facet_index().find(key); f != FacetIndex::kNotFound) {

@@ -190,9 +190,6 @@ class MeshDb {
   /// cell) puts on it, so that creating those cells regrows no list. Indices past the
   /// vertices are ignored (creating such a cell fails on its own).
   void reserve_cells_at_vertices(std::span<const std::uint32_t> cells);
-  /// Prefetches the facet index's entries for the facets of a would-be cell on these vertex
-  /// slots (FacetIndex::prefetch), while the index is current: for create_cell_slot loops.
-  void prefetch_facets_of_cell(const std::uint32_t* vertices) const;
   /// Exact orientation (+1, 0, -1) of a would-be cell on these vertex slots.
   int orientation_of(const std::uint32_t* vertices) const;
 

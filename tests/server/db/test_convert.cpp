@@ -77,12 +77,28 @@ std::vector<io::MeshData> meshes_of_every_kind() {
           two_regions};
 }
 
+/// The database as one cell at a time makes it: every vertex, the listed facets, then the
+/// cells, each finding its facets in the facet index (create_cell_slot).
+MeshDb cell_by_cell(const io::MeshData& data) {
+  MeshDb db(data.dim);
+  db.model() = model_of(data);
+  for (std::size_t v = 0; v < data.vertex_count(); ++v) db.create_vertex_slot(&data.xyz[3 * v], db.model().at(data.vertex_class[v], "test"));
+  const auto m = static_cast<std::size_t>(data.dim), n = m + 1;
+  for (std::size_t f = 0; f < data.facet_count(); ++f) db.create_facet_slot(&data.facets[m * f], db.model().at(data.facet_class[f], "test"));
+  for (std::size_t c = 0; c < data.cell_count(); ++c) {
+    const ModelIndex region = db.model().at(data.cell_class[c], "test");
+    db.create_cell_slot(&data.cells[n * c], region, region);
+  }
+  db.lower_elements() = data.lower;
+  return db;
+}
+
 TEST(Convert, TheReadsFacetSortGivesTheSameDatabaseSlotBySlot) {
   for (const io::MeshData& given : meshes_of_every_kind()) {
     io::CellFacetSort sort;
     const io::MeshData data = io::checked_mesh(given, "mesh", nullptr, {.sort = &sort});
     ASSERT_EQ(sort.by_key.size(), data.cell_count() * static_cast<std::size_t>(data.dim + 1));
-    const MeshDb looked_up = from_mesh_data(data);
+    const MeshDb looked_up = cell_by_cell(data);
     const MeshDb by_runs = from_mesh_data(data, std::move(sort));
     testing::expect_valid(by_runs);
     expect_same_slots(looked_up, by_runs);
