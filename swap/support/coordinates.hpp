@@ -8,8 +8,8 @@
 //     to the owned vector, so a read costs no branch).
 //   - Borrowed coordinates are never written: every mutable access (a non-const operator[],
 //     begin/end, push_back, insert, resize, ...) first copies them into the owned vector,
-//     and from then on they are owned. A reserve or resize to no more than the borrowed size
-//     changes nothing and copies nothing.
+//     and from then on they are owned. A reserve to no more than the borrowed size, or a
+//     resize to it, changes nothing and copies nothing.
 //   - The lender keeps the array alive and unchanged while anything borrows it; a copy of a
 //     Coordinates owns its values, so only moves carry a borrow on.
 #include <algorithm>
