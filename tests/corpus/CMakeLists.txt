@@ -5,6 +5,7 @@
 # program reads Medit files back with CGAL. CGAL's headers are not held to our warnings.
 add_executable(make_cgal_medit make_cgal_medit.cpp)
 target_link_libraries(make_cgal_medit PRIVATE CGAL::CGAL)
+meshswap_uninstrumented(make_cgal_medit)
 
 # MESHSWAP_PYTHON (cmake/Dependencies.cmake): Debian's python3, where python3-meshio is.
 meshswap_test(test_corpus test_corpus.cpp)
