@@ -1,8 +1,9 @@
 // Google Benchmark: our hand-written containers and algorithms beside the libraries already
 // linked that could replace them (Boost, which CGAL brings; KJ, which Cap'n Proto brings; the
 // standard library), on the same inputs, in the sizes the swap uses them at:
-//   FourAryHeap            boost::heap::d_ary_heap (arity 4), std::priority_queue
-//   FlatMap                kj::HashMap, std::unordered_map
+//   boost::heap::d_ary_heap (arity 4; the worst-first queue's, in place of our FourAryHeap
+//                          since it was faster here and in the swap)   std::priority_queue
+//   FlatMap                kj::HashMap, std::unordered_map; and as an index read in a swap's order
 //   sort_by_key (radix)    std::sort, boost::sort::spreadsort
 //   UnionFind              boost::disjoint_sets_with_storage
 //   FixedVector            boost::container::static_vector
@@ -27,7 +28,6 @@
 #include "io/union_find.hpp"
 #include "support/fixed_vector.hpp"
 #include "support/flat_map.hpp"
-#include "support/four_ary_heap.hpp"
 #include "support/radix_sort.hpp"
 
 namespace {
@@ -56,7 +56,6 @@ void heap_push_pop(benchmark::State& state) {
   }
 }
 
-using OurHeap = meshswap::swap::FourAryHeap<Item>;
 using BoostDAryHeap = boost::heap::d_ary_heap<Item, boost::heap::arity<4>, boost::heap::compare<std::greater<Item>>>;
 using StdPriorityQueue = std::priority_queue<Item, std::vector<Item>, std::greater<Item>>;
 
@@ -101,6 +100,41 @@ void map_std_unordered_map(benchmark::State& state) {
     std::uint64_t sum = 0;
     for (const auto k : keys) sum += map.find(k)->second;
     for (std::size_t i = 0; i < keys.size(); i += 2) map.erase(keys[i]);
+    benchmark::DoNotOptimize(sum);
+  }
+}
+
+// ---- hash maps as the views use them: an index of a mesh's handles, filled once at its size
+// (HandleIndex, reserve then insert), then read in the order a swap meets the handles, which
+// is not the order they were listed in (shuffled here)
+
+std::vector<std::uint64_t> shuffled(std::vector<std::uint64_t> keys) {
+  std::shuffle(keys.begin(), keys.end(), std::mt19937_64(17));
+  return keys;
+}
+
+void index_ours(benchmark::State& state) {
+  const auto keys = random_handles(static_cast<std::size_t>(state.range(0)));
+  const auto met = shuffled(keys);
+  for (auto _ : state) {
+    meshswap::swap::FlatMap<std::uint64_t, std::uint32_t> map;
+    map.reserve(keys.size());
+    for (std::uint32_t i = 0; i < keys.size(); ++i) map.try_emplace(keys[i], i);
+    std::uint64_t sum = 0;
+    for (const auto k : met) sum += *map.find(k);
+    benchmark::DoNotOptimize(sum);
+  }
+}
+
+void index_kj_hash_map(benchmark::State& state) {
+  const auto keys = random_handles(static_cast<std::size_t>(state.range(0)));
+  const auto met = shuffled(keys);
+  for (auto _ : state) {
+    kj::HashMap<std::uint64_t, std::uint32_t> map;
+    map.reserve(keys.size());
+    for (std::uint32_t i = 0; i < keys.size(); ++i) map.insert(keys[i], i);
+    std::uint64_t sum = 0;
+    for (const auto k : met) sum += KJ_ASSERT_NONNULL(map.find(k));
     benchmark::DoNotOptimize(sum);
   }
 }
@@ -200,12 +234,13 @@ using BoostStaticVector = boost::container::static_vector<std::uint32_t, 16>;
 
 // Sizes: the worst-first queue and the handle maps hold about a mesh's faces (10^4 to 10^6);
 // the classification's union-find a boundary's facets.
-BENCHMARK_TEMPLATE(heap_push_pop, OurHeap)->Arg(1 << 14)->Arg(1 << 20);
 BENCHMARK_TEMPLATE(heap_push_pop, BoostDAryHeap)->Arg(1 << 14)->Arg(1 << 20);
 BENCHMARK_TEMPLATE(heap_push_pop, StdPriorityQueue)->Arg(1 << 14)->Arg(1 << 20);
 BENCHMARK(map_ours)->Arg(1 << 14)->Arg(1 << 20);
 BENCHMARK(map_kj_hash_map)->Arg(1 << 14)->Arg(1 << 20);
 BENCHMARK(map_std_unordered_map)->Arg(1 << 14)->Arg(1 << 20);
+BENCHMARK(index_ours)->Arg(1 << 14)->Arg(1 << 20);
+BENCHMARK(index_kj_hash_map)->Arg(1 << 14)->Arg(1 << 20);
 BENCHMARK(sort_ours_radix)->Arg(1 << 14)->Arg(1 << 20);
 BENCHMARK(sort_std_sort)->Arg(1 << 14)->Arg(1 << 20);
 BENCHMARK(sort_boost_spreadsort)->Arg(1 << 14)->Arg(1 << 20);

@@ -1,8 +1,15 @@
 #pragma once
+// Kept over boost::container::static_vector, on a par in bench_support (within a tenth either
+// way, by build): Boost 1.74's has no contiguous iterators, so it is no std::span, which the
+// kernels take, and no push_front, which the edge walk uses.
 // FixedVector<T, N>: a vector of at most N elements kept inline (no heap), for the kernel's
 // per-try scratch (an edge star, a swap's new tets), which is made and dropped ~10^5 times a
-// second. Invariant: elements [0, size) are live; the rest are default-constructed spares,
-// so T must be default-constructible and cheap to copy (handles, points).
+// second.
+//
+// Invariant: elements [0, size) are live; the rest are spares, default-initialized (for the
+// kernel's trivial T, handles and points, left unwritten: making one costs nothing for its
+// capacity) and never read; a copy copies the live elements only.
+#include <algorithm>
 #include <array>
 #include <cassert>
 #include <cstddef>
@@ -13,6 +20,16 @@ namespace meshswap::swap {
 template <typename T, std::size_t N>
 class FixedVector {
  public:
+  FixedVector() = default;
+  FixedVector(const FixedVector& other) : size_(other.size_) {
+    std::copy_n(other.items_.begin(), other.size_, items_.begin());
+  }
+  FixedVector& operator=(const FixedVector& other) {
+    std::copy_n(other.items_.begin(), other.size_, items_.begin());
+    size_ = other.size_;
+    return *this;
+  }
+
   static constexpr std::size_t capacity() { return N; }
   std::size_t size() const { return size_; }
 
@@ -49,7 +66,7 @@ class FixedVector {
   operator std::span<const T>() const { return {items_.data(), size_}; }
 
  private:
-  std::array<T, N> items_{};
+  std::array<T, N> items_;  // not value-initialized: spares are never read
   std::size_t size_ = 0;
 };
 

@@ -1,4 +1,6 @@
 #pragma once
+// Kept over kj::HashMap: bench_support fills, reads and erases 2^20 handles in 273 ms against 359
+// (std::unordered_map 1256), and reads an index in a swap's order in 137 ms against 242.
 // FlatMap<Key, V>: a hash map for entity handles (integers, or anything std::hash takes), for
 // the memories of a mesh that look handles up many times per swap (the kernels' per-entity
 // values on views with no dense numbering; the IDL views' mirrors): open addressing with

@@ -32,7 +32,8 @@
 #include <utility>
 #include <vector>
 
-#include "support/four_ary_heap.hpp"
+#include <boost/heap/d_ary_heap.hpp>
+
 #include "support/huge_pages.hpp"
 #include "support/radix_sort.hpp"
 
@@ -152,8 +153,14 @@ class WorstFirstQueue {
     __extension__ using Rank = unsigned __int128;
     Rank rank() const { return Rank{hi} << 64 | lo; }
   };
-  // (block, key, order) is a total order (orders differ), so any heap pops in the same sequence.
-  using Heap = FourAryHeap<Ranked>;
+  struct PopsLater {
+    bool operator()(const Ranked& a, const Ranked& b) const { return b < a; }
+  };
+  // A min-heap by rank whose nodes have four children (half a binary heap's depth; a node's
+  // children side by side), in huge pages once large. (block, key, order) is a total order
+  // (orders differ), so any heap pops in the same sequence.
+  using Heap = boost::heap::d_ary_heap<Ranked, boost::heap::arity<4>, boost::heap::compare<PopsLater>,
+                                       boost::heap::allocator<HugePageAllocator<Ranked>>>;
   // A place in pop order: (block, key, starting before pushed, order among the starting faces).
   struct Place {
     std::uint32_t block = 0;

@@ -1,7 +1,7 @@
 meshswap_test(test_swap
   test_coordinates.cpp
+  test_fixed_vector.cpp
   test_flat_map.cpp
-  test_four_ary_heap.cpp
   test_huge_pages.cpp
   test_predicates.cpp
 )
