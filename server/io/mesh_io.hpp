@@ -124,7 +124,10 @@ void write_mesh(const MeshData& mesh, const std::filesystem::path& file, OutputF
 
 /// Writes `mesh` (which must satisfy validate_mesh_data) in the format of the file's extension.
 /// The data goes to a temporary file in the same directory, renamed into place only when
-/// complete; on failure no output file remains and MeshFileError(file, why) is thrown.
+/// complete; on failure no output file remains and MeshFileError(file, why) is thrown. The
+/// validation's checks of the cells and facets run on a second thread beside the writing
+/// (those of the arrays and the classification, which the writers read by, before it): a mesh
+/// they refuse is said as "refusing to write an invalid mesh: ...", and leaves no file.
 void write_mesh(const MeshData& mesh, const std::filesystem::path& file);
 
 }  // namespace meshswap::io

@@ -1,9 +1,13 @@
 // write_mesh: validate, choose the writer by format or extension, write through an OutputFile.
 #include <algorithm>
 #include <array>
+#include <functional>
+#include <future>
 #include <string>
+#include <system_error>
 
 #include "io/mesh_io.hpp"
+#include "io/validate_steps.hpp"
 #include "io/writers.hpp"
 
 namespace meshswap::io {
@@ -59,7 +63,8 @@ std::string output_format_names() {
   return out;
 }
 
-void detail::write_valid_mesh(const MeshData& mesh, const std::filesystem::path& file, OutputFormat format) {
+void detail::write_valid_mesh(const MeshData& mesh, const std::filesystem::path& file, OutputFormat format,
+                              const std::function<void()>& before_commit) {
   const OutputFormat chosen = format_for(format, file);
   detail::OutputFile out(file);
   switch (chosen) {
@@ -71,17 +76,79 @@ void detail::write_valid_mesh(const MeshData& mesh, const std::filesystem::path&
     case OutputFormat::vtu: detail::write_vtu(mesh, out); break;
     case OutputFormat::medit: detail::write_medit(mesh, out); break;
   }
+  if (before_commit) before_commit();  // a throw here leaves no file: `out` removes its temporary
   out.commit();
 }
 
-void write_mesh(const MeshData& mesh, const std::filesystem::path& file, OutputFormat format) {
-  format_for(format, file);  // an unknown extension is refused before the validation's work
+namespace {
+
+/// `check`, its MeshFileError said as a refusal to write `file`.
+void refusing_invalid(const std::filesystem::path& file, const std::function<void()>& check) {
   try {
-    validate_mesh_data(mesh, file);
+    check();
   } catch (const MeshFileError& e) {
     throw MeshFileError(file, "refusing to write an invalid mesh: " + e.reason());
   }
-  detail::write_valid_mesh(mesh, file, format);
+}
+
+/// The checks of the cell structure (validate_mesh_data's facet sort and what reads it), on a
+/// second thread from construction; wait() rethrows what they threw. Where no thread can be
+/// started, they run in wait().
+class StructureChecks {
+ public:
+  StructureChecks(const MeshData& mesh, const std::filesystem::path& file) : mesh_(mesh), file_(file) {
+    try {
+      done_ = std::async(std::launch::async, [this] { run(); });
+    } catch (const std::system_error&) {
+      // no thread to be had: done_ stays empty, and wait() runs the checks
+    }
+  }
+  StructureChecks(const StructureChecks&) = delete;
+  StructureChecks& operator=(const StructureChecks&) = delete;
+  ~StructureChecks() {
+    if (done_.valid()) done_.wait();  // the thread reads the mesh, which outlives this
+  }
+  void wait() {
+    if (waited_) return;
+    waited_ = true;
+    if (done_.valid()) return done_.get();
+    run();
+  }
+
+ private:
+  void run() const {
+    refusing_invalid(file_, [this] {
+      const auto cell_facets = detail::cell_facets_by_key(mesh_);
+      detail::check_cell_structure(mesh_, cell_facets, file_);
+      detail::check_listed_facets(mesh_, cell_facets, file_);
+    });
+  }
+  const MeshData& mesh_;
+  const std::filesystem::path& file_;
+  std::future<void> done_;
+  bool waited_ = false;
+};
+
+}  // namespace
+
+// What every writer reads is checked first (array sizes, vertex indices, coordinates, the
+// classification's references: so the writers read in bounds); the cell structure is checked
+// beside the writing, which fills a temporary file that is named `file` only once the checks
+// passed. A mesh the checks refuse leaves no file and is said as a refusal, before any error
+// of the writing itself.
+void write_mesh(const MeshData& mesh, const std::filesystem::path& file, OutputFormat format) {
+  format_for(format, file);  // an unknown extension is refused before the validation's work
+  refusing_invalid(file, [&] {
+    detail::check_arrays(mesh, file);
+    detail::check_classification(mesh, file);
+  });
+  StructureChecks structure(mesh, file);
+  try {
+    detail::write_valid_mesh(mesh, file, format, [&] { structure.wait(); });
+  } catch (...) {
+    structure.wait();  // the mesh's fault, if it has one, is what the caller hears
+    throw;
+  }
 }
 
 void write_mesh(const MeshData& mesh, const std::filesystem::path& file) {

@@ -8,6 +8,7 @@
 #include <map>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <vector>
 
 #include "io/mesh_data.hpp"
@@ -25,8 +26,10 @@ void write_medit(const MeshData& mesh, OutputFile& out);  ///< Medit .mesh
 void write_msh22(const MeshData& mesh, OutputFile& out);  ///< .msh 2.2 ASCII
 
 /// write_mesh after its validation: the writer of `format` (by_extension: the file's) into a
-/// temporary file, then renamed to `file`.
-void write_valid_mesh(const MeshData& mesh, const std::filesystem::path& file, OutputFormat format);
+/// temporary file, then `before_commit` (if any; what it throws leaves no file), then the
+/// temporary renamed to `file`.
+void write_valid_mesh(const MeshData& mesh, const std::filesystem::path& file, OutputFormat format,
+                      const std::function<void()>& before_commit = {});
 
 /// "x y z" of vertex v, each the shortest text that reads back to the same double.
 void put_point(OutputFile& out, const MeshData& mesh, std::size_t v);

@@ -42,6 +42,38 @@ TEST(IoWriteErrors, InvalidMeshIsRefusedBeforeAnythingIsWritten) {
   EXPECT_TRUE(test::list_dir(dir.path()).empty());
 }
 
+// The cells' checks run beside the writing (write_mesh): what they refuse is said the same
+// way, and leaves neither the file nor its temporary, nor touches an older file there.
+TEST(IoWriteErrors, AnInvertedCellIsRefusedInEveryFormatAndTheOldFileKept) {
+  test::ScratchDir dir;
+  MeshData m = test::classified_square();
+  std::swap(m.cells[0], m.cells[1]);  // cell 0 turned over
+  for (const char* name : {"out.msh", "out.vtk", "out.vtu", "out.mesh"}) {
+    test::write_text(dir / name, "previous");
+    expect_write_error(m, dir / name, {"refusing to write an invalid mesh", "cell 0", "inverted"});
+    EXPECT_EQ(test::read_text(dir / name), "previous") << name;
+  }
+  EXPECT_EQ(test::list_dir(dir.path()).size(), 4u) << "no temporary file is left";
+}
+
+TEST(IoWriteErrors, AnUnlistedBoundaryFacetIsRefused) {
+  test::ScratchDir dir;
+  MeshData m = test::classified_square();
+  m.facets.resize(m.facets.size() - 2);  // the last boundary edge no longer listed
+  m.facet_class.pop_back();
+  expect_write_error(m, dir / "out.msh", {"refusing to write an invalid mesh", "boundary facet", "is not listed"});
+  EXPECT_TRUE(test::list_dir(dir.path()).empty());
+}
+
+TEST(IoWriteErrors, AnInvalidMeshIsSaidBeforeWhatItsWriterRefuses) {
+  test::ScratchDir dir;
+  MeshData m = test::classified_square();
+  m.physicals[0].name = "say \"hi\"";  // the .msh writer refuses this name
+  std::swap(m.cells[0], m.cells[1]);     // and the checks beside it the cell
+  expect_write_error(m, dir / "out.msh", {"refusing to write an invalid mesh", "inverted"});
+  EXPECT_TRUE(test::list_dir(dir.path()).empty());
+}
+
 TEST(IoWriteErrors, TargetIsADirectory) {
   test::ScratchDir dir;
   std::filesystem::create_directory(dir / "out.msh");
