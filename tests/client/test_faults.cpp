@@ -237,16 +237,18 @@ TEST(Faults, AHundredClientsInARowLeaveTheServersMemoryFlat) {
     ASSERT_EQ(r.exit_code, 0) << "client " << k << ": " << r.err;
     ASSERT_TRUE(slurp(out) == expected) << "client " << k << " got another mesh";
     std::filesystem::remove(out);
-    if (k % 10 == 0) rss[k] = server.rss_kib();
+    if (k % 5 == 0) rss[k] = server.rss_kib();
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << "100 remote swaps of the Hole mesh in " << seconds << " s; server VmRSS (KiB): start " << at_start;
   for (const auto& [k, kib] : rss) std::cout << ", after " << k << " " << kib;
   std::cout << "\n";
-  // The least of three samples at each end: a leak raises every sample, while a block the
+  // The least of five samples at each end: a leak raises every sample, while a block the
   // allocator happens to hold when one sample is taken (the writer's 1 MiB buffer, at the top
-  // of the heap or given back) moves one sample by ~1 MiB either way.
-  const long early = std::min({rss[10], rss[20], rss[30]}), late = std::min({rss[80], rss[90], rss[100]});
+  // of the heap or given back) moves one sample by ~1 MiB either way, and the samples of a
+  // flat server swing by ~0.35 MiB on a loaded machine.
+  const long early = std::min({rss[10], rss[15], rss[20], rss[25], rss[30]}),
+             late = std::min({rss[80], rss[85], rss[90], rss[95], rss[100]});
   const long growth = late - early;
   RecordProperty("rss_kib_after_10", static_cast<int>(rss[10]));
   RecordProperty("rss_kib_after_100", static_cast<int>(rss[100]));

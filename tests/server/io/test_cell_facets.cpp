@@ -72,5 +72,20 @@ TEST(CellFacetsByKey, AVertexPastTheLastIsACallersBugAndThrows) {
   EXPECT_THROW(cell_facets_by_key(mesh), std::out_of_range);
 }
 
+// From 2^17 cells the work is shared among threads (ranges of cells, then of buckets), on
+// any machine with more than one processor: the same order as one sort.
+TEST(CellFacetsByKey, ALargeMeshSortedOnThreadsComesInTheOrderOfOneSort) {
+  const MeshData tets = random_cells(3, 40000, std::size_t{1} << 18, 5);
+  expect_same(cell_facets_by_key(tets), by_one_sort(tets));
+  const MeshData triangles = random_cells(2, 90000, (std::size_t{1} << 17) + 3, 6);
+  expect_same(cell_facets_by_key(triangles), by_one_sort(triangles));
+}
+
+TEST(CellFacetsByKey, AVertexPastTheLastInALateRangeOfALargeMeshThrows) {
+  MeshData mesh = random_cells(3, 40000, std::size_t{1} << 18, 7);
+  for (std::uint32_t i = 1; i <= 4; ++i) mesh.cells[mesh.cells.size() - i] = 40000 + i;  // the last cell, in the last range
+  EXPECT_THROW(cell_facets_by_key(mesh), std::out_of_range);
+}
+
 }  // namespace
 }  // namespace meshswap::io::detail
