@@ -12,9 +12,9 @@
 //              swap does beside the stats)
 //   db check   the database's own validation (MeshDb::problems; meshswap does not run it)
 //   dump       MeshDb -> MeshData, as before a write
-//   validate   the check every write makes first (validate_mesh_data)
+//   validate   the checks every write makes (validate_mesh_data)
 //   write      OUT in its format or FORMAT (msh41-binary, ...), if given: the writer alone (write_mesh
-//              is validate, then this)
+//              runs validate's checks of the cells and facets beside this, the others before it)
 #include <chrono>
 #include <cstdio>
 #include <ctime>
