@@ -1,5 +1,7 @@
 #include "swap_options.hpp"
 
+#include "support/available_cores.hpp"
+
 namespace meshswap::cli {
 
 std::vector<OptionSpec> swap_plan_options() {
@@ -20,7 +22,7 @@ SwapPlan swap_plan_of(const ParsedArgs& args) {
   plan.time_limit_seconds = args.real_between("time-limit", 0.0, 1e9);
   if (args.has("block-faces")) plan.faces_per_block = args.number("block-faces", 0, 0, std::uint64_t{1} << 40);
   if (auto threads = args.value("threads")) {
-    plan.threads = *threads == "all" ? available_cores() : static_cast<unsigned>(args.number("threads", 1, 1, 1024));
+    plan.threads = *threads == "all" ? swap::available_cores() : static_cast<unsigned>(args.number("threads", 1, 1, 1024));
   }
   if (args.has("patch-cells")) plan.cells_per_patch = args.number("patch-cells", 0, 0, std::uint64_t{1} << 40);
   return plan;

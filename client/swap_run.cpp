@@ -1,7 +1,5 @@
 #include "swap_run.hpp"
 
-#include <sched.h>
-
 #include "cli_args.hpp"
 #include "db/native_view_2d.hpp"
 #include "db/native_view_3d.hpp"
@@ -25,13 +23,6 @@ std::vector<swap::Criterion> parse_criteria(const std::string& list) {
     start = comma + 1;
   }
   return out;
-}
-
-unsigned available_cores() {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  if (sched_getaffinity(0, sizeof set, &set) != 0) return 1;
-  return static_cast<unsigned>(std::max(CPU_COUNT(&set), 1));
 }
 
 SwapRun run_swaps(db::MeshDb& mesh, const SwapPlan& plan, const ProgressReport& progress) {

@@ -39,9 +39,6 @@ struct SwapPlan {
   std::optional<std::size_t> cells_per_patch;  // unset: PatchSettings' default
 };
 
-/// The cores this process may run on (its CPU affinity), at least 1.
-unsigned available_cores();
-
 struct SwapStep {
   swap::Criterion criterion;
   std::size_t passes = 0;
