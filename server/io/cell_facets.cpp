@@ -3,14 +3,13 @@
 #include <algorithm>
 #include <exception>
 #include <functional>
-#include <future>
 #include <stdexcept>
-#include <system_error>
-#include <thread>
 #include <utility>
 
+#include "io/beside.hpp"
 #include "io/key_order.hpp"
 #include "io/text_format.hpp"
+#include "support/available_cores.hpp"
 
 namespace meshswap::io::detail {
 namespace {
@@ -72,33 +71,24 @@ namespace {
 /// the processors this process may run on, at most 4.
 std::size_t sorting_threads(std::size_t cells) {
   if (cells < (std::size_t{1} << 17)) return 1;
-  return std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 4);
+  return std::min<std::size_t>(swap::available_cores(), 4);
 }
 
-/// job(0) .. job(parts - 1), job(0) on this thread and each other on one of its own (or on
-/// this one, where no thread is to be had); what a job throws is rethrown once all have
-/// ended (this thread's first).
+/// job(0) .. job(parts - 1), job(0) on this thread and each other beside it; what a job
+/// throws is rethrown once all have ended (job(0)'s first, then in part order).
 void run_parts(std::size_t parts, const std::function<void(std::size_t)>& job) {
-  std::vector<std::future<void>> others;
-  std::vector<std::size_t> here{0};
-  for (std::size_t p = 1; p < parts; ++p) {
-    try {
-      others.push_back(std::async(std::launch::async, job, p));
-    } catch (const std::system_error&) {
-      here.push_back(p);
-    }
-  }
+  std::vector<Beside> others;
+  others.reserve(parts - 1);
+  for (std::size_t p = 1; p < parts; ++p) others.emplace_back([&job, p] { job(p); });
   std::exception_ptr first;
-  for (const std::size_t p : here) {
-    try {
-      job(p);
-    } catch (...) {
-      if (!first) first = std::current_exception();
-    }
+  try {
+    job(0);
+  } catch (...) {
+    first = std::current_exception();
   }
   for (auto& other : others) {
     try {
-      other.get();
+      other.wait();
     } catch (...) {
       if (!first) first = std::current_exception();
     }

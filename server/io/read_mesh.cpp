@@ -3,12 +3,13 @@
 // classification -> validate (.vtk, .vtu: bytes -> our own reader -> MeshData -> the same checks).
 // Every failure is a MeshFileError; nothing partial is returned.
 #include <algorithm>
-#include <future>
+#include <functional>
 #include <map>
 #include <optional>
 #include <tuple>
 #include <utility>
 
+#include "io/beside.hpp"
 #include "io/cell_geometry.hpp"
 #include "io/facet_copies.hpp"
 #include "io/file_access.hpp"
@@ -88,30 +89,6 @@ MeshData read_vtk_mesh(FileFormat format, std::string_view bytes, const std::fil
 
 }  // namespace
 
-namespace {
-
-/// hooks.beside_checks on a second thread, from construction until wait() or destruction
-/// (which waits too: the thread reads the mesh, which outlives this).
-class BesideChecks {
- public:
-  BesideChecks(const ReadHooks& hooks, const MeshData& mesh) {
-    if (hooks.beside_checks) done_ = std::async(std::launch::async, [&hooks, &mesh] { hooks.beside_checks(mesh); });
-  }
-  BesideChecks(const BesideChecks&) = delete;
-  BesideChecks& operator=(const BesideChecks&) = delete;
-  ~BesideChecks() {
-    if (done_.valid()) done_.wait();
-  }
-  void wait() {
-    if (done_.valid()) done_.get();  // rethrows
-  }
-
- private:
-  std::future<void> done_;
-};
-
-}  // namespace
-
 MeshData detail::checked_mesh_data(MeshData mesh, const std::filesystem::path& file, ReadReport* report,
                                    bool merge_copies, const ReadHooks& hooks) {
   check_arrays(mesh, file);
@@ -119,7 +96,7 @@ MeshData detail::checked_mesh_data(MeshData mesh, const std::filesystem::path& f
   r.reoriented_cells = reorient_cells(mesh);
   r.all_reoriented = r.reoriented_cells == mesh.cell_count();
   // From here on the cells and points stay as they are: a caller may measure them meanwhile.
-  BesideChecks beside(hooks, mesh);
+  Beside beside(hooks.beside_checks ? std::function<void()>([&] { hooks.beside_checks(mesh); }) : nullptr);
   auto cell_facets = cell_facets_by_key(mesh);  // for every facet check and inference
   r.faces = check_cell_structure(mesh, cell_facets, file);
   if (merge_copies) {

@@ -22,12 +22,17 @@ void detail::check_facets_and_classification(const MeshData& mesh, const CellFac
   check_classification(mesh, file);
 }
 
+void detail::check_cells_and_facets(const MeshData& mesh, const std::filesystem::path& file) {
+  const auto cell_facets = cell_facets_by_key(mesh);
+  check_cell_structure(mesh, cell_facets, file);
+  check_listed_facets(mesh, cell_facets, file);
+}
+
 void validate_mesh_data(const MeshData& mesh, const std::filesystem::path& file_for_messages) {
   const auto& file = file_for_messages;
   detail::check_arrays(mesh, file);
-  const auto cell_facets = detail::cell_facets_by_key(mesh);
-  detail::check_cell_structure(mesh, cell_facets, file);
-  detail::check_facets_and_classification(mesh, cell_facets, file);
+  detail::check_cells_and_facets(mesh, file);
+  detail::check_classification(mesh, file);
 }
 
 }  // namespace meshswap::io

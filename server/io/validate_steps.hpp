@@ -32,6 +32,10 @@ std::size_t check_cell_structure(const MeshData& mesh, const CellFacets& cell_fa
 /// check_listed_facets, check_classification.
 void check_facets_and_classification(const MeshData& mesh, const CellFacets& cell_facets,
                                      const std::filesystem::path& file);
+/// check_cell_structure and check_listed_facets on a sort of the cell facets made for them:
+/// validate_mesh_data between check_arrays and check_classification, which alone the writers
+/// rely on to read in bounds (write_mesh runs this beside the writer).
+void check_cells_and_facets(const MeshData& mesh, const std::filesystem::path& file);
 
 /// dim, array sizes, at least one cell.
 void check_shape(const MeshData& mesh, const std::filesystem::path& file);

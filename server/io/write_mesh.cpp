@@ -2,10 +2,9 @@
 #include <algorithm>
 #include <array>
 #include <functional>
-#include <future>
 #include <string>
-#include <system_error>
 
+#include "io/beside.hpp"
 #include "io/mesh_io.hpp"
 #include "io/validate_steps.hpp"
 #include "io/writers.hpp"
@@ -91,44 +90,6 @@ void refusing_invalid(const std::filesystem::path& file, const std::function<voi
   }
 }
 
-/// The checks of the cell structure (validate_mesh_data's facet sort and what reads it), on a
-/// second thread from construction; wait() rethrows what they threw. Where no thread can be
-/// started, they run in wait().
-class StructureChecks {
- public:
-  StructureChecks(const MeshData& mesh, const std::filesystem::path& file) : mesh_(mesh), file_(file) {
-    try {
-      done_ = std::async(std::launch::async, [this] { run(); });
-    } catch (const std::system_error&) {
-      // no thread to be had: done_ stays empty, and wait() runs the checks
-    }
-  }
-  StructureChecks(const StructureChecks&) = delete;
-  StructureChecks& operator=(const StructureChecks&) = delete;
-  ~StructureChecks() {
-    if (done_.valid()) done_.wait();  // the thread reads the mesh, which outlives this
-  }
-  void wait() {
-    if (waited_) return;
-    waited_ = true;
-    if (done_.valid()) return done_.get();
-    run();
-  }
-
- private:
-  void run() const {
-    refusing_invalid(file_, [this] {
-      const auto cell_facets = detail::cell_facets_by_key(mesh_);
-      detail::check_cell_structure(mesh_, cell_facets, file_);
-      detail::check_listed_facets(mesh_, cell_facets, file_);
-    });
-  }
-  const MeshData& mesh_;
-  const std::filesystem::path& file_;
-  std::future<void> done_;
-  bool waited_ = false;
-};
-
 }  // namespace
 
 // What every writer reads is checked first (array sizes, vertex indices, coordinates, the
@@ -142,7 +103,7 @@ void write_mesh(const MeshData& mesh, const std::filesystem::path& file, OutputF
     detail::check_arrays(mesh, file);
     detail::check_classification(mesh, file);
   });
-  StructureChecks structure(mesh, file);
+  detail::Beside structure([&] { refusing_invalid(file, [&] { detail::check_cells_and_facets(mesh, file); }); });
   try {
     detail::write_valid_mesh(mesh, file, format, [&] { structure.wait(); });
   } catch (...) {
