@@ -8,7 +8,13 @@
 //
 // Invariant: a vertex never touched has stamp 0; the clock starts at tick 1, so every tick
 // it has shown is later than a stamp of 0.
+//
+// A tick is 32 bits, and at most kLastTick: a swapper keeps several ticks per face and per
+// tet (at 10^7 tets, 64-bit ticks held ~300 MB more), and one of them also keeps a flag in
+// the lowest bit (a tick shifted up by one). 2^31 - 1 swaps of one step are far more than a
+// step over the largest mesh that fits in memory makes (~1 per tet); past it, tick() throws.
 #include <cstdint>
+#include <stdexcept>
 
 #include "support/entity_values.hpp"
 
@@ -17,12 +23,16 @@ namespace meshswap::swap {
 template <typename Vertex, typename DenseIndex = NoDenseIndex>
 class TouchClock {
  public:
-  using Tick = std::uint64_t;
+  using Tick = std::uint32_t;
+  static constexpr Tick kLastTick = (Tick{1} << 31) - 1;
 
   explicit TouchClock(DenseIndex index = {}) : stamps_(0, index) {}
 
   /// Starts a new tick: the swap about to be recorded.
-  void tick() { ++now_; }
+  void tick() {
+    if (now_ == kLastTick) throw std::length_error("TouchClock: more than 2^31 - 1 swaps in one step");
+    ++now_;
+  }
   void touch(Vertex v) { stamps_.set(v, now_); }
   Tick now() const { return now_; }
 

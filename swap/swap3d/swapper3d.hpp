@@ -770,6 +770,7 @@ class Swapper3D {
 
   // last_failure_'s value: the tick of the failure (at least 1) and, in its lowest bit,
   // whether the attempt read only the face's two tets; 0 for none.
+  // (A tick is at most TouchClock::kLastTick, so the mark fits in a Tick.)
   static Tick failure_mark(Tick failed, bool on_its_tets) { return failed << 1 | (on_its_tets ? 1 : 0); }
 
   // A new tick, and every vertex of the cavity stamped with it (before its tets go), after

@@ -5,7 +5,10 @@
 // in blocks (Swap3DSettings::faces_per_block). And the count of faces left wanting a swap,
 // which ends the Delaunay sweeps, against a count from scratch.
 #include <cstddef>
+#include <cstdint>
+#include <map>
 #include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -111,6 +114,34 @@ TEST(EntityValues, DenseAndHashedAgree) {
     EXPECT_EQ(dense.get(i), hashed.get(i)) << i;
     EXPECT_EQ(dense.get(i), (i == 0 || i == 5) ? static_cast<int>(i) * 2 : -1) << i;
   }
+}
+
+// Indices in several chunks (a chunk is one huge page: 2^18 eight-byte values), set out of
+// order, against a std::map: set values read back, every other index reads absent, and a
+// clear beyond what was ever set changes nothing.
+TEST(EntityValues, DenseValuesAcrossChunksAgreeWithAMap) {
+  const auto identity = [](std::uint64_t i) { return std::size_t(i); };
+  swap::EntityValues<std::uint64_t, std::uint64_t, decltype(identity)> dense(0, identity);
+  std::map<std::uint64_t, std::uint64_t> expected;
+  const std::uint64_t chunk = swap::kHugePage / sizeof(std::uint64_t);
+  const std::vector<std::uint64_t> order = {3, chunk * 3 + 17, chunk - 1, chunk, 5 * chunk / 2, 1, chunk * 3 + 16};
+  for (std::uint64_t i : order) {
+    dense.set(i, i + 1);
+    expected[i] = i + 1;
+  }
+  dense.clear(chunk * 9);  // never set: stays absent
+  dense.clear(chunk);
+  expected.erase(chunk);
+  for (std::uint64_t i : order) EXPECT_EQ(dense.get(i), expected.count(i) ? expected[i] : 0u) << i;
+  std::size_t set_seen = 0;
+  for (std::uint64_t i = 0; i < chunk * 4; i += 1 + (i % 7919)) {
+    if (dense.get(i) != 0) ++set_seen;
+    EXPECT_EQ(dense.get(i), expected.count(i) ? expected[i] : 0u) << i;
+  }
+  for (const auto& [i, value] : expected) EXPECT_EQ(dense.get(i), value) << i;
+  EXPECT_EQ(dense.get(chunk * 9), 0u);
+  EXPECT_EQ(dense.get(chunk * 100), 0u);
+  EXPECT_GT(set_seen, 0u);  // the sparse walk met some set values
 }
 
 TEST(TouchClock, AStampIsLaterThanEveryTickBeforeIt) {
