@@ -4,6 +4,12 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <utility>
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "io/mesh_file_error.hpp"
 
@@ -18,25 +24,79 @@ FileFormat format_of(const std::filesystem::path& file) {
   throw MeshFileError(file, "unknown mesh file extension '" + ext + "' (expected .msh, .vtk, .vtu or .mesh)");
 }
 
+FileBytes::FileBytes(FileBytes&& other) noexcept
+    : bytes_(std::move(other.bytes_)), view_(std::exchange(other.view_, {})), mapped_(std::exchange(other.mapped_, false)) {
+  if (!mapped_) view_ = {bytes_.data(), bytes_.size()};
+}
+
+FileBytes& FileBytes::operator=(FileBytes&& other) noexcept {
+  if (this != &other) {
+    unmap();
+    bytes_ = std::move(other.bytes_);
+    view_ = std::exchange(other.view_, {});
+    mapped_ = std::exchange(other.mapped_, false);
+    if (!mapped_) view_ = {bytes_.data(), bytes_.size()};
+  }
+  return *this;
+}
+
+FileBytes::~FileBytes() { unmap(); }
+
+void FileBytes::unmap() noexcept {
+  if (mapped_) ::munmap(const_cast<char*>(view_.data()), view_.size());
+  mapped_ = false;
+  view_ = {};
+}
+
+namespace {
+
+struct Descriptor {
+  int fd;
+  ~Descriptor() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+// Sized once and read straight into place; a file that grows meanwhile is still read to its
+// end, one that shrinks to where it ends.
+FileBytes read_into_memory(const std::filesystem::path& file, int fd, std::size_t size) {
+  swap::LargeVector<char> bytes(size);
+  std::size_t got = 0;
+  for (;;) {
+    if (got == bytes.size()) bytes.resize(bytes.size() + (std::size_t{1} << 16));
+    const ssize_t n = ::read(fd, bytes.data() + got, bytes.size() - got);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw MeshFileError(file, std::string("cannot be read: ") + std::strerror(errno));
+    if (n == 0) break;
+    got += static_cast<std::size_t>(n);
+  }
+  bytes.resize(got);
+  return FileBytes(std::move(bytes));
+}
+
+}  // namespace
+
 FileBytes read_file_bytes(const std::filesystem::path& file) {
   std::error_code ec;
   const auto status = std::filesystem::status(file, ec);
   if (!std::filesystem::exists(status)) throw MeshFileError(file, "file does not exist");
   if (!std::filesystem::is_regular_file(status)) throw MeshFileError(file, "not a regular file");
-  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> in(std::fopen(file.c_str(), "rb"), &std::fclose);
-  if (!in) throw MeshFileError(file, std::string("cannot be opened for reading: ") + std::strerror(errno));
-  // Sized once and read straight into place; a file that grows meanwhile is still read to its
-  // end, one that shrinks to where it ends.
-  swap::LargeVector<char> bytes;
-  const auto size = std::filesystem::file_size(file, ec);
-  bytes.resize(ec ? 0 : static_cast<std::size_t>(size));
-  std::size_t got = std::fread(bytes.data(), 1, bytes.size(), in.get());
-  bytes.resize(got);
-  char buffer[1 << 16];
-  while (!std::ferror(in.get()) && (got = std::fread(buffer, 1, sizeof buffer, in.get())) > 0)
-    bytes.insert(bytes.end(), buffer, buffer + got);
-  if (std::ferror(in.get())) throw MeshFileError(file, std::string("cannot be read: ") + std::strerror(errno));
-  return FileBytes(std::move(bytes));
+  const Descriptor in{::open(file.c_str(), O_RDONLY | O_CLOEXEC)};
+  if (in.fd < 0) throw MeshFileError(file, std::string("cannot be opened for reading: ") + std::strerror(errno));
+  struct stat st {};
+  if (::fstat(in.fd, &st) != 0) throw MeshFileError(file, std::string("cannot be read: ") + std::strerror(errno));
+  const auto size = static_cast<std::size_t>(st.st_size);
+  if (size >= FileBytes::kMappedFrom) {
+    // The mapping keeps the file's pages after the descriptor is closed; populated at once,
+    // so that parsing takes no page fault per 4 KiB.
+    void* at = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, in.fd, 0);
+    if (at != MAP_FAILED) {
+      ::madvise(at, size, MADV_SEQUENTIAL);
+      return FileBytes(static_cast<const char*>(at), size);
+    }
+    // A file system that maps nothing (some network or special ones) is read as a small file.
+  }
+  return read_into_memory(file, in.fd, size);
 }
 
 }  // namespace meshswap::io::detail

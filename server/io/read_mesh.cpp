@@ -74,10 +74,12 @@ std::pair<std::string, bool> msh_format(std::string_view bytes) {
   return {std::move(version), in.token() == "1"};
 }
 
-/// A .vtk or .vtu file, read by our own readers (gmsh reads no VTK 5.x, no CELL_DATA and no .vtu).
-MeshData read_vtk_mesh(FileFormat format, std::string_view bytes, const std::filesystem::path& file, ReadReport* report,
-                       const ReadHooks& hooks) {
-  VtkMesh vtk = format == FileFormat::Vtu ? read_vtu(bytes, file) : read_vtk(bytes, file);
+/// A .vtk or .vtu file, read by our own readers (gmsh reads no VTK 5.x, no CELL_DATA and no
+/// .vtu), its bytes let go before the checks.
+MeshData read_vtk_mesh(FileFormat format, std::optional<FileBytes> bytes, const std::filesystem::path& file,
+                       ReadReport* report, const ReadHooks& hooks) {
+  VtkMesh vtk = format == FileFormat::Vtu ? read_vtu(*bytes, file) : read_vtk(*bytes, file);
+  bytes.reset();
   ReadReport r;
   MeshData mesh = checked_mesh_data(std::move(vtk.mesh), file, &r, false, hooks);
   r.regions_from = std::move(vtk.regions_from);
@@ -122,12 +124,18 @@ MeshData detail::checked_mesh_data(MeshData mesh, const std::filesystem::path& f
 
 MeshData read_mesh(const std::filesystem::path& file, ReadReport* report, const ReadHooks& hooks) {
   const FileFormat format = format_of(file);
-  const FileBytes bytes = read_file_bytes(file);
-  if (format == FileFormat::Vtk || format == FileFormat::Vtu) return read_vtk_mesh(format, bytes, file, report, hooks);
-  auto model = check_structure(format, bytes, file);
+  // The bytes are let go once parsed: the mesh data owns what it holds, and the checks read
+  // only it (at 10^7 tets the bytes are half a gigabyte).
+  std::optional<FileBytes> bytes(read_file_bytes(file));
+  if (format == FileFormat::Vtk || format == FileFormat::Vtu) {
+    return read_vtk_mesh(format, std::move(bytes), file, report, hooks);
+  }
+  auto model = check_structure(format, *bytes, file);
+  const auto version = format == FileFormat::Msh ? msh_format(*bytes) : std::pair<std::string, bool>{};
   MeshData mesh = to_mesh_data(model ? std::move(*model) : load_with_gmsh(file), format, file);
+  bytes.reset();
   mesh = checked_mesh_data(std::move(mesh), file, report, format == FileFormat::Medit, hooks);
-  if (report && format == FileFormat::Msh) std::tie(report->msh_version, report->msh_binary) = msh_format(bytes);
+  if (report && format == FileFormat::Msh) std::tie(report->msh_version, report->msh_binary) = version;
   return mesh;
 }
 

@@ -15,6 +15,7 @@ meshswap_test(test_server_io
   test_facet_copies.cpp
   test_msh41_collector.cpp
   test_read_hooks.cpp
+  test_file_bytes.cpp
 )
 # zlib: vtu_test_writer.hpp compresses the .vtu files the reader is tested on.
 find_package(ZLIB REQUIRED)
