@@ -24,29 +24,7 @@ FileFormat format_of(const std::filesystem::path& file) {
   throw MeshFileError(file, "unknown mesh file extension '" + ext + "' (expected .msh, .vtk, .vtu or .mesh)");
 }
 
-FileBytes::FileBytes(FileBytes&& other) noexcept
-    : bytes_(std::move(other.bytes_)), view_(std::exchange(other.view_, {})), mapped_(std::exchange(other.mapped_, false)) {
-  if (!mapped_) view_ = {bytes_.data(), bytes_.size()};
-}
-
-FileBytes& FileBytes::operator=(FileBytes&& other) noexcept {
-  if (this != &other) {
-    unmap();
-    bytes_ = std::move(other.bytes_);
-    view_ = std::exchange(other.view_, {});
-    mapped_ = std::exchange(other.mapped_, false);
-    if (!mapped_) view_ = {bytes_.data(), bytes_.size()};
-  }
-  return *this;
-}
-
-FileBytes::~FileBytes() { unmap(); }
-
-void FileBytes::unmap() noexcept {
-  if (mapped_) ::munmap(const_cast<char*>(view_.data()), view_.size());
-  mapped_ = false;
-  view_ = {};
-}
+void FileBytes::Unmap::operator()(const char* data) const { ::munmap(const_cast<char*>(data), size); }
 
 namespace {
 

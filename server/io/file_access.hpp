@@ -2,8 +2,10 @@
 // Which format a path names, and reading a file's bytes with a clear error (internal to io/).
 #include <cstddef>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "support/huge_pages.hpp"
 
@@ -26,26 +28,25 @@ class FileBytes {
  public:
   static constexpr std::size_t kMappedFrom = std::size_t{16} << 20;
 
-  explicit FileBytes(swap::LargeVector<char> bytes) : bytes_(std::move(bytes)), view_(bytes_.data(), bytes_.size()) {}
-  /// Takes over a read-only mapping of `size` bytes at `data` (munmap'd on destruction).
-  FileBytes(const char* data, std::size_t size) : view_(data, size), mapped_(true) {}
-  FileBytes(FileBytes&& other) noexcept;
-  FileBytes& operator=(FileBytes&& other) noexcept;
-  FileBytes(const FileBytes&) = delete;
-  FileBytes& operator=(const FileBytes&) = delete;
-  ~FileBytes();
+  explicit FileBytes(swap::LargeVector<char> bytes) : bytes_(std::move(bytes)) {}
+  /// Takes over a read-only mapping of `size` bytes at `data` (unmapped when this goes).
+  FileBytes(const char* data, std::size_t size) : mapping_(data, Unmap{size}) {}
 
-  std::string_view view() const { return view_; }
+  std::string_view view() const {
+    if (mapping_) return {mapping_.get(), mapping_.get_deleter().size};
+    return {bytes_.data(), bytes_.size()};
+  }
   operator std::string_view() const { return view(); }  // NOLINT: read as the text it is
-  std::size_t size() const { return view_.size(); }
-  bool mapped() const { return mapped_; }
+  std::size_t size() const { return view().size(); }
+  bool mapped() const { return mapping_ != nullptr; }
 
  private:
-  void unmap() noexcept;
-
-  swap::LargeVector<char> bytes_;  // a file read into memory; empty when mapped
-  std::string_view view_;
-  bool mapped_ = false;
+  struct Unmap {
+    std::size_t size;
+    void operator()(const char* data) const;
+  };
+  swap::LargeVector<char> bytes_;               // a file read into memory; empty when mapped
+  std::unique_ptr<const char, Unmap> mapping_;  // a file mapped; null when read into memory
 };
 
 /// The whole file; MeshFileError if it does not exist, is not a regular file or cannot be read.
