@@ -131,11 +131,12 @@ MeshData read_mesh(const std::filesystem::path& file, ReadReport* report, const 
     return read_vtk_mesh(format, std::move(bytes), file, report, hooks);
   }
   auto model = check_structure(format, *bytes, file);
-  const auto version = format == FileFormat::Msh ? msh_format(*bytes) : std::pair<std::string, bool>{};
+  const bool reports_version = report && format == FileFormat::Msh;
+  const auto version = reports_version ? msh_format(*bytes) : std::pair<std::string, bool>{};
   MeshData mesh = to_mesh_data(model ? std::move(*model) : load_with_gmsh(file), format, file);
   bytes.reset();
   mesh = checked_mesh_data(std::move(mesh), file, report, format == FileFormat::Medit, hooks);
-  if (report && format == FileFormat::Msh) std::tie(report->msh_version, report->msh_binary) = version;
+  if (reports_version) std::tie(report->msh_version, report->msh_binary) = version;
   return mesh;
 }
 
