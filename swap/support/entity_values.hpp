@@ -41,31 +41,32 @@ class DenseChunks {
   explicit DenseChunks(T absent) : absent_(absent) {}
 
   T get(std::size_t i) const {
-    const std::size_t c = i / kChunk;
-    if (c >= chunks_.size()) return absent_;
-    const Chunk& chunk = chunks_[c];
-    const std::size_t at = i % kChunk;
-    return at < chunk.size() ? chunk[at] : absent_;
+    const T* value = find(i);
+    return value ? *value : absent_;
   }
 
   void set(std::size_t i, T value) { slot(i) = value; }
 
   /// Sets i's value back to absent; an index never set stays so, with nothing allocated.
   void clear(std::size_t i) {
-    const std::size_t c = i / kChunk, at = i % kChunk;
-    if (c < chunks_.size() && at < chunks_[c].size()) chunks_[c][at] = absent_;
+    if (find(i)) slot(i) = absent_;
   }
 
   /// Asks for i's value to be fetched into the cache ahead of a get (a hint).
   void prefetch(std::size_t i) const {
-    const std::size_t c = i / kChunk, at = i % kChunk;
-    if (c < chunks_.size() && at < chunks_[c].size()) __builtin_prefetch(chunks_[c].data() + at);
+    if (const T* value = find(i)) __builtin_prefetch(value);
   }
 
  private:
   static_assert(std::has_single_bit(sizeof(T)) && sizeof(T) <= kHugePage);
   static constexpr std::size_t kChunk = kHugePage / sizeof(T);  // a power of two
   using Chunk = LargeVector<T>;
+
+  // i's value where it is held, or null (beyond the chunks, or beyond the last one's values).
+  const T* find(std::size_t i) const {
+    const std::size_t c = i / kChunk, at = i % kChunk;
+    return c < chunks_.size() && at < chunks_[c].size() ? chunks_[c].data() + at : nullptr;
+  }
 
   T& slot(std::size_t i) {
     const std::size_t c = i / kChunk, at = i % kChunk;
