@@ -15,6 +15,41 @@ namespace meshswap::io::detail {
 namespace {
 constexpr int kTetFacets[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
 constexpr int kTriFacets[3][2] = {{1, 2}, {2, 0}, {0, 1}};
+
+/// Threads for a mesh of n cells: one below ~10^5 (a thread costs more than it saves), else
+/// the processors this process may run on, at most 4.
+std::size_t sorting_threads(std::size_t cells) {
+  if (cells < (std::size_t{1} << 17)) return 1;
+  return std::min<std::size_t>(swap::available_cores(), 4);
+}
+
+/// job(0) .. job(parts - 1), job(0) on this thread and each other beside it; what a job
+/// throws is rethrown once all have ended (job(0)'s first, then in part order).
+void run_parts(std::size_t parts, const std::function<void(std::size_t)>& job) {
+  std::vector<Beside> others;
+  others.reserve(parts - 1);
+  for (std::size_t p = 1; p < parts; ++p) others.emplace_back([&job, p] { job(p); });
+  std::exception_ptr first;
+  try {
+    job(0);
+  } catch (...) {
+    first = std::current_exception();
+  }
+  for (auto& other : others) {
+    try {
+      other.wait();
+    } catch (...) {
+      if (!first) first = std::current_exception();
+    }
+  }
+  if (first) std::rethrow_exception(first);
+}
+
+/// [begin, end) of part p of `parts` equal ranges of 0 .. n.
+std::pair<std::size_t, std::size_t> part_range(std::size_t n, std::size_t p, std::size_t parts) {
+  return {n * p / parts, n * (p + 1) / parts};
+}
+
 }  // namespace
 
 std::vector<ListedFacet> listed_facets_by_key(const MeshData& mesh) {
@@ -65,44 +100,6 @@ std::array<std::uint32_t, 3> cell_facet_vertices(const MeshData& mesh, std::size
 // places the facets of one range of cells, and then sorts one range of buckets. A bucket is
 // filled range after range, that is in cell order, as one thread fills it, and is then sorted
 // by (key, cell, local facet), a total order: the result is the same for any thread count.
-namespace {
-
-/// Threads for a mesh of n cells: one below ~10^5 (a thread costs more than it saves), else
-/// the processors this process may run on, at most 4.
-std::size_t sorting_threads(std::size_t cells) {
-  if (cells < (std::size_t{1} << 17)) return 1;
-  return std::min<std::size_t>(swap::available_cores(), 4);
-}
-
-/// job(0) .. job(parts - 1), job(0) on this thread and each other beside it; what a job
-/// throws is rethrown once all have ended (job(0)'s first, then in part order).
-void run_parts(std::size_t parts, const std::function<void(std::size_t)>& job) {
-  std::vector<Beside> others;
-  others.reserve(parts - 1);
-  for (std::size_t p = 1; p < parts; ++p) others.emplace_back([&job, p] { job(p); });
-  std::exception_ptr first;
-  try {
-    job(0);
-  } catch (...) {
-    first = std::current_exception();
-  }
-  for (auto& other : others) {
-    try {
-      other.wait();
-    } catch (...) {
-      if (!first) first = std::current_exception();
-    }
-  }
-  if (first) std::rethrow_exception(first);
-}
-
-/// [begin, end) of part p of `parts` equal ranges of 0 .. n.
-std::pair<std::size_t, std::size_t> part_range(std::size_t n, std::size_t p, std::size_t parts) {
-  return {n * p / parts, n * (p + 1) / parts};
-}
-
-}  // namespace
-
 CellFacets cell_facets_by_key(const MeshData& mesh) {
   const std::size_t n = mesh.cell_count();
   if (n > kMaxCells) throw std::length_error("cell_facets_by_key: more cells than a CellFacet numbers");
